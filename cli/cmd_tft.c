@@ -1,0 +1,369 @@
+/* `wrinkle tft`: TFT fields of the Lamé set-up and the paper's predictions
+ * (physics.md Secs. 1-3) at a list of radii, as a table or JSON. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle tft (--tau T | --wrinkle-length LW) --bond BO --eps E\n"
+"                   [--rout R] [--stretch Y] [--poisson NU] [--r R1,R2,...]\n"
+"                   [--json]\n"
+"       wrinkle tft --thickness M --young PA --gamma-out N/M --rho-g N/M3\n"
+"                   --rin M [--rout-m M] [--poisson NU]\n"
+"                   (--tau T | --gamma-in N/M | --wrinkle-length LW) [--r ...]\n"
+"\n"
+"Tension-field-theory fields and predictions of the Lame set-up.\n"
+"Dimensionless input: tau = gamma_in/gamma_out, Bo = K R_in^2/gamma_in,\n"
+"eps = B/(gamma_in R_in^2), --stretch Y/gamma_in (default 1e4), --rout\n"
+"R_out/R_in (default inf), --poisson (default 0.3).  Radii --r and the\n"
+"wrinkle length --wrinkle-length are in units of R_in; the latter infers\n"
+"tau from the measured extent of the wrinkles.  Dimensional input is in SI\n"
+"units.  Output: lengths in units of R_in, stresses in units of gamma_in,\n"
+"energies in units of gamma_in R_in^2.\n", f);
+}
+
+struct opts {
+    wr_params p;
+    int have_tau, have_bo, have_eps, json, dimensional;
+    double lw; /* wrinkle length, 0 if not given */
+    wr_dimensional d;
+    double *r;
+    size_t nr;
+};
+
+static int need_value(int i, int argc, char **argv)
+{
+    if (i + 1 >= argc) {
+        cli_error("tft: option %s needs a value", argv[i]);
+        return -1;
+    }
+    return 0;
+}
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+    wr_params_default(&o->p);
+    o->p.r_out = INFINITY;
+    memset(&o->d, 0, sizeof o->d);
+    o->d.poisson = 0.3;
+    o->d.r_out = INFINITY;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int rc = 0;
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+            continue;
+        }
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            help(stdout);
+            exit(CLI_EXIT_OK);
+        }
+        if (strncmp(a, "--", 2) != 0) {
+            cli_error("tft: unexpected argument '%s'", a);
+            return -1;
+        }
+        if (need_value(i, argc, argv))
+            return -1;
+        const char *v = argv[++i];
+        if (!strcmp(a, "--tau")) {
+            rc = cli_parse_double(a, v, &o->p.tau);
+            o->d.tau = o->p.tau;
+            o->have_tau = 1;
+        } else if (!strcmp(a, "--bond")) {
+            rc = cli_parse_double(a, v, &o->p.bo);
+            o->have_bo = 1;
+        } else if (!strcmp(a, "--eps")) {
+            rc = cli_parse_double(a, v, &o->p.eps);
+            o->have_eps = 1;
+        } else if (!strcmp(a, "--rout")) {
+            rc = cli_parse_double_inf(a, v, &o->p.r_out);
+        } else if (!strcmp(a, "--stretch")) {
+            rc = cli_parse_double(a, v, &o->p.stretch);
+        } else if (!strcmp(a, "--poisson")) {
+            rc = cli_parse_double(a, v, &o->p.nu);
+            o->d.poisson = o->p.nu;
+        } else if (!strcmp(a, "--r")) {
+            free(o->r);
+            o->r = NULL;
+            rc = cli_parse_list(a, v, &o->r, &o->nr);
+        } else if (!strcmp(a, "--wrinkle-length")) {
+            rc = cli_parse_double(a, v, &o->lw);
+        } else if (!strcmp(a, "--thickness")) {
+            rc = cli_parse_double(a, v, &o->d.thickness);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--young")) {
+            rc = cli_parse_double(a, v, &o->d.young);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--gamma-out")) {
+            rc = cli_parse_double(a, v, &o->d.gamma_out);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--gamma-in")) {
+            rc = cli_parse_double(a, v, &o->d.gamma_in);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--rho-g")) {
+            rc = cli_parse_double(a, v, &o->d.rho_g);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--rin")) {
+            rc = cli_parse_double(a, v, &o->d.r_in);
+            o->dimensional = 1;
+        } else if (!strcmp(a, "--rout-m")) {
+            rc = cli_parse_double_inf(a, v, &o->d.r_out);
+            o->dimensional = 1;
+        } else {
+            cli_error("tft: unknown option '%s' (see wrinkle tft --help)", a);
+            return -1;
+        }
+        if (rc)
+            return -1;
+    }
+    return 0;
+}
+
+/* Resolve tau (given, or inferred from the wrinkle length) and the rest. */
+static int resolve(struct opts *o)
+{
+    wr_status s;
+    if (o->lw != 0 && (o->have_tau || o->d.gamma_in > 0)) {
+        cli_error("tft: give either --tau/--gamma-in or --wrinkle-length");
+        return CLI_EXIT_USAGE;
+    }
+    if (o->dimensional) {
+        if (o->lw != 0)
+            o->d.tau = 1.0; /* placeholder, replaced below */
+        s = wr_params_from_dimensional(&o->d, &o->p);
+        if (s != WR_OK && !(o->lw != 0 && s == WR_EDOMAIN))
+            return cli_lib_error("tft: dimensional input", s);
+    } else {
+        if (!o->have_bo || !o->have_eps) {
+            cli_error("tft: --bond and --eps are required");
+            return CLI_EXIT_USAGE;
+        }
+        if (!o->have_tau && o->lw == 0) {
+            cli_error("tft: --tau or --wrinkle-length is required");
+            return CLI_EXIT_USAGE;
+        }
+    }
+    if (o->lw != 0) {
+        double tau;
+        double bo = o->p.bo, eps = o->p.eps, Y = o->p.stretch;
+        s = wr_tft_tau_from_extent(o->lw, o->p.r_out, &tau);
+        if (s != WR_OK)
+            return cli_lib_error("tft: --wrinkle-length", s);
+        if (o->dimensional) {
+            /* gamma_in = tau gamma_out changes eps, Bo and Y/gamma_in. */
+            double g_old = o->d.tau * o->d.gamma_out;
+            double g_new = tau * o->d.gamma_out;
+            bo *= g_old / g_new;
+            eps *= g_old / g_new;
+            Y *= g_old / g_new;
+        }
+        o->p.tau = tau;
+        o->p.bo = bo;
+        o->p.eps = eps;
+        o->p.stretch = Y;
+    }
+    s = wr_params_validate(&o->p);
+    if (s != WR_OK)
+        return cli_lib_error("tft", s);
+    return CLI_EXIT_OK;
+}
+
+static int default_radii(struct opts *o, double L, int wrinkled)
+{
+    size_t n = 0;
+    o->r = malloc(12 * sizeof *o->r);
+    if (!o->r) {
+        cli_error("tft: out of memory");
+        return -1;
+    }
+    if (wrinkled) {
+        for (int k = 0; k < 6; k++)
+            o->r[n++] = 1.0 + k * (L - 1.0) / 6.0;
+        const double f[] = {1.25, 1.5, 2.0};
+        for (int k = 0; k < 3; k++)
+            if (f[k] * L <= o->p.r_out)
+                o->r[n++] = f[k] * L;
+    } else {
+        const double f[] = {1.0, 1.5, 2.0, 3.0};
+        for (int k = 0; k < 4; k++)
+            if (f[k] <= o->p.r_out)
+                o->r[n++] = f[k];
+    }
+    o->nr = n;
+    return 0;
+}
+
+struct row {
+    double r;
+    wr_tft_point t;
+    double m_bar, bo_a, ell_bc, ell_bend, ell_par, ratio;
+    int interior; /* strictly inside the wrinkled zone */
+};
+
+static int compute_row(const struct opts *o, double r, double L, int wrinkled,
+                       struct row *w)
+{
+    wr_status s;
+    w->r = r;
+    if ((s = wr_tft_eval(&o->p, r, &w->t)) != WR_OK ||
+        (s = wr_m_bar(&o->p, r, &w->m_bar)) != WR_OK ||
+        (s = wr_bond_local(&o->p, r, &w->bo_a)) != WR_OK)
+        return cli_lib_error("tft", s);
+    w->interior = wrinkled && r < L;
+    w->ell_bc = w->ell_bend = w->ell_par = w->ratio = NAN;
+    if (w->interior) {
+        if ((s = wr_ell_bc(&o->p, r, &w->ell_bc)) != WR_OK ||
+            (s = wr_ell_bend(&o->p, r, &w->ell_bend)) != WR_OK ||
+            (s = wr_ell_par(&o->p, r, &w->ell_par)) != WR_OK ||
+            (s = wr_ell_par_over_lambda(&o->p, r, &w->ratio)) != WR_OK)
+            return cli_lib_error("tft", s);
+    }
+    return 0;
+}
+
+static void print_json(const struct opts *o, double L, double tau_w,
+                       double lb, const wr_tft_energies *e, int have_e,
+                       double eq6, const struct row *rows)
+{
+    FILE *f = stdout;
+    fputs("{\"tau\": ", f);
+    json_number(f, o->p.tau);
+    fputs(", \"Bo\": ", f);
+    json_number(f, o->p.bo);
+    fputs(", \"eps\": ", f);
+    json_number(f, o->p.eps);
+    fputs(", \"stretch\": ", f);
+    json_number(f, o->p.stretch);
+    fputs(", \"r_out\": ", f);
+    json_number(f, o->p.r_out);
+    fputs(", \"nu\": ", f);
+    json_number(f, o->p.nu);
+    fputs(", \"L\": ", f);
+    json_number(f, L);
+    fputs(", \"tau_threshold\": ", f);
+    json_number(f, tau_w);
+    fputs(", \"lambda_bar\": ", f);
+    json_number(f, lb);
+    fputs(", \"U_dom\": ", f);
+    json_number(f, have_e ? e->u_dom : NAN);
+    fputs(", \"U_lame\": ", f);
+    json_number(f, have_e ? e->u_lame : NAN);
+    fputs(", \"U_dom_exact\": ", f);
+    json_number(f, have_e ? e->u_dom_exact : NAN);
+    fputs(", \"U_lame_exact\": ", f);
+    json_number(f, have_e ? e->u_lame_exact : NAN);
+    fputs(", \"U_dom_eq6\": ", f);
+    json_number(f, eq6);
+    fputs(", \"points\": [", f);
+    for (size_t i = 0; i < o->nr; i++) {
+        const struct row *w = &rows[i];
+        fputs(i ? ", {\"r\": " : "{\"r\": ", f);
+        json_number(f, w->r);
+        fputs(", \"zone\": ", f);
+        json_string(f, w->t.zone == WR_ZONE_WRINKLED ? "wrinkled" : "flat");
+        const char *k[] = {"sigma_rr", "sigma_tt", "u_r", "Phi2", "m_bar",
+                           "Bo_a"};
+        double v[] = {w->t.sigma_rr, w->t.sigma_tt, w->t.u_r, w->t.phi2,
+                      w->m_bar, w->bo_a};
+        for (int j = 0; j < 6; j++) {
+            fprintf(f, ", \"%s\": ", k[j]);
+            json_number(f, v[j]);
+        }
+        if (w->interior) {
+            const char *k2[] = {"ell_bc", "ell_bend", "ell_par",
+                                "ell_par_over_lambda"};
+            double v2[] = {w->ell_bc, w->ell_bend, w->ell_par, w->ratio};
+            for (int j = 0; j < 4; j++) {
+                fprintf(f, ", \"%s\": ", k2[j]);
+                json_number(f, v2[j]);
+            }
+        }
+        fputc('}', f);
+    }
+    fputs("]}\n", f);
+}
+
+static void print_table(const struct opts *o, double L, int wrinkled,
+                        double tau_w, double lb, const wr_tft_energies *e,
+                        int have_e, double eq6, const struct row *rows)
+{
+    printf("Lame set-up: tau = %.6g, Bo = %.6g, eps = %.6g (1/eps = %.4g), "
+           "Y/gamma_in = %.4g, R_out/R_in = %.6g, nu = %.3g\n",
+           o->p.tau, o->p.bo, o->p.eps, 1.0 / o->p.eps, o->p.stretch,
+           o->p.r_out, o->p.nu);
+    if (wrinkled)
+        printf("wrinkled zone    1 < r < L = %.6f\n", L);
+    else
+        printf("wrinkled zone    none (tau below onset)\n");
+    printf("threshold        tau_w = 2 + 4 sqrt(Bo eps) = %.6f%s\n", tau_w,
+           o->p.tau > tau_w ? "" : "  (tau below threshold!)");
+    printf("wavelength       lambda_bar = %.6g, sqrt(Bo eps) = %.4g\n", lb,
+           sqrt(o->p.bo * o->p.eps));
+    if (have_e)
+        printf("energies         U_lame = %.8g (exact %.8g), U_dom = %.8g "
+               "(exact %.8g)\n", e->u_lame, e->u_lame_exact, e->u_dom,
+               e->u_dom_exact);
+    if (isfinite(eq6))
+        printf("Eq. 6            U_dom = %.8g (R_out-independent part)\n", eq6);
+    printf("\n%8s %-8s %11s %11s %12s %11s %8s %9s %9s %9s %9s %9s\n", "r",
+           "zone", "sigma_rr", "sigma_tt", "u_r", "Phi^2", "m_bar", "Bo_a",
+           "ell_bc", "ell_bend", "ell_par", "ell/lam");
+    for (size_t i = 0; i < o->nr; i++) {
+        const struct row *w = &rows[i];
+        printf("%8.4f %-8s %11.5g %11.5g %12.5g %11.5g %8.2f %9.4g", w->r,
+               w->t.zone == WR_ZONE_WRINKLED ? "wrinkled" : "flat",
+               w->t.sigma_rr, w->t.sigma_tt, w->t.u_r, w->t.phi2, w->m_bar,
+               w->bo_a);
+        if (w->interior)
+            printf(" %9.4g %9.4g %9.4g %9.4g\n", w->ell_bc, w->ell_bend,
+                   w->ell_par, w->ratio);
+        else
+            printf(" %9s %9s %9s %9s\n", "-", "-", "-", "-");
+    }
+}
+
+int cmd_tft(int argc, char **argv)
+{
+    struct opts o;
+    memset(&o, 0, sizeof o);
+    int rc = CLI_EXIT_USAGE;
+    struct row *rows = NULL;
+    if (parse(argc, argv, &o) != 0)
+        goto done;
+    if ((rc = resolve(&o)) != CLI_EXIT_OK)
+        goto done;
+    double L = 1.0, tau_w, lb, eq6 = NAN;
+    wr_tft_energies e;
+    int wrinkled = wr_tft_extent(&o.p, &L) == WR_OK;
+    if (!wrinkled)
+        L = NAN;
+    wr_tft_threshold(&o.p, &tau_w);
+    wr_lambda_bar(&o.p, &lb);
+    int have_e = wr_tft_energies_eval(&o.p, &e) == WR_OK;
+    if (o.p.tau >= 2.0)
+        wr_tft_energy_eq6(&o.p, &eq6);
+    rc = CLI_EXIT_FAIL;
+    if (!o.r && default_radii(&o, L, wrinkled) != 0)
+        goto done;
+    rows = calloc(o.nr ? o.nr : 1, sizeof *rows);
+    if (!rows) {
+        cli_error("tft: out of memory");
+        goto done;
+    }
+    for (size_t i = 0; i < o.nr; i++)
+        if ((rc = compute_row(&o, o.r[i], L, wrinkled, &rows[i])) != 0)
+            goto done;
+    if (o.json)
+        print_json(&o, L, tau_w, lb, &e, have_e, eq6, rows);
+    else
+        print_table(&o, L, wrinkled, tau_w, lb, &e, have_e, eq6, rows);
+    rc = fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
+done:
+    free(rows);
+    free(o.r);
+    return rc;
+}

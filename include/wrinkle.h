@@ -1,0 +1,13 @@
+/* libwrinkle: coarse-grained (Ginzburg-Landau) energetics of wrinkle patterns
+ * in thin elastic sheets.  Umbrella header: include this one. */
+#ifndef WRINKLE_H
+#define WRINKLE_H
+
+#include "wrinkle/version.h"
+#include "wrinkle/common.h"
+#include "wrinkle/params.h"
+#include "wrinkle/tft.h"
+#include "wrinkle/scales.h"
+#include "wrinkle/npy.h"
+
+#endif

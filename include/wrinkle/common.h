@@ -1,0 +1,61 @@
+/* libwrinkle common definitions: export macro, status codes, error details,
+ * run-time version.  Every fallible function in libwrinkle returns wr_status;
+ * WR_OK is zero, every failure is positive.  On failure the library also
+ * records a specific, human-readable detail message for the calling thread,
+ * retrieved with wr_last_error(); objects that outlive a call (grids,
+ * functionals, relaxers) additionally keep their own last message. */
+#ifndef WRINKLE_COMMON_H
+#define WRINKLE_COMMON_H
+
+#include <stddef.h>
+
+#include "version.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(WR_BUILDING_LIBRARY) && defined(__GNUC__)
+#define WR_API __attribute__((visibility("default")))
+#else
+#define WR_API
+#endif
+
+typedef enum wr_status {
+    WR_OK = 0,
+    WR_EINVAL = 1,     /* invalid argument: NULL, NaN/Inf, out of range   */
+    WR_EDOMAIN = 2,    /* valid numbers, but outside the model's domain   */
+    WR_ENOMEM = 3,     /* allocation failed or memory budget exceeded     */
+    WR_EIO = 4,        /* file could not be opened, read or written       */
+    WR_EFORMAT = 5,    /* file malformed, truncated, corrupt or foreign   */
+    WR_ENUMERIC = 6,   /* NaN/Inf or runaway value met during a computation */
+    WR_ESTOPPED = 7,   /* a user callback asked to stop                    */
+    WR_EMAXITER = 8,   /* iteration/evaluation/step limit reached          */
+    WR_EMAXTIME = 9,   /* wall-clock limit reached                         */
+    WR_EROUNDOFF = 10, /* optimiser stopped by round-off, not converged    */
+    WR_EFAILED = 11,   /* an underlying library (GSL, FFTW, NLopt) failed   */
+    WR_EINTERRUPT = 12 /* interrupted by a signal                          */
+} wr_status;
+
+/* Short description of a status code; never NULL (unknown codes give
+ * "unknown status"). */
+WR_API const char *wr_strerror(wr_status status);
+
+/* Detail message of the last failure in the calling thread ("" if none).
+ * The pointer stays valid until the next libwrinkle call in this thread. */
+WR_API const char *wr_last_error(void);
+
+/* Clear the calling thread's detail message. */
+WR_API void wr_clear_error(void);
+
+/* Run-time version string, e.g. "0.1.0"; equals WR_VERSION_STRING of the
+ * headers the library was built with. */
+WR_API const char *wr_version(void);
+
+/* Run-time version as MAJOR*10000 + MINOR*100 + PATCH. */
+WR_API int wr_version_number(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,70 @@
+/* libwrinkle parameters of the Lamé set-up (physics.md Sec. 1, paper Eq. 1).
+ *
+ * Units inside the library: lengths in units of R_in, stresses (tensions)
+ * in units of gamma_in, energies in units of gamma_in R_in^2.  Then
+ *     B = eps,  K = Bo,  Y = stretch,  gamma_out = 1/tau,  R_out = r_out.
+ * Dimensional input (SI units) is converted with wr_params_from_dimensional().
+ */
+#ifndef WRINKLE_PARAMS_H
+#define WRINKLE_PARAMS_H
+
+#include "common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Dimensionless parameters. */
+typedef struct wr_params {
+    double tau;     /* confinement gamma_in / gamma_out, > 0                 */
+    double bo;      /* Bond-like number K R_in^2 / gamma_in, > 0             */
+    double eps;     /* inverse bendability B / (gamma_in R_in^2), > 0        */
+    double stretch; /* Y / gamma_in, > 0 (the paper has gamma_in/Y < 0.01)    */
+    double r_out;   /* R_out / R_in, > 1, or INFINITY for an unbounded sheet */
+    double nu;      /* Poisson ratio, -1 < nu <= 0.5                          */
+} wr_params;
+
+/* Dimensional description (SI units), as an experimentalist has it.
+ * Give exactly one of tau (> 0) and gamma_in (> 0); set the other to 0. */
+typedef struct wr_dimensional {
+    double thickness; /* t [m]                                   */
+    double young;     /* Young's modulus E [Pa]                  */
+    double poisson;   /* Poisson ratio                           */
+    double gamma_out; /* outer tension, e.g. gamma_lv [N/m]      */
+    double rho_g;     /* substrate stiffness K = rho g [N/m^3]   */
+    double r_in;      /* inner radius (drop radius) [m]          */
+    double r_out;     /* outer radius [m], or INFINITY           */
+    double tau;       /* gamma_in / gamma_out, or 0              */
+    double gamma_in;  /* inner tension [N/m], or 0               */
+} wr_dimensional;
+
+/* Reasonable defaults (a defect-rich case far from threshold):
+ * tau = 6, Bo = 27, eps = 1e-4/27 (sqrt(Bo eps) = 0.01), stretch = 1e4,
+ * r_out = INFINITY, nu = 0.3. */
+WR_API wr_status wr_params_default(wr_params *p);
+
+/* Check every field; the detail message names the first bad one. */
+WR_API wr_status wr_params_validate(const wr_params *p);
+
+/* Convert dimensional input: Y = E t, B = E t^3 / (12 (1 - nu^2)),
+ * K = rho g; eps = B/(gamma_in R_in^2), Bo = K R_in^2/gamma_in,
+ * stretch = Y/gamma_in, r_out = R_out/R_in, nu = poisson. */
+WR_API wr_status wr_params_from_dimensional(const wr_dimensional *d,
+                                            wr_params *out);
+
+/* Physical scales that turn library units back into SI units:
+ * length = R_in [m], tension = gamma_in [N/m], energy = gamma_in R_in^2 [J]. */
+typedef struct wr_units {
+    double length;  /* R_in [m]              */
+    double tension; /* gamma_in [N/m]        */
+    double energy;  /* gamma_in R_in^2 [J]   */
+    double bending; /* B [J]                 */
+    double stretching; /* Y [N/m]            */
+} wr_units;
+WR_API wr_status wr_units_from_dimensional(const wr_dimensional *d,
+                                           wr_units *out);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

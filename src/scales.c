@@ -1,0 +1,216 @@
+/* Derived scales and predictions (physics.md Sec. 3; paper Eqs. 3, 9, 11,
+ * 14, 17, 18; SI Sec. 1B, S9, pure states after S24).  See scales.h. */
+#include "internal.h"
+
+wr_status wr_lambda_bar(const wr_params *p, double *lambda)
+{
+    WR_TRY(wr_check_ptr(lambda, "wr_lambda_bar", "lambda"));
+    WR_TRY(wr_params_validate(p));
+    *lambda = 2.0 * M_PI * pow(p->eps / p->bo, 0.25);
+    return WR_OK;
+}
+
+static wr_status check_r(const wr_params *p, double r, const char *f)
+{
+    WR_TRY(wr_check_finite(r, f, "r"));
+    if (r < 1.0 || r > p->r_out)
+        return wr_fail(WR_EDOMAIN, "%s: radius r = %g outside the sheet "
+                       "[1, %g]", f, r, p->r_out);
+    return WR_OK;
+}
+
+wr_status wr_m_bar(const wr_params *p, double r, double *m)
+{
+    WR_TRY(wr_check_ptr(m, "wr_m_bar", "m"));
+    WR_TRY(wr_params_validate(p));
+    WR_TRY(check_r(p, r, "wr_m_bar"));
+    *m = r * pow(p->bo / p->eps, 0.25);
+    return WR_OK;
+}
+
+wr_status wr_residual_hoop(const wr_params *p, double r, double m,
+                           double *sigma_tt)
+{
+    static const char *f = "wr_residual_hoop";
+    WR_TRY(wr_check_ptr(sigma_tt, f, "sigma_tt"));
+    WR_TRY(wr_params_validate(p));
+    WR_TRY(check_r(p, r, f));
+    WR_TRY(wr_check_positive(m, f, "wrinkle number m"));
+    double k = m / r;
+    *sigma_tt = -(p->eps * k * k + p->bo / (k * k));
+    return WR_OK;
+}
+
+wr_status wr_bond_local(const wr_params *p, double r_a, double *bo_a)
+{
+    wr_tft_point t;
+    WR_TRY(wr_check_ptr(bo_a, "wr_bond_local", "bo_a"));
+    WR_TRY(wr_tft_eval(p, r_a, &t));
+    *bo_a = p->bo * r_a * r_a / t.sigma_rr;
+    return WR_OK;
+}
+
+wr_status wr_ell_bc(const wr_params *p, double r_a, double *ell)
+{
+    wr_tft_point t;
+    WR_TRY(wr_check_ptr(ell, "wr_ell_bc", "ell"));
+    WR_TRY(wr_tft_eval(p, r_a, &t));
+    *ell = sqrt(p->eps / t.sigma_rr);
+    return WR_OK;
+}
+
+/* Phi'/Phi in the wrinkled zone; L computed by the caller. */
+static wr_status dlogphi(const wr_params *p, double r, const char *f,
+                         double *out)
+{
+    double L;
+    WR_TRY(wr_params_validate(p));
+    WR_TRY(check_r(p, r, f));
+    if (wr_tft_extent(p, &L) != WR_OK)
+        return wr_fail(WR_EDOMAIN, "%s: tau = %g: no wrinkled zone", f, p->tau);
+    if (!(r < L))
+        return wr_fail(WR_EDOMAIN, "%s: r = %g is not inside the wrinkled "
+                       "zone [1, L = %g)", f, r, L);
+    *out = -(1.0 + 1.0 / log(L / r)) / (2.0 * r);
+    return WR_OK;
+}
+
+wr_status wr_dlogphi(const wr_params *p, double r_a, double *out)
+{
+    WR_TRY(wr_check_ptr(out, "wr_dlogphi", "dlogphi"));
+    return dlogphi(p, r_a, "wr_dlogphi", out);
+}
+
+wr_status wr_ell_bend(const wr_params *p, double r_a, double *ell)
+{
+    double g;
+    WR_TRY(wr_check_ptr(ell, "wr_ell_bend", "ell"));
+    WR_TRY(dlogphi(p, r_a, "wr_ell_bend", &g));
+    *ell = 1.0 / (1.0 / r_a + fabs(g));
+    return WR_OK;
+}
+
+wr_status wr_ell_par(const wr_params *p, double r_a, double *ell_par)
+{
+    double lb, bc, bend;
+    WR_TRY(wr_check_ptr(ell_par, "wr_ell_par", "ell_par"));
+    WR_TRY(wr_ell_bend(p, r_a, &bend));
+    WR_TRY(wr_ell_bc(p, r_a, &bc));
+    WR_TRY(wr_lambda_bar(p, &lb));
+    *ell_par = 4.0 * M_PI * M_PI * bc * bend / lb;
+    return WR_OK;
+}
+
+wr_status wr_ell_par_over_lambda(const wr_params *p, double r_a, double *ratio)
+{
+    double e, lb;
+    WR_TRY(wr_check_ptr(ratio, "wr_ell_par_over_lambda", "ratio"));
+    WR_TRY(wr_ell_par(p, r_a, &e));
+    WR_TRY(wr_lambda_bar(p, &lb));
+    *ratio = e / lb;
+    return WR_OK;
+}
+
+wr_status wr_ell_par_covariant(double B, double K, double sigma,
+                               double curvature, double dlogphi_perp,
+                               double *ell_par)
+{
+    static const char *f = "wr_ell_par_covariant";
+    WR_TRY(wr_check_ptr(ell_par, f, "ell_par"));
+    WR_TRY(wr_check_positive(B, f, "B"));
+    WR_TRY(wr_check_positive(K, f, "K"));
+    WR_TRY(wr_check_positive(sigma, f, "sigma"));
+    WR_TRY(wr_check_finite(curvature, f, "curvature"));
+    WR_TRY(wr_check_finite(dlogphi_perp, f, "dlogphi_perp"));
+    if (curvature < 0)
+        return wr_fail(WR_EINVAL, "%s: curvature |curl n| = %g must be >= 0",
+                       f, curvature);
+    double inv_bend = curvature + fabs(dlogphi_perp);
+    if (!(inv_bend > 0))
+        return wr_fail(WR_EDOMAIN, "%s: curvature + |dlogphi| = 0: ell_bend "
+                       "is infinite", f);
+    double lb = 2.0 * M_PI * pow(B / K, 0.25);
+    *ell_par = 4.0 * M_PI * M_PI * sqrt(B / sigma) / inv_bend / lb;
+    return WR_OK;
+}
+
+wr_status wr_pure_state_params(const wr_params *p, double r_a, double m_a,
+                               wr_pure_state *out)
+{
+    static const char *f = "wr_pure_state_params";
+    double g, L;
+    WR_TRY(wr_check_ptr(out, f, "out"));
+    WR_TRY(wr_check_positive(m_a, f, "carrier m_a"));
+    WR_TRY(dlogphi(p, r_a, f, &g));
+    WR_TRY(wr_tft_extent(p, &L));
+    double srr = 1.0 / r_a;
+    double stt = 2.0 * sqrt(p->eps * p->bo);
+    double phi = sqrt(log(L / r_a) / (p->stretch * r_a));
+    out->sigma_rr = srr;
+    out->sigma_tt_abs = stt;
+    out->c = sqrt(8.0) * (r_a / m_a) * phi;
+    out->d = 0.5 * (1.0 / r_a + fabs(g)) * sqrt(srr / stt);
+    out->kappa = sqrt(4.0 * stt / srr) * out->d;
+    out->half_period = M_PI / out->d;
+    return WR_OK;
+}
+
+wr_status wr_pure_state_value(const wr_pure_state *s, double r_a, int sign,
+                              double r, double theta, double *psi)
+{
+    static const char *f = "wr_pure_state_value";
+    WR_TRY(wr_check_ptr(s, f, "state"));
+    WR_TRY(wr_check_ptr(psi, f, "psi"));
+    WR_TRY(wr_check_positive(r_a, f, "r_a"));
+    WR_TRY(wr_check_positive(r, f, "r"));
+    WR_TRY(wr_check_finite(theta, f, "theta"));
+    if (sign != 1 && sign != -1)
+        return wr_fail(WR_EINVAL, "%s: sign = %d must be +1 or -1", f, sign);
+    if (!isfinite(s->c) || !isfinite(s->d) || !isfinite(s->kappa))
+        return wr_fail(WR_EINVAL, "%s: state has non-finite coefficients", f);
+    *psi = s->c * exp(sign * s->kappa * (r - r_a)) * cos(s->d * r_a * theta);
+    return WR_OK;
+}
+
+wr_status wr_k_eff(const wr_params *p, double r, double *k_eff,
+                   double *lambda_eff)
+{
+    double g;
+    WR_TRY(dlogphi(p, r, "wr_k_eff", &g));
+    double k = p->bo + (1.0 / r) * g * g;
+    if (k_eff) *k_eff = k;
+    if (lambda_eff) *lambda_eff = 2.0 * M_PI * pow(p->eps / k, 0.25);
+    return WR_OK;
+}
+
+wr_status wr_bo_critical(double tau, double prefactor, double exponent,
+                         double *bo_c)
+{
+    static const char *f = "wr_bo_critical";
+    WR_TRY(wr_check_ptr(bo_c, f, "bo_c"));
+    WR_TRY(wr_check_finite(tau, f, "tau"));
+    WR_TRY(wr_check_positive(prefactor, f, "prefactor"));
+    WR_TRY(wr_check_finite(exponent, f, "exponent"));
+    if (!(tau > 2.0))
+        return wr_fail(WR_EDOMAIN, "%s: tau = %g must exceed 2", f, tau);
+    *bo_c = prefactor * pow(tau - 2.0, exponent);
+    return WR_OK;
+}
+
+#define WR_ARRAY_WRAPPER(name, scalar)                                     \
+    wr_status name(const wr_params *p, size_t n, const double *r,          \
+                   double *out)                                            \
+    {                                                                      \
+        if (n > 0) {                                                       \
+            WR_TRY(wr_check_ptr(r, #name, "r"));                           \
+            WR_TRY(wr_check_ptr(out, #name, "out"));                       \
+        }                                                                  \
+        for (size_t i = 0; i < n; i++)                                     \
+            WR_TRY(scalar(p, r[i], &out[i]));                              \
+        return WR_OK;                                                      \
+    }
+
+WR_ARRAY_WRAPPER(wr_m_bar_array, wr_m_bar)
+WR_ARRAY_WRAPPER(wr_ell_par_array, wr_ell_par)
+WR_ARRAY_WRAPPER(wr_ell_par_over_lambda_array, wr_ell_par_over_lambda)
+WR_ARRAY_WRAPPER(wr_bond_local_array, wr_bond_local)

@@ -1,0 +1,66 @@
+/* Status codes, per-thread detail messages and the run-time version. */
+#include <stdio.h>
+#include <string.h>
+
+#include "internal.h"
+
+static _Thread_local char wr_errbuf[512];
+
+const char *wr_strerror(wr_status status)
+{
+    switch (status) {
+    case WR_OK: return "success";
+    case WR_EINVAL: return "invalid argument";
+    case WR_EDOMAIN: return "outside the domain of the model";
+    case WR_ENOMEM: return "out of memory or over the memory budget";
+    case WR_EIO: return "input/output error";
+    case WR_EFORMAT: return "malformed, truncated, corrupt or foreign file";
+    case WR_ENUMERIC: return "numerical fault (NaN, Inf or runaway value)";
+    case WR_ESTOPPED: return "stopped by a callback";
+    case WR_EMAXITER: return "iteration limit reached";
+    case WR_EMAXTIME: return "time limit reached";
+    case WR_EROUNDOFF: return "stopped by round-off before convergence";
+    case WR_EFAILED: return "an underlying library failed";
+    case WR_EINTERRUPT: return "interrupted";
+    }
+    return "unknown status";
+}
+
+const char *wr_last_error(void) { return wr_errbuf; }
+
+void wr_clear_error(void) { wr_errbuf[0] = '\0'; }
+
+const char *wr_version(void) { return WR_VERSION_STRING; }
+
+int wr_version_number(void) { return WR_VERSION_NUMBER; }
+
+wr_status wr_fail(wr_status status, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(wr_errbuf, sizeof wr_errbuf, fmt, ap);
+    va_end(ap);
+    return status;
+}
+
+wr_status wr_check_ptr(const void *ptr, const char *func, const char *name)
+{
+    if (ptr == NULL)
+        return wr_fail(WR_EINVAL, "%s: %s is NULL", func, name);
+    return WR_OK;
+}
+
+wr_status wr_check_finite(double x, const char *func, const char *name)
+{
+    if (!isfinite(x))
+        return wr_fail(WR_EINVAL, "%s: %s = %g is not finite", func, name, x);
+    return WR_OK;
+}
+
+wr_status wr_check_positive(double x, const char *func, const char *name)
+{
+    WR_TRY(wr_check_finite(x, func, name));
+    if (!(x > 0))
+        return wr_fail(WR_EINVAL, "%s: %s = %g must be > 0", func, name, x);
+    return WR_OK;
+}
