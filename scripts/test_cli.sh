@@ -1,0 +1,2 @@
+#!/bin/sh
+echo "test_cli: nothing yet"
