@@ -34,8 +34,8 @@ endif
 
 # Dependency flags are computed when a recipe runs, after `deps` has installed
 # what is missing (recursive variables are expanded late).
-DEP_CFLAGS = $(shell pkg-config --cflags gsl fftw3 nlopt)
-DEP_LIBS   = $(shell pkg-config --libs gsl fftw3 nlopt) -lfftw3_omp -lm
+DEP_CFLAGS = $(shell pkg-config --cflags gsl fftw3 nlopt zlib)
+DEP_LIBS   = $(shell pkg-config --libs gsl fftw3 nlopt zlib) -lfftw3_omp -lm
 CMOCKA_CFLAGS = $(shell pkg-config --cflags cmocka)
 CMOCKA_LIBS   = $(shell pkg-config --libs cmocka)
 
@@ -52,6 +52,8 @@ CLI_OBJ := $(patsubst cli/%.c,build/cli/%.o,$(CLI_SRC))
 TEST_SRC := $(sort $(wildcard tests/test_*.c))
 TEST_BIN := $(patsubst tests/%.c,build/tests/%,$(TEST_SRC))
 TEST_UTIL := build/tests/testutil.o
+BENCH_SRC := $(sort $(wildcard bench/bench_*.c))
+BENCH_BIN := $(patsubst bench/%.c,build/bench/%,$(BENCH_SRC))
 
 STATIC   := lib/libwrinkle.a
 SONAME   := libwrinkle.so.$(V_MAJOR)
@@ -114,6 +116,10 @@ build/tests/test_%: tests/test_%.c $(TEST_UTIL) $(STATIC) tests/testutil.h
 	$(CC) $(BASE_CFLAGS) -Isrc $(DEP_CFLAGS) $(CMOCKA_CFLAGS) -o $@ $< \
 	    $(TEST_UTIL) $(STATIC) $(CMOCKA_LIBS) $(LDLIBS_ALL)
 
+build/bench/bench_%: bench/bench_%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) -O3 -Isrc $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
+
 # ---- tests ---------------------------------------------------------------
 check: check-c check-symbols check-cli check-install check-python
 	@echo "make check: all tests passed"
@@ -145,7 +151,7 @@ valgrind: $(TEST_BIN)
 demo: all
 	@scripts/demo.sh $(TOOL)
 
-bench: all
+bench: all $(BENCH_BIN) | deps-python
 	@scripts/bench.sh
 
 # ---- install ---------------------------------------------------------------

@@ -1,2 +1,9 @@
 #!/bin/sh
-echo "bench: nothing yet"
+# Run every benchmark program in build/bench and collect bench/results.json.
+set -eu
+cd "$(dirname "$0")/.."
+for b in build/bench/bench_*; do
+    [ -x "$b" ] || continue
+    echo "== $b"
+    "$b"
+done

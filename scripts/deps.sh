@@ -5,14 +5,14 @@
 # Missing and not root: print the exact command and exit 1.
 set -u
 
-pkgs_core="pkg-config gcc make libgsl-dev libfftw3-dev libnlopt-dev libcmocka-dev"
+pkgs_core="pkg-config gcc make libgsl-dev libfftw3-dev libnlopt-dev libcmocka-dev zlib1g-dev"
 pkgs_python="python3 python3-numpy python3-matplotlib python3-scipy python3-pytest"
 pkgs_vtk="python3-vtk9"
 pkgs_mpi="libopenmpi-dev openmpi-bin"
 
 have_core() {
     command -v pkg-config >/dev/null 2>&1 &&
-        pkg-config --exists gsl fftw3 nlopt cmocka 2>/dev/null &&
+        pkg-config --exists gsl fftw3 nlopt cmocka zlib 2>/dev/null &&
         { [ -e /usr/lib/x86_64-linux-gnu/libfftw3_omp.so ] ||
           ls /usr/lib/*/libfftw3_omp.so /usr/lib/libfftw3_omp.so >/dev/null 2>&1; }
 }
