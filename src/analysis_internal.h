@@ -1,0 +1,42 @@
+/* Private part of the pattern-analysis module (analysis.h): the object and
+ * the per-ring spectral quantities shared by analysis.c (spectra, wrinkle
+ * numbers, two-peak estimate) and analysis_defects.c (demodulation, defects,
+ * envelope, classification).  Not installed. */
+#ifndef WRINKLE_ANALYSIS_INTERNAL_H
+#define WRINKLE_ANALYSIS_INTERNAL_H
+
+#include <fftw3.h>
+
+#include "internal.h"
+#include "wrinkle/analysis.h"
+
+struct wr_analysis {
+    size_t nr, nt, nk;        /* rings, angles, nt / 2 + 1 modes          */
+    double *r;                /* radii (copy)                              */
+    wr_analysis_params p;
+    double *rbuf;             /* real ring, nt                            */
+    fftw_complex *kbuf;       /* half spectrum, nk                        */
+    fftw_complex *cbuf;       /* complex ring, nt                         */
+    double *pw;               /* high-passed power of the current ring    */
+    double *env;              /* envelope scratch, nt                     */
+    fftw_complex *psi2;       /* two rings of Psi for plaquettes, 2 nt    */
+    double *rms, *kdom, *kc, *macf; /* per ring, nr each                  */
+    unsigned char *flat;      /* per ring                                 */
+    fftw_plan r2c, c2r, c2b;
+    char msg[256];
+};
+
+/* Record the thread's last message on the object and return s. */
+wr_status wr_an_fail(wr_analysis *a, wr_status s);
+
+/* Validate f and compute rms, flat, kdom, kc, macf for every ring. */
+wr_status wr_an_rings(wr_analysis *a, const double *f, const char *func);
+
+/* Spectrum of ring i of f into a->kbuf and its high-passed power into a->pw. */
+void wr_an_ring_spectrum(wr_analysis *a, const double *f, size_t i);
+
+/* Band-limited analytic signal of ring i (spectrum already in a->kbuf,
+ * carrier a->kc[i]) into a->cbuf. */
+void wr_an_ring_analytic(wr_analysis *a, size_t i);
+
+#endif
