@@ -10,5 +10,6 @@
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
 #include "wrinkle/analysis.h"
+#include "wrinkle/image.h"
 
 #endif
