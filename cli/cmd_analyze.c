@@ -1,10 +1,247 @@
-/* `wrinkle analyze`: placeholder until the module lands; fails clearly. */
-#include "cli.h"
+/* `wrinkle analyze`: pattern analysis of a deflection field on a polar grid
+ * (physics.md Sec. 7; SI Sec. 7B, 7D) read from a float64 .npy of shape
+ * (nr, ntheta) or from a relax output directory (zeta.npy + radii.npy). */
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "report.h"
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle analyze PATH [--rmin R0 --rmax R1 | --radii r.npy] [--json]\n"
+"                       [--kmin K] [--threshold T] [--split K]\n"
+"\n"
+"Measure the wrinkle pattern of a real field zeta[nr][ntheta] (theta\n"
+"fastest, theta_j = 2 pi j / ntheta): m(r) by the paper's autocorrelation\n"
+"method and by the dominant mode, the two-peak Fourier estimate of\n"
+"ell_par/lambda, ell_par/lambda from the amplitude envelope, wrinkle\n"
+"dislocations and the defect-free / defect-rich class.\n"
+"PATH is a float64 .npy of shape (nr, ntheta), with radii uniform from\n"
+"--rmin to --rmax inclusive or read from --radii (float64 .npy, nr values),\n"
+"or a relax output directory holding zeta.npy and radii.npy; for a\n"
+"directory, --rmin/--rmax restrict the analysis to the rings inside\n"
+"[R0, R1].  Radii are in the units of the input (R_in for relax output).\n"
+"Rings without wrinkles (rms below 5% of the largest) are reported as flat\n"
+"and left out of the JSON lists.\n", f);
+    report_help(f);
+}
+
+struct opts {
+    const char *path, *radii_path;
+    double rmin, rmax;
+    int have_rmin, have_rmax, json;
+    wr_analysis_params p;
+};
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+    wr_analysis_params_default(&o->p);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            help(stdout);
+            exit(CLI_EXIT_OK);
+        }
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+            continue;
+        }
+        int k = report_parse_option("analyze", argc, argv, &i, &o->p);
+        if (k < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        if (strncmp(a, "--", 2) != 0) {
+            if (o->path) {
+                cli_error("analyze: unexpected argument '%s'", a);
+                return -1;
+            }
+            o->path = a;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            cli_error("analyze: option %s needs a value", a);
+            return -1;
+        }
+        const char *v = argv[++i];
+        int rc = 0;
+        if (!strcmp(a, "--rmin")) {
+            rc = cli_parse_double(a, v, &o->rmin);
+            o->have_rmin = 1;
+        } else if (!strcmp(a, "--rmax")) {
+            rc = cli_parse_double(a, v, &o->rmax);
+            o->have_rmax = 1;
+        } else if (!strcmp(a, "--radii")) {
+            o->radii_path = v;
+        } else {
+            cli_error("analyze: unknown option '%s' (see wrinkle analyze --help)", a);
+            return -1;
+        }
+        if (rc)
+            return -1;
+    }
+    if (!o->path) {
+        cli_error("analyze: PATH is required (see wrinkle analyze --help)");
+        return -1;
+    }
+    if (o->have_rmin != o->have_rmax) {
+        cli_error("analyze: give both --rmin and --rmax");
+        return -1;
+    }
+    if (o->have_rmin && o->radii_path) {
+        cli_error("analyze: give either --rmin/--rmax or --radii, not both");
+        return -1;
+    }
+    if (o->have_rmin && !(o->rmax > o->rmin && o->rmin > 0)) {
+        cli_error("analyze: need 0 < --rmin < --rmax (got %g, %g)", o->rmin, o->rmax);
+        return -1;
+    }
+    return 0;
+}
+
+/* Read a float64 .npy into a malloc'd array; shape in nr, nt (nt = 1 for
+ * 1-D). */
+static int read_npy(const char *path, double **data, size_t *nr, size_t *nt,
+                    int *ndim)
+{
+    wr_dtype dt;
+    size_t shape[2];
+    wr_status s = wr_npy_info(path, &dt, ndim, shape);
+    if (s)
+        return cli_lib_error("analyze", s);
+    if (dt != WR_DTYPE_FLOAT64) {
+        cli_error("analyze: '%s' holds complex128; a real float64 array is needed",
+                  path);
+        return CLI_EXIT_FAIL;
+    }
+    size_t n = shape[0] * shape[1];
+    double *d = malloc((n ? n : 1) * sizeof *d);
+    if (!d) {
+        cli_error("analyze: out of memory for '%s'", path);
+        return CLI_EXIT_FAIL;
+    }
+    s = wr_npy_read(path, WR_DTYPE_FLOAT64, ndim, shape, d, n);
+    if (s) {
+        free(d);
+        return cli_lib_error("analyze", s);
+    }
+    *data = d;
+    *nr = shape[0];
+    *nt = shape[1];
+    return CLI_EXIT_OK;
+}
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+struct field {
+    double *f, *r;
+    size_t nr, nt;
+};
+
+static int load_radii(const char *path, size_t nr, double **r)
+{
+    size_t n, one;
+    int nd;
+    int rc = read_npy(path, r, &n, &one, &nd);
+    if (rc)
+        return rc;
+    if (nd != 1) {
+        cli_error("analyze: radii file '%s' must be 1-D", path);
+        return CLI_EXIT_FAIL;
+    }
+    if (n != nr) {
+        cli_error("analyze: '%s' has %zu radii but the field has %zu rings",
+                  path, n, nr);
+        return CLI_EXIT_FAIL;
+    }
+    return CLI_EXIT_OK;
+}
+
+static int load(struct opts *o, struct field *fl)
+{
+    struct stat st;
+    int isdir = stat(o->path, &st) == 0 && S_ISDIR(st.st_mode);
+    char *zp = isdir ? join(o->path, "zeta.npy") : NULL;
+    char *rp = isdir && !o->radii_path ? join(o->path, "radii.npy") : NULL;
+    const char *zpath = isdir ? zp : o->path;
+    const char *rpath = o->radii_path ? o->radii_path : rp;
+    int nd, rc = CLI_EXIT_FAIL;
+    if (isdir && (!zp || (!o->radii_path && !rp))) {
+        cli_error("analyze: out of memory");
+        goto out;
+    }
+    if ((rc = read_npy(zpath, &fl->f, &fl->nr, &fl->nt, &nd)))
+        goto out;
+    if (nd != 2) {
+        cli_error("analyze: '%s' must be 2-D (nr, ntheta)", zpath);
+        rc = CLI_EXIT_FAIL;
+        goto out;
+    }
+    if (rpath) {
+        rc = load_radii(rpath, fl->nr, &fl->r);
+    } else if (o->have_rmin) {
+        fl->r = malloc(fl->nr * sizeof *fl->r);
+        if (!fl->r) {
+            cli_error("analyze: out of memory");
+            rc = CLI_EXIT_FAIL;
+            goto out;
+        }
+        for (size_t i = 0; i < fl->nr; i++)
+            fl->r[i] = fl->nr == 1 ? o->rmin
+                       : o->rmin + (o->rmax - o->rmin) * (double)i / (double)(fl->nr - 1);
+        rc = CLI_EXIT_OK;
+    } else {
+        cli_error("analyze: radii are needed for a .npy field: give --rmin and "
+                  "--rmax, or --radii");
+        rc = CLI_EXIT_USAGE;
+    }
+out:
+    free(zp);
+    free(rp);
+    return rc;
+}
 
 int cmd_analyze(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("analyze: not available in this build yet");
-    return CLI_EXIT_FAIL;
+    struct opts o;
+    memset(&o, 0, sizeof o);
+    if (parse(argc, argv, &o))
+        return CLI_EXIT_USAGE;
+    struct field fl = {NULL, NULL, 0, 0};
+    struct stat st;
+    int isdir = stat(o.path, &st) == 0 && S_ISDIR(st.st_mode);
+    int have_window = isdir && o.have_rmin;
+    if (have_window)
+        o.have_rmin = 0; /* radii come from the directory */
+    int rc = load(&o, &fl);
+    if (rc == CLI_EXIT_OK) {
+        size_t i0 = 0, n = fl.nr;
+        if (have_window) {
+            while (i0 < fl.nr && fl.r[i0] < o.rmin)
+                i0++;
+            n = 0;
+            while (i0 + n < fl.nr && fl.r[i0 + n] <= o.rmax)
+                n++;
+            if (n == 0) {
+                cli_error("analyze: no ring of '%s' lies in [%g, %g]", o.path,
+                          o.rmin, o.rmax);
+                rc = CLI_EXIT_FAIL;
+            }
+        }
+        if (rc == CLI_EXIT_OK)
+            rc = report_analysis("analyze", fl.f + i0 * fl.nt, fl.r + i0, n,
+                                 fl.nt, &o.p, o.json);
+    }
+    free(fl.f);
+    free(fl.r);
+    return rc;
 }

@@ -1,10 +1,179 @@
-/* `wrinkle analyze-image`: placeholder until the module lands; fails clearly. */
-#include "cli.h"
+/* `wrinkle analyze-image`: pattern analysis of a grayscale photograph (PGM,
+ * P5 8/16 bit or P2) of a wrinkled sheet: Gaussian background subtraction
+ * (paper Fig. 2), bilinear resampling onto a polar grid about the drop
+ * centre, then the analysis of physics.md Sec. 7 (image.h, analysis.h). */
+#include <stdlib.h>
+#include <string.h>
+
+#include "report.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle analyze-image IMG.pgm --center X,Y --rin PX --rout PX [--json]\n"
+"                             [--sigma PX] [--nr N] [--ntheta N]\n"
+"                             [--kmin K] [--threshold T] [--split K]\n"
+"\n"
+"Analyse the wrinkles of a grayscale PGM image in the annulus\n"
+"rin <= r <= rout (pixels) about the centre (X, Y) (pixels; x = column,\n"
+"y = row from the top, pixel centres at integers; theta from +x toward +y).\n"
+"--sigma: width of the Gaussian background filter in pixels (default\n"
+"(rout - rin) / 8; 0 disables the subtraction).  --nr: rings (default one\n"
+"per pixel, floor(rout - rin) + 1); --ntheta: angles (default the power of\n"
+"two >= 2 pi rout, at least 64).  Output as for wrinkle analyze, radii in\n"
+"pixels.\n", f);
+    report_help(f);
+}
+
+struct opts {
+    const char *path;
+    double cx, cy, rin, rout, sigma;
+    int have_c, have_rin, have_rout, have_sigma, json;
+    long nr, nt;
+    wr_analysis_params p;
+};
+
+static int parse_center(const char *v, struct opts *o)
+{
+    double *c = NULL;
+    size_t n = 0;
+    if (cli_parse_list("--center", v, &c, &n))
+        return -1;
+    if (n != 2) {
+        cli_error("--center: expected X,Y, got %zu numbers", n);
+        free(c);
+        return -1;
+    }
+    o->cx = c[0];
+    o->cy = c[1];
+    o->have_c = 1;
+    free(c);
+    return 0;
+}
+
+static int parse_value(const char *a, const char *v, struct opts *o)
+{
+    if (!strcmp(a, "--center"))
+        return parse_center(v, o);
+    if (!strcmp(a, "--rin")) {
+        o->have_rin = 1;
+        return cli_parse_double(a, v, &o->rin);
+    }
+    if (!strcmp(a, "--rout")) {
+        o->have_rout = 1;
+        return cli_parse_double(a, v, &o->rout);
+    }
+    if (!strcmp(a, "--sigma")) {
+        o->have_sigma = 1;
+        return cli_parse_double(a, v, &o->sigma);
+    }
+    if (!strcmp(a, "--nr"))
+        return cli_parse_long(a, v, 2, 1L << 20, &o->nr);
+    if (!strcmp(a, "--ntheta"))
+        return cli_parse_long(a, v, 16, 1L << 22, &o->nt);
+    cli_error("analyze-image: unknown option '%s' (see wrinkle analyze-image "
+              "--help)", a);
+    return -1;
+}
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+    wr_analysis_params_default(&o->p);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            help(stdout);
+            exit(CLI_EXIT_OK);
+        }
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+            continue;
+        }
+        int k = report_parse_option("analyze-image", argc, argv, &i, &o->p);
+        if (k < 0)
+            return -1;
+        if (k > 0)
+            continue;
+        if (strncmp(a, "--", 2) != 0) {
+            if (o->path) {
+                cli_error("analyze-image: unexpected argument '%s'", a);
+                return -1;
+            }
+            o->path = a;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            cli_error("analyze-image: option %s needs a value", a);
+            return -1;
+        }
+        if (parse_value(a, argv[++i], o))
+            return -1;
+    }
+    if (!o->path || !o->have_c || !o->have_rin || !o->have_rout) {
+        cli_error("analyze-image: IMG.pgm, --center, --rin and --rout are required");
+        return -1;
+    }
+    if (!(o->rin >= 0 && o->rout > o->rin + 1)) {
+        cli_error("analyze-image: need 0 <= --rin and --rout > --rin + 1 "
+                  "(got %g, %g)", o->rin, o->rout);
+        return -1;
+    }
+    if (o->have_sigma && o->sigma < 0) {
+        cli_error("analyze-image: --sigma must be >= 0 (got %g)", o->sigma);
+        return -1;
+    }
+    return 0;
+}
+
+static long default_ntheta(double rout)
+{
+    long n = 64;
+    while ((double)n < 2 * M_PI * rout && n < (1L << 22))
+        n *= 2;
+    return n;
+}
 
 int cmd_analyze_image(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("analyze-image: not available in this build yet");
-    return CLI_EXIT_FAIL;
+    struct opts o;
+    memset(&o, 0, sizeof o);
+    if (parse(argc, argv, &o))
+        return CLI_EXIT_USAGE;
+    wr_pgm_info in;
+    wr_status s = wr_pgm_read(o.path, &in, NULL, 0);
+    if (s)
+        return cli_lib_error("analyze-image", s);
+    size_t npx = in.width * in.height;
+    size_t nr = o.nr ? (size_t)o.nr : (size_t)(o.rout - o.rin) + 1;
+    size_t nt = o.nt ? (size_t)o.nt : (size_t)default_ntheta(o.rout);
+    double sigma = o.have_sigma ? o.sigma : (o.rout - o.rin) / 8;
+    double *img = malloc(npx * sizeof *img), *r = malloc(nr * sizeof *r);
+    double *polar = malloc(nr * nt * sizeof *polar);
+    int rc = CLI_EXIT_FAIL;
+    if (!img || !r || !polar) {
+        cli_error("analyze-image: out of memory");
+        goto out;
+    }
+    for (size_t i = 0; i < nr; i++)
+        r[i] = o.rin + (o.rout - o.rin) * (double)i / (double)(nr - 1);
+    if ((s = wr_pgm_read(o.path, &in, img, npx)) ||
+        (sigma > 0 &&
+         (s = wr_image_subtract_background(img, in.width, in.height, sigma, img))) ||
+        (s = wr_image_to_polar(img, in.width, in.height, o.cx, o.cy, r, nr, nt,
+                               polar))) {
+        rc = cli_lib_error("analyze-image", s);
+        goto out;
+    }
+    if (r[0] == 0) /* the analysis needs r > 0: the centre is one point */
+        r[0] = 1e-3 * (r[1] - r[0]);
+    rc = report_analysis("analyze-image", polar, r, nr, nt, &o.p, o.json);
+out:
+    free(img);
+    free(r);
+    free(polar);
+    return rc;
 }

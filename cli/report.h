@@ -1,0 +1,23 @@
+/* Shared report of `wrinkle analyze` and `wrinkle analyze-image`: runs the
+ * pattern analysis (analysis.h) on a polar field and prints a table or the
+ * JSON object documented in docs/analysis.md. */
+#ifndef WRINKLE_CLI_REPORT_H
+#define WRINKLE_CLI_REPORT_H
+
+#include "cli.h"
+
+/* Common analysis options (--kmin, --threshold, --split); returns 1 if argv[i]
+ * was one of them (consuming its value, *i advanced), 0 if not, -1 on a bad
+ * value. */
+int report_parse_option(const char *cmd, int argc, char **argv, int *i,
+                        wr_analysis_params *p);
+
+/* Help text of the common options. */
+void report_help(FILE *f);
+
+/* Analyse f[nr][nt] at radii r and print; returns an exit code. */
+int report_analysis(const char *cmd, const double *f, const double *r,
+                    size_t nr, size_t nt, const wr_analysis_params *p,
+                    int json);
+
+#endif
