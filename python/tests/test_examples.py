@@ -1,0 +1,62 @@
+"""The example scripts and the demo run headless and write their figures;
+the installed package (make install DESTDIR=...) imports and finds the
+installed library."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from conftest import ROOT, png_size
+
+EXAMPLES = ["tft_fields.py", "pure_state.py"]
+
+
+def _env():
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(ROOT / "python")
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+@pytest.mark.parametrize("script", EXAMPLES)
+def test_example_runs(tmp_path, script):
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / script),
+                        "--out", str(tmp_path)], env=_env(), cwd=str(ROOT),
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    pngs = list(tmp_path.glob("*.png"))
+    assert pngs and all(p.stat().st_size > 5000 for p in pngs)
+
+
+def test_demo_script_writes_figure_and_profiles(tmp_path):
+    r = subprocess.run([sys.executable, str(ROOT / "examples" / "demo.py"),
+                        "--out", str(tmp_path), "--quick"], env=_env(),
+                       cwd=str(ROOT), capture_output=True, text=True,
+                       timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "L = 3.215390" in r.stdout
+    assert png_size(tmp_path / "tft_fields.png") == (1000, 700)
+    import numpy as np
+    assert np.load(tmp_path / "tft_profiles.npy").shape == (6, 1101)
+
+
+def test_installed_package_imports(tmp_path):
+    dest = tmp_path / "dest"
+    r = subprocess.run(["make", "-s", "install", "DESTDIR=%s" % dest,
+                        "PREFIX=/opt/wr"], cwd=str(ROOT),
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    pkg = dest / "opt/wr/lib/python3/dist-packages"
+    assert (pkg / "wrinkle" / "__init__.py").exists()
+    env = {k: v for k, v in os.environ.items() if k != "WRINKLE_LIBRARY"}
+    env["PYTHONPATH"] = str(pkg)
+    r = subprocess.run([sys.executable, "-c",
+                        "import wrinkle; print(wrinkle.library_path); "
+                        "print(wrinkle.tft.extent(wrinkle.Params(tau=5)))"],
+                       env=env, cwd=str(tmp_path), capture_output=True,
+                       text=True)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.split()
+    assert lines[0] == str(dest / "opt/wr/lib/libwrinkle.so.0")
+    assert float(lines[1]) == 2.5

@@ -1,0 +1,53 @@
+"""10^4 create/evaluate/destroy cycles (and failing calls) do not grow the
+resident memory of the process (/proc/self/statm)."""
+import gc
+import os
+
+import numpy as np
+import pytest
+
+import wrinkle
+from wrinkle import scales, tft
+
+PAGE = os.sysconf("SC_PAGE_SIZE")
+
+
+def _rss():
+    with open("/proc/self/statm") as f:
+        return int(f.read().split()[1]) * PAGE
+
+
+def _growth(fn, n=10_000):
+    for _ in range(200):        # warm-up: caches, ctypes thunks, allocators
+        fn()
+    gc.collect()
+    before = _rss()
+    for _ in range(n):
+        fn()
+    gc.collect()
+    return _rss() - before
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/statm"),
+                    reason="needs /proc")
+def test_no_growth_params_and_fields():
+    r = np.linspace(1, 12, 64)
+
+    def cycle():
+        p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+        tft.fields(p, r)
+        scales.ell_par_over_lambda(p, r[:10] * 0.25 + 1.0)
+        tft.energies(p)
+        scales.PureState(p, 2.4, 125).value(2.4, 0.1)
+    assert _growth(cycle) < 2 * 2 ** 20
+
+
+@pytest.mark.skipif(not os.path.exists("/proc/self/statm"),
+                    reason="needs /proc")
+def test_no_growth_on_errors():
+    def cycle():
+        try:
+            wrinkle.Params(tau=-1)
+        except ValueError as e:
+            str(e)
+    assert _growth(cycle) < 2 * 2 ** 20

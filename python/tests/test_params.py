@@ -1,0 +1,73 @@
+"""wrinkle.Params and wrinkle.Dimensional against wr_params_default and
+the conversion formulas of params.h computed independently."""
+import math
+import pickle
+
+import pytest
+
+import wrinkle
+
+
+def test_defaults_equal_c():
+    p = wrinkle.Params()
+    assert p.as_dict() == dict(tau=6.0, bo=27.0, eps=1e-4 / 27.0,
+                               stretch=1e4, r_out=math.inf, nu=0.3)
+    assert p == wrinkle.Params.default()
+    assert p.sqrt_bo_eps == pytest.approx(0.01, rel=1e-15)
+
+
+def test_sqrt_bo_eps_replace_pickle():
+    p = wrinkle.Params(tau=5, bo=30, sqrt_bo_eps=0.03, r_out=12)
+    assert p.eps == pytest.approx(0.03 ** 2 / 30, rel=1e-15)
+    q = p.replace(bo=3, sqrt_bo_eps=0.01)
+    assert q.bo == 3 and q.eps == pytest.approx(1e-4 / 3, rel=1e-15)
+    assert q.tau == 5 and p.bo == 30
+    assert pickle.loads(pickle.dumps(p)) == p
+    assert hash(p) == hash(wrinkle.Params(**p.as_dict()))
+    assert "tau=5.0" in repr(p)
+
+
+def test_from_dimensional_formulas():
+    t, E, nu, g_out, rho_g, r_in, r_out = 100e-9, 3.4e9, 0.34, 0.072, 9810., \
+        2e-3, 20e-3
+    for kw in (dict(tau=6.0), dict(gamma_in=6.0 * g_out)):
+        p = wrinkle.Params.from_dimensional(
+            thickness=t, young=E, poisson=nu, gamma_out=g_out, rho_g=rho_g,
+            r_in=r_in, r_out=r_out, **kw)
+        g_in = 6.0 * g_out
+        B = E * t ** 3 / (12 * (1 - nu * nu))
+        assert p.tau == pytest.approx(6.0, rel=1e-15)
+        assert p.eps == pytest.approx(B / (g_in * r_in ** 2), rel=1e-14)
+        assert p.bo == pytest.approx(rho_g * r_in ** 2 / g_in, rel=1e-14)
+        assert p.stretch == pytest.approx(E * t / g_in, rel=1e-14)
+        assert p.r_out == pytest.approx(10.0, rel=1e-15)
+        assert p.nu == nu
+    d = wrinkle.Dimensional(thickness=t, young=E, poisson=nu, gamma_out=g_out,
+                            rho_g=rho_g, r_in=r_in, r_out=r_out, tau=6.0)
+    u = d.units()
+    assert u.length == r_in
+    assert u.tension == pytest.approx(6 * g_out, rel=1e-15)
+    assert u.energy == pytest.approx(6 * g_out * r_in ** 2, rel=1e-15)
+    assert u.bending == pytest.approx(E * t ** 3 / (12 * (1 - nu * nu)),
+                                      rel=1e-13)
+    assert u.stretching == pytest.approx(E * t, rel=1e-13)
+    assert wrinkle.units_from_dimensional(
+        thickness=t, young=E, poisson=nu, gamma_out=g_out, rho_g=rho_g,
+        r_in=r_in, r_out=r_out, tau=6.0) == u
+
+
+@pytest.mark.parametrize("kw, text", [
+    (dict(), "give exactly one of tau"),
+    (dict(tau=6, gamma_in=0.4), "give exactly one of tau"),
+    (dict(tau=6, thickness=-1), "thickness = -1 must be > 0"),
+    (dict(tau=6, r_out=1e-3), "must exceed R_in"),
+    (dict(tau=6, poisson=1.5), "Poisson ratio 1.5 outside (-1, 1)"),
+])
+def test_dimensional_rejections(kw, text):
+    base = dict(thickness=1e-7, young=3e9, gamma_out=0.07, rho_g=9810,
+                r_in=2e-3, r_out=2e-2)
+    base.update(kw)
+    with pytest.raises(ValueError) as ei:
+        wrinkle.Params.from_dimensional(**base)
+    assert text in str(ei.value)
+    assert ei.value.function == "wr_params_from_dimensional"

@@ -1,0 +1,48 @@
+"""libwrinkle from Python: coarse-grained (Ginzburg-Landau) energetics of
+wrinkle patterns in thin elastic sheets.
+
+A pure-ctypes binding over the C library (no compiled extension).  Modules:
+
+  wrinkle.Params, wrinkle.Dimensional   parameters (library units, SI input)
+  wrinkle.tft      TFT fields, Lamé state, extent, threshold, energies
+  wrinkle.scales   lambda_bar, m_bar, Bo_a, ell_par (Eq. 17), pure states...
+  wrinkle.npy      .npy read/write through the C library
+  wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
+
+Errors raise wrinkle.WrinkleError (ValueError/MemoryError/OSError
+subclasses) with the C library's message.
+"""
+from ._version import __version__
+from . import errors
+from .errors import (WrinkleError, WrinkleValueError, WrinkleMemoryError,
+                     WrinkleIOError, WrinkleFormatError, WrinkleNumericError,
+                     WrinkleStopped)
+from . import _lib
+from ._lib import strerror, last_error
+from .params import Params, Dimensional, Units, units_from_dimensional
+from . import tft, scales, npy
+
+library_path = _lib.path
+
+
+def library_version():
+    """wr_version() of the loaded C library."""
+    return _lib.version
+
+
+def __getattr__(name):
+    # `wrinkle.plot` imports matplotlib only when first used.
+    if name == "plot":
+        import importlib
+        mod = importlib.import_module(".plot", __name__)
+        globals()["plot"] = mod
+        return mod
+    raise AttributeError("module 'wrinkle' has no attribute %r" % name)
+
+
+__all__ = ["__version__", "Params", "Dimensional", "Units",
+           "units_from_dimensional", "tft", "scales", "npy", "errors",
+           "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
+           "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
+           "WrinkleStopped", "strerror", "last_error", "library_path",
+           "library_version"]

@@ -1,0 +1,223 @@
+"""Parameters of the Lamé set-up (physics.md Sec. 1, paper Eq. 1;
+include/wrinkle/params.h).
+
+Library units: R_in = 1, gamma_in = 1; then B = eps, K = Bo, Y = stretch,
+gamma_out = 1/tau, R_out = r_out (may be ``math.inf``).
+
+    >>> p = Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+    >>> p.eps                       # 1e-4 / 27
+    >>> q = p.replace(tau=5)
+    >>> d = Dimensional(thickness=100e-9, young=3.4e9, gamma_out=0.07,
+    ...                 rho_g=1000 * 9.81, r_in=2e-3, r_out=20e-3, tau=6)
+    >>> d.params(), d.units()
+"""
+import ctypes
+import math
+from collections import namedtuple
+
+from . import _lib
+
+FIELDS = ("tau", "bo", "eps", "stretch", "r_out", "nu")
+
+
+def _default_c():
+    c = _lib.CParams()
+    _lib.wr_params_default(ctypes.byref(c))
+    return c
+
+
+class Params:
+    """Dimensionless parameters (wr_params), immutable and validated.
+
+    tau      confinement gamma_in/gamma_out (> 0)
+    bo       Bond-like number K R_in^2/gamma_in (> 0)
+    eps      inverse bendability B/(gamma_in R_in^2) (> 0)
+    stretch  Y/gamma_in (> 0)
+    r_out    R_out/R_in (> 1, or math.inf)
+    nu       Poisson ratio (-1 < nu <= 0.5)
+
+    Unspecified fields take the library defaults (wr_params_default: tau = 6,
+    Bo = 27, sqrt(Bo eps) = 0.01, stretch = 1e4, r_out = inf, nu = 0.3).
+    ``sqrt_bo_eps`` may be given instead of ``eps`` (eps = s^2 / Bo).
+    Invalid values raise :class:`wrinkle.WrinkleValueError` with the C
+    library's message.
+    """
+
+    __slots__ = ("_c",)
+
+    def __init__(self, tau=None, bo=None, eps=None, stretch=None, r_out=None,
+                 nu=None, *, sqrt_bo_eps=None, validate=True):
+        c = _default_c()
+        given = dict(tau=tau, bo=bo, eps=eps, stretch=stretch, r_out=r_out,
+                     nu=nu)
+        if sqrt_bo_eps is not None:
+            if eps is not None:
+                raise TypeError("Params: give eps or sqrt_bo_eps, not both")
+            b = c.bo if bo is None else float(bo)
+            given["eps"] = float(sqrt_bo_eps) ** 2 / b if b != 0 else math.nan
+        for k, v in given.items():
+            if v is not None:
+                setattr(c, k, float(v))
+        object.__setattr__(self, "_c", c)
+        if validate:
+            _lib.wr_params_validate(ctypes.byref(c))
+
+    @classmethod
+    def default(cls):
+        """wr_params_default()."""
+        return cls()
+
+    @classmethod
+    def _from_c(cls, c, validate=True):
+        return cls(**{k: getattr(c, k) for k in FIELDS}, validate=validate)
+
+    @classmethod
+    def from_dimensional(cls, **kw):
+        """Params from SI input; keywords as :class:`Dimensional`."""
+        return Dimensional(**kw).params()
+
+    def __setattr__(self, name, value):
+        raise AttributeError("Params is immutable; use replace(%s=...)" % name)
+
+    tau = property(lambda s: s._c.tau, doc="gamma_in / gamma_out")
+    bo = property(lambda s: s._c.bo, doc="K R_in^2 / gamma_in")
+    eps = property(lambda s: s._c.eps, doc="B / (gamma_in R_in^2)")
+    stretch = property(lambda s: s._c.stretch, doc="Y / gamma_in")
+    r_out = property(lambda s: s._c.r_out, doc="R_out / R_in")
+    nu = property(lambda s: s._c.nu, doc="Poisson ratio")
+
+    @property
+    def sqrt_bo_eps(self):
+        """sqrt(Bo eps) = sqrt(B K)/gamma_in (threshold is 2 + 4 of this)."""
+        return math.sqrt(self.bo * self.eps)
+
+    @property
+    def bendability(self):
+        """1 / eps."""
+        return 1.0 / self.eps
+
+    def replace(self, **kw):
+        """A copy with some fields changed (validated)."""
+        d = self.as_dict()
+        if "sqrt_bo_eps" in kw:
+            d.pop("eps")
+        d.update(kw)
+        return Params(**d)
+
+    def as_dict(self):
+        return {k: getattr(self, k) for k in FIELDS}
+
+    def validate(self):
+        """Re-run wr_params_validate (raises on failure)."""
+        _lib.wr_params_validate(ctypes.byref(self._c))
+
+    @property
+    def _ref(self):
+        return ctypes.byref(self._c)
+
+    def __repr__(self):
+        return "Params(%s)" % ", ".join("%s=%r" % (k, getattr(self, k))
+                                        for k in FIELDS)
+
+    def __eq__(self, other):
+        if not isinstance(other, Params):
+            return NotImplemented
+        return self.as_dict() == other.as_dict()
+
+    def __hash__(self):
+        return hash(tuple(getattr(self, k) for k in FIELDS))
+
+    def __reduce__(self):
+        return (_rebuild, (self.as_dict(),))
+
+    # Convenience access to the most used derived quantities.
+    @property
+    def extent(self):
+        """TFT extent L of the wrinkled zone (wr_tft_extent)."""
+        from . import tft
+        return tft.extent(self)
+
+    @property
+    def lambda_bar(self):
+        """Favoured wavelength 2 pi (B/K)^(1/4) (wr_lambda_bar)."""
+        from . import scales
+        return scales.lambda_bar(self)
+
+    @property
+    def tau_threshold(self):
+        """tau_w = 2 + 4 sqrt(Bo eps) (wr_tft_threshold)."""
+        from . import tft
+        return tft.threshold(self)
+
+
+def _rebuild(d):
+    return Params(**d)
+
+
+Units = namedtuple("Units", "length tension energy bending stretching")
+Units.__doc__ = """SI scales of the library units (wr_units): length = R_in [m],
+tension = gamma_in [N/m], energy = gamma_in R_in^2 [J], bending = B [J],
+stretching = Y [N/m]."""
+
+
+class Dimensional:
+    """Dimensional (SI) description of an experiment (wr_dimensional).
+
+    thickness [m], young [Pa], gamma_out [N/m], rho_g [N/m^3], r_in [m],
+    r_out [m] (default inf), poisson (default 0.3), and exactly one of tau
+    or gamma_in [N/m].
+    """
+
+    __slots__ = ("thickness", "young", "poisson", "gamma_out", "rho_g",
+                 "r_in", "r_out", "tau", "gamma_in")
+
+    def __init__(self, thickness, young, gamma_out, rho_g, r_in,
+                 r_out=math.inf, poisson=0.3, tau=None, gamma_in=None):
+        self.thickness = float(thickness)
+        self.young = float(young)
+        self.poisson = float(poisson)
+        self.gamma_out = float(gamma_out)
+        self.rho_g = float(rho_g)
+        self.r_in = float(r_in)
+        self.r_out = float(r_out)
+        self.tau = 0.0 if tau is None else float(tau)
+        self.gamma_in = 0.0 if gamma_in is None else float(gamma_in)
+
+    def _c(self):
+        return _lib.CDimensional(**{k: getattr(self, k)
+                                    for k in self.__slots__})
+
+    def params(self):
+        """wr_params_from_dimensional."""
+        out = _lib.CParams()
+        _lib.wr_params_from_dimensional(ctypes.byref(self._c()),
+                                        ctypes.byref(out))
+        return Params._from_c(out)
+
+    def units(self):
+        """wr_units_from_dimensional."""
+        out = _lib.CUnits()
+        _lib.wr_units_from_dimensional(ctypes.byref(self._c()),
+                                       ctypes.byref(out))
+        return Units(out.length, out.tension, out.energy, out.bending,
+                     out.stretching)
+
+    def __repr__(self):
+        return "Dimensional(%s)" % ", ".join(
+            "%s=%r" % (k, getattr(self, k)) for k in self.__slots__)
+
+
+def units_from_dimensional(**kw):
+    """Units of a Dimensional description (keywords as Dimensional)."""
+    return Dimensional(**kw).units()
+
+
+def as_params(p):
+    """Accept a Params, a dict of fields, or None (defaults)."""
+    if isinstance(p, Params):
+        return p
+    if p is None:
+        return Params()
+    if isinstance(p, dict):
+        return Params(**p)
+    raise TypeError("expected wrinkle.Params, got %s" % type(p).__name__)

@@ -1,0 +1,355 @@
+"""The figures physicists expect from libwrinkle (matplotlib, Agg-safe).
+
+Every function draws into ``ax`` if given (e.g. pyplot axes in a notebook),
+otherwise into a new ``matplotlib.figure.Figure`` on an Agg canvas (no
+pyplot, no display needed), and returns the figure.  ``save(fig, path)``
+writes a PNG of exactly figsize x dpi pixels.
+
+  pattern(zeta, r)                 the pattern seen from above (Fig. 2A-D)
+  wrinkle_number(r, m, params)     m(r) with m_bar(r) (Fig. 2E-H)
+  modulation_length(r, q, params)  ell_par/lambda vs r with Eq. 17 (Fig. 4B, D)
+  amplitude(psi, r, defects)       |Psi| with the defects marked
+  phase_diagram(tau, bo, rich)     defect-free/-rich with the fitted line (Fig. 2I)
+  energy_convergence(step, E, F)   energy and max force during a run
+  tft_fields(params)               TFT stresses, Phi^2, m_bar, Eq. 17 (overview)
+
+Arrays are [nr][ntheta], theta fastest, theta_j = 2 pi j / ntheta unless
+``theta`` is given; lengths in units of R_in.
+"""
+import math
+import os
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from .params import as_params
+
+DEFAULT_FIGSIZE = (6.0, 4.5)
+DEFAULT_DPI = 100
+
+
+def new_figure(figsize=DEFAULT_FIGSIZE, nrows=1, ncols=1, **kw):
+    """A Figure on its own Agg canvas and its axes (array if several)."""
+    fig = Figure(figsize=figsize, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(nrows, ncols, squeeze=True, **kw)
+    return fig, axes
+
+
+def _fig_ax(ax, figsize, **kw):
+    if ax is not None:
+        return ax.figure, ax
+    return new_figure(figsize, **kw)
+
+
+def save(fig, path, dpi=DEFAULT_DPI):
+    """Write fig as PNG (size figsize * dpi pixels) via a temporary file
+    renamed over path; returns path."""
+    path = os.fspath(path)
+    d = os.path.dirname(path)
+    if d:
+        os.makedirs(d, exist_ok=True)
+    tmp = path + ".tmp%d" % os.getpid()
+    try:
+        if fig.canvas is None or not isinstance(fig.canvas, FigureCanvasAgg):
+            FigureCanvasAgg(fig)
+        fig.savefig(tmp, dpi=dpi, format="png")
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def _theta(ntheta, theta):
+    if theta is None:
+        return 2 * math.pi * np.arange(ntheta) / ntheta
+    return np.asarray(theta, dtype=float)
+
+
+def _edges(x):
+    """Cell edges of a monotone vector of centres."""
+    x = np.asarray(x, dtype=float)
+    if x.size == 1:
+        return np.array([x[0] - 0.5, x[0] + 0.5])
+    mid = 0.5 * (x[1:] + x[:-1])
+    return np.concatenate([[x[0] - (mid[0] - x[0])], mid,
+                           [x[-1] + (x[-1] - mid[-1])]])
+
+
+def _polar_mesh(r, theta):
+    """Cartesian cell corners for a polar grid (closed in theta)."""
+    re = np.clip(_edges(r), 0.0, None)
+    n = theta.size
+    dth = 2 * math.pi / n if n > 1 else 2 * math.pi
+    te = np.concatenate([theta - 0.5 * dth, [theta[-1] + 0.5 * dth]])
+    R, T = np.meshgrid(re, te, indexing="ij")
+    return R * np.cos(T), R * np.sin(T)
+
+
+def _stride(nr, ntheta, max_cells):
+    """Decimation strides so that the mesh has at most ~max_cells cells."""
+    s = max(1.0, math.sqrt(nr * ntheta / float(max_cells)))
+    return max(1, int(round(s))), max(1, int(round(s)))
+
+
+def _circles(ax, radii, **kw):
+    t = np.linspace(0, 2 * math.pi, 361)
+    for rr in radii:
+        if rr is not None and np.isfinite(rr):
+            ax.plot(rr * np.cos(t), rr * np.sin(t), **kw)
+
+
+def _tft_L(params):
+    if params is None:
+        return None
+    try:
+        return as_params(params).extent
+    except ValueError:
+        return None
+
+
+def pattern(zeta, r, theta=None, params=None, ax=None, cmap="RdBu_r",
+            title=None, colorbar=True, max_cells=400_000,
+            figsize=(5.5, 5.0)):
+    """The deflection zeta(r, theta) seen from above, like the panels of
+    Fig. 2A-D.  With params the inner edge r = 1 and the TFT extent L are
+    drawn as circles.  Large arrays are decimated to ~max_cells cells."""
+    z = np.asarray(zeta, dtype=float)
+    r = np.asarray(r, dtype=float)
+    if z.ndim != 2 or z.shape[0] != r.size:
+        raise ValueError("pattern: zeta must be [nr][ntheta] with nr = len(r)")
+    th = _theta(z.shape[1], theta)
+    si, sj = _stride(z.shape[0], z.shape[1], max_cells)
+    zs, rs, ths = z[::si, ::sj], r[::si], th[::sj]
+    fig, ax = _fig_ax(ax, figsize)
+    X, Y = _polar_mesh(rs, ths)
+    lim = float(np.nanmax(np.abs(zs))) or 1.0
+    m = ax.pcolormesh(X, Y, zs, cmap=cmap, vmin=-lim, vmax=lim,
+                      shading="flat", rasterized=True)
+    L = _tft_L(params)
+    _circles(ax, [1.0] if params is not None else [], color="k", lw=0.8)
+    if L is not None:
+        _circles(ax, [L], color="k", lw=0.8, ls="--")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x / R_in")
+    ax.set_ylabel("y / R_in")
+    ax.set_title(title or "pattern zeta(r, theta)")
+    if colorbar:
+        fig.colorbar(m, ax=ax, shrink=0.8, label="zeta / R_in")
+    return fig
+
+
+def wrinkle_number(r, m, params=None, ax=None, label="measured m(r)",
+                   title=None, figsize=DEFAULT_FIGSIZE):
+    """Wrinkle number m(r) (markers) with the favoured m_bar(r) (line) and
+    the TFT extent L, like Fig. 2E-H."""
+    from . import scales
+    r = np.asarray(r, dtype=float)
+    m = np.asarray(m, dtype=float)
+    fig, ax = _fig_ax(ax, figsize)
+    ax.plot(r, m, "o", ms=3, label=label)
+    if params is not None:
+        p = as_params(params)
+        rr = np.linspace(max(1.0, float(np.nanmin(r))), float(np.nanmax(r)),
+                         200)
+        ax.plot(rr, scales.m_bar(p, rr), "-", color="C3",
+                label=r"$\bar m(r) = r\,(K/B)^{1/4}$")
+        L = _tft_L(p)
+        if L is not None and rr[0] <= L <= rr[-1] * 1.5:
+            ax.axvline(L, color="k", ls="--", lw=0.8, label="TFT extent L")
+    ax.set_xlabel("r / R_in")
+    ax.set_ylabel("wrinkle number m")
+    ax.set_title(title or "wrinkle number")
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def modulation_length(r, ratio, params=None, ax=None, label="measured",
+                      title=None, figsize=DEFAULT_FIGSIZE):
+    """ell_par/lambda against r (markers; may be None) with the Eq. 17
+    curve 2 sqrt(Bo_a)/(3 + 1/ln(L/r)) over the wrinkled zone (Fig. 4B, D)."""
+    from . import scales
+    fig, ax = _fig_ax(ax, figsize)
+    if r is not None and ratio is not None:
+        ax.plot(np.asarray(r, float), np.asarray(ratio, float), "o", ms=4,
+                label=label)
+    if params is not None:
+        p = as_params(params)
+        L = _tft_L(p)
+        if L is not None:
+            rr = np.linspace(1.0, L, 400)[:-1]
+            ax.plot(rr, scales.ell_par_over_lambda(p, rr), "-", color="C3",
+                    label="Eq. 17")
+    ax.set_xlabel("r / R_in")
+    ax.set_ylabel(r"$\ell_\parallel / \lambda$")
+    ax.set_title(title or "defect-free zone size")
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def _defect_array(defects):
+    if defects is None:
+        return np.zeros((0, 3))
+    d = np.asarray(defects, dtype=float)
+    if d.size == 0:
+        return np.zeros((0, 3))
+    if d.ndim != 2 or d.shape[1] < 3:
+        raise ValueError("defects must be rows (r, theta, sign)")
+    return d[:, :3]
+
+
+def amplitude(psi, r, theta=None, defects=None, ax=None, coords="rtheta",
+              cmap="viridis", title=None, colorbar=True, max_cells=400_000,
+              figsize=(6.5, 4.5)):
+    """|Psi| of a complex amplitude on the polar grid with the defects
+    (rows r, theta, sign) marked: + as red triangles up, - as blue down.
+    coords="rtheta" draws the (theta, r) rectangle, "xy" the sheet."""
+    a = np.abs(np.asarray(psi))
+    r = np.asarray(r, dtype=float)
+    if a.ndim != 2 or a.shape[0] != r.size:
+        raise ValueError("amplitude: psi must be [nr][ntheta], nr = len(r)")
+    th = _theta(a.shape[1], theta)
+    d = _defect_array(defects)
+    si, sj = _stride(a.shape[0], a.shape[1], max_cells)
+    As, rs, ths = a[::si, ::sj], r[::si], th[::sj]
+    fig, ax = _fig_ax(ax, figsize)
+    if coords == "xy":
+        X, Y = _polar_mesh(rs, ths)
+        m = ax.pcolormesh(X, Y, As, cmap=cmap, shading="flat",
+                          rasterized=True)
+        dx, dy = d[:, 0] * np.cos(d[:, 1]), d[:, 0] * np.sin(d[:, 1])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x / R_in")
+        ax.set_ylabel("y / R_in")
+    elif coords == "rtheta":
+        m = ax.pcolormesh(_edges(ths), _edges(rs), As, cmap=cmap,
+                          shading="flat", rasterized=True)
+        dx, dy = d[:, 1], d[:, 0]
+        ax.set_xlabel("theta")
+        ax.set_ylabel("r / R_in")
+    else:
+        raise ValueError("amplitude: coords must be 'rtheta' or 'xy'")
+    pos, neg = d[:, 2] > 0, d[:, 2] < 0
+    if pos.any():
+        ax.plot(dx[pos], dy[pos], "^", color="red", ms=6, mec="k", mew=0.5,
+                label="+1 defect (%d)" % pos.sum())
+    if neg.any():
+        ax.plot(dx[neg], dy[neg], "v", color="deepskyblue", ms=6, mec="k",
+                mew=0.5, label="-1 defect (%d)" % neg.sum())
+    if pos.any() or neg.any():
+        ax.legend(loc="upper right", fontsize="small")
+    ax.set_title(title or "|Psi| and phase defects")
+    if colorbar:
+        fig.colorbar(m, ax=ax, shrink=0.8, label="|Psi|")
+    return fig
+
+
+def phase_diagram(tau, bo, defect_rich, fit=None, ax=None, title=None,
+                  figsize=DEFAULT_FIGSIZE):
+    """Cases in the (tau, Bo) plane, defect-free (open circles) and
+    defect-rich (filled squares), with the fitted boundary
+    Bo_c = A (tau - 2)^b (fit = (A, b) or (A, b, b_err)), like Fig. 2I.
+    Bo on a log axis."""
+    tau = np.asarray(tau, dtype=float)
+    bo = np.asarray(bo, dtype=float)
+    rich = np.asarray(defect_rich, dtype=bool)
+    fig, ax = _fig_ax(ax, figsize)
+    ax.plot(tau[~rich], bo[~rich], "o", mfc="none", mec="C0",
+            label="defect-free")
+    ax.plot(tau[rich], bo[rich], "s", color="C3", label="defect-rich")
+    if fit is not None:
+        A, b = float(fit[0]), float(fit[1])
+        tt = np.linspace(max(2.0 + 1e-3, float(tau.min()) * 0.95),
+                         float(tau.max()) * 1.05, 200)
+        tt = tt[tt > 2]
+        lab = r"$Bo_c = %.3g\,(\tau-2)^{%.2f}$" % (A, b)
+        if len(fit) > 2:
+            lab = r"$Bo_c = %.3g\,(\tau-2)^{%.2f \pm %.2f}$" % (A, b,
+                                                              float(fit[2]))
+        ax.plot(tt, A * (tt - 2.0) ** b, "k-", label=lab)
+    ax.set_yscale("log")
+    ax.set_xlabel(r"confinement $\tau$")
+    ax.set_ylabel("Bond number Bo")
+    ax.set_title(title or "phase diagram")
+    ax.legend(loc="best", fontsize="small")
+    return fig
+
+
+def energy_convergence(step, energy, force=None, ax=None, e_final=None,
+                       xlabel="iteration", title=None,
+                       figsize=DEFAULT_FIGSIZE):
+    """Energy during a minimisation or relaxation: E - E_final on a log
+    axis (E_final defaults to the last value) and, if given, the max-norm
+    force/gradient on a second log axis."""
+    step = np.asarray(step, dtype=float)
+    e = np.asarray(energy, dtype=float)
+    fig, ax = _fig_ax(ax, figsize)
+    ef = e[-1] if e_final is None else float(e_final)
+    de = e - ef
+    ok = de > 0
+    if ok.any():
+        ax.semilogy(step[ok], de[ok], "-", color="C0",
+                    label=r"$E - E_{\rm final}$")
+        ax.set_ylabel(r"$E - E_{\rm final}$", color="C0")
+    else:
+        ax.plot(step, e, "-", color="C0", label="E")
+        ax.set_ylabel("E", color="C0")
+    ax.set_xlabel(xlabel)
+    if force is not None:
+        f = np.asarray(force, dtype=float)
+        ax2 = ax.twinx()
+        fp = f > 0
+        ax2.semilogy(step[fp], f[fp], "-", color="C1", label="max |force|")
+        ax2.set_ylabel("max-norm force / gradient", color="C1")
+    ax.set_title(title or "energy convergence (E_final = %.10g)" % ef)
+    return fig
+
+
+def tft_fields(params, r=None, title=None, figsize=(10.0, 7.0)):
+    """Overview of the TFT state and predictions: stresses sigma_rr and
+    sigma_tt (with the exact Lamé state for comparison), wasted length
+    Phi^2, favoured wrinkle number m_bar, and ell_par/lambda of Eq. 17."""
+    from . import scales, tft
+    p = as_params(params)
+    rmax = p.r_out if np.isfinite(p.r_out) else 2.0 * max(p.tau, 2.0)
+    if r is None:
+        r = np.linspace(1.0, rmax, 600)
+    r = np.asarray(r, dtype=float)
+    f = tft.fields(p, r)
+    L = _tft_L(p)
+    fig, axs = new_figure(figsize, 2, 2)
+    a = axs[0, 0]
+    a.plot(r, f.sigma_rr, label=r"$\sigma_{rr}$ TFT")
+    a.plot(r, f.sigma_tt, label=r"$\sigma_{\theta\theta}$ TFT")
+    if np.isfinite(p.r_out):
+        lm = tft.lame(p, r)
+        a.plot(r, lm.sigma_tt, ":", color="C1",
+               label=r"$\sigma_{\theta\theta}$ Lamé (unwrinkled)")
+    a.axhline(0, color="k", lw=0.5)
+    a.set_xlabel("r / R_in")
+    a.set_ylabel(r"stress / $\gamma_{in}$")
+    a.legend(fontsize="small")
+    a = axs[0, 1]
+    a.plot(r, f.phi2, color="C2")
+    a.set_xlabel("r / R_in")
+    a.set_ylabel(r"wasted length $\Phi^2$ (Eq. 5)")
+    a = axs[1, 0]
+    a.plot(r, scales.m_bar(p, r), color="C3")
+    a.set_xlabel("r / R_in")
+    a.set_ylabel(r"$\bar m(r)$")
+    a = axs[1, 1]
+    if L is not None:
+        rr = np.linspace(1.0, L, 400)[:-1]
+        a.plot(rr, scales.ell_par_over_lambda(p, rr), color="C4")
+    a.set_xlabel("r / R_in")
+    a.set_ylabel(r"$\ell_\parallel/\lambda$ (Eq. 17)")
+    for a in axs.flat:
+        if L is not None:
+            a.axvline(L, color="k", ls="--", lw=0.7)
+    fig.suptitle(title or (r"TFT: $\tau$ = %g, Bo = %g, $\sqrt{Bo\,\epsilon}$"
+                           r" = %.3g, $R_{out}$ = %g, L = %s"
+                           % (p.tau, p.bo, p.sqrt_bo_eps, p.r_out,
+                              "%.4f" % L if L else "none")))
+    return fig

@@ -1,0 +1,175 @@
+"""Tension-field-theory fields of the Lamé set-up and the axisymmetric Lamé
+state (physics.md Sec. 2; paper Eqs. 4-6, SI Eqs. S1-S5, S8, SI 7C;
+include/wrinkle/tft.h).
+
+    >>> p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+    >>> f = wrinkle.tft.fields(p, np.linspace(1, 12, 200))
+    >>> f.sigma_rr, f.phi2, f.zone          # numpy arrays
+    >>> wrinkle.tft.extent(p)              # L = 3.2153903...
+    >>> wrinkle.tft.energies(p).u_dom
+"""
+import ctypes
+import math
+from collections import namedtuple
+
+import numpy as np
+
+from . import _lib
+from ._arrays import radii, shaped
+from .params import as_params
+
+ZONE_FLAT = 0
+ZONE_WRINKLED = 1
+
+TFTPoint = namedtuple("TFTPoint", "zone sigma_rr sigma_tt u_r phi2 dphi2_dr")
+TFTFields = namedtuple("TFTFields",
+                       "r zone sigma_rr sigma_tt u_r phi2 dphi2_dr")
+TFTFields.__doc__ = """TFT fields at radii r (arrays of r's shape; zone is
+int32, 1 = wrinkled, 0 = flat)."""
+LamePoint = namedtuple("LamePoint", "sigma_rr sigma_tt u_r")
+LameFields = namedtuple("LameFields", "r sigma_rr sigma_tt u_r")
+TFTEnergies = namedtuple("TFTEnergies",
+                         "u_lame u_dom u_lame_exact u_dom_exact u_dom_eq6")
+TFTEnergies.__doc__ = """Energies in units gamma_in R_in^2 (wr_tft_energies):
+closed forms u_lame, u_dom; exact finite-annulus values by quadrature;
+u_dom_eq6 the R_out-independent part (Eq. 6)."""
+
+
+def _d(fn, *args):
+    v = ctypes.c_double()
+    fn(*args, ctypes.byref(v))
+    return v.value
+
+
+def extent(params):
+    """Extent L of the wrinkled zone (wr_tft_extent); ValueError if none."""
+    p = as_params(params)
+    return _d(_lib.wr_tft_extent, p._ref)
+
+
+def tau_from_extent(L, r_out=math.inf):
+    """tau from a measured wrinkle extent L (wr_tft_tau_from_extent)."""
+    return _d(_lib.wr_tft_tau_from_extent, float(L), float(r_out))
+
+
+def tau_onset(r_out=math.inf):
+    """tau at which the wrinkled zone appears (L = 1) (wr_tft_tau_onset)."""
+    return _d(_lib.wr_tft_tau_onset, float(r_out))
+
+
+def threshold(params):
+    """Wrinkling threshold tau_w = 2 + 4 sqrt(Bo eps) (S8)."""
+    p = as_params(params)
+    return _d(_lib.wr_tft_threshold, p._ref)
+
+
+def point(params, r):
+    """TFT state at one radius (wr_tft_eval)."""
+    p = as_params(params)
+    out = _lib.CTftPoint()
+    _lib.wr_tft_eval(p._ref, float(r), ctypes.byref(out))
+    return TFTPoint(out.zone, out.sigma_rr, out.sigma_tt, out.u_r, out.phi2,
+                    out.dphi2_dr)
+
+
+def fields(params, r):
+    """TFT fields at radii r (any shape), one C call (wr_tft_eval_array)."""
+    p = as_params(params)
+    flat, shape, scalar = radii(r)
+    n = flat.size
+    zone = np.empty(n, dtype=np.int32)
+    outs = [np.empty(n) for _ in range(5)]
+    _lib.wr_tft_eval_array(p._ref, n, flat, zone, *outs)
+    return TFTFields(shaped(flat.copy(), shape, scalar),
+                     shaped(zone, shape, scalar),
+                     *(shaped(o, shape, scalar) for o in outs))
+
+
+def lame_point(params, r):
+    """Exact axisymmetric Lamé state of the finite annulus at r."""
+    p = as_params(params)
+    out = _lib.CLamePoint()
+    _lib.wr_lame_eval(p._ref, float(r), ctypes.byref(out))
+    return LamePoint(out.sigma_rr, out.sigma_tt, out.u_r)
+
+
+def lame(params, r):
+    """Exact axisymmetric Lamé state at radii r (wr_lame_eval_array)."""
+    p = as_params(params)
+    flat, shape, scalar = radii(r)
+    n = flat.size
+    outs = [np.empty(n) for _ in range(3)]
+    _lib.wr_lame_eval_array(p._ref, n, flat, *outs)
+    return LameFields(shaped(flat.copy(), shape, scalar),
+                      *(shaped(o, shape, scalar) for o in outs))
+
+
+def energies(params):
+    """Closed-form and exact energies (wr_tft_energies_eval); finite R_out."""
+    p = as_params(params)
+    e = _lib.CTftEnergies()
+    _lib.wr_tft_energies_eval(p._ref, ctypes.byref(e))
+    return TFTEnergies(e.u_lame, e.u_dom, e.u_lame_exact, e.u_dom_exact,
+                       e.u_dom_eq6)
+
+
+def energy_eq6(params):
+    """Eq. 6: -pi (1/Y)(ln(tau/2) + nu - 1/2), any R_out (tau >= 2)."""
+    p = as_params(params)
+    return _d(_lib.wr_tft_energy_eq6, p._ref)
+
+
+def default_radii(params):
+    """The radii `wrinkle tft` reports when --r is not given: six equally
+    spaced in [1, L), then 1.25 L, 1.5 L, 2 L inside the sheet."""
+    p = as_params(params)
+    try:
+        L = extent(p)
+    except ValueError:
+        return np.array([f for f in (1.0, 1.5, 2.0, 3.0) if f <= p.r_out])
+    r = [1.0 + k * (L - 1.0) / 6.0 for k in range(6)]
+    r += [f * L for f in (1.25, 1.5, 2.0) if f * L <= p.r_out]
+    return np.array(r)
+
+
+def report(params, r=None):
+    """Everything `wrinkle tft --json` prints, as a dict with the same keys
+    (numbers as floats; NaN where undefined; ``points`` a list of dicts)."""
+    from . import scales
+    p = as_params(params)
+    try:
+        L = extent(p)
+        wrinkled = True
+    except ValueError:
+        L, wrinkled = math.nan, False
+    try:
+        en = energies(p)
+    except ValueError:
+        en = TFTEnergies(*([math.nan] * 5))
+    eq6 = energy_eq6(p) if p.tau >= 2 else math.nan
+    out = {"tau": p.tau, "Bo": p.bo, "eps": p.eps, "stretch": p.stretch,
+           "r_out": p.r_out, "nu": p.nu, "L": L,
+           "tau_threshold": threshold(p), "lambda_bar": scales.lambda_bar(p),
+           "U_dom": en.u_dom, "U_lame": en.u_lame,
+           "U_dom_exact": en.u_dom_exact, "U_lame_exact": en.u_lame_exact,
+           "U_dom_eq6": eq6}
+    rr = default_radii(p) if r is None else np.atleast_1d(
+        np.asarray(r, dtype=float))
+    f = fields(p, rr)
+    mb = scales.m_bar(p, rr)
+    boa = scales.bond_local(p, rr)
+    pts = []
+    for i, x in enumerate(rr):
+        d = {"r": float(x), "zone": "wrinkled" if f.zone[i] else "flat",
+             "sigma_rr": f.sigma_rr[i], "sigma_tt": f.sigma_tt[i],
+             "u_r": f.u_r[i], "Phi2": f.phi2[i], "m_bar": mb[i],
+             "Bo_a": boa[i]}
+        if wrinkled and x < L:
+            d["ell_bc"] = scales.ell_bc(p, x)
+            d["ell_bend"] = scales.ell_bend(p, x)
+            d["ell_par"] = scales.ell_par(p, x)
+            d["ell_par_over_lambda"] = scales.ell_par_over_lambda(p, x)
+        pts.append({k: (float(v) if not isinstance(v, str) else v)
+                    for k, v in d.items()})
+    out["points"] = pts
+    return out
