@@ -12,6 +12,10 @@
 
 #include "wrinkle.h"
 
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
 /* |a - b| <= atol + rtol |b|, else fail with both values printed. */
 #define assert_close(a, b, rtol, atol) \
     wr_test_assert_close((a), (b), (rtol), (atol), #a, __FILE__, __LINE__)
