@@ -131,7 +131,7 @@ check-c: $(TEST_BIN) $(TOOL)
 check-symbols: lib/libwrinkle.so
 	@scripts/check_symbols.sh lib/libwrinkle.so
 
-check-cli: $(TOOL)
+check-cli: $(TOOL) | deps-python
 	@scripts/test_cli.sh $(TOOL)
 
 check-install: all
@@ -164,11 +164,12 @@ install: all
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libwrinkle.so
 	install -m 644 include/wrinkle.h $(DESTDIR)$(INCLUDEDIR)/
 	install -m 644 include/wrinkle/*.h $(DESTDIR)$(INCLUDEDIR)/wrinkle/
-	install -m 644 $(PCFILE) $(DESTDIR)$(PKGCONFIGDIR)/
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
+	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
+	    pkgconfig/libwrinkle.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/libwrinkle.pc
 	install -m 755 $(TOOL) $(DESTDIR)$(BINDIR)/
-	@if [ -d python/wrinkle ]; then \
-	    install -d $(DESTDIR)$(PYTHONDIR)/wrinkle && \
-	    install -m 644 python/wrinkle/*.py $(DESTDIR)$(PYTHONDIR)/wrinkle/; fi
+	@cd python && find wrinkle -name '*.py' | while read -r f; do \
+	    install -D -m 644 "$$f" "$(DESTDIR)$(PYTHONDIR)/$$f" || exit 1; done
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwrinkle.a $(DESTDIR)$(LIBDIR)/$(notdir $(SHARED)) \

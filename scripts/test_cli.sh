@@ -1,2 +1,95 @@
 #!/bin/sh
-echo "test_cli: nothing yet"
+# Tests of the `wrinkle` command-line tool: exit codes, one-line errors,
+# JSON that parses and carries the right numbers.
+set -u
+tool=${1:-bin/wrinkle}
+py=/usr/bin/python3
+fails=0
+tmp=$(mktemp -d /tmp/wrinkle-cli.XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+
+# expect CODE ARGS...: run the tool, check the exit status; on failure an
+# error must be exactly one line on stderr.
+expect() {
+    want=$1; shift
+    "$tool" "$@" >"$tmp/out" 2>"$tmp/err"
+    got=$?
+    if [ "$got" -ne "$want" ]; then
+        echo "FAIL: wrinkle $* -> exit $got, expected $want"; cat "$tmp/err"
+        fails=$((fails + 1)); return
+    fi
+    if [ "$want" -ne 0 ]; then
+        n=$(wc -l <"$tmp/err")
+        if [ "$n" -ne 1 ] || ! grep -q '^wrinkle: ' "$tmp/err"; then
+            echo "FAIL: wrinkle $* -> stderr is not one 'wrinkle: ' line:"; cat "$tmp/err"
+            fails=$((fails + 1))
+        fi
+        if [ -s "$tmp/out" ]; then
+            echo "FAIL: wrinkle $* -> wrote to stdout on error"; fails=$((fails + 1))
+        fi
+    fi
+}
+
+# pycheck 'python expression over j (the parsed JSON)'
+pycheck() {
+    if ! "$py" -c "import json,math,sys; j=json.load(open('$tmp/out')); sys.exit(0 if ($1) else 1)"; then
+        echo "FAIL: JSON check: $1"; head -c 400 "$tmp/out"; echo
+        fails=$((fails + 1))
+    fi
+}
+
+expect 0 --version
+grep -q "^wrinkle [0-9]*\.[0-9]*\.[0-9]*$" "$tmp/out" || { echo "FAIL: --version"; fails=$((fails + 1)); }
+expect 0 --help
+expect 2
+expect 2 frobnicate
+expect 0 tft --help
+grep -q -- "--wrinkle-length" "$tmp/out" || { echo "FAIL: tft --help"; fails=$((fails + 1)); }
+
+# JSON of the paper's defect-rich case with R_out = 12.
+expect 0 tft --tau 6 --bond 27 --eps 3.7037037037037037e-06 --rout 12 --json --r 1,2.4,3.3,12
+pycheck "abs(j['L'] - 2*(12 - math.sqrt(108))) < 1e-12"
+pycheck "abs(j['tau_threshold'] - (2 + 4*math.sqrt(27*3.7037037037037037e-06))) < 1e-12"
+pycheck "abs(j['lambda_bar'] - 2*math.pi*(3.7037037037037037e-06/27)**0.25) < 1e-14"
+pycheck "j['U_dom'] < j['U_lame'] and j['U_dom_exact'] < j['U_lame_exact']"
+pycheck "[p['zone'] for p in j['points']] == ['wrinkled', 'wrinkled', 'flat', 'flat']"
+pycheck "abs(j['points'][1]['Bo_a'] - 27*2.4**3) < 1e-9"
+pycheck "abs(j['points'][1]['ell_par_over_lambda'] - 2*math.sqrt(27*2.4**3)/(3 + 1/math.log(j['L']/2.4))) < 1e-11"
+pycheck "'ell_par' not in j['points'][2] and 'sigma_rr' in j['points'][2]"
+pycheck "abs(j['points'][3]['sigma_rr'] - 1/6) < 1e-13"
+# Unbounded sheet: closed-form energies are null, Eq. 6 given.
+expect 0 tft --tau 6 --bond 27 --eps 1e-5 --json
+pycheck "j['L'] == 3 and j['U_dom'] is None and j['U_dom_eq6'] is not None and j['r_out'] is None"
+# tau inferred from the wrinkle length.
+expect 0 tft --wrinkle-length 3.2153903091734723 --rout 12 --bond 27 --eps 1e-5 --json
+pycheck "abs(j['tau'] - 6) < 1e-12"
+# Dimensional input (SI): t = 100 nm, E = 3.4 GPa, nu = 0.34, gamma_out = 70 mN/m.
+expect 0 tft --thickness 100e-9 --young 3.4e9 --poisson 0.34 --gamma-out 0.07 \
+    --rho-g 9810 --rin 2e-3 --rout-m 20e-3 --tau 5 --json
+pycheck "abs(j['eps'] - 2.2883418405806461e-07) < 1e-19 and abs(j['Bo'] - 0.11211428571428572) < 1e-15 and j['r_out'] == 10"
+expect 0 tft --thickness 100e-9 --young 3.4e9 --poisson 0.34 --gamma-out 0.07 \
+    --rho-g 9810 --rin 2e-3 --rout-m 20e-3 --wrinkle-length 3 --json
+pycheck "abs(j['tau'] - 2*3*100/(9 + 100)) < 1e-12 and abs(j['L'] - 3) < 1e-12"
+# Human-readable table.
+expect 0 tft --tau 4 --bond 1 --eps 1e-4 --rout 8
+grep -q "wrinkled zone" "$tmp/out" || { echo "FAIL: table"; fails=$((fails + 1)); }
+
+# Bad usage (exit 2) and failures (exit 1).
+expect 2 tft --tau abc --bond 27 --eps 1e-5
+expect 2 tft --tau 6 --bond 27
+expect 2 tft --tau 6 --bond 27 --eps 1e-5 --frob 3
+expect 2 tft --tau 6 --bond 27 --eps
+expect 2 tft --tau nan --bond 27 --eps 1e-5
+expect 2 tft --tau 6 --bond -1 --eps 1e-5
+expect 2 tft --tau 6 --bond 27 --eps 1e-5 --r 1,,2
+expect 2 tft --tau 6 --bond 27 --eps 1e-5 --poisson 0.7
+expect 2 tft --tau 6 --bond 27 --eps 1e-5 --tau 1e999
+expect 1 tft --tau 13 --bond 27 --eps 1e-5 --rout 12
+expect 1 tft --tau 6 --bond 27 --eps 1e-5 --rout 12 --r 0.5
+expect 1 tft --wrinkle-length 0.5 --bond 27 --eps 1e-5
+expect 2 tft --tau 6 --wrinkle-length 3 --bond 27 --eps 1e-5
+
+if [ "$fails" -ne 0 ]; then
+    echo "test_cli: $fails failure(s)"; exit 1
+fi
+echo "test_cli: all CLI checks passed"

@@ -1,2 +1,27 @@
 #!/bin/sh
-echo "test_install: nothing yet"
+# make install into a temporary prefix, then build and run an external
+# program with `pkg-config --cflags --libs libwrinkle`; then uninstall.
+set -eu
+top=$(cd "$(dirname "$0")/.." && pwd)
+prefix=$(mktemp -d /tmp/wrinkle-install.XXXXXX)
+trap 'rm -rf "$prefix"' EXIT
+make -s -C "$top" install PREFIX="$prefix" >/dev/null
+export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
+flags=$(pkg-config --cflags --libs libwrinkle)
+cc -std=c11 -Wall -Wextra -Werror -o "$prefix/example" "$top/tests/external/example.c" \
+    $flags -lm -Wl,-rpath,"$prefix/lib"
+"$prefix/example"
+# static link through pkg-config --static
+sflags=$(pkg-config --static --cflags --libs libwrinkle)
+cc -std=c11 -o "$prefix/example_static" "$top/tests/external/example.c" \
+    -Wl,-Bstatic -L"$prefix/lib" -lwrinkle -Wl,-Bdynamic $sflags -lm -fopenmp
+"$prefix/example_static" >/dev/null
+[ -x "$prefix/bin/wrinkle" ] && "$prefix/bin/wrinkle" --version >/dev/null
+if [ -f "$prefix/lib/python3/dist-packages/wrinkle/__init__.py" ] && [ -x /usr/bin/python3 ]; then
+    PYTHONPATH="$prefix/lib/python3/dist-packages" WRINKLE_LIBRARY="$prefix/lib/libwrinkle.so" \
+        /usr/bin/python3 -c "import wrinkle; print('python package', wrinkle.__version__)"
+fi
+make -s -C "$top" uninstall PREFIX="$prefix" >/dev/null
+left=$(find "$prefix" -type f ! -name 'example*' | wc -l)
+[ "$left" -eq 0 ] || { echo "test_install: uninstall left $left files" >&2; exit 1; }
+echo "test_install: install, pkg-config build (shared and static), uninstall: ok"
