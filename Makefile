@@ -168,8 +168,9 @@ install: all
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
 	    pkgconfig/libwrinkle.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/libwrinkle.pc
 	install -m 755 $(TOOL) $(DESTDIR)$(BINDIR)/
-	@cd python && find wrinkle -name '*.py' | while read -r f; do \
-	    install -D -m 644 "$$f" "$(DESTDIR)$(PYTHONDIR)/$$f" || exit 1; done
+	@if [ -d python/wrinkle ]; then cd python && find wrinkle -name '*.py' | \
+	    while read -r f; do install -D -m 644 "$$f" "$(DESTDIR)$(PYTHONDIR)/$$f" \
+	    || exit 1; done; fi
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwrinkle.a $(DESTDIR)$(LIBDIR)/$(notdir $(SHARED)) \
