@@ -6,19 +6,20 @@
 # Usage: scripts/demo.sh [TOOL]   (run from the repository root by make)
 set -eu
 cd "$(dirname "$0")/.."
-TOOL=${1:-bin/wrinkle}
+tool=${1:-bin/wrinkle}
 OUT=${WRINKLE_DEMO_OUT:-out/demo}
 PY=${PYTHON:-/usr/bin/python3}
 scripts/deps.sh core python
 mkdir -p "$OUT"
 
-TAU=6 BO=27 EPS=3.7037037037037037e-06 ROUT=12   # eps = 1e-4/27
-echo "== wrinkle tft --tau $TAU --bond $BO --eps $EPS --rout $ROUT"
-"$TOOL" tft --tau $TAU --bond $BO --eps $EPS --rout $ROUT | tee "$OUT/tft.txt"
-"$TOOL" tft --tau $TAU --bond $BO --eps $EPS --rout $ROUT --json \
-    > "$OUT/tft.json"
+CASE="--tau 6 --bond 27 --eps 3.7037037037037037e-06 --rout 12"  # eps = 1e-4/27
+echo "libwrinkle demo: TFT state of tau = 6, Bo = 27, sqrt(Bo eps) = 0.01, R_out = 12"
+# shellcheck disable=SC2086
+"$tool" tft $CASE --r 1,1.5,2,2.4,3,4,8,12 | tee "$OUT/tft.txt"
+# shellcheck disable=SC2086
+"$tool" tft $CASE --json > "$OUT/tft.json"
 echo
+# shellcheck disable=SC2086
 PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}" \
 WRINKLE_LIBRARY="${WRINKLE_LIBRARY:-$PWD/lib/libwrinkle.so}" \
-MPLBACKEND=Agg "$PY" examples/demo.py --out "$OUT" \
-    --tau $TAU --bond $BO --eps $EPS --rout $ROUT
+MPLBACKEND=Agg "$PY" examples/demo.py --out "$OUT" $CASE
