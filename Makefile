@@ -32,6 +32,16 @@ SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 OPT := -O1
 endif
 
+# Objects of a sanitizer build and of a plain build must not mix: the build
+# records its flavour, and a different flavour wipes build/, lib/ and bin/
+# before anything is compiled (`make fuzz` builds into build/fuzz only).
+FLAVOUR := $(if $(filter 1,$(SANITIZE)),sanitize,plain)
+ifeq ($(filter clean fuzz fuzz-build,$(MAKECMDGOALS)),)
+ifneq ($(shell cat build/.flavour 2>/dev/null),$(FLAVOUR))
+$(shell rm -rf build lib bin; mkdir -p build; echo $(FLAVOUR) > build/.flavour)
+endif
+endif
+
 # Dependency flags are computed when a recipe runs, after `deps` has installed
 # what is missing (recursive variables are expanded late).
 DEP_CFLAGS = $(shell pkg-config --cflags gsl fftw3 nlopt zlib)
@@ -137,9 +147,13 @@ check-cli: $(TOOL)
 check-install: all
 	@scripts/test_install.sh
 
+# Under SANITIZE=1 the interpreter is not instrumented: the ASan runtime is
+# preloaded and leak detection (which would report the interpreter's own
+# allocations) is off.
+PY_SANENV = $(if $(filter 1,$(SANITIZE)),LD_PRELOAD=$(shell $(CC) -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0)
 check-python: all | deps-python
 	@if [ -d python/tests ]; then \
-	    PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \
+	    $(PY_SANENV) PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \
 	    $(PYTHON) -m pytest -q python/tests; fi
 
 valgrind: $(TEST_BIN)
