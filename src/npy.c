@@ -4,6 +4,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "fileio.h"
 
@@ -35,6 +36,8 @@ wr_status wr_npy_write(const char *path, wr_dtype dtype, int ndim,
                            shape[0], shape[1]);
         count *= shape[1];
     }
+    if (count > SIZE_MAX / 16)
+        return wr_fail(WR_EINVAL, "%s: shape %zu overflows", f, shape[0]);
     if (count > 0)
         WR_TRY(wr_check_ptr(data, f, "data"));
     char hdr[256];
@@ -145,8 +148,16 @@ static wr_status open_npy(const char *path, FILE **fpo, wr_dtype *dtype,
     FILE *fp = fopen(path, "rb");
     if (!fp)
         return wr_fail(WR_EIO, "cannot open '%s': %s", path, strerror(errno));
-    if (fread(pre, 1, 8, fp) != 8 || memcmp(pre, "\x93NUMPY", 6) != 0) {
+    struct stat st;
+    if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
         fclose(fp);
+        return wr_fail(WR_EIO, "cannot read '%s': is a directory", path);
+    }
+    if (fread(pre, 1, 8, fp) != 8 || memcmp(pre, "\x93NUMPY", 6) != 0) {
+        int err = ferror(fp);
+        fclose(fp);
+        if (err)
+            return wr_fail(WR_EIO, "cannot read '%s'", path);
         return wr_fail(WR_EFORMAT, "'%s' is not a .npy file (bad magic)", path);
     }
     size_t hlen;
@@ -220,6 +231,8 @@ wr_status wr_npy_read(const char *path, wr_dtype dtype, int *ndim,
     int nd;
     size_t sh[2];
     WR_TRY(wr_check_ptr(path, f, "path"));
+    if (dtype != WR_DTYPE_FLOAT64 && dtype != WR_DTYPE_COMPLEX128)
+        return wr_fail(WR_EINVAL, "%s: unknown dtype %d", f, (int)dtype);
     WR_TRY(open_npy(path, &fp, &t, &nd, sh));
     if (t != dtype) {
         fclose(fp);
