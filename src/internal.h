@@ -23,6 +23,12 @@ wr_status wr_check_ptr(const void *ptr, const char *func, const char *name);
 wr_status wr_check_finite(double x, const char *func, const char *name);
 wr_status wr_check_positive(double x, const char *func, const char *name);
 
+/* Result check: WR_OK if all n values are finite, else record a message
+ * naming the function and result and return WR_ENUMERIC (valid inputs whose
+ * result leaves the floating-point range must not return a silent Inf/NaN). */
+wr_status wr_check_result(const double *v, size_t n, const char *func,
+                          const char *name);
+
 /* Return from the enclosing function if a check fails. */
 #define WR_TRY(expr)                 \
     do {                             \

@@ -6,7 +6,9 @@ wr_status wr_lambda_bar(const wr_params *p, double *lambda)
 {
     WR_TRY(wr_check_ptr(lambda, "wr_lambda_bar", "lambda"));
     WR_TRY(wr_params_validate(p));
-    *lambda = 2.0 * M_PI * pow(p->eps / p->bo, 0.25);
+    double l = 2.0 * M_PI * pow(p->eps / p->bo, 0.25);
+    WR_TRY(wr_check_result(&l, 1, "wr_lambda_bar", "lambda_bar"));
+    *lambda = l;
     return WR_OK;
 }
 
@@ -24,7 +26,9 @@ wr_status wr_m_bar(const wr_params *p, double r, double *m)
     WR_TRY(wr_check_ptr(m, "wr_m_bar", "m"));
     WR_TRY(wr_params_validate(p));
     WR_TRY(check_r(p, r, "wr_m_bar"));
-    *m = r * pow(p->bo / p->eps, 0.25);
+    double v = r * pow(p->bo / p->eps, 0.25);
+    WR_TRY(wr_check_result(&v, 1, "wr_m_bar", "m_bar"));
+    *m = v;
     return WR_OK;
 }
 
@@ -37,7 +41,9 @@ wr_status wr_residual_hoop(const wr_params *p, double r, double m,
     WR_TRY(check_r(p, r, f));
     WR_TRY(wr_check_positive(m, f, "wrinkle number m"));
     double k = m / r;
-    *sigma_tt = -(p->eps * k * k + p->bo / (k * k));
+    double s = -(p->eps * k * k + p->bo / (k * k));
+    WR_TRY(wr_check_result(&s, 1, f, "sigma_tt"));
+    *sigma_tt = s;
     return WR_OK;
 }
 
@@ -46,7 +52,9 @@ wr_status wr_bond_local(const wr_params *p, double r_a, double *bo_a)
     wr_tft_point t;
     WR_TRY(wr_check_ptr(bo_a, "wr_bond_local", "bo_a"));
     WR_TRY(wr_tft_eval(p, r_a, &t));
-    *bo_a = p->bo * r_a * r_a / t.sigma_rr;
+    double b = p->bo * r_a * r_a / t.sigma_rr;
+    WR_TRY(wr_check_result(&b, 1, "wr_bond_local", "Bo_a"));
+    *bo_a = b;
     return WR_OK;
 }
 
@@ -55,7 +63,9 @@ wr_status wr_ell_bc(const wr_params *p, double r_a, double *ell)
     wr_tft_point t;
     WR_TRY(wr_check_ptr(ell, "wr_ell_bc", "ell"));
     WR_TRY(wr_tft_eval(p, r_a, &t));
-    *ell = sqrt(p->eps / t.sigma_rr);
+    double e = sqrt(p->eps / t.sigma_rr);
+    WR_TRY(wr_check_result(&e, 1, "wr_ell_bc", "ell_BC"));
+    *ell = e;
     return WR_OK;
 }
 
@@ -71,7 +81,9 @@ static wr_status dlogphi(const wr_params *p, double r, const char *f,
     if (!(r < L))
         return wr_fail(WR_EDOMAIN, "%s: r = %g is not inside the wrinkled "
                        "zone [1, L = %g)", f, r, L);
-    *out = -(1.0 + 1.0 / log(L / r)) / (2.0 * r);
+    double g = -(1.0 + 1.0 / log(L / r)) / (2.0 * r);
+    WR_TRY(wr_check_result(&g, 1, f, "Phi'/Phi"));
+    *out = g;
     return WR_OK;
 }
 
@@ -86,7 +98,9 @@ wr_status wr_ell_bend(const wr_params *p, double r_a, double *ell)
     double g;
     WR_TRY(wr_check_ptr(ell, "wr_ell_bend", "ell"));
     WR_TRY(dlogphi(p, r_a, "wr_ell_bend", &g));
-    *ell = 1.0 / (1.0 / r_a + fabs(g));
+    double e = 1.0 / (1.0 / r_a + fabs(g));
+    WR_TRY(wr_check_result(&e, 1, "wr_ell_bend", "ell_bend"));
+    *ell = e;
     return WR_OK;
 }
 
@@ -97,7 +111,9 @@ wr_status wr_ell_par(const wr_params *p, double r_a, double *ell_par)
     WR_TRY(wr_ell_bend(p, r_a, &bend));
     WR_TRY(wr_ell_bc(p, r_a, &bc));
     WR_TRY(wr_lambda_bar(p, &lb));
-    *ell_par = 4.0 * M_PI * M_PI * bc * bend / lb;
+    double e = 4.0 * M_PI * M_PI * bc * bend / lb;
+    WR_TRY(wr_check_result(&e, 1, "wr_ell_par", "ell_par"));
+    *ell_par = e;
     return WR_OK;
 }
 
@@ -107,7 +123,9 @@ wr_status wr_ell_par_over_lambda(const wr_params *p, double r_a, double *ratio)
     WR_TRY(wr_check_ptr(ratio, "wr_ell_par_over_lambda", "ratio"));
     WR_TRY(wr_ell_par(p, r_a, &e));
     WR_TRY(wr_lambda_bar(p, &lb));
-    *ratio = e / lb;
+    double q = e / lb;
+    WR_TRY(wr_check_result(&q, 1, "wr_ell_par_over_lambda", "ell_par/lambda"));
+    *ratio = q;
     return WR_OK;
 }
 
@@ -130,7 +148,9 @@ wr_status wr_ell_par_covariant(double B, double K, double sigma,
         return wr_fail(WR_EDOMAIN, "%s: curvature + |dlogphi| = 0: ell_bend "
                        "is infinite", f);
     double lb = 2.0 * M_PI * pow(B / K, 0.25);
-    *ell_par = 4.0 * M_PI * M_PI * sqrt(B / sigma) / inv_bend / lb;
+    double e = 4.0 * M_PI * M_PI * sqrt(B / sigma) / inv_bend / lb;
+    WR_TRY(wr_check_result(&e, 1, f, "ell_par"));
+    *ell_par = e;
     return WR_OK;
 }
 
@@ -146,12 +166,17 @@ wr_status wr_pure_state_params(const wr_params *p, double r_a, double m_a,
     double srr = 1.0 / r_a;
     double stt = 2.0 * sqrt(p->eps * p->bo);
     double phi = sqrt(log(L / r_a) / (p->stretch * r_a));
-    out->sigma_rr = srr;
-    out->sigma_tt_abs = stt;
-    out->c = sqrt(8.0) * (r_a / m_a) * phi;
-    out->d = 0.5 * (1.0 / r_a + fabs(g)) * sqrt(srr / stt);
-    out->kappa = sqrt(4.0 * stt / srr) * out->d;
-    out->half_period = M_PI / out->d;
+    wr_pure_state s;
+    s.sigma_rr = srr;
+    s.sigma_tt_abs = stt;
+    s.c = sqrt(8.0) * (r_a / m_a) * phi;
+    s.d = 0.5 * (1.0 / r_a + fabs(g)) * sqrt(srr / stt);
+    s.kappa = sqrt(4.0 * stt / srr) * s.d;
+    s.half_period = M_PI / s.d;
+    double v[6] = {s.c, s.d, s.kappa, s.half_period, s.sigma_rr,
+                   s.sigma_tt_abs};
+    WR_TRY(wr_check_result(v, 6, f, "pure-state coefficient"));
+    *out = s;
     return WR_OK;
 }
 
@@ -168,7 +193,9 @@ wr_status wr_pure_state_value(const wr_pure_state *s, double r_a, int sign,
         return wr_fail(WR_EINVAL, "%s: sign = %d must be +1 or -1", f, sign);
     if (!isfinite(s->c) || !isfinite(s->d) || !isfinite(s->kappa))
         return wr_fail(WR_EINVAL, "%s: state has non-finite coefficients", f);
-    *psi = s->c * exp(sign * s->kappa * (r - r_a)) * cos(s->d * r_a * theta);
+    double v = s->c * exp(sign * s->kappa * (r - r_a)) * cos(s->d * r_a * theta);
+    WR_TRY(wr_check_result(&v, 1, f, "psi"));
+    *psi = v;
     return WR_OK;
 }
 
@@ -178,8 +205,11 @@ wr_status wr_k_eff(const wr_params *p, double r, double *k_eff,
     double g;
     WR_TRY(dlogphi(p, r, "wr_k_eff", &g));
     double k = p->bo + (1.0 / r) * g * g;
+    double l = 2.0 * M_PI * pow(p->eps / k, 0.25);
+    WR_TRY(wr_check_result(&k, 1, "wr_k_eff", "K_eff"));
+    WR_TRY(wr_check_result(&l, 1, "wr_k_eff", "lambda_eff"));
     if (k_eff) *k_eff = k;
-    if (lambda_eff) *lambda_eff = 2.0 * M_PI * pow(p->eps / k, 0.25);
+    if (lambda_eff) *lambda_eff = l;
     return WR_OK;
 }
 
@@ -193,7 +223,9 @@ wr_status wr_bo_critical(double tau, double prefactor, double exponent,
     WR_TRY(wr_check_finite(exponent, f, "exponent"));
     if (!(tau > 2.0))
         return wr_fail(WR_EDOMAIN, "%s: tau = %g must exceed 2", f, tau);
-    *bo_c = prefactor * pow(tau - 2.0, exponent);
+    double b = prefactor * pow(tau - 2.0, exponent);
+    WR_TRY(wr_check_result(&b, 1, f, "Bo_c"));
+    *bo_c = b;
     return WR_OK;
 }
 

@@ -64,3 +64,14 @@ wr_status wr_check_positive(double x, const char *func, const char *name)
         return wr_fail(WR_EINVAL, "%s: %s = %g must be > 0", func, name, x);
     return WR_OK;
 }
+
+wr_status wr_check_result(const double *v, size_t n, const char *func,
+                          const char *name)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return wr_fail(WR_ENUMERIC, "%s: %s = %g is not finite: the "
+                           "inputs are outside the floating-point range of "
+                           "the formula", func, name, v[i]);
+    return WR_OK;
+}

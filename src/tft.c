@@ -8,7 +8,7 @@
 /* Onset of the wrinkled zone, L = 1. */
 static double tau_onset(double r_out)
 {
-    if (isinf(r_out))
+    if (isinf(r_out) || r_out > 1e154) /* R^-2 below DBL_EPSILON^2: exact */
         return 2.0;
     return 2.0 * r_out * r_out / (r_out * r_out + 1.0);
 }
@@ -23,6 +23,9 @@ static int extent(const wr_params *p, double *L)
     }
     if (isinf(R)) {
         *L = tau / 2.0;
+    } else if (R > 1e150) { /* same formula scaled by R: R^2 would overflow */
+        double q = tau / R;
+        *L = tau / (1.0 + sqrt((1.0 - q) * (1.0 + q)));
     } else {
         /* L = (R/tau)(R - sqrt(R^2 - tau^2)) = R tau / (R + sqrt(R^2-tau^2)),
          * the second form free of cancellation for R >> tau. */
@@ -66,8 +69,15 @@ wr_status wr_tft_tau_from_extent(double L, double r_out, double *tau)
     if (L > r_out)
         return wr_fail(WR_EDOMAIN, "%s: wrinkle extent L = %g exceeds "
                        "R_out/R_in = %g", f, L, r_out);
-    *tau = isinf(r_out) ? 2.0 * L : 2.0 * L * r_out * r_out /
-                                        (L * L + r_out * r_out);
+    double t;
+    if (isinf(r_out))
+        t = 2.0 * L;
+    else if (r_out > 1e150) /* scaled by R^2, which would overflow */
+        t = 2.0 * L / ((L / r_out) * (L / r_out) + 1.0);
+    else
+        t = 2.0 * L * r_out * r_out / (L * L + r_out * r_out);
+    WR_TRY(wr_check_result(&t, 1, f, "tau"));
+    *tau = t;
     return WR_OK;
 }
 
@@ -75,7 +85,21 @@ wr_status wr_tft_threshold(const wr_params *p, double *tau_w)
 {
     WR_TRY(wr_check_ptr(tau_w, "wr_tft_threshold", "tau_w"));
     WR_TRY(wr_params_validate(p));
-    *tau_w = 2.0 + 4.0 * sqrt(p->bo * p->eps);
+    double t = 2.0 + 4.0 * sqrt(p->bo * p->eps);
+    WR_TRY(wr_check_result(&t, 1, "wr_tft_threshold", "tau_w"));
+    *tau_w = t;
+    return WR_OK;
+}
+
+/* Every field finite (extreme parameters can overflow u_r or Phi^2). */
+static wr_status check_point(const wr_tft_point *o, const char *f, double r)
+{
+    double v[5] = {o->sigma_rr, o->sigma_tt, o->u_r, o->phi2, o->dphi2_dr};
+    for (int i = 0; i < 5; i++)
+        if (!isfinite(v[i]))
+            return wr_fail(WR_ENUMERIC, "%s: a TFT field at r = %g is not "
+                           "finite: the parameters are outside the "
+                           "floating-point range of the formulas", f, r);
     return WR_OK;
 }
 
@@ -145,7 +169,10 @@ wr_status wr_tft_eval(const wr_params *p, double r, wr_tft_point *out)
     WR_TRY(wr_params_validate(p));
     WR_TRY(check_radius(p, r, f));
     int w = extent(p, &L);
-    tft_point(p, L, w, r, out);
+    wr_tft_point o;
+    tft_point(p, L, w, r, &o);
+    WR_TRY(check_point(&o, f, r));
+    *out = o;
     return WR_OK;
 }
 
@@ -164,6 +191,11 @@ wr_status wr_tft_eval_array(const wr_params *p, size_t n, const double *r,
     for (size_t i = 0; i < n; i++) {
         wr_tft_point o;
         tft_point(p, L, w, r[i], &o);
+        WR_TRY(check_point(&o, f, r[i]));
+    }
+    for (size_t i = 0; i < n; i++) {
+        wr_tft_point o;
+        tft_point(p, L, w, r[i], &o);
         if (zone) zone[i] = (int)o.zone;
         if (sigma_rr) sigma_rr[i] = o.sigma_rr;
         if (sigma_tt) sigma_tt[i] = o.sigma_tt;
@@ -179,7 +211,11 @@ wr_status wr_lame_eval(const wr_params *p, double r, wr_lame_point *out)
     WR_TRY(wr_check_ptr(out, "wr_lame_eval", "out"));
     WR_TRY(wr_params_validate(p));
     WR_TRY(check_radius(p, r, "wr_lame_eval"));
-    lame_point(p, r, out);
+    wr_lame_point o;
+    lame_point(p, r, &o);
+    double v[3] = {o.sigma_rr, o.sigma_tt, o.u_r};
+    WR_TRY(wr_check_result(v, 3, "wr_lame_eval", "a Lame field"));
+    *out = o;
     return WR_OK;
 }
 
@@ -190,8 +226,13 @@ wr_status wr_lame_eval_array(const wr_params *p, size_t n, const double *r,
     WR_TRY(wr_params_validate(p));
     if (n > 0)
         WR_TRY(wr_check_ptr(r, f, "r"));
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < n; i++) {
+        wr_lame_point o;
         WR_TRY(check_radius(p, r[i], f));
+        lame_point(p, r[i], &o);
+        double v[3] = {o.sigma_rr, o.sigma_tt, o.u_r};
+        WR_TRY(wr_check_result(v, 3, f, "a Lame field"));
+    }
     for (size_t i = 0; i < n; i++) {
         wr_lame_point o;
         lame_point(p, r[i], &o);
@@ -276,19 +317,35 @@ wr_status wr_tft_energy_eq6(const wr_params *p, double *u)
     if (!(p->tau >= 2.0))
         return wr_fail(WR_EDOMAIN, "wr_tft_energy_eq6: tau = %g < 2: Eq. 6 "
                        "describes a wrinkled state", p->tau);
-    *u = -M_PI / p->stretch * (log(p->tau / 2.0) + p->nu - 0.5);
+    double v = -M_PI / p->stretch * (log(p->tau / 2.0) + p->nu - 0.5);
+    WR_TRY(wr_check_result(&v, 1, "wr_tft_energy_eq6", "U_dom (Eq. 6)"));
+    *u = v;
     return WR_OK;
 }
+
+static wr_status energies(const wr_params *p, wr_tft_energies *out);
 
 wr_status wr_tft_energies_eval(const wr_params *p, wr_tft_energies *out)
 {
     static const char *f = "wr_tft_energies_eval";
+    wr_tft_energies e;
     WR_TRY(wr_check_ptr(out, f, "out"));
     WR_TRY(wr_params_validate(p));
     if (isinf(p->r_out))
         return wr_fail(WR_EDOMAIN, "%s: energies relative to the stress-free "
                        "state diverge for R_out = inf; use wr_tft_energy_eq6",
                        f);
+    WR_TRY(energies(p, &e));
+    double v[5] = {e.u_lame, e.u_dom, e.u_lame_exact, e.u_dom_exact,
+                   e.u_dom_eq6};
+    WR_TRY(wr_check_result(v, 5, f, "an energy"));
+    *out = e;
+    return WR_OK;
+}
+
+/* The energies of valid p with finite R_out (formulas in tft.h). */
+static wr_status energies(const wr_params *p, wr_tft_energies *out)
+{
     double tau = p->tau, nu = p->nu, R = p->r_out, Y = p->stretch, L;
     double R2t2 = R * R / (tau * tau);
     int w = extent(p, &L);
