@@ -161,6 +161,46 @@ valgrind: $(TEST_BIN)
 	    CMOCKA_TEST_ABORT=1 valgrind --error-exitcode=1 --leak-check=full \
 	    --errors-for-leak-kinds=definite,indirect -q $$t; done
 
+# ---- fuzzing (clang libFuzzer + ASan + UBSan) -------------------------------
+# `make fuzz` builds every fuzz/fuzz_<name>.c against an instrumented copy of
+# the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
+# fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
+# fuzz/build/artifacts/).  Summary: fuzz/build/summary.txt.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 30
+FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
+FUZZ_BIN  := $(patsubst fuzz/%.c,fuzz/build/%,$(FUZZ_SRC))
+FUZZ_OBJ  := $(patsubst src/%.c,fuzz/build/lib/%.o,$(LIB_SRC)) \
+             $(patsubst cli/%.c,fuzz/build/cli/%.o,$(filter-out cli/wrinkle.c,$(CLI_SRC)))
+FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=undefined
+FUZZ_CFLAGS = -std=c11 -g -O1 -fopenmp -D_POSIX_C_SOURCE=200809L -Iinclude \
+              -Isrc -Icli $(DEP_CFLAGS) $(FUZZ_SAN)
+
+fuzz/build/lib/%.o: src/%.c $(wildcard include/*.h include/wrinkle/*.h src/*.h) | deps
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+fuzz/build/cli/%.o: cli/%.c $(wildcard include/*.h include/wrinkle/*.h cli/*.h) | deps
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+fuzz/build/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(FUZZ_OBJ)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJ) $(DEP_LIBS)
+
+.PHONY: fuzz fuzz-build
+.SECONDARY: $(FUZZ_OBJ)
+fuzz-build: $(FUZZ_BIN)
+fuzz: fuzz-build
+	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; set -e; \
+	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
+	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
+	    $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	        -artifact_prefix=fuzz/build/artifacts/$$n- \
+	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1 || \
+	        { tail -40 fuzz/build/$$n.log; exit 1; }; \
+	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' fuzz/build/$$n.log); \
+	    nc=$$(ls fuzz/build/corpus/$$n | wc -l); \
+	    echo "$$n: $$ex executions in $(FUZZ_SECONDS) s, no crash;" \
+	        "working corpus $$nc inputs" | tee -a fuzz/build/summary.txt; done
+
 # ---- demo and benchmarks ---------------------------------------------------
 demo: all
 	@scripts/demo.sh $(TOOL)
