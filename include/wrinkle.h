@@ -11,5 +11,6 @@
 #include "wrinkle/npy.h"
 #include "wrinkle/analysis.h"
 #include "wrinkle/image.h"
+#include "wrinkle/sweep.h"
 
 #endif

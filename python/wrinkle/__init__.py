@@ -20,7 +20,7 @@ from .errors import (WrinkleError, WrinkleValueError, WrinkleMemoryError,
 from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
-from . import tft, scales, npy, analysis
+from . import tft, scales, npy, analysis, sweep
 
 library_path = _lib.path
 
@@ -41,7 +41,8 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "analysis", "errors",
+           "units_from_dimensional", "tft", "scales", "npy", "analysis", "sweep",
+           "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
            "WrinkleStopped", "strerror", "last_error", "library_path",
