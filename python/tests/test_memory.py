@@ -51,3 +51,17 @@ def test_no_growth_on_errors():
         except ValueError as e:
             str(e)
     assert _growth(cycle) < 2 * 2 ** 20
+
+
+@pytest.mark.skipif(not wrinkle.analysis.available(),
+                    reason="library built without analysis")
+def test_no_growth_analysis_handles():
+    r = np.linspace(1, 2, 4)
+    th = 2 * np.pi * np.arange(32) / 32
+    f = np.cos(5 * th)[None, :] * np.ones((4, 1))
+
+    def cycle():
+        with wrinkle.analysis.Analysis(r, 32) as a:
+            a.wrinkle_number(f)
+            a.defects(f)
+    assert _growth(cycle) < 2 * 2 ** 20

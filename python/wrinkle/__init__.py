@@ -7,6 +7,8 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.tft      TFT fields, Lamé state, extent, threshold, energies
   wrinkle.scales   lambda_bar, m_bar, Bo_a, ell_par (Eq. 17), pure states...
   wrinkle.npy      .npy read/write through the C library
+  wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
+  wrinkle.image    PGM/PNG images, background removal, polar resampling
   wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
 
 Errors raise wrinkle.WrinkleError (ValueError/MemoryError/OSError
@@ -21,6 +23,7 @@ from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
 from . import tft, scales, npy
+from . import analysis, image
 
 library_path = _lib.path
 
@@ -41,7 +44,7 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "errors",
+           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
            "WrinkleStopped", "strerror", "last_error", "library_path",

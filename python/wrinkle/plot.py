@@ -192,6 +192,11 @@ def modulation_length(r, ratio, params=None, ax=None, label="measured",
 def _defect_array(defects):
     if defects is None:
         return np.zeros((0, 3))
+    names = getattr(getattr(defects, "dtype", None), "names", None)
+    if names:   # structured arrays of wrinkle.analysis / wrinkle.gl
+        sign = "sign" if "sign" in names else "charge"
+        return np.column_stack([defects["r"], defects["theta"],
+                                defects[sign]]).astype(float).reshape(-1, 3)
     d = np.asarray(defects, dtype=float)
     if d.size == 0:
         return np.zeros((0, 3))
@@ -204,7 +209,8 @@ def amplitude(psi, r, theta=None, defects=None, ax=None, coords="rtheta",
               cmap="viridis", title=None, colorbar=True, max_cells=400_000,
               figsize=(6.5, 4.5)):
     """|Psi| of a complex amplitude on the polar grid with the defects
-    (rows r, theta, sign) marked: + as red triangles up, - as blue down.
+    (rows r, theta, sign, or a structured array with fields r, theta and
+    sign or charge, as wrinkle.analysis / wrinkle.gl return) marked: + as red triangles up, - as blue down.
     coords="rtheta" draws the (theta, r) rectangle, "xy" the sheet."""
     a = np.abs(np.asarray(psi))
     r = np.asarray(r, dtype=float)

@@ -1,0 +1,262 @@
+"""Pattern analysis of a real field on a polar grid (physics.md Sec. 7;
+paper SI Sec. 7B, 7D; include/wrinkle/analysis.h): wrinkle number m(r),
+the two-peak Fourier estimate of ell_par/lambda, demodulation to a complex
+amplitude Psi, defects, ell_par(r) from the amplitude envelope, and the
+defect-free / defect-rich classification.
+
+    >>> with wrinkle.analysis.Analysis(r, ntheta) as a:
+    ...     m = a.wrinkle_number(zeta).m_acf
+    ...     d = a.defects(zeta)           # structured array r, theta, sign, ir, jt
+    ...     s = a.summarize(zeta)         # s.pattern == "defect-rich"
+    >>> res = wrinkle.analysis.analyze(zeta, r)   # everything at once
+
+Fields are float64 [nr][ntheta] (theta_j = 2 pi j / ntheta); a C-contiguous
+float64 array is passed without a copy.  The shape is checked here, so a
+wrong-size array raises ValueError instead of reading past its end.
+"""
+import ctypes
+from collections import namedtuple
+
+import numpy as np
+
+from . import _lib
+from ._handle import Handle
+
+_AVAILABLE = _lib.has("wr_analysis_create")
+
+if _AVAILABLE:
+    class CAnalysisParams(ctypes.Structure):
+        _fields_ = [("highpass_kmin", ctypes.c_size_t),
+                    ("ring_amp_frac", ctypes.c_double),
+                    ("band_frac", ctypes.c_double),
+                    ("envelope_hi", ctypes.c_double),
+                    ("envelope_lo", ctypes.c_double),
+                    ("two_peak_min_ratio", ctypes.c_double),
+                    ("fourier_split", ctypes.c_double),
+                    ("defect_rich_threshold", ctypes.c_double)]
+
+    class CFourierPeaks(ctypes.Structure):
+        _fields_ = [("k1", ctypes.c_double), ("k2", ctypes.c_double),
+                    ("ell_par_over_lambda", ctypes.c_double)]
+
+    class CSummary(ctypes.Structure):
+        _fields_ = [("n_wrinkled", ctypes.c_size_t),
+                    ("n_defects", ctypes.c_size_t),
+                    ("net_charge", ctypes.c_long),
+                    ("m_mean", ctypes.c_double),
+                    ("m_inner", ctypes.c_double),
+                    ("m_outer", ctypes.c_double),
+                    ("defects_per_wrinkle", ctypes.c_double),
+                    ("pattern", ctypes.c_int)]
+
+    # wr_defect {double r, theta; int sign; size_t ir, jt;} with C alignment:
+    # a numpy structured array of this dtype is the C array itself.
+    DEFECT_DTYPE = np.dtype([("r", np.float64), ("theta", np.float64),
+                             ("sign", np.intc), ("ir", np.uintp),
+                             ("jt", np.uintp)], align=True)
+    FOURIER_DTYPE = np.dtype([("k1", np.float64), ("k2", np.float64),
+                              ("ell_par_over_lambda", np.float64)])
+
+    _P = ctypes.POINTER
+    _A = ctypes.c_void_p
+    _ERR = _lib.declare("wr_analysis_errmsg", [_A], ctypes.c_char_p,
+                        status=False)
+
+    def _m(name, args):
+        return _lib.declare(name, [_A] + args, errmsg=_ERR)
+
+    _params_default = _lib.declare("wr_analysis_params_default",
+                                   [_P(CAnalysisParams)], None, status=False)
+    _create = _lib.declare("wr_analysis_create",
+                           [ctypes.c_size_t, ctypes.c_size_t, _lib.F64,
+                            _P(CAnalysisParams), _P(_A)])
+    _destroy = _lib.declare("wr_analysis_destroy", [_A], None, status=False)
+    _wrinkle_number = _m("wr_analysis_wrinkle_number",
+                         [_lib.F64] + [_lib.F64_OUT_OPT] * 3)
+    _fourier_one = _lib.declare("wr_fourier_ell_par_over_lambda",
+                                [ctypes.c_double, ctypes.c_double,
+                                 _P(ctypes.c_double)])
+    _fourier_peaks = _m("wr_analysis_fourier_peaks",
+                        [_lib.F64, _lib.ndptr(FOURIER_DTYPE,
+                                              writeable=True)])
+    _demodulate = _m("wr_analysis_demodulate",
+                     [_lib.F64, ctypes.c_long, _lib.C128_OUT,
+                      _P(ctypes.c_long)])
+    _defects = _m("wr_analysis_defects",
+                  [_lib.F64, _lib.ndptr(DEFECT_DTYPE, writeable=True,
+                                        nullable=True),
+                   ctypes.c_size_t, _P(ctypes.c_size_t)])
+    _ell_par = _m("wr_analysis_ell_par",
+                  [_lib.F64, _lib.F64_OUT_OPT,
+                   _lib.ndptr(np.uintp, writeable=True, nullable=True)])
+    _summarize = _m("wr_analysis_summarize",
+                    [_lib.F64, _P(CSummary)])
+    _class_name = _lib.declare("wr_pattern_class_name", [ctypes.c_int],
+                               ctypes.c_char_p, status=False)
+
+DEFECT_FREE = 0
+DEFECT_RICH = 1
+
+WrinkleNumber = namedtuple("WrinkleNumber", "r m_acf m_dom m_carrier")
+WrinkleNumber.__doc__ = """Per-ring wrinkle numbers: m_acf (the paper's
+autocorrelation estimate), m_dom (dominant mode), m_carrier (band
+centroid); 0 on flat rings."""
+EllPar = namedtuple("EllPar", "r ell_par_over_lambda n_sectors")
+Summary = namedtuple("Summary", "n_wrinkled n_defects net_charge m_mean "
+                     "m_inner m_outer defects_per_wrinkle pattern")
+Result = namedtuple("Result", "r wrinkle_number fourier psi m_carrier "
+                    "defects ell_par summary")
+Result.__doc__ = """Everything analyze() measures: wrinkle_number
+(WrinkleNumber), fourier (structured array k1, k2, ell_par_over_lambda per
+ring), psi (complex [nr][ntheta]) with its carrier m_carrier, defects
+(structured r, theta, sign, ir, jt), ell_par (EllPar), summary (Summary)."""
+
+PARAM_NAMES = ("highpass_kmin", "ring_amp_frac", "band_frac", "envelope_hi",
+               "envelope_lo", "two_peak_min_ratio", "fourier_split",
+               "defect_rich_threshold")
+
+
+def _need():
+    if not _AVAILABLE:
+        raise NotImplementedError("this build of libwrinkle (%s) has no "
+                                  "pattern analysis" % _lib.path)
+
+
+def available():
+    """True if the loaded library has the analysis module."""
+    return _AVAILABLE
+
+
+def default_params():
+    """The defaults of wr_analysis_params_default as a dict."""
+    _need()
+    c = CAnalysisParams()
+    _params_default(ctypes.byref(c))
+    return {k: getattr(c, k) for k in PARAM_NAMES}
+
+
+def fourier_ell_par_over_lambda(k1, k2):
+    """(k1 + k2) / (2 (k2 - k1)) for two dominant peaks 0 < k1 < k2
+    (SI Sec. 7D); the paper's k1 = 55, k2 = 92 gives 1.986."""
+    _need()
+    v = ctypes.c_double()
+    _fourier_one(float(k1), float(k2), ctypes.byref(v))
+    return v.value
+
+
+def pattern_class_name(c):
+    """"defect-free" / "defect-rich" (wr_pattern_class_name)."""
+    _need()
+    return _class_name(int(c)).decode()
+
+
+class Analysis(Handle):
+    """A wr_analysis object for fields of shape (len(r), ntheta).
+
+    Keyword parameters override the defaults (see default_params()).
+    Create/close call the FFTW planner (not thread-safe); the methods use
+    the object's own scratch: one thread at a time per object.
+    """
+
+    _destroy_fn = staticmethod(lambda p: _destroy(p))
+
+    def __init__(self, r, ntheta, **params):
+        _need()
+        super().__init__()
+        self.r = np.array(r, dtype=np.float64).reshape(-1)
+        self.nr = self.r.size
+        self.ntheta = int(ntheta)
+        unknown = set(params) - set(PARAM_NAMES)
+        if unknown:
+            raise TypeError("Analysis: unknown parameter(s) %s"
+                            % ", ".join(sorted(unknown)))
+        c = CAnalysisParams()
+        _params_default(ctypes.byref(c))
+        for k, v in params.items():
+            setattr(c, k, type(getattr(c, k))(v))
+        self.params = {k: getattr(c, k) for k in PARAM_NAMES}
+        h = ctypes.c_void_p()
+        _create(self.nr, self.ntheta, self.r, ctypes.byref(c),
+                ctypes.byref(h))
+        self._set_handle(h)
+
+    def errmsg(self):
+        """The object's last detail message (wr_analysis_errmsg)."""
+        return _ERR(self._ptr()).decode()
+
+    def _field(self, f):
+        a = _lib.as_array(f)
+        if a.shape != (self.nr, self.ntheta):
+            raise ValueError("Analysis: field shape %s, expected (%d, %d)"
+                             % (a.shape, self.nr, self.ntheta))
+        return a
+
+    def wrinkle_number(self, f):
+        """m(r) by the paper's autocorrelation method, the dominant mode
+        and the carrier (wr_analysis_wrinkle_number)."""
+        a = self._field(f)
+        outs = [np.empty(self.nr) for _ in range(3)]
+        _wrinkle_number(self._ptr(), a, *outs)
+        return WrinkleNumber(self.r.copy(), *outs)
+
+    def fourier_peaks(self, f):
+        """Two-peak estimate per ring: structured array (k1, k2,
+        ell_par_over_lambda), 0 where a ring has none."""
+        a = self._field(f)
+        out = np.zeros(self.nr, dtype=FOURIER_DTYPE)
+        _fourier_peaks(self._ptr(), a, out)
+        return out
+
+    def demodulate(self, f, m_carrier=0):
+        """Complex amplitude Psi [nr][ntheta] (Eq. 12) and the carrier used
+        (m_carrier = 0: the dominant mode of the ring-summed spectrum)."""
+        a = self._field(f)
+        psi = np.empty((self.nr, self.ntheta), dtype=np.complex128)
+        used = ctypes.c_long()
+        _demodulate(self._ptr(), a, int(m_carrier), psi, ctypes.byref(used))
+        return psi, used.value
+
+    def defects(self, f):
+        """Defects as a structured array with fields r, theta, sign, ir, jt
+        (ordered by ring, then angle)."""
+        a = self._field(f)
+        count = ctypes.c_size_t()
+        _defects(self._ptr(), a, None, 0, ctypes.byref(count))
+        out = np.zeros(count.value, dtype=DEFECT_DTYPE)
+        if count.value:
+            _defects(self._ptr(), a, out, out.size, ctypes.byref(count))
+        return out[:count.value]
+
+    def ell_par(self, f):
+        """ell_par/lambda per ring from the amplitude envelope, and the
+        number of high-amplitude sectors per ring."""
+        a = self._field(f)
+        out = np.empty(self.nr)
+        ns = np.empty(self.nr, dtype=np.uintp)
+        _ell_par(self._ptr(), a, out, ns)
+        return EllPar(self.r.copy(), out, ns)
+
+    def summarize(self, f):
+        """Classification and the numbers it rests on; pattern is the
+        class name ("defect-free" or "defect-rich")."""
+        a = self._field(f)
+        s = CSummary()
+        _summarize(self._ptr(), a, ctypes.byref(s))
+        return Summary(s.n_wrinkled, s.n_defects, s.net_charge, s.m_mean,
+                       s.m_inner, s.m_outer, s.defects_per_wrinkle,
+                       pattern_class_name(s.pattern))
+
+    def analyze(self, f, m_carrier=0):
+        """Every measurement of this object on one field (Result)."""
+        a = self._field(f)
+        psi, used = self.demodulate(a, m_carrier)
+        return Result(self.r.copy(), self.wrinkle_number(a),
+                      self.fourier_peaks(a), psi, used, self.defects(a),
+                      self.ell_par(a), self.summarize(a))
+
+
+def analyze(f, r, m_carrier=0, **params):
+    """Analyse one real field f[nr][ntheta] at radii r (Result)."""
+    a = np.asarray(f)
+    with Analysis(r, a.shape[1] if a.ndim == 2 else 0, **params) as an:
+        return an.analyze(a, m_carrier)
