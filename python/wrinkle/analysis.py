@@ -6,9 +6,14 @@ defect-free / defect-rich classification.
 
     >>> with wrinkle.analysis.Analysis(r, ntheta) as a:
     ...     m = a.wrinkle_number(zeta).m_acf
-    ...     d = a.defects(zeta)           # structured array r, theta, sign, ir, jt
-    ...     s = a.summarize(zeta)         # s.pattern == "defect-rich"
+    ...     d = a.defects(zeta)      # record array: d.r, d.theta, d.sign, d[0].sign
+    ...     s = a.summarize(zeta)    # s.pattern == "defect-rich"
     >>> res = wrinkle.analysis.analyze(zeta, r)   # everything at once
+    >>> wrinkle.analysis.fourier_ell_par_over_lambda(55, 92)   # 1.986...
+
+Images (wrinkle.image, re-exported here): read_image (PGM by the C reader,
+PNG and other rasters through matplotlib), read_pgm, decode_pgm, write_pgm,
+subtract_background, to_polar.
 
 Fields are float64 [nr][ntheta] (theta_j = 2 pi j / ntheta); a C-contiguous
 float64 array is passed without a copy.  The shape is checked here, so a
@@ -21,6 +26,8 @@ import numpy as np
 
 from . import _lib
 from ._handle import Handle
+from .image import (read_image, read_pgm, decode_pgm, write_pgm,  # noqa
+                    subtract_background, to_polar, pgm_info)
 
 _AVAILABLE = _lib.has("wr_analysis_create")
 
@@ -97,19 +104,22 @@ if _AVAILABLE:
 DEFECT_FREE = 0
 DEFECT_RICH = 1
 
-WrinkleNumber = namedtuple("WrinkleNumber", "r m_acf m_dom m_carrier")
+WrinkleNumber = namedtuple("WrinkleNumber", "m_acf m_dom m_carrier")
 WrinkleNumber.__doc__ = """Per-ring wrinkle numbers: m_acf (the paper's
 autocorrelation estimate), m_dom (dominant mode), m_carrier (band
 centroid); 0 on flat rings."""
-EllPar = namedtuple("EllPar", "r ell_par_over_lambda n_sectors")
+FourierPeaks = namedtuple("FourierPeaks", "k1 k2 ell_par_over_lambda")
+FourierPeaks.__doc__ = """Two-peak estimate per ring (arrays of nr values;
+0 where a ring has no second peak)."""
+EllPar = namedtuple("EllPar", "ell_par_over_lambda n_sectors")
 Summary = namedtuple("Summary", "n_wrinkled n_defects net_charge m_mean "
                      "m_inner m_outer defects_per_wrinkle pattern")
 Result = namedtuple("Result", "r wrinkle_number fourier psi m_carrier "
                     "defects ell_par summary")
 Result.__doc__ = """Everything analyze() measures: wrinkle_number
-(WrinkleNumber), fourier (structured array k1, k2, ell_par_over_lambda per
-ring), psi (complex [nr][ntheta]) with its carrier m_carrier, defects
-(structured r, theta, sign, ir, jt), ell_par (EllPar), summary (Summary)."""
+(WrinkleNumber), fourier (FourierPeaks), psi (complex [nr][ntheta]) with its
+carrier m_carrier, defects (record array r, theta, sign, ir, jt), ell_par
+(EllPar), summary (Summary)."""
 
 PARAM_NAMES = ("highpass_kmin", "ring_amp_frac", "band_frac", "envelope_hi",
                "envelope_lo", "two_peak_min_ratio", "fourier_split",
@@ -197,15 +207,15 @@ class Analysis(Handle):
         a = self._field(f)
         outs = [np.empty(self.nr) for _ in range(3)]
         _wrinkle_number(self._ptr(), a, *outs)
-        return WrinkleNumber(self.r.copy(), *outs)
+        return WrinkleNumber(*outs)
 
     def fourier_peaks(self, f):
-        """Two-peak estimate per ring: structured array (k1, k2,
-        ell_par_over_lambda), 0 where a ring has none."""
+        """Two-peak estimate per ring (FourierPeaks of arrays k1, k2,
+        ell_par_over_lambda; 0 where a ring has none)."""
         a = self._field(f)
         out = np.zeros(self.nr, dtype=FOURIER_DTYPE)
         _fourier_peaks(self._ptr(), a, out)
-        return out
+        return FourierPeaks(*(out[k].copy() for k in FOURIER_DTYPE.names))
 
     def demodulate(self, f, m_carrier=0):
         """Complex amplitude Psi [nr][ntheta] (Eq. 12) and the carrier used
@@ -217,15 +227,16 @@ class Analysis(Handle):
         return psi, used.value
 
     def defects(self, f):
-        """Defects as a structured array with fields r, theta, sign, ir, jt
-        (ordered by ring, then angle)."""
+        """Defects as a numpy record array with fields r, theta, sign, ir,
+        jt, ordered by ring, then angle (d.sign, d["sign"], d[0].sign);
+        the C array is filled in place, no per-defect Python objects."""
         a = self._field(f)
         count = ctypes.c_size_t()
         _defects(self._ptr(), a, None, 0, ctypes.byref(count))
         out = np.zeros(count.value, dtype=DEFECT_DTYPE)
         if count.value:
             _defects(self._ptr(), a, out, out.size, ctypes.byref(count))
-        return out[:count.value]
+        return out[:count.value].view(np.recarray)
 
     def ell_par(self, f):
         """ell_par/lambda per ring from the amplitude envelope, and the
@@ -234,7 +245,7 @@ class Analysis(Handle):
         out = np.empty(self.nr)
         ns = np.empty(self.nr, dtype=np.uintp)
         _ell_par(self._ptr(), a, out, ns)
-        return EllPar(self.r.copy(), out, ns)
+        return EllPar(out, ns)
 
     def summarize(self, f):
         """Classification and the numbers it rests on; pattern is the

@@ -9,7 +9,7 @@ stored), intensities in [0, 1].
 
     >>> img = wrinkle.image.read_image("sheet.png")
     >>> flat = wrinkle.image.subtract_background(img, sigma_px=20)
-    >>> polar = wrinkle.image.to_polar(flat, cx, cy, r_px, ntheta=2048)
+    >>> polar = wrinkle.image.to_polar(flat, (cx, cy), r_px, ntheta=2048)
     >>> wrinkle.analysis.analyze(polar, r_px / r_in_px)
 """
 import ctypes
@@ -110,8 +110,8 @@ def read_image(path):
     p = os.fspath(path)
     with open(p, "rb") as f:
         magic = f.read(2)
-    if magic in (b"P5", b"P2"):
-        return read_pgm(p)
+    if len(magic) == 2 and magic[:1] == b"P" and magic[1:].isdigit():
+        return read_pgm(p)   # Netpbm: the C reader accepts P5/P2, names others
     import matplotlib.image as mpimg
     raw = np.asarray(mpimg.imread(p))
     a = raw.astype(np.float64)
@@ -138,9 +138,10 @@ def subtract_background(img, sigma_px, out=None):
     return out
 
 
-def to_polar(img, cx, cy, r_px, ntheta):
-    """Bilinear resampling onto the polar grid about (cx, cy) pixels:
-    out[i][j] = img(cx + r_i cos theta_j, cy + r_i sin theta_j)."""
+def to_polar(img, center, r_px, ntheta):
+    """Bilinear resampling onto the polar grid about center = (cx, cy)
+    pixels: out[i][j] = img(cx + r_i cos theta_j, cy + r_i sin theta_j)."""
+    cx, cy = center
     _need()
     a = _lib.as_array(img)
     if a.ndim != 2:
