@@ -145,12 +145,13 @@ check-cli: $(TOOL) | deps-python
 	@scripts/test_cli.sh $(TOOL)
 
 check-install: all
-	@scripts/test_install.sh
+	@WR_SANFLAGS="$(SANFLAGS)" scripts/test_install.sh
 
 # Under SANITIZE=1 the interpreter is not instrumented: the ASan runtime is
-# preloaded and leak detection (which would report the interpreter's own
-# allocations) is off.
-PY_SANENV = $(if $(filter 1,$(SANITIZE)),LD_PRELOAD=$(shell $(CC) -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0)
+# preloaded, leak detection (which would report the interpreter's own
+# allocations) is off, and so is the free-memory quarantine (it holds freed
+# blocks and would defeat the resident-memory growth tests).
+PY_SANENV = $(if $(filter 1,$(SANITIZE)),LD_PRELOAD=$(shell $(CC) -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=0)
 check-python: all | deps-python
 	@if [ -d python/tests ]; then \
 	    $(PY_SANENV) PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \

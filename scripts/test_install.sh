@@ -8,17 +8,26 @@ trap 'rm -rf "$prefix"' EXIT
 make -s -C "$top" install PREFIX="$prefix" >/dev/null
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 flags=$(pkg-config --cflags --libs libwrinkle)
-cc -std=c11 -Wall -Wextra -Werror -o "$prefix/example" "$top/tests/external/example.c" \
+# A sanitizer build (make check SANITIZE=1) passes its flags: programs that
+# link the instrumented library must link the sanitizer runtimes too, and
+# the uninstrumented interpreter needs the ASan runtime preloaded.
+san=${WR_SANFLAGS:-}
+pyenv=""
+# (The sanitizer driver links with --no-as-needed, which would make the
+# static example depend on libwrinkle.so; restore --as-needed.)
+[ -n "$san" ] && pyenv="LD_PRELOAD=$(cc -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0" &&
+    san="$san -Wl,--as-needed"
+cc -std=c11 -Wall -Wextra -Werror $san -o "$prefix/example" "$top/tests/external/example.c" \
     $flags -lm -Wl,-rpath,"$prefix/lib"
 "$prefix/example"
 # static link through pkg-config --static
 sflags=$(pkg-config --static --cflags --libs libwrinkle)
-cc -std=c11 -o "$prefix/example_static" "$top/tests/external/example.c" \
+cc -std=c11 $san -o "$prefix/example_static" "$top/tests/external/example.c" \
     -Wl,-Bstatic -L"$prefix/lib" -lwrinkle -Wl,-Bdynamic $sflags -lm -fopenmp
 "$prefix/example_static" >/dev/null
 [ -x "$prefix/bin/wrinkle" ] && "$prefix/bin/wrinkle" --version >/dev/null
 if [ -f "$prefix/lib/python3/dist-packages/wrinkle/__init__.py" ] && [ -x /usr/bin/python3 ]; then
-    PYTHONPATH="$prefix/lib/python3/dist-packages" WRINKLE_LIBRARY="$prefix/lib/libwrinkle.so" \
+    env $pyenv PYTHONPATH="$prefix/lib/python3/dist-packages" WRINKLE_LIBRARY="$prefix/lib/libwrinkle.so" \
         /usr/bin/python3 -c "import wrinkle; print('python package', wrinkle.__version__)"
 fi
 make -s -C "$top" uninstall PREFIX="$prefix" >/dev/null
