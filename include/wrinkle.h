@@ -9,5 +9,7 @@
 #include "wrinkle/tft.h"
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
+#include "wrinkle/grid.h"
+#include "wrinkle/gl.h"
 
 #endif

@@ -1,0 +1,351 @@
+/* Coarse-grained (Ginzburg-Landau) energy of a complex wrinkle amplitude
+ * Psi(r, theta) on a polar grid, its exact gradient, L-BFGS minimisation,
+ * initial fields, .npy I/O and measurements (physics.md Secs. 4-5, 7;
+ * paper Eqs. 10, 12, 13, 15, 16, 17).
+ *
+ * Ansatz (Eq. 12): zeta = Re[Psi exp(i m_a theta)], m_a the integer
+ * carrier; the local wrinkle number is m = m_a + d_theta arg Psi.
+ * Units: library units of params.h (R_in = 1, gamma_in = 1, B = eps,
+ * K = Bo, Y = stretch); energies in gamma_in R_in^2; Psi is a length.
+ *
+ * ---------------------------------------------------------------------
+ * The discrete energy is the definition.  Notation: grid.h (radii r_i,
+ * trapezoid weights w_i, intervals h_i, q = 2 pi/ntheta, spectral D =
+ * d_theta); rho = |Psi|^2, J = Im(conj(Psi) D Psi) (= |Psi|^2 d_theta
+ * arg Psi where Psi != 0), q_i = m_bar(r_i) - m_a.  Background at r_i:
+ * sigma_rr, Phi^2, |sigma_tt|, m_bar.  Every sum runs over i, j.
+ *
+ *  U_m (Eq. 10, (B/2) int dtheta int dr |Psi|^2 r^-3 m^2 (m - m_bar)^2):
+ *    WR_GL_UM_COVARIANT (default):
+ *      (B/2) sum w_i q r_i^-3 M_i^2 |D Psi - i q_i Psi|^2
+ *      = Eq. 10 + (B/2) int r^-3 M^2 (d_theta |Psi|)^2  (the smectic /
+ *      superconductor form).
+ *    WR_GL_UM_EXACT:
+ *      (B/2) sum w_i q r_i^-3 M_i^2 (J - q_i rho)^2 / (rho + eta^2)
+ *      = Eq. 10 exactly as eta -> 0 wherever Psi != 0.
+ *    Why covariant is the default: it is a smooth quadratic form in Psi,
+ *    finite and differentiable at the zeros of Psi where defects sit, with
+ *    no regularisation parameter; the exact form's 1/(rho + eta^2) makes
+ *    the energy landscape stiff (curvature ~ 1/eta^2) exactly at the
+ *    defect cores L-BFGS has to cross.  Price (stated, not hidden): the
+ *    extra term has coefficient (B/2) M^2 r^-3 = sqrt(BK)/(2r) at M =
+ *    m_bar, against (1/2) 4 |sigma_tt| / r = 4 sqrt(BK)/r of U_psi's
+ *    azimuthal term (|sigma_tt| = 2 sqrt(BK)): for a real modulated
+ *    amplitude it raises the azimuthal stiffness by the factor 9/8.
+ *    Select the exact form to see the difference.
+ *    M_i^2 (the m^2 prefactor): WR_GL_MSQ_MBAR (default) m_bar(r_i)^2 or
+ *    WR_GL_MSQ_CARRIER m_a^2; equal to the theory's order in a narrow
+ *    annulus.  m_bar^2 is the default because it keeps U_m invariant under
+ *    the phase gauge (below) and is local (no reference to m_a).
+ *    eta: absolute regulariser (a length, like Psi); 0 in the options means
+ *    1e-3 max_i 2 r_i Phi_i / m_bar(r_i) (1e-3 if Phi = 0 everywhere),
+ *    which does not depend on m_a, so that the gauge below holds.
+ *
+ *  U_psi (Eq. 16, (1/2) int dtheta int r dr [sigma_rr |d_r Psi|^2
+ *         + 4 |sigma_tt| r^-2 |d_theta Psi|^2]):
+ *      (1/2) sum_j q sum_{i<nr-1} h_i (c_i + c_{i+1})/2 |Psi_{i+1,j} -
+ *      Psi_{i,j}|^2 / h_i^2  +  (1/2) sum w_i q (4 |sigma_tt|_i / r_i)
+ *      |D Psi|^2,   c_i = r_i sigma_rr(r_i).
+ *    Its Euler-Lagrange equation with r sigma_rr = const (Lame) is Eq. 13.
+ *
+ *  U_nonlin (Eq. 15, (Y/2) int dtheta int r dr {[m_a^2 |Psi|^2/(4 r^2)
+ *            - Phi^2]^2 + (m_a^2/(4 r^4)) |Psi|^4 (d_theta arg Psi)^2}):
+ *    hoop term, with S = m_a^2 rho (WR_GL_HOOP_EXPANDED, default, Eq. 15)
+ *    or S = |(D + i m_a) Psi|^2 (WR_GL_HOOP_EXACT: the exact fast-averaged
+ *    wasted length of zeta = Re[Psi e^{i m_a theta}] is S/(4 r^2); Eq. 15's
+ *    m_a^2 |Psi|^2 is its leading term, the difference is 2 m_a J +
+ *    |D Psi|^2):
+ *      WR_GL_HOOP_RING (default): (Y/2) sum_i w_i r_i 2 pi
+ *                 [ <S>_i / (4 r_i^2) - Phi_i^2 ]^2,
+ *        <S>_i = (1/ntheta) sum_j S_ij (SI Sec. 4: u_theta absorbs any
+ *        zero-mean azimuthal variation of the wasted length);
+ *      WR_GL_HOOP_POINTWISE: (Y/2) sum w_i q r_i [ S_ij/(4 r_i^2) -
+ *                 Phi_i^2 ]^2  (Eq. 15 literally; charges every amplitude
+ *                 modulation at the stiff scale Y).
+ *    shear term: f (Y/2) sum w_i q r_i (m_a^2/(4 r_i^4)) J^2, with
+ *      f = 1 (WR_GL_SHEAR_EQ15, default, prefactor 1/8 of Eq. 15) or
+ *      f = 1/2 (WR_GL_SHEAR_SI, the 1/16 of the SI's coarse-grained strain
+ *      energy; physics.md Sec. 3, inconsistency 3).
+ *
+ *  total = weight_m U_m + weight_psi U_psi + weight_nonlin U_nonlin
+ *          (weights default 1; the breakdown reports unweighted terms).
+ *
+ * Gradient convention: grad[k] = dE/dRe Psi_k + i dE/dIm Psi_k, the exact
+ * derivative of the discrete sums above (D^T = -D), so L-BFGS sees a
+ * consistent pair and finite differences agree to round-off.
+ *
+ * Phase gauge Psi -> Psi e^{i k theta}, m_a -> m_a - k (same zeta): exact
+ * invariants (for band-limited fields whose shifted spectrum stays below
+ * Nyquist) are U_m in both forms with M^2 = m_bar^2, and the hoop term
+ * with WR_GL_HOOP_EXACT (ring or pointwise).  Not invariant: U_psi
+ * (|d_theta Psi|^2 changes), the expanded hoop term m_a^2 |Psi|^2, the
+ * shear term (m_a^2 J^2), and U_m with M^2 = m_a^2.
+ *
+ * Radial boundaries: WR_GL_BC_NATURAL (free, default) or
+ * WR_GL_BC_DIRICHLET at each end.  The energy is the same sum either way;
+ * Dirichlet means the end ring is not a variable of the minimiser: it is
+ * held at the value it has in the field passed to wr_gl_minimize() (the
+ * initialisers below put the slaved amplitude 2 r Phi / m_a there).
+ *
+ * psi_scale = max_i 2 r_i Phi_i / m_a (the slaved amplitude), or 1 where
+ * Phi = 0 everywhere; used for defaults (eta, noise) and for scaling the
+ * minimiser's variables.
+ *
+ * Thread-safety: a wr_gl keeps its own scratch; use one thread per object.
+ * Several objects may share one grid (grid.h contract).
+ */
+#ifndef WRINKLE_GL_H
+#define WRINKLE_GL_H
+
+#include <complex.h>
+
+#include "grid.h"
+#include "params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct wr_gl wr_gl;
+
+typedef enum wr_gl_um_form {
+    WR_GL_UM_COVARIANT = 0, /* |(D - i q) Psi|^2, default         */
+    WR_GL_UM_EXACT = 1      /* (J - q rho)^2 / (rho + eta^2)        */
+} wr_gl_um_form;
+
+typedef enum wr_gl_msq {
+    WR_GL_MSQ_MBAR = 0,   /* m^2 -> m_bar(r)^2, default */
+    WR_GL_MSQ_CARRIER = 1 /* m^2 -> m_a^2               */
+} wr_gl_msq;
+
+typedef enum wr_gl_hoop {
+    WR_GL_HOOP_RING = 0,     /* ring-averaged constraint, default */
+    WR_GL_HOOP_POINTWISE = 1 /* pointwise in theta (Eq. 15)       */
+} wr_gl_hoop;
+
+typedef enum wr_gl_hoop_strain {
+    WR_GL_HOOP_EXPANDED = 0, /* S = m_a^2 |Psi|^2 (Eq. 15), default */
+    WR_GL_HOOP_EXACT = 1     /* S = |(d_theta + i m_a) Psi|^2        */
+} wr_gl_hoop_strain;
+
+typedef enum wr_gl_shear {
+    WR_GL_SHEAR_EQ15 = 0, /* 1/8 (Eq. 15), default */
+    WR_GL_SHEAR_SI = 1    /* 1/16 (SI)              */
+} wr_gl_shear;
+
+typedef enum wr_gl_bc {
+    WR_GL_BC_NATURAL = 0,  /* free end, default           */
+    WR_GL_BC_DIRICHLET = 1 /* end ring held fixed         */
+} wr_gl_bc;
+
+typedef enum wr_gl_term {
+    WR_GL_TERM_M = 0,
+    WR_GL_TERM_PSI = 1,
+    WR_GL_TERM_NONLIN = 2
+} wr_gl_term;
+
+typedef struct wr_gl_options {
+    int carrier;                   /* m_a >= 1 (required)                */
+    wr_gl_um_form um_form;
+    wr_gl_msq msq;
+    wr_gl_hoop hoop;
+    wr_gl_hoop_strain hoop_strain;
+    wr_gl_shear shear;
+    double eta;                    /* >= 0; 0: default (see above)      */
+    double weight_m, weight_psi, weight_nonlin; /* finite, >= 0        */
+    wr_gl_bc bc_inner, bc_outer;
+} wr_gl_options;
+
+/* Defaults: carrier 0 (must be set), covariant U_m, m_bar^2, ring hoop,
+ * expanded hoop strain, Eq. 15 shear, eta 0, weights 1, natural ends. */
+WR_API wr_status wr_gl_options_default(wr_gl_options *o);
+
+/* Background fields at the grid radii, caller-owned arrays of nr values
+ * (copied by wr_gl_create): any TFT geometry (Eq. 18) can be used.
+ * sigma_rr > 0, phi2 >= 0, sigma_tt_abs >= 0, m_bar > 0; dlogphi
+ * (Phi'/Phi, for Eq. 17 only) may be NULL or hold NaN where undefined. */
+typedef struct wr_gl_background {
+    double B, K, Y;          /* bending, substrate, stretching moduli > 0 */
+    const double *sigma_rr;
+    const double *phi2;
+    const double *sigma_tt_abs;
+    const double *m_bar;
+    const double *dlogphi;
+} wr_gl_background;
+
+/* Energy breakdown (unweighted terms) and weighted total. */
+typedef struct wr_gl_energy {
+    double u_m, u_psi, u_nonlin, total;
+} wr_gl_energy;
+
+/* Create from caller-supplied background arrays, or from the Lame TFT
+ * fields of p (tft.h: sigma_rr, Phi^2; |sigma_tt| = 2 sqrt(B K) (Eq. 9),
+ * m_bar = r (K/B)^(1/4), B = eps, K = Bo, Y = stretch; radii must lie in
+ * [1, R_out]; Phi^2 = 0 in the flat zone).  The grid must outlive the
+ * object.  destroy(NULL) is a no-op. */
+WR_API wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
+                              const wr_gl_options *o, wr_gl **out);
+WR_API wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
+                                   const wr_gl_options *o, wr_gl **out);
+WR_API void wr_gl_destroy(wr_gl *gl);
+
+/* Accessors. */
+WR_API const wr_grid *wr_gl_grid(const wr_gl *gl);
+WR_API wr_status wr_gl_get_options(const wr_gl *gl, wr_gl_options *o);
+WR_API double wr_gl_psi_scale(const wr_gl *gl);
+/* Copy the background arrays (nr values each; any pointer may be NULL). */
+WR_API wr_status wr_gl_get_background(const wr_gl *gl, double *sigma_rr,
+                                      double *phi2, double *sigma_tt_abs,
+                                      double *m_bar, double *dlogphi);
+
+/* Total energy with breakdown; grad (nr*ntheta, may be NULL) receives the
+ * gradient of the weighted total.  No allocation, no planning.
+ * WR_ENUMERIC if the energy or gradient is not finite. */
+WR_API wr_status wr_gl_eval(wr_gl *gl, const double complex *psi,
+                            wr_gl_energy *e, double complex *grad);
+
+/* One term (unweighted) and its gradient (may be NULL). */
+WR_API wr_status wr_gl_eval_term(wr_gl *gl, wr_gl_term term,
+                                 const double complex *psi, double *value,
+                                 double complex *grad);
+
+/* Finite-difference check of the total gradient at psi: nsample random
+ * real components (chosen with a GSL RNG seeded by seed), fourth-order
+ * central differences with step 1e-3 psi_scale (exact for the quartic
+ * terms up to round-off); returns the largest
+ * |g - fd| / max(|fd|, 1e-3 max|fd|) over the sample. */
+WR_API wr_status wr_gl_gradcheck(wr_gl *gl, const double complex *psi,
+                                 size_t nsample, unsigned long seed,
+                                 double *max_rel_err);
+
+/* ---- initial fields (gl_init.c) --------------------------------------- */
+
+/* Slaved monochromatic amplitude Psi = 2 r Phi(r) / m_a (Eq. 12 with the
+ * ansatz of the main text; U_nonlin = 0 for both hoop modes). */
+WR_API wr_status wr_gl_init_slaved(const wr_gl *gl, double complex *psi);
+
+/* Pure state of Eq. 13 about r_a (scales.h, wr_pure_state_*):
+ * Psi = c exp(s kappa (r - r_a)) cos(n theta), with the azimuthal number
+ * d r_a rounded to the nearest multiple n of the sector k (periodicity),
+ * kappa = sqrt(4 |sigma_tt| / sigma_rr) n / r_a so that Eq. 13 with
+ * coefficients frozen at r_a holds exactly; sign s = +1 or -1.
+ * Reports n (may be NULL).  Needs the Lame parameters p. */
+WR_API wr_status wr_gl_init_pure(const wr_grid *g, const wr_params *p,
+                                 double r_a, int carrier, int sign,
+                                 double complex *psi, int *n_out);
+
+/* Seeded complex Gaussian noise (GSL mt19937, seed): Psi = amplitude
+ * (X + i Y)/sqrt(2), X, Y ~ N(0, 1) i.i.d.; add = 1 adds it to psi. */
+WR_API wr_status wr_gl_init_random(const wr_grid *g, double amplitude,
+                                   unsigned long seed, int add,
+                                   double complex *psi);
+
+/* ---- .npy I/O (gl_init.c) ---------------------------------------------- */
+
+/* Write psi as complex128 (nr, ntheta) to path and the radii as float64
+ * (nr,) to radii_path (NULL: path with ".npy" replaced by "_r.npy", or
+ * "_r.npy" appended).  Crash-safe writes (npy.h). */
+WR_API wr_status wr_gl_psi_write(const wr_grid *g, const char *path,
+                                 const char *radii_path,
+                                 const double complex *psi);
+/* Read a complex128 (nr, ntheta) file into psi; the shape must match the
+ * grid (WR_EINVAL otherwise, with both shapes in the message). */
+WR_API wr_status wr_gl_psi_read(const wr_grid *g, const char *path,
+                                double complex *psi);
+
+/* ---- minimisation (gl_minimize.c) --------------------------------------- */
+
+typedef struct wr_gl_iter_info {
+    long iteration;   /* accepted steps (new best energy) so far         */
+    long evaluations; /* energy+gradient evaluations so far              */
+    double energy;    /* best total energy                               */
+    double grad_inf;  /* max-norm gradient (free components) at the best */
+    double seconds;   /* elapsed wall-clock seconds                      */
+} wr_gl_iter_info;
+
+/* Called at each accepted step; a nonzero return stops the run
+ * (WR_ESTOPPED). */
+typedef int (*wr_gl_monitor)(const wr_gl_iter_info *info, void *user);
+
+typedef struct wr_gl_min_options {
+    double ftol_rel;  /* >= 0, relative energy change (default 1e-12)    */
+    double xtol_rel;  /* >= 0, relative step (default 1e-10)             */
+    long maxeval;     /* >= 0, 0 = unlimited (default 20000)             */
+    double maxtime;   /* seconds >= 0, 0 = unlimited (default 0)         */
+    int memory;       /* L-BFGS pairs, 0 = NLopt default, <= 1000 (10)   */
+    wr_gl_monitor monitor; /* may be NULL                                */
+    void *user;
+} wr_gl_min_options;
+
+typedef struct wr_gl_min_result {
+    wr_status status;   /* WR_OK: converged (ftol/xtol/gradient);
+                           WR_EMAXITER, WR_EMAXTIME, WR_ESTOPPED,
+                           WR_EROUNDOFF, WR_ENUMERIC, WR_EFAILED          */
+    int nlopt_result;   /* raw nlopt_result                              */
+    long iterations, evaluations;
+    wr_gl_energy energy; /* at the returned field                        */
+    double grad_inf;     /* max-norm gradient over free components       */
+    double seconds;
+} wr_gl_min_result;
+
+WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
+
+/* Minimise the total energy over the free rings (all, minus Dirichlet
+ * ends) with NLopt NLOPT_LD_LBFGS; variables are Psi / psi_scale and the
+ * objective is E / E_0 with E_0 the U_nonlin of Psi = 0 (or 1 if that is
+ * 0), so NLopt's tolerances are relative.  psi is the initial field on
+ * entry and the best field found on return (also on a limit or stop).
+ * Returns res->status; NLopt results map as: SUCCESS, FTOL_REACHED,
+ * XTOL_REACHED -> WR_OK; MAXEVAL_REACHED -> WR_EMAXITER; MAXTIME_REACHED
+ * -> WR_EMAXTIME; FORCED_STOP by the monitor -> WR_ESTOPPED; by a
+ * non-finite energy -> WR_ENUMERIC; ROUNDOFF_LIMITED -> WR_EROUNDOFF (not
+ * a success); OUT_OF_MEMORY -> WR_ENOMEM; INVALID_ARGS, FAILURE and
+ * anything else -> WR_EFAILED (NLopt's L-BFGS reports a line-search
+ * breakdown as FAILURE). */
+WR_API wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
+                                const wr_gl_min_options *o,
+                                wr_gl_min_result *res);
+
+/* ---- measurements (gl_measure.c; physics.md Sec. 7) --------------------- */
+
+/* Winding of Psi around each ring over the full circle: k times the sum
+ * of wrapped phase increments along the sector, / 2 pi.  The local
+ * wrinkle number of ring i is m_a + winding[i]. */
+WR_API wr_status wr_gl_winding(const wr_grid *g, const double complex *psi,
+                               int *winding);
+
+typedef struct wr_gl_defect {
+    double r, theta; /* plaquette centre                       */
+    int charge;      /* +1 or -1 (net phase winding / 2 pi)     */
+} wr_gl_defect;
+
+/* Phase defects: plaquettes (i, j)-(i+1, j)-(i+1, j+1)-(i, j+1) (periodic
+ * in theta, within the sector) with net wrapped phase winding +-2 pi.  Up
+ * to cap are stored in out (may be NULL if cap = 0); *count receives the
+ * total number found.  The charges between rings i and i+1 sum to
+ * (winding[i+1] - winding[i]) / k. */
+WR_API wr_status wr_gl_defects(const wr_grid *g, const double complex *psi,
+                               wr_gl_defect *out, size_t cap, size_t *count);
+
+/* Azimuthal modulation length of |Psi| per ring: p_i = the full-circle
+ * wavenumber of the largest non-zero Fourier mode of |Psi|^2 along ring
+ * i; ell[i] = 2 pi r_i / p_i, the arc length of one lobe (for
+ * |Psi| ~ |cos(n theta)|, p = 2n and ell = pi r / n: the defect-free zone
+ * length ell_par of Sec. 7).  NaN where the ring is unmodulated (largest
+ * mode below 1e-6 of the mean, or Psi = 0).  contrast[i] = 2 |c_p| / c_0,
+ * the relative amplitude of that mode of |Psi|^2 (1 for |cos(n theta)|,
+ * small for a weakly rippled ring: judge ell with it).  mode and contrast
+ * may be NULL. */
+WR_API wr_status wr_gl_modulation_length(const wr_grid *g,
+                                         const double complex *psi,
+                                         double *ell, double *mode,
+                                         double *contrast);
+
+/* Eq. 17 at the grid radii from the background (wr_ell_par_covariant with
+ * curvature 1/r and dlogphi): NaN where dlogphi is undefined. */
+WR_API wr_status wr_gl_ell_par_eq17(const wr_gl *gl, double *ell);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,249 @@
+/* Ginzburg-Landau functional objects: options, background fields (Lame TFT
+ * fields of Sec. 2 with |sigma_tt| = 2 sqrt(BK) of Eq. 9 and m_bar of
+ * Eq. 11, or caller-supplied arrays for any geometry, Eq. 18) and the
+ * per-ring coefficients of the discrete energy of gl.h. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "gl_private.h"
+
+wr_status wr_gl_options_default(wr_gl_options *o)
+{
+    WR_TRY(wr_check_ptr(o, "wr_gl_options_default", "o"));
+    memset(o, 0, sizeof *o);
+    o->um_form = WR_GL_UM_COVARIANT;
+    o->msq = WR_GL_MSQ_MBAR;
+    o->hoop = WR_GL_HOOP_RING;
+    o->hoop_strain = WR_GL_HOOP_EXPANDED;
+    o->shear = WR_GL_SHEAR_EQ15;
+    o->weight_m = o->weight_psi = o->weight_nonlin = 1.0;
+    o->bc_inner = o->bc_outer = WR_GL_BC_NATURAL;
+    return WR_OK;
+}
+
+static wr_status check_enum(int v, int max, const char *name)
+{
+    if (v < 0 || v > max)
+        return wr_fail(WR_EINVAL, "wr_gl_create: options.%s = %d is not a "
+                       "valid choice (0..%d)", name, v, max);
+    return WR_OK;
+}
+
+static wr_status check_weight(double w, const char *name)
+{
+    if (!isfinite(w) || w < 0)
+        return wr_fail(WR_EINVAL, "wr_gl_create: options.%s = %g must be "
+                       "finite and >= 0", name, w);
+    return WR_OK;
+}
+
+static wr_status validate_options(const wr_gl_options *o)
+{
+    WR_TRY(wr_check_ptr(o, "wr_gl_create", "options"));
+    if (o->carrier < 1)
+        return wr_fail(WR_EINVAL, "wr_gl_create: options.carrier = %d must "
+                       "be an integer >= 1", o->carrier);
+    WR_TRY(check_enum((int)o->um_form, 1, "um_form"));
+    WR_TRY(check_enum((int)o->msq, 1, "msq"));
+    WR_TRY(check_enum((int)o->hoop, 1, "hoop"));
+    WR_TRY(check_enum((int)o->hoop_strain, 1, "hoop_strain"));
+    WR_TRY(check_enum((int)o->shear, 1, "shear"));
+    WR_TRY(check_enum((int)o->bc_inner, 1, "bc_inner"));
+    WR_TRY(check_enum((int)o->bc_outer, 1, "bc_outer"));
+    if (!isfinite(o->eta) || o->eta < 0)
+        return wr_fail(WR_EINVAL, "wr_gl_create: options.eta = %g must be "
+                       "finite and >= 0", o->eta);
+    WR_TRY(check_weight(o->weight_m, "weight_m"));
+    WR_TRY(check_weight(o->weight_psi, "weight_psi"));
+    WR_TRY(check_weight(o->weight_nonlin, "weight_nonlin"));
+    return WR_OK;
+}
+
+static wr_status check_array(const double *a, size_t n, const char *name,
+                             int allow_zero)
+{
+    WR_TRY(wr_check_ptr(a, "wr_gl_create", name));
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(a[i]) || a[i] < 0 || (!allow_zero && a[i] == 0))
+            return wr_fail(WR_EINVAL, "wr_gl_create: background %s[%zu] = %g "
+                           "must be finite and %s", name, i, a[i],
+                           allow_zero ? ">= 0" : "> 0");
+    return WR_OK;
+}
+
+static wr_status validate_background(const wr_gl_background *bg, size_t nr)
+{
+    static const char *f = "wr_gl_create";
+    WR_TRY(wr_check_ptr(bg, f, "background"));
+    WR_TRY(wr_check_positive(bg->B, f, "background B"));
+    WR_TRY(wr_check_positive(bg->K, f, "background K"));
+    WR_TRY(wr_check_positive(bg->Y, f, "background Y"));
+    WR_TRY(check_array(bg->sigma_rr, nr, "sigma_rr", 0));
+    WR_TRY(check_array(bg->phi2, nr, "phi2", 1));
+    WR_TRY(check_array(bg->sigma_tt_abs, nr, "sigma_tt_abs", 1));
+    WR_TRY(check_array(bg->m_bar, nr, "m_bar", 0));
+    return WR_OK;
+}
+
+void wr_gl_destroy(wr_gl *gl)
+{
+    if (!gl)
+        return;
+    double *arrs[] = {gl->sigma_rr, gl->phi2, gl->stt, gl->mbar,
+                      gl->dlogphi, gl->c_m, gl->q_m, gl->c_rad,
+                      gl->c_th, gl->c_hoop, gl->kap, gl->c_sh};
+    for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
+        free(arrs[k]);
+    wr_grid_priv_free(gl->dpsi);
+    wr_grid_priv_free(gl->tacc);
+    free(gl);
+}
+
+static wr_status alloc_arrays(wr_gl *gl, size_t nr, size_t nt)
+{
+    double **arrs[] = {&gl->sigma_rr, &gl->phi2, &gl->stt, &gl->mbar,
+                       &gl->dlogphi, &gl->c_m, &gl->q_m, &gl->c_rad,
+                       &gl->c_th, &gl->c_hoop, &gl->kap, &gl->c_sh};
+    for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
+        if (!(*arrs[k] = calloc(nr, sizeof(double))))
+            return wr_fail(WR_ENOMEM, "wr_gl_create: out of memory");
+    gl->dpsi = wr_grid_priv_alloc(nr * nt);
+    gl->tacc = wr_grid_priv_alloc(nr * nt);
+    if (!gl->dpsi || !gl->tacc)
+        return wr_fail(WR_ENOMEM, "wr_gl_create: out of memory for scratch "
+                       "(%zu x %zu)", nr, nt);
+    return WR_OK;
+}
+
+/* Coefficients of the discrete sums of gl.h, once per object. */
+static void precompute(wr_gl *gl)
+{
+    const wr_grid *g = gl->g;
+    const wr_gl_options *o = &gl->o;
+    size_t nr = g->nr;
+    double q = g->q, ma = (double)o->carrier;
+    double fsh = o->shear == WR_GL_SHEAR_SI ? 0.5 : 1.0;
+    double smax = 0.0, emax = 0.0;
+    for (size_t i = 0; i < nr; i++) {
+        double r = g->r[i], w = g->w[i];
+        double M = o->msq == WR_GL_MSQ_MBAR ? gl->mbar[i] : ma;
+        gl->c_m[i] = 0.5 * gl->B * w * q * M * M / (r * r * r);
+        gl->q_m[i] = gl->mbar[i] - ma;
+        gl->c_th[i] = 0.5 * w * q * 4.0 * gl->stt[i] / r;
+        gl->c_hoop[i] = 0.5 * gl->Y * w * r *
+                        (o->hoop == WR_GL_HOOP_RING ? 2.0 * M_PI : q);
+        gl->kap[i] = 1.0 / (4.0 * r * r);
+        gl->c_sh[i] = fsh * 0.5 * gl->Y * w * q * r * ma * ma /
+                      (4.0 * r * r * r * r);
+        if (i + 1 < nr)
+            gl->c_rad[i] = 0.5 * q * 0.5 *
+                           (r * gl->sigma_rr[i] + g->r[i + 1] * gl->sigma_rr[i + 1]) /
+                           g->h[i];
+        smax = fmax(smax, 2.0 * r * sqrt(gl->phi2[i]) / ma);
+        emax = fmax(emax, 2.0 * r * sqrt(gl->phi2[i]) / gl->mbar[i]);
+    }
+    gl->psi_scale = smax > 0 ? smax : 1.0;
+    /* default eta from m_bar, not m_a, so the phase gauge holds */
+    double eta = o->eta > 0 ? o->eta : 1e-3 * (emax > 0 ? emax : 1.0);
+    gl->eta2 = eta * eta;
+}
+
+wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
+                       const wr_gl_options *o, wr_gl **out)
+{
+    static const char *f = "wr_gl_create";
+    WR_TRY(wr_check_ptr(out, f, "out"));
+    *out = NULL;
+    WR_TRY(wr_check_ptr(g, f, "grid"));
+    WR_TRY(validate_options(o));
+    WR_TRY(validate_background(bg, g->nr));
+    wr_gl *gl = calloc(1, sizeof *gl);
+    if (!gl)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
+    gl->g = g;
+    gl->o = *o;
+    gl->B = bg->B;
+    gl->K = bg->K;
+    gl->Y = bg->Y;
+    wr_status s = alloc_arrays(gl, g->nr, g->ntheta);
+    if (s != WR_OK) {
+        wr_gl_destroy(gl);
+        return s;
+    }
+    size_t nb = g->nr * sizeof(double);
+    memcpy(gl->sigma_rr, bg->sigma_rr, nb);
+    memcpy(gl->phi2, bg->phi2, nb);
+    memcpy(gl->stt, bg->sigma_tt_abs, nb);
+    memcpy(gl->mbar, bg->m_bar, nb);
+    for (size_t i = 0; i < g->nr; i++)
+        gl->dlogphi[i] = bg->dlogphi ? bg->dlogphi[i] : NAN;
+    precompute(gl);
+    *out = gl;
+    return WR_OK;
+}
+
+wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
+                            const wr_gl_options *o, wr_gl **out)
+{
+    static const char *f = "wr_gl_create_lame";
+    WR_TRY(wr_check_ptr(out, f, "out"));
+    *out = NULL;
+    WR_TRY(wr_check_ptr(g, f, "grid"));
+    WR_TRY(wr_params_validate(p));
+    size_t nr = g->nr;
+    if (g->r[0] < 1.0 || g->r[nr - 1] > p->r_out)
+        return wr_fail(WR_EDOMAIN, "%s: grid radii [%g, %g] are not inside "
+                       "the sheet [1, %g]", f, g->r[0], g->r[nr - 1],
+                       p->r_out);
+    double *buf = malloc(6 * nr * sizeof *buf);
+    if (!buf)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
+    double *srr = buf, *phi2 = buf + nr, *dphi2 = buf + 2 * nr,
+           *stt = buf + 3 * nr, *mb = buf + 4 * nr, *dl = buf + 5 * nr;
+    wr_status s = wr_tft_eval_array(p, nr, g->r, NULL, srr, NULL, NULL, phi2,
+                                    dphi2);
+    if (s == WR_OK) {
+        double mfac = pow(p->bo / p->eps, 0.25);
+        for (size_t i = 0; i < nr; i++) {
+            stt[i] = 2.0 * sqrt(p->eps * p->bo);
+            mb[i] = g->r[i] * mfac;
+            dl[i] = phi2[i] > 0 ? dphi2[i] / (2.0 * phi2[i]) : NAN;
+        }
+        wr_gl_background bg = {p->eps, p->bo, p->stretch, srr, phi2, stt,
+                               mb, dl};
+        s = wr_gl_create(g, &bg, o, out);
+    }
+    free(buf);
+    return s;
+}
+
+const wr_grid *wr_gl_grid(const wr_gl *gl) { return gl ? gl->g : NULL; }
+
+double wr_gl_psi_scale(const wr_gl *gl) { return gl ? gl->psi_scale : 0.0; }
+
+wr_status wr_gl_get_options(const wr_gl *gl, wr_gl_options *o)
+{
+    WR_TRY(wr_check_ptr(gl, "wr_gl_get_options", "gl"));
+    WR_TRY(wr_check_ptr(o, "wr_gl_get_options", "o"));
+    *o = gl->o;
+    return WR_OK;
+}
+
+wr_status wr_gl_get_background(const wr_gl *gl, double *sigma_rr,
+                               double *phi2, double *sigma_tt_abs,
+                               double *m_bar, double *dlogphi)
+{
+    WR_TRY(wr_check_ptr(gl, "wr_gl_get_background", "gl"));
+    size_t nb = gl->g->nr * sizeof(double);
+    if (sigma_rr)
+        memcpy(sigma_rr, gl->sigma_rr, nb);
+    if (phi2)
+        memcpy(phi2, gl->phi2, nb);
+    if (sigma_tt_abs)
+        memcpy(sigma_tt_abs, gl->stt, nb);
+    if (m_bar)
+        memcpy(m_bar, gl->mbar, nb);
+    if (dlogphi)
+        memcpy(dlogphi, gl->dlogphi, nb);
+    return WR_OK;
+}

@@ -1,0 +1,242 @@
+/* L-BFGS minimisation of the Ginzburg-Landau energy (gl.h) with NLopt
+ * NLOPT_LD_LBFGS over the real and imaginary parts of Psi on the free
+ * rings; monitor callback, result struct, NLopt results mapped to
+ * wr_status (physics.md Sec. 5: the discrete energy and its exact gradient
+ * are the pair L-BFGS sees). */
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include <nlopt.h>
+
+#include "gl_private.h"
+
+wr_status wr_gl_min_options_default(wr_gl_min_options *o)
+{
+    WR_TRY(wr_check_ptr(o, "wr_gl_min_options_default", "o"));
+    memset(o, 0, sizeof *o);
+    o->ftol_rel = 1e-12;
+    o->xtol_rel = 1e-10;
+    o->maxeval = 20000;
+    o->maxtime = 0.0;
+    o->memory = 10;
+    return WR_OK;
+}
+
+static wr_status validate(const wr_gl_min_options *o)
+{
+    static const char *f = "wr_gl_minimize";
+    WR_TRY(wr_check_ptr(o, f, "options"));
+    if (!isfinite(o->ftol_rel) || o->ftol_rel < 0)
+        return wr_fail(WR_EINVAL, "%s: ftol_rel = %g must be finite and >= 0",
+                       f, o->ftol_rel);
+    if (!isfinite(o->xtol_rel) || o->xtol_rel < 0)
+        return wr_fail(WR_EINVAL, "%s: xtol_rel = %g must be finite and >= 0",
+                       f, o->xtol_rel);
+    if (o->maxeval < 0 || o->maxeval > 2000000000L)
+        return wr_fail(WR_EINVAL, "%s: maxeval = %ld must be in [0, 2e9]", f,
+                       o->maxeval);
+    if (!isfinite(o->maxtime) || o->maxtime < 0)
+        return wr_fail(WR_EINVAL, "%s: maxtime = %g must be finite and >= 0",
+                       f, o->maxtime);
+    if (o->memory < 0 || o->memory > 1000)
+        return wr_fail(WR_EINVAL, "%s: memory = %d must be in [0, 1000]", f,
+                       o->memory);
+    if (o->ftol_rel == 0 && o->xtol_rel == 0 && o->maxeval == 0 &&
+        o->maxtime == 0)
+        return wr_fail(WR_EINVAL, "%s: no stopping criterion (ftol_rel, "
+                       "xtol_rel, maxeval and maxtime are all 0)", f);
+    return WR_OK;
+}
+
+typedef struct run {
+    wr_gl *gl;
+    const wr_gl_min_options *o;
+    nlopt_opt opt;
+    double complex *work, *grad; /* full fields                     */
+    size_t off, nfree;           /* free complex values: [off, off+nfree) */
+    double xs, es;               /* variable and energy scales       */
+    long evals, iters;
+    double best, best_ginf, t0;
+    int stop_reason;             /* 0 none, 1 monitor, 2 non-finite   */
+    wr_status fail;
+} run;
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static double ginf_free(const run *R)
+{
+    double m = 0.0;
+    const double *g = (const double *)(R->grad + R->off);
+    for (size_t k = 0; k < 2 * R->nfree; k++)
+        m = fmax(m, fabs(g[k]));
+    return m;
+}
+
+static double objective(unsigned n, const double *x, double *grad, void *data)
+{
+    run *R = data;
+    double *w = (double *)(R->work + R->off);
+    for (unsigned k = 0; k < n; k++)
+        w[k] = x[k] * R->xs;
+    wr_gl_energy e;
+    wr_status s = wr_gl_eval(R->gl, R->work, &e, R->grad);
+    R->evals++;
+    if (s != WR_OK) {
+        R->stop_reason = 2;
+        R->fail = s;
+        nlopt_force_stop(R->opt);
+        return HUGE_VAL;
+    }
+    if (grad) {
+        const double *g = (const double *)(R->grad + R->off);
+        double c = R->xs / R->es;
+        for (unsigned k = 0; k < n; k++)
+            grad[k] = g[k] * c;
+    }
+    if (e.total < R->best) {
+        R->best = e.total;
+        R->best_ginf = ginf_free(R);
+        R->iters++;
+        if (R->o->monitor) {
+            wr_gl_iter_info info = {R->iters, R->evals, e.total, R->best_ginf,
+                                    now() - R->t0};
+            if (R->o->monitor(&info, R->o->user) != 0) {
+                R->stop_reason = 1;
+                nlopt_force_stop(R->opt);
+            }
+        }
+    }
+    return e.total / R->es;
+}
+
+static wr_status map_result(const run *R, nlopt_result r)
+{
+    static const char *f = "wr_gl_minimize";
+    switch (r) {
+    case NLOPT_SUCCESS:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+    case NLOPT_STOPVAL_REACHED:
+        return WR_OK;
+    case NLOPT_MAXEVAL_REACHED:
+        return wr_fail(WR_EMAXITER, "%s: maxeval = %ld evaluations reached "
+                       "before convergence", f, R->o->maxeval);
+    case NLOPT_MAXTIME_REACHED:
+        return wr_fail(WR_EMAXTIME, "%s: maxtime = %g s reached before "
+                       "convergence", f, R->o->maxtime);
+    case NLOPT_FORCED_STOP:
+        if (R->stop_reason == 1)
+            return wr_fail(WR_ESTOPPED, "%s: stopped by the monitor after %ld "
+                           "iterations", f, R->iters);
+        if (R->stop_reason == 2)
+            return wr_fail(WR_ENUMERIC, "%s: non-finite energy or gradient "
+                           "after %ld evaluations", f, R->evals);
+        return wr_fail(WR_EFAILED, "%s: NLopt forced stop", f);
+    case NLOPT_ROUNDOFF_LIMITED:
+        return wr_fail(WR_EROUNDOFF, "%s: NLopt stopped by round-off "
+                       "(ROUNDOFF_LIMITED) before its tolerances were met", f);
+    case NLOPT_OUT_OF_MEMORY:
+        return wr_fail(WR_ENOMEM, "%s: NLopt ran out of memory", f);
+    case NLOPT_INVALID_ARGS:
+        return wr_fail(WR_EFAILED, "%s: NLopt rejected its arguments", f);
+    default:
+        return wr_fail(WR_EFAILED, "%s: NLopt L-BFGS failed (result %d; "
+                       "usually a line-search breakdown near round-off)", f,
+                       (int)r);
+    }
+}
+
+static wr_status setup(run *R, size_t n)
+{
+    const wr_gl_min_options *o = R->o;
+    R->opt = nlopt_create(NLOPT_LD_LBFGS, (unsigned)n);
+    if (!R->opt)
+        return wr_fail(WR_ENOMEM, "wr_gl_minimize: nlopt_create failed");
+    if (nlopt_set_min_objective(R->opt, objective, R) < 0 ||
+        nlopt_set_ftol_rel(R->opt, o->ftol_rel) < 0 ||
+        nlopt_set_xtol_rel(R->opt, o->xtol_rel) < 0 ||
+        nlopt_set_maxeval(R->opt, (int)o->maxeval) < 0 ||
+        nlopt_set_maxtime(R->opt, o->maxtime) < 0 ||
+        nlopt_set_vector_storage(R->opt, (unsigned)o->memory) < 0)
+        return wr_fail(WR_EFAILED, "wr_gl_minimize: NLopt rejected an option");
+    return WR_OK;
+}
+
+/* Energy scale: U_nonlin of Psi = 0 (work is zeroed temporarily). */
+static double energy_scale(wr_gl *gl, double complex *work, size_t n)
+{
+    memset(work, 0, n * sizeof *work);
+    double v = 0.0;
+    if (wr_gl_eval_term(gl, WR_GL_TERM_NONLIN, work, &v, NULL) != WR_OK ||
+        !(v > 0) || !isfinite(v))
+        v = 1.0;
+    return v;
+}
+
+wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
+                         const wr_gl_min_options *o, wr_gl_min_result *res)
+{
+    static const char *f = "wr_gl_minimize";
+    WR_TRY(wr_check_ptr(gl, f, "gl"));
+    WR_TRY(wr_check_ptr(psi, f, "psi"));
+    WR_TRY(wr_check_ptr(res, f, "result"));
+    WR_TRY(validate(o));
+    memset(res, 0, sizeof *res);
+    const wr_grid *g = gl->g;
+    size_t nt = g->ntheta, ntot = g->nr * nt;
+    size_t i0 = gl->o.bc_inner == WR_GL_BC_DIRICHLET ? 1 : 0;
+    size_t i1 = g->nr - (gl->o.bc_outer == WR_GL_BC_DIRICHLET ? 1 : 0);
+    if (i1 <= i0)
+        return wr_fail(WR_EINVAL, "%s: no free ring (nr = %zu with two "
+                       "Dirichlet ends)", f, g->nr);
+    for (size_t k = 0; k < ntot; k++)
+        if (!isfinite(creal(psi[k])) || !isfinite(cimag(psi[k])))
+            return wr_fail(WR_EINVAL, "%s: psi[%zu] is not finite", f, k);
+    run R = {gl, o, NULL, NULL, NULL, i0 * nt, (i1 - i0) * nt, gl->psi_scale,
+             1.0, 0, 0, HUGE_VAL, NAN, now(), 0, WR_OK};
+    size_t n = 2 * R.nfree;
+    double *x = malloc(n * sizeof *x);
+    R.work = malloc(ntot * sizeof *R.work);
+    R.grad = malloc(ntot * sizeof *R.grad);
+    wr_status s = WR_OK;
+    if (!x || !R.work || !R.grad) {
+        s = wr_fail(WR_ENOMEM, "%s: out of memory", f);
+        goto done;
+    }
+    R.es = energy_scale(gl, R.work, ntot);
+    memcpy(R.work, psi, ntot * sizeof *psi);
+    const double *p0 = (const double *)(psi + R.off);
+    for (size_t k = 0; k < n; k++)
+        x[k] = p0[k] / R.xs;
+    if ((s = setup(&R, n)) != WR_OK)
+        goto done;
+    double minf;
+    nlopt_result nr = nlopt_optimize(R.opt, x, &minf);
+    res->nlopt_result = (int)nr;
+    s = map_result(&R, nr);
+    /* NLopt returns the best point found in x. */
+    double *pw = (double *)(psi + R.off);
+    for (size_t k = 0; k < n; k++)
+        pw[k] = x[k] * R.xs;
+    wr_status se = wr_gl_eval(gl, psi, &res->energy, R.grad);
+    if (se != WR_OK && s == WR_OK)
+        s = se;
+    res->grad_inf = se == WR_OK ? ginf_free(&R) : NAN;
+    res->iterations = R.iters;
+    res->evaluations = R.evals;
+    res->seconds = now() - R.t0;
+done:
+    if (R.opt)
+        nlopt_destroy(R.opt);
+    free(x);
+    free(R.work);
+    free(R.grad);
+    res->status = s;
+    return s;
+}
