@@ -1,10 +1,511 @@
-/* `wrinkle gl`: placeholder until the module lands; fails clearly. */
+/* `wrinkle gl`: minimise the Ginzburg-Landau energy U_m + U_psi + U_nonlin
+ * (physics.md Secs. 4-5; paper Eqs. 10, 15, 16) of a complex wrinkle
+ * amplitude on a polar annulus with L-BFGS, then measure winding, phase
+ * defects and modulation lengths and compare with Eq. 17. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "cli.h"
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle gl --tau T --bond BO --eps E [--stretch Y] [--rout R]\n"
+"                  [--poisson NU] --rmin R0 --rmax R1 --nr N --ntheta M\n"
+"                  [--sector K] [--carrier MA] [--init slaved|pure|random]\n"
+"                  [--in FILE.npy] [--noise A] [--seed S] [--maxeval K]\n"
+"                  [--maxtime SEC] [--ftol X] [--xtol X] [--memory N]\n"
+"                  [--hoop ring|pointwise] [--hoop-strain expanded|exact]\n"
+"                  [--um covariant|exact] [--msq mbar|carrier] [--eta E]\n"
+"                  [--shear eq15|si] [--bc natural|dirichlet] [--gradcheck]\n"
+"                  [--progress N] [--out psi.npy] [--json]\n"
+"\n"
+"Minimises the coarse-grained energy of Psi(r, theta), zeta = Re[Psi\n"
+"e^{i m_a theta}], on [R0, R1] x [0, 2 pi/K) (nr uniform radii, ntheta\n"
+"angles) for the Lame set-up (units of R_in and gamma_in; Y/gamma_in\n"
+"default 1e4).  --carrier defaults to round(m_bar) at the middle radius.\n"
+"--init: slaved 2 r Phi / m_a (default), pure state of Eq. 13 about the\n"
+"middle radius, or random; --in reads Psi from a complex128 (nr, ntheta)\n"
+".npy file instead.  --noise A adds seeded complex Gaussian noise of\n"
+"amplitude A times the slaved scale (default 0; 1 for --init random).\n"
+"Energy options (see include/wrinkle/gl.h): hoop constraint ring-averaged\n"
+"(default) or pointwise, hoop strain expanded (Eq. 15) or exact, U_m\n"
+"covariant (default) or exact with regulariser --eta, m^2 prefactor\n"
+"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8) or SI (1/16),\n"
+"radial ends natural (default) or Dirichlet (held at the initial field).\n"
+"--maxeval K bounds L-BFGS evaluations (default 2000; 0: no minimisation).\n"
+"--gradcheck compares the exact gradient of a random field with central\n"
+"differences on 256 random components.  --out writes Psi and the radii\n"
+"(FILE_r.npy).  --progress N prints every N-th iteration on stderr.\n"
+"Exit status 0 if the run completed (status ok, maxiter, maxtime or\n"
+"roundoff, reported in the output), 1 on failure, 2 on bad usage.\n", f);
+}
+
+struct opts {
+    wr_params p;
+    int have_tau, have_bo, have_eps, have_rmin, have_rmax, have_nr, have_nt;
+    double rmin, rmax, noise, ftol, xtol, maxtime, eta;
+    long nr, nt, sector, carrier, seed, maxeval, memory, progress;
+    const char *init, *in, *out;
+    wr_gl_options gl;
+    int gradcheck, json;
+};
+
+static int pick(const char *opt, const char *v, const char *const *names,
+                int n, int *out)
+{
+    for (int k = 0; k < n; k++)
+        if (!strcmp(v, names[k])) {
+            *out = k;
+            return 0;
+        }
+    cli_error("gl: %s: '%s' is not one of the choices (see --help)", opt, v);
+    return -1;
+}
+
+static int parse_choice(const char *a, const char *v, struct opts *o)
+{
+    static const char *const hoop[] = {"ring", "pointwise"};
+    static const char *const hs[] = {"expanded", "exact"};
+    static const char *const um[] = {"covariant", "exact"};
+    static const char *const msq[] = {"mbar", "carrier"};
+    static const char *const sh[] = {"eq15", "si"};
+    static const char *const bc[] = {"natural", "dirichlet"};
+    int k, rc;
+    if (!strcmp(a, "--hoop")) {
+        rc = pick(a, v, hoop, 2, &k);
+        o->gl.hoop = (wr_gl_hoop)k;
+    } else if (!strcmp(a, "--hoop-strain")) {
+        rc = pick(a, v, hs, 2, &k);
+        o->gl.hoop_strain = (wr_gl_hoop_strain)k;
+    } else if (!strcmp(a, "--um")) {
+        rc = pick(a, v, um, 2, &k);
+        o->gl.um_form = (wr_gl_um_form)k;
+    } else if (!strcmp(a, "--msq")) {
+        rc = pick(a, v, msq, 2, &k);
+        o->gl.msq = (wr_gl_msq)k;
+    } else if (!strcmp(a, "--shear")) {
+        rc = pick(a, v, sh, 2, &k);
+        o->gl.shear = (wr_gl_shear)k;
+    } else if (!strcmp(a, "--bc")) {
+        rc = pick(a, v, bc, 2, &k);
+        o->gl.bc_inner = o->gl.bc_outer = (wr_gl_bc)k;
+    } else if (!strcmp(a, "--init")) {
+        static const char *const in[] = {"slaved", "pure", "random"};
+        rc = pick(a, v, in, 3, &k);
+        o->init = in[k < 0 ? 0 : k];
+    } else {
+        return 1; /* not a choice option */
+    }
+    return rc ? -1 : 0;
+}
+
+static int parse_value(const char *a, const char *v, struct opts *o)
+{
+    if (!strcmp(a, "--tau")) { o->have_tau = 1; return cli_parse_double(a, v, &o->p.tau); }
+    if (!strcmp(a, "--bond")) { o->have_bo = 1; return cli_parse_double(a, v, &o->p.bo); }
+    if (!strcmp(a, "--eps")) { o->have_eps = 1; return cli_parse_double(a, v, &o->p.eps); }
+    if (!strcmp(a, "--stretch")) return cli_parse_double(a, v, &o->p.stretch);
+    if (!strcmp(a, "--rout")) return cli_parse_double_inf(a, v, &o->p.r_out);
+    if (!strcmp(a, "--poisson")) return cli_parse_double(a, v, &o->p.nu);
+    if (!strcmp(a, "--rmin")) { o->have_rmin = 1; return cli_parse_double(a, v, &o->rmin); }
+    if (!strcmp(a, "--rmax")) { o->have_rmax = 1; return cli_parse_double(a, v, &o->rmax); }
+    if (!strcmp(a, "--nr")) { o->have_nr = 1; return cli_parse_long(a, v, 2, 1L << 20, &o->nr); }
+    if (!strcmp(a, "--ntheta")) { o->have_nt = 1; return cli_parse_long(a, v, 4, 1L << 24, &o->nt); }
+    if (!strcmp(a, "--sector")) return cli_parse_long(a, v, 1, 1024, &o->sector);
+    if (!strcmp(a, "--carrier")) return cli_parse_long(a, v, 1, 1L << 30, &o->carrier);
+    if (!strcmp(a, "--seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->seed);
+    if (!strcmp(a, "--maxeval")) return cli_parse_long(a, v, 0, 2000000000L, &o->maxeval);
+    if (!strcmp(a, "--memory")) return cli_parse_long(a, v, 0, 1000, &o->memory);
+    if (!strcmp(a, "--progress")) return cli_parse_long(a, v, 0, 1L << 30, &o->progress);
+    if (!strcmp(a, "--noise")) return cli_parse_double(a, v, &o->noise);
+    if (!strcmp(a, "--maxtime")) return cli_parse_double(a, v, &o->maxtime);
+    if (!strcmp(a, "--ftol")) return cli_parse_double(a, v, &o->ftol);
+    if (!strcmp(a, "--xtol")) return cli_parse_double(a, v, &o->xtol);
+    if (!strcmp(a, "--eta")) return cli_parse_double(a, v, &o->eta);
+    if (!strcmp(a, "--in")) { o->in = v; return 0; }
+    if (!strcmp(a, "--out")) { o->out = v; return 0; }
+    int rc = parse_choice(a, v, o);
+    if (rc == 1) {
+        cli_error("gl: unknown option '%s' (see wrinkle gl --help)", a);
+        return -1;
+    }
+    return rc;
+}
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+    wr_params_default(&o->p);
+    wr_gl_options_default(&o->gl);
+    o->sector = 1;
+    o->maxeval = 2000;
+    o->memory = 10;
+    o->noise = -1;
+    o->ftol = 1e-12;
+    o->xtol = 1e-10;
+    o->init = "slaved";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            help(stdout);
+            exit(CLI_EXIT_OK);
+        }
+        if (!strcmp(a, "--json")) { o->json = 1; continue; }
+        if (!strcmp(a, "--gradcheck")) { o->gradcheck = 1; continue; }
+        if (strncmp(a, "--", 2) != 0) {
+            cli_error("gl: unexpected argument '%s'", a);
+            return -1;
+        }
+        if (i + 1 >= argc) {
+            cli_error("gl: option %s needs a value", a);
+            return -1;
+        }
+        if (parse_value(a, argv[++i], o) != 0)
+            return -1;
+    }
+    if (!o->have_tau || !o->have_bo || !o->have_eps) {
+        cli_error("gl: --tau, --bond and --eps are required");
+        return -1;
+    }
+    if (!o->have_rmin || !o->have_rmax || !o->have_nr || !o->have_nt) {
+        cli_error("gl: --rmin, --rmax, --nr and --ntheta are required");
+        return -1;
+    }
+    if (o->noise == -1)
+        o->noise = !strcmp(o->init, "random") ? 1.0 : 0.0;
+    if (o->noise < 0) {
+        cli_error("gl: --noise %g must be >= 0", o->noise);
+        return -1;
+    }
+    return 0;
+}
+
+struct state {
+    wr_grid *g;
+    wr_gl *gl;
+    double complex *psi;
+    size_t n;
+};
+
+static int monitor(const wr_gl_iter_info *it, void *user)
+{
+    long every = *(const long *)user;
+    if (every > 0 && it->iteration % every == 0)
+        fprintf(stderr, "gl: iter %ld evals %ld energy %.12g grad_inf %.3g "
+                "t %.2fs\n", it->iteration, it->evaluations, it->energy,
+                it->grad_inf, it->seconds);
+    return 0;
+}
+
+static int setup(struct opts *o, struct state *st)
+{
+    wr_status s;
+    if ((s = wr_params_validate(&o->p)) != WR_OK)
+        return cli_lib_error("gl", s);
+    if (o->gl.carrier == 0 && o->carrier == 0) {
+        double mb;
+        if ((s = wr_m_bar(&o->p, 0.5 * (o->rmin + o->rmax), &mb)) != WR_OK)
+            return cli_lib_error("gl: m_bar at the middle radius", s);
+        o->carrier = lround(mb) > 0 ? lround(mb) : 1;
+    }
+    o->gl.carrier = (int)o->carrier;
+    o->gl.eta = o->eta;
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = (size_t)o->nr;
+    gp.ntheta = (size_t)o->nt;
+    gp.r_min = o->rmin;
+    gp.r_max = o->rmax;
+    gp.sector = (unsigned)o->sector;
+    if ((s = wr_grid_create(&gp, &st->g)) != WR_OK)
+        return cli_lib_error("gl: grid", s);
+    if ((s = wr_gl_create_lame(st->g, &o->p, &o->gl, &st->gl)) != WR_OK)
+        return cli_lib_error("gl: functional", s);
+    st->n = gp.nr * gp.ntheta;
+    st->psi = malloc(st->n * sizeof *st->psi);
+    if (!st->psi) {
+        cli_error("gl: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    return 0;
+}
+
+static int init_field(const struct opts *o, struct state *st)
+{
+    wr_status s;
+    double scale = wr_gl_psi_scale(st->gl);
+    if (o->in)
+        s = wr_gl_psi_read(st->g, o->in, st->psi);
+    else if (!strcmp(o->init, "pure"))
+        s = wr_gl_init_pure(st->g, &o->p, 0.5 * (o->rmin + o->rmax),
+                            o->gl.carrier, 1, st->psi, NULL);
+    else if (!strcmp(o->init, "random"))
+        s = wr_gl_init_random(st->g, 0.0, 0, 0, st->psi);
+    else
+        s = wr_gl_init_slaved(st->gl, st->psi);
+    if (s == WR_OK && o->noise > 0)
+        s = wr_gl_init_random(st->g, o->noise * scale, (unsigned long)o->seed,
+                              1, st->psi);
+    if (s != WR_OK)
+        return cli_lib_error("gl: initial field", s);
+    return 0;
+}
+
+static int gradcheck(const struct opts *o, struct state *st, double *err)
+{
+    double complex *x = malloc(st->n * sizeof *x);
+    if (!x) {
+        cli_error("gl: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    wr_gl_init_slaved(st->gl, x);
+    wr_status s = wr_gl_init_random(st->g, wr_gl_psi_scale(st->gl),
+                                    (unsigned long)o->seed + 7919u, 1, x);
+    if (s == WR_OK)
+        s = wr_gl_gradcheck(st->gl, x, 256, (unsigned long)o->seed, err);
+    free(x);
+    return s == WR_OK ? 0 : cli_lib_error("gl: --gradcheck", s);
+}
+
+static const char *status_name(wr_status s)
+{
+    switch (s) {
+    case WR_OK: return "ok";
+    case WR_EMAXITER: return "maxiter";
+    case WR_EMAXTIME: return "maxtime";
+    case WR_ESTOPPED: return "stopped";
+    case WR_EROUNDOFF: return "roundoff";
+    case WR_ENUMERIC: return "numeric";
+    default: return "failed";
+    }
+}
+
+static void json_energy(FILE *f, const wr_gl_energy *e)
+{
+    fputs("{\"U_m\": ", f);
+    json_number(f, e->u_m);
+    fputs(", \"U_psi\": ", f);
+    json_number(f, e->u_psi);
+    fputs(", \"U_nonlin\": ", f);
+    json_number(f, e->u_nonlin);
+    fputs(", \"total\": ", f);
+    json_number(f, e->total);
+    fputc('}', f);
+}
+
+static void json_pairs(FILE *f, const double *r, const double *v, size_t n)
+{
+    fputc('[', f);
+    int first = 1;
+    for (size_t i = 0; i < n; i++) {
+        if (!isfinite(v[i]))
+            continue;
+        fputs(first ? "[" : ", [", f);
+        json_number(f, r[i]);
+        fputs(", ", f);
+        json_number(f, v[i]);
+        fputc(']', f);
+        first = 0;
+    }
+    fputc(']', f);
+}
+
+struct report {
+    wr_gl_energy e0;
+    wr_gl_min_result res;
+    char msg[512];
+    double gc;
+    wr_gl_defect *def;
+    size_t ndef, nstored;
+    double *ell, *e17, *con;
+    int *wind;
+};
+
+static void print_json(const struct opts *o, const struct state *st,
+                       const struct report *R)
+{
+    FILE *f = stdout;
+    const double *r = wr_grid_radii(st->g);
+    size_t nr = wr_grid_nr(st->g);
+    fprintf(f, "{\"tau\": ");
+    json_number(f, o->p.tau);
+    fputs(", \"Bo\": ", f);
+    json_number(f, o->p.bo);
+    fputs(", \"eps\": ", f);
+    json_number(f, o->p.eps);
+    fputs(", \"stretch\": ", f);
+    json_number(f, o->p.stretch);
+    fprintf(f, ", \"rmin\": %.17g, \"rmax\": %.17g, \"nr\": %ld, \"ntheta\": "
+            "%ld, \"sector\": %ld, \"carrier\": %d, \"init\": ", o->rmin,
+            o->rmax, o->nr, o->nt, o->sector, o->gl.carrier);
+    json_string(f, o->in ? o->in : o->init);
+    fputs(", \"initial_energy\": ", f);
+    json_energy(f, &R->e0);
+    fputs(", \"energy\": ", f);
+    json_energy(f, &R->res.energy);
+    fprintf(f, ", \"iterations\": %ld, \"evaluations\": %ld, \"status\": ",
+            R->res.iterations, R->res.evaluations);
+    json_string(f, status_name(R->res.status));
+    fputs(", \"status_detail\": ", f);
+    json_string(f, R->msg);
+    fprintf(f, ", \"nlopt_result\": %d, \"grad_inf\": ", R->res.nlopt_result);
+    json_number(f, R->res.grad_inf);
+    fputs(", \"seconds\": ", f);
+    json_number(f, R->res.seconds);
+    fprintf(f, ", \"defect_count\": %zu, \"defects\": [", R->ndef);
+    for (size_t k = 0; k < R->nstored; k++) {
+        fputs(k ? ", {\"r\": " : "{\"r\": ", f);
+        json_number(f, R->def[k].r);
+        fputs(", \"theta\": ", f);
+        json_number(f, R->def[k].theta);
+        fprintf(f, ", \"charge\": %d}", R->def[k].charge);
+    }
+    fputs("], \"winding\": [", f);
+    for (size_t i = 0; i < nr; i++)
+        fprintf(f, i ? ", %d" : "%d", R->wind[i]);
+    fputs("], \"ell_par_measured\": ", f);
+    json_pairs(f, r, R->ell, nr);
+    fputs(", \"modulation_contrast\": ", f);
+    json_pairs(f, r, R->con, nr);
+    fputs(", \"ell_par_eq17\": ", f);
+    json_pairs(f, r, R->e17, nr);
+    if (o->gradcheck) {
+        fputs(", \"gradcheck_max_rel_err\": ", f);
+        json_number(f, R->gc);
+    }
+    fputs("}\n", f);
+}
+
+static void print_text(const struct opts *o, const struct state *st,
+                       const struct report *R)
+{
+    const double *r = wr_grid_radii(st->g);
+    size_t nr = wr_grid_nr(st->g);
+    printf("GL on [%g, %g] x %ld x %ld (sector %ld), carrier m_a = %d, "
+           "init %s\n", o->rmin, o->rmax, o->nr, o->nt, o->sector,
+           o->gl.carrier, o->in ? o->in : o->init);
+    if (o->gradcheck)
+        printf("gradcheck max rel err %.3e (256 components)\n", R->gc);
+    printf("initial  U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g\n",
+           R->e0.u_m, R->e0.u_psi, R->e0.u_nonlin, R->e0.total);
+    printf("final    U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g\n",
+           R->res.energy.u_m, R->res.energy.u_psi, R->res.energy.u_nonlin,
+           R->res.energy.total);
+    printf("status %s (%s), nlopt %d, %ld iterations, %ld evaluations, "
+           "grad_inf %.3g, %.2f s\n", status_name(R->res.status), R->msg,
+           R->res.nlopt_result, R->res.iterations, R->res.evaluations,
+           R->res.grad_inf, R->res.seconds);
+    printf("defects %zu\n%10s %8s %12s %10s %12s\n", R->ndef, "r", "winding",
+           "ell_meas", "contrast", "ell_eq17");
+    size_t step = nr > 24 ? nr / 24 : 1;
+    for (size_t i = 0; i < nr; i += step)
+        printf("%10.5f %8d %12.5g %10.3g %12.5g\n", r[i], R->wind[i],
+               R->ell[i], R->con[i], R->e17[i]);
+}
+
+static int measure(struct state *st, struct report *R)
+{
+    size_t nr = wr_grid_nr(st->g);
+    R->ell = malloc(nr * sizeof *R->ell);
+    R->e17 = malloc(nr * sizeof *R->e17);
+    R->con = malloc(nr * sizeof *R->con);
+    R->wind = malloc(nr * sizeof *R->wind);
+    if (!R->ell || !R->e17 || !R->con || !R->wind) {
+        cli_error("gl: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    wr_status s;
+    if ((s = wr_gl_defects(st->g, st->psi, NULL, 0, &R->ndef)) != WR_OK)
+        return cli_lib_error("gl: defects", s);
+    R->nstored = R->ndef < 10000 ? R->ndef : 10000;
+    R->def = malloc((R->nstored ? R->nstored : 1) * sizeof *R->def);
+    if (!R->def) {
+        cli_error("gl: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    size_t cnt;
+    if ((s = wr_gl_defects(st->g, st->psi, R->def, R->nstored, &cnt)) != WR_OK ||
+        (s = wr_gl_winding(st->g, st->psi, R->wind)) != WR_OK ||
+        (s = wr_gl_modulation_length(st->g, st->psi, R->ell, NULL, R->con)) != WR_OK ||
+        (s = wr_gl_ell_par_eq17(st->gl, R->e17)) != WR_OK)
+        return cli_lib_error("gl: measurements", s);
+    return 0;
+}
+
+static int run(struct opts *o, struct state *st, struct report *R)
+{
+    int rc;
+    if ((rc = setup(o, st)) != 0 || (rc = init_field(o, st)) != 0)
+        return rc;
+    if (o->gradcheck && (rc = gradcheck(o, st, &R->gc)) != 0)
+        return rc;
+    wr_status s = wr_gl_eval(st->gl, st->psi, &R->e0, NULL);
+    if (s != WR_OK)
+        return cli_lib_error("gl: initial energy", s);
+    R->msg[0] = '\0';
+    if (o->maxeval > 0) {
+        wr_gl_min_options mo;
+        wr_gl_min_options_default(&mo);
+        mo.maxeval = o->maxeval;
+        mo.maxtime = o->maxtime;
+        mo.ftol_rel = o->ftol;
+        mo.xtol_rel = o->xtol;
+        mo.memory = (int)o->memory;
+        mo.monitor = o->progress > 0 ? monitor : NULL;
+        mo.user = &o->progress;
+        s = wr_gl_minimize(st->gl, st->psi, &mo, &R->res);
+        snprintf(R->msg, sizeof R->msg, "%s",
+                 s == WR_OK ? "converged" : wr_last_error());
+        if (s == WR_EINVAL)
+            return cli_lib_error("gl: minimiser", s);
+        if (s != WR_OK && s != WR_EMAXITER && s != WR_EMAXTIME &&
+            s != WR_EROUNDOFF)
+            rc = CLI_EXIT_FAIL;
+    } else {
+        R->res.energy = R->e0;
+        R->res.status = WR_OK;
+        snprintf(R->msg, sizeof R->msg, "not minimised (--maxeval 0)");
+        double complex *g = malloc(st->n * sizeof *g);
+        if (g && wr_gl_eval(st->gl, st->psi, &R->e0, g) == WR_OK) {
+            for (size_t k = 0; k < st->n; k++)
+                R->res.grad_inf = fmax(R->res.grad_inf,
+                                       fmax(fabs(creal(g[k])), fabs(cimag(g[k]))));
+        }
+        free(g);
+    }
+    int mrc = measure(st, R);
+    if (mrc != 0)
+        return mrc;
+    if (o->out && (s = wr_gl_psi_write(st->g, o->out, NULL, st->psi)) != WR_OK)
+        return cli_lib_error("gl: --out", s);
+    if (o->json)
+        print_json(o, st, R);
+    else
+        print_text(o, st, R);
+    if (fflush(stdout) != 0)
+        rc = CLI_EXIT_FAIL;
+    return rc;
+}
 
 int cmd_gl(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("gl: not available in this build yet");
-    return CLI_EXIT_FAIL;
+    struct opts o;
+    struct state st;
+    struct report R;
+    memset(&o, 0, sizeof o);
+    memset(&st, 0, sizeof st);
+    memset(&R, 0, sizeof R);
+    if (parse(argc, argv, &o) != 0)
+        return CLI_EXIT_USAGE;
+    int rc = run(&o, &st, &R);
+    free(R.def);
+    free(R.ell);
+    free(R.e17);
+    free(R.con);
+    free(R.wind);
+    free(st.psi);
+    wr_gl_destroy(st.gl);
+    wr_grid_destroy(st.g);
+    return rc;
 }
