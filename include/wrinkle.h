@@ -11,5 +11,7 @@
 #include "wrinkle/npy.h"
 #include "wrinkle/grid.h"
 #include "wrinkle/gl.h"
+#include "wrinkle/analysis.h"
+#include "wrinkle/image.h"
 
 #endif
