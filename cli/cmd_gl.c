@@ -404,6 +404,26 @@ static void print_text(const struct opts *o, const struct state *st,
                R->ell[i], R->con[i], R->e17[i]);
 }
 
+/* On entry mode[i] = p_i (NaN if unmodulated); on return the contrast
+ * 2 |c_p| / c_0 of that Fourier mode of |Psi|^2 along ring i (direct sum). */
+static void contrast(const struct state *st, double *mode)
+{
+    size_t nr = wr_grid_nr(st->g), nt = wr_grid_ntheta(st->g);
+    for (size_t i = 0; i < nr; i++) {
+        if (!isfinite(mode[i]))
+            continue;
+        double complex cp = 0;
+        double c0 = 0;
+        for (size_t j = 0; j < nt; j++) {
+            double complex z = st->psi[i * nt + j];
+            double a = creal(z) * creal(z) + cimag(z) * cimag(z);
+            c0 += a;
+            cp += a * cexp(-I * mode[i] * wr_grid_theta(st->g, j));
+        }
+        mode[i] = c0 > 0 ? 2.0 * cabs(cp) / c0 : NAN;
+    }
+}
+
 static int measure(struct state *st, struct report *R)
 {
     size_t nr = wr_grid_nr(st->g);
@@ -427,9 +447,10 @@ static int measure(struct state *st, struct report *R)
     size_t cnt;
     if ((s = wr_gl_defects(st->g, st->psi, R->def, R->nstored, &cnt)) != WR_OK ||
         (s = wr_gl_winding(st->g, st->psi, R->wind)) != WR_OK ||
-        (s = wr_gl_modulation_length(st->g, st->psi, R->ell, NULL, R->con)) != WR_OK ||
+        (s = wr_gl_modulation_length(st->g, st->psi, R->ell, R->con)) != WR_OK ||
         (s = wr_gl_ell_par_eq17(st->gl, R->e17)) != WR_OK)
         return cli_lib_error("gl: measurements", s);
+    contrast(st, R->con);
     return 0;
 }
 

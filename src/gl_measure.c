@@ -64,7 +64,7 @@ wr_status wr_gl_defects(const wr_grid *g, const double complex *psi,
 }
 
 wr_status wr_gl_modulation_length(const wr_grid *g, const double complex *psi,
-                                  double *ell, double *mode, double *contrast)
+                                  double *ell, double *mode)
 {
     static const char *f = "wr_gl_modulation_length";
     WR_TRY(wr_check_ptr(g, f, "grid"));
@@ -91,8 +91,6 @@ wr_status wr_gl_modulation_length(const wr_grid *g, const double complex *psi,
         ell[i] = ok ? 2.0 * M_PI * g->r[i] / p : NAN;
         if (mode)
             mode[i] = ok ? p : NAN;
-        if (contrast)
-            contrast[i] = mean > 0 ? 2.0 * best / mean : NAN;
     }
     wr_grid_priv_free(buf);
     return WR_OK;

@@ -124,7 +124,7 @@ static void test_rejections(void **state)
     size_t cnt;
     assert_status(wr_gl_winding(g, NULL, wind), WR_EINVAL);
     assert_status(wr_gl_defects(g, psi, NULL, 3, &cnt), WR_EINVAL);
-    assert_status(wr_gl_modulation_length(g, psi, NULL, NULL, NULL), WR_EINVAL);
+    assert_status(wr_gl_modulation_length(g, psi, NULL, NULL), WR_EINVAL);
     assert_status(wr_gl_ell_par_eq17(NULL, &v), WR_EINVAL);
     wr_gl_destroy(gl);
     wr_gl_destroy(NULL);
@@ -644,13 +644,12 @@ static void test_measurements(void **state)
             double th = wr_grid_theta(g, j);
             psi[i * nt + j] = i == 0 ? 1.0 : r[i] * cos(5 * th) * cexp(3 * I * th);
         }
-    double ell[21], mode[21], con[21];
-    assert_ok(wr_gl_modulation_length(g, psi, ell, mode, con));
+    double ell[21], mode[21];
+    assert_ok(wr_gl_modulation_length(g, psi, ell, mode));
     assert_true(isnan(ell[0]) && isnan(mode[0]));
     for (size_t i = 1; i < nr; i++) {
         assert_close(ell[i], M_PI * r[i] / 5, 1e-14, 0);
         assert_close(mode[i], 10, 0, 0);
-        assert_close(con[i], 1.0, 1e-13, 0); /* cos^2 = (1 + cos 10 th)/2 */
     }
     wr_grid_destroy(g);
     /* sector: winding counts the full circle */

@@ -332,14 +332,13 @@ WR_API wr_status wr_gl_defects(const wr_grid *g, const double complex *psi,
  * i; ell[i] = 2 pi r_i / p_i, the arc length of one lobe (for
  * |Psi| ~ |cos(n theta)|, p = 2n and ell = pi r / n: the defect-free zone
  * length ell_par of Sec. 7).  NaN where the ring is unmodulated (largest
- * mode below 1e-6 of the mean, or Psi = 0).  contrast[i] = 2 |c_p| / c_0,
- * the relative amplitude of that mode of |Psi|^2 (1 for |cos(n theta)|,
- * small for a weakly rippled ring: judge ell with it).  mode and contrast
- * may be NULL. */
+ * mode below 1e-6 of the mean, or Psi = 0).  mode (may be NULL) gets p_i;
+ * judge ell with the contrast 2 |c_p| / c_0 of that mode (1 for
+ * |Psi| = |cos(n theta)|, small for a weakly rippled ring), which `wrinkle
+ * gl` reports. */
 WR_API wr_status wr_gl_modulation_length(const wr_grid *g,
                                          const double complex *psi,
-                                         double *ell, double *mode,
-                                         double *contrast);
+                                         double *ell, double *mode);
 
 /* Eq. 17 at the grid radii from the background (wr_ell_par_covariant with
  * curvature 1/r and dlogphi): NaN where dlogphi is undefined. */

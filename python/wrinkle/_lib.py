@@ -305,3 +305,98 @@ wr_npy_info = declare("wr_npy_info",
 wr_npy_read = declare("wr_npy_read",
                       [c_char_p, c_int, P(c_int), P(c_size_t), c_void_p,
                        c_size_t])
+
+# --- grid.h, gl.h (declarations; Python classes live in wrinkle.gl) -------
+if has("wr_gl_create"):
+    class CGridParams(ctypes.Structure):
+        _fields_ = [("nr", c_size_t), ("ntheta", c_size_t),
+                    ("r_min", c_double), ("r_max", c_double),
+                    ("radii", PD), ("sector", ctypes.c_uint),
+                    ("plan_measure", c_int)]
+
+    class CGLOptions(ctypes.Structure):
+        _fields_ = [("carrier", c_int), ("um_form", c_int), ("msq", c_int),
+                    ("hoop", c_int), ("hoop_strain", c_int), ("shear", c_int),
+                    ("eta", c_double), ("weight_m", c_double),
+                    ("weight_psi", c_double), ("weight_nonlin", c_double),
+                    ("bc_inner", c_int), ("bc_outer", c_int)]
+
+    class CGLBackground(ctypes.Structure):
+        _fields_ = [("B", c_double), ("K", c_double), ("Y", c_double),
+                    ("sigma_rr", PD), ("phi2", PD), ("sigma_tt_abs", PD),
+                    ("m_bar", PD), ("dlogphi", PD)]
+
+    class CGLEnergy(ctypes.Structure):
+        _fields_ = [("u_m", c_double), ("u_psi", c_double),
+                    ("u_nonlin", c_double), ("total", c_double)]
+
+    class CGLIterInfo(ctypes.Structure):
+        _fields_ = [("iteration", ctypes.c_long),
+                    ("evaluations", ctypes.c_long), ("energy", c_double),
+                    ("grad_inf", c_double), ("seconds", c_double)]
+
+    GL_MONITOR = ctypes.CFUNCTYPE(c_int, P(CGLIterInfo), c_void_p)
+
+    class CGLMinOptions(ctypes.Structure):
+        _fields_ = [("ftol_rel", c_double), ("xtol_rel", c_double),
+                    ("maxeval", ctypes.c_long), ("maxtime", c_double),
+                    ("memory", c_int), ("monitor", GL_MONITOR),
+                    ("user", c_void_p)]
+
+    class CGLMinResult(ctypes.Structure):
+        _fields_ = [("status", c_int), ("nlopt_result", c_int),
+                    ("iterations", ctypes.c_long),
+                    ("evaluations", ctypes.c_long), ("energy", CGLEnergy),
+                    ("grad_inf", c_double), ("seconds", c_double)]
+
+    class CGLDefect(ctypes.Structure):
+        _fields_ = [("r", c_double), ("theta", c_double), ("charge", c_int)]
+
+    _V = c_void_p
+    _UL = ctypes.c_ulong
+    _I32 = ndptr(np.int32, writeable=True)
+    for _n, _a, _r, _s in [
+        ("wr_grid_params_default", [P(CGridParams)], c_int, True),
+        ("wr_grid_create", [P(CGridParams), P(_V)], c_int, True),
+        ("wr_grid_destroy", [_V], None, False),
+        ("wr_grid_nr", [_V], c_size_t, False),
+        ("wr_grid_ntheta", [_V], c_size_t, False),
+        ("wr_grid_sector", [_V], ctypes.c_uint, False),
+        ("wr_grid_radii", [_V], PD, False),
+        ("wr_grid_weights", [_V], PD, False),
+        ("wr_grid_qtheta", [_V], c_double, False),
+        ("wr_grid_theta", [_V, c_size_t], c_double, False),
+        ("wr_grid_wavenumber", [_V, c_size_t], c_double, False),
+        ("wr_grid_integrate", [_V, F64, PD], c_int, True),
+        ("wr_grid_dtheta", [_V, C128, C128_OUT], c_int, True),
+        ("wr_gl_options_default", [P(CGLOptions)], c_int, True),
+        ("wr_gl_create", [_V, P(CGLBackground), P(CGLOptions), P(_V)],
+         c_int, True),
+        ("wr_gl_create_lame", [_V, PP, P(CGLOptions), P(_V)], c_int, True),
+        ("wr_gl_destroy", [_V], None, False),
+        ("wr_gl_grid", [_V], _V, False),
+        ("wr_gl_get_options", [_V, P(CGLOptions)], c_int, True),
+        ("wr_gl_psi_scale", [_V], c_double, False),
+        ("wr_gl_get_background", [_V] + [F64_OUT_OPT] * 5, c_int, True),
+        ("wr_gl_eval", [_V, C128, P(CGLEnergy), C128_OUT_OPT], c_int, True),
+        ("wr_gl_eval_term", [_V, c_int, C128, PD, C128_OUT_OPT], c_int,
+         True),
+        ("wr_gl_gradcheck", [_V, C128, c_size_t, _UL, PD], c_int, True),
+        ("wr_gl_init_slaved", [_V, C128_OUT], c_int, True),
+        ("wr_gl_init_pure", [_V, PP, c_double, c_int, c_int, C128_OUT,
+                             P(c_int)], c_int, True),
+        ("wr_gl_init_random", [_V, c_double, _UL, c_int, C128_OUT], c_int,
+         True),
+        ("wr_gl_psi_write", [_V, c_char_p, c_char_p, C128], c_int, True),
+        ("wr_gl_psi_read", [_V, c_char_p, C128_OUT], c_int, True),
+        ("wr_gl_min_options_default", [P(CGLMinOptions)], c_int, True),
+        ("wr_gl_minimize", [_V, C128_OUT, P(CGLMinOptions),
+                            P(CGLMinResult)], c_int, False),
+        ("wr_gl_winding", [_V, C128, _I32], c_int, True),
+        ("wr_gl_defects", [_V, C128, P(CGLDefect), c_size_t, P(c_size_t)],
+         c_int, True),
+        ("wr_gl_modulation_length", [_V, C128, F64_OUT, F64_OUT_OPT],
+         c_int, True),
+        ("wr_gl_ell_par_eq17", [_V, F64_OUT], c_int, True),
+    ]:
+        declare(_n, _a, _r, status=_s)
