@@ -171,7 +171,8 @@ static void test_kill_writer_mid_write(void **state)
     assert_non_null(a);
     assert_non_null(b);
     size_t sh[2] = {BIG, 1};
-    const char *target = path_in("big.npy");
+    char target[320]; /* path_in() reuses two static buffers */
+    snprintf(target, sizeof target, "%s", path_in("big.npy"));
     fill(a, 0.0);
     assert_ok(wr_npy_write(target, WR_DTYPE_FLOAT64, 1, sh, a));
     int seen_new = 0, torn_tmp = 0;

@@ -23,7 +23,7 @@ from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
 from . import tft, scales, npy
-from . import analysis, image
+from . import analysis, image, gl
 
 library_path = _lib.path
 

@@ -124,6 +124,7 @@ if _AVAILABLE:
     _gl_destroy = D("wr_gl_destroy", [_V], None, status=False)
     _gl_get_options = D("wr_gl_get_options", [_V, _P(CGLOptions)])
     _gl_psi_scale = D("wr_gl_psi_scale", [_V], _c_double, status=False)
+    _gl_grid = D("wr_gl_grid", [_V], _V, status=False)
     _gl_get_background = D("wr_gl_get_background", [_V] + [F64oo] * 5)
     _gl_eval = D("wr_gl_eval", [_V, C128, _P(CEnergy), C128oo])
     _gl_eval_term = D("wr_gl_eval_term", [_V, _c_int, C128, _P(_c_double),
