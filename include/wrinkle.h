@@ -9,6 +9,8 @@
 #include "wrinkle/tft.h"
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
+#include "wrinkle/grid.h"
+#include "wrinkle/gl.h"
 #include "wrinkle/analysis.h"
 #include "wrinkle/image.h"
 #include "wrinkle/sweep.h"

@@ -23,7 +23,8 @@ from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
 from . import tft, scales, npy
-from . import analysis, image, sweep
+from . import analysis, image, gl
+from . import sweep
 
 library_path = _lib.path
 
@@ -43,9 +44,9 @@ def __getattr__(name):
     raise AttributeError("module 'wrinkle' has no attribute %r" % name)
 
 
-__all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "sweep",
-           "errors",
+__all__ = ["sweep",
+           "__version__", "Params", "Dimensional", "Units",
+           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
            "WrinkleStopped", "strerror", "last_error", "library_path",
