@@ -157,9 +157,9 @@ check-python: all | deps-python
 	    $(PY_SANENV) PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \
 	    $(PYTHON) -m pytest -q python/tests; fi
 
-valgrind: $(TEST_BIN)
+valgrind: $(TEST_BIN) $(TOOL)
 	@set -e; for t in $(TEST_BIN); do echo "== valgrind $$t"; \
-	    CMOCKA_TEST_ABORT=1 valgrind --error-exitcode=1 --leak-check=full \
+	    WRINKLE_TOOL=$(CURDIR)/$(TOOL) CMOCKA_TEST_ABORT=1 valgrind --error-exitcode=1 --leak-check=full \
 	    --errors-for-leak-kinds=definite,indirect -q $$t; done
 
 # ---- fuzzing (clang libFuzzer + ASan + UBSan) -------------------------------
