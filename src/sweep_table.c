@@ -36,6 +36,9 @@ wr_status wr_sweep_grid(const double *taus, size_t ntau, const double *bos,
     WR_TRY(wr_check_ptr(taus, fn, "taus"));
     WR_TRY(wr_check_ptr(bos, fn, "bos"));
     WR_TRY(wr_check_ptr(out, fn, "out"));
+    if (nbo > 0 && ntau > SIZE_MAX / sizeof *out / nbo)
+        return wr_fail(WR_EINVAL, "%s: %zu x %zu cases is too large", fn, ntau,
+                       nbo);
     WR_TRY(check_list(taus, ntau, "taus"));
     WR_TRY(check_list(bos, nbo, "bos"));
     WR_TRY(wr_check_finite(sqrt_bo_eps, fn, "sqrt_bo_eps"));
@@ -50,6 +53,9 @@ wr_status wr_sweep_grid(const double *taus, size_t ntau, const double *bos,
             c->tau = taus[i];
             c->bo = bos[k];
             c->eps = sqrt_bo_eps > 0 ? sqrt_bo_eps * sqrt_bo_eps / bos[k] : eps;
+            if (!(isfinite(c->eps) && c->eps > 0))
+                return wr_fail(WR_EINVAL, "%s: eps = sqrt_bo_eps^2 / bos[%zu] "
+                               "= %g is not finite and > 0", fn, k, c->eps);
         }
     return WR_OK;
 }
