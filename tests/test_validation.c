@@ -6,6 +6,7 @@
  * always tells the caller what was wrong.  A second table checks that
  * extreme but valid inputs never give a silent NaN/Inf: either the call
  * fails with a status or every output is finite. */
+#include <complex.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -14,6 +15,10 @@
 #include <unistd.h>
 
 #include "testutil.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 
 /* ---- fixtures -------------------------------------------------------------- */
 
@@ -91,6 +96,96 @@ static const char *good_npy(void)
     if (wr_npy_write(path, WR_DTYPE_FLOAT64, 2, shape, v) != WR_OK)
         return "/nonexistent/good.npy";
     return path;
+}
+
+/* A small grid [1, 2] x 16 angles and a GL object on it (tau = 6 Lame
+ * background, carrier 40), created once; fields sized for them. */
+#define GNR 8
+#define GNT 16
+static wr_grid *grid_obj;
+static wr_gl *gl_obj;
+static wr_analysis *an_obj;
+static double complex psi_buf[GNR * GNT], grad_buf[GNR * GNT];
+static double real_buf[GNR * GNT], an_field[GNR * GNT];
+
+static wr_grid_params good_grid_params(void)
+{
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = GNR;
+    gp.ntheta = GNT;
+    gp.r_min = 1.0;
+    gp.r_max = 2.0;
+    return gp;
+}
+
+static wr_grid *grid(void)
+{
+    if (!grid_obj) {
+        wr_grid_params gp = good_grid_params();
+        wr_grid_create(&gp, &grid_obj);
+    }
+    return grid_obj;
+}
+
+static wr_gl_options good_gl_options(void)
+{
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    o.carrier = 40;
+    return o;
+}
+
+static wr_gl *gl(void)
+{
+    if (!gl_obj) {
+        wr_params p = good();
+        wr_gl_options o = good_gl_options();
+        wr_gl_create_lame(grid(), &p, &o, &gl_obj);
+        if (gl_obj)
+            wr_gl_init_slaved(gl_obj, psi_buf);
+    }
+    return gl_obj;
+}
+
+static double an_radii[GNR] = {1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.7};
+
+static wr_analysis *an(void)
+{
+    if (!an_obj) {
+        wr_analysis_create(GNR, GNT, an_radii, NULL, &an_obj);
+        for (size_t i = 0; i < GNR * GNT; i++)
+            an_field[i] = cos(4.0 * 2.0 * M_PI * (double)(i % GNT) / GNT);
+    }
+    return an_obj;
+}
+
+/* Background arrays for wr_gl_create (nr = GNR), one entry can be spoilt. */
+static double bg_srr[GNR], bg_phi2[GNR], bg_stt[GNR], bg_mbar[GNR];
+
+static wr_gl_background good_bg(void)
+{
+    for (int i = 0; i < GNR; i++) {
+        bg_srr[i] = 1.0 / (1.0 + i / 7.0);
+        bg_phi2[i] = 1e-4;
+        bg_stt[i] = 0.02;
+        bg_mbar[i] = 40.0 * (1.0 + i / 7.0);
+    }
+    wr_gl_background bg = {1e-4, 1.0, 1e4, bg_srr, bg_phi2, bg_stt, bg_mbar,
+                           NULL};
+    return bg;
+}
+
+static wr_sweep_row good_row(void)
+{
+    wr_sweep_row r;
+    memset(&r, 0, sizeof r);
+    r.id = 1;
+    r.tau = 4;
+    r.bo = 10;
+    r.eps = 1e-5;
+    r.pattern = 0;
+    return r;
 }
 
 /* ---- rejection table ------------------------------------------------------ */
@@ -291,6 +386,9 @@ static int setup_dir(void **state)
 static int teardown_dir(void **state)
 {
     (void)state;
+    wr_analysis_destroy(an_obj);
+    wr_gl_destroy(gl_obj);
+    wr_grid_destroy(grid_obj);
     char cmd[128];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
     return system(cmd) == 0 ? 0 : -1;
