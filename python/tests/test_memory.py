@@ -65,3 +65,30 @@ def test_no_growth_analysis_handles():
             a.wrinkle_number(f)
             a.defects(f)
     assert _growth(cycle) < 2 * 2 ** 20
+
+
+@pytest.mark.skipif(not wrinkle.gl.available(),
+                    reason="library built without GL")
+def test_no_growth_grid_gl_create_evaluate_destroy():
+    p = wrinkle.Params()
+
+    def cycle():
+        with wrinkle.gl.Grid(nr=4, ntheta=16, r_min=2.0, r_max=2.4) as g, \
+                wrinkle.gl.GL(g, p, carrier=120) as f:
+            psi = f.init_slaved()
+            f.energy_and_gradient(psi)
+            f.defects(psi)
+    assert _growth(cycle) < 2 * 2 ** 20
+
+
+@pytest.mark.skipif(not wrinkle.gl.available(),
+                    reason="library built without GL")
+def test_no_growth_minimise_with_callback():
+    p = wrinkle.Params()
+    with wrinkle.gl.Grid(nr=4, ntheta=16, r_min=2.0, r_max=2.4) as g, \
+            wrinkle.gl.GL(g, p, carrier=120) as f:
+        psi = f.init_random(f.psi_scale, seed=1, add_to=f.init_slaved())
+
+        def cycle():
+            f.minimize(psi, maxeval=3, callback=lambda info: False)
+        assert _growth(cycle, n=2000) < 2 * 2 ** 20

@@ -7,6 +7,7 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.tft      TFT fields, Lamé state, extent, threshold, energies
   wrinkle.scales   lambda_bar, m_bar, Bo_a, ell_par (Eq. 17), pure states...
   wrinkle.npy      .npy read/write through the C library
+  wrinkle.Grid, wrinkle.GL  polar grid and GL energy, gradient, L-BFGS (gl)
   wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
   wrinkle.image    PGM/PNG images, background removal, polar resampling
   wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
@@ -23,7 +24,8 @@ from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
 from . import tft, scales, npy
-from . import analysis, image
+from . import analysis, image, gl
+from .gl import Grid, GL
 
 library_path = _lib.path
 
@@ -44,7 +46,8 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "errors",
+           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "gl", "Grid", "GL",
+           "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
            "WrinkleStopped", "strerror", "last_error", "library_path",

@@ -40,6 +40,7 @@ Energy = namedtuple("Energy", "u_m u_psi u_nonlin total")
 Energy.__doc__ = "GL energy breakdown (unweighted terms) and weighted total."
 IterInfo = namedtuple("IterInfo",
                       "iteration evaluations energy grad_inf seconds")
+Modulation = namedtuple("Modulation", "ell mode contrast")
 Background = namedtuple("Background",
                         "sigma_rr phi2 sigma_tt_abs m_bar dlogphi")
 
@@ -286,12 +287,23 @@ class Grid(Handle):
         return out[:n.value]
 
     def modulation_length(self, psi):
-        """(ell, mode): arc length of one lobe of |Psi| per ring and the
-        wavenumber of |Psi|^2 it comes from (NaN if unmodulated)."""
-        ell = np.empty(self.nr)
-        mode = np.empty(self.nr)
-        _gl_modulation_length(self._ptr(), self.check(psi), ell, mode)
-        return ell, mode
+        """Modulation(ell, mode, contrast) per ring: ell = 2 pi r / p, the
+        arc length of one lobe of |Psi|, from the largest non-zero mode p of
+        |Psi|^2 (NaN if unmodulated; wr_gl_modulation_length), and that
+        mode's contrast 2 |c_p| / c_0 (1 for |cos(n theta)|, small for a
+        weakly rippled ring; judge ell with it), computed here by the same
+        direct sum as `wrinkle gl`."""
+        a = self.check(psi)
+        ell, mode = np.empty(self.nr), np.empty(self.nr)
+        _gl_modulation_length(self._ptr(), a, ell, mode)
+        rho = a.real ** 2 + a.imag ** 2
+        th = self.theta
+        con = np.full(self.nr, np.nan)
+        for i in np.flatnonzero(np.isfinite(mode)):
+            c0 = rho[i].sum()
+            cp = (rho[i] * np.exp(-1j * mode[i] * th)).sum()
+            con[i] = 2 * abs(cp) / c0 if c0 > 0 else np.nan
+        return Modulation(ell, mode, con)
 
     def init_random(self, amplitude, seed=1, add_to=None):
         """Seeded complex Gaussian noise of rms |Psi| = amplitude; with
