@@ -25,10 +25,16 @@ def cli():
     if t is None:
         pytest.skip("bin/wrinkle not built")
 
-    def run(*args):
-        out = subprocess.run([t, *map(str, args), "--json"], check=True,
-                             capture_output=True, text=True).stdout
-        return json.loads(out)
+    def run(*args, ok=(0, 1)):
+        """Exit status 1 with a JSON report is a run that did not converge
+        (e.g. `wrinkle relax` at --max-steps): still a valid reference."""
+        p = subprocess.run([t, *map(str, args), "--json"],
+                           capture_output=True, text=True)
+        if p.returncode not in ok or not p.stdout.strip():
+            raise RuntimeError("%s failed (%d): %s"
+                               % (" ".join(map(str, args[:1])), p.returncode,
+                                  p.stderr.strip()))
+        return json.loads(p.stdout)
     return run
 
 

@@ -92,3 +92,15 @@ def test_no_growth_minimise_with_callback():
         def cycle():
             f.minimize(psi, maxeval=3, callback=lambda info: False)
         assert _growth(cycle, n=2000) < 2 * 2 ** 20
+
+
+@pytest.mark.skipif(not wrinkle.relax.available(),
+                    reason="library built without the relaxer")
+def test_no_growth_relaxer_create_step_destroy():
+    p = wrinkle.Params(tau=3, r_out=4, stretch=1e3)
+
+    def cycle():
+        with wrinkle.relax.Relaxer(p, nr=8, ntheta=8) as rx:
+            rx.run(max_steps=1)
+            rx.energy()
+    assert _growth(cycle) < 2 * 2 ** 20

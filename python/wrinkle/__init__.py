@@ -8,6 +8,7 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.scales   lambda_bar, m_bar, Bo_a, ell_par (Eq. 17), pure states...
   wrinkle.npy      .npy read/write through the C library
   wrinkle.Grid, wrinkle.GL  polar grid and GL energy, gradient, L-BFGS (gl)
+  wrinkle.Relaxer  FvK relaxation to a wrinkle pattern (relax)
   wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
   wrinkle.image    PGM/PNG images, background removal, polar resampling
   wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
@@ -24,8 +25,9 @@ from . import _lib
 from ._lib import strerror, last_error
 from .params import Params, Dimensional, Units, units_from_dimensional
 from . import tft, scales, npy
-from . import analysis, image, gl
+from . import analysis, image, gl, relax
 from .gl import Grid, GL
+from .relax import Relaxer
 
 library_path = _lib.path
 
@@ -46,7 +48,8 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "gl", "Grid", "GL",
+           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "gl", "Grid", "GL", "relax",
+           "Relaxer",
            "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",

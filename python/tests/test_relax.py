@@ -1,0 +1,163 @@
+"""wrinkle.Relaxer against `wrinkle relax --json` (bit for bit on a small
+case) and independent checks: the Lamé initial state has the exact
+finite-annulus stresses (tft.lame), the gradient equals central
+differences, a callback stops the run and its exception propagates,
+checkpoints resume bit-identically, the files load in numpy and VTK."""
+import math
+import os
+
+import numpy as np
+import pytest
+
+import wrinkle
+from wrinkle import errors, relax, tft
+
+pytestmark = pytest.mark.skipif(not relax.available(),
+                                reason="library built without the relaxer")
+
+P = wrinkle.Params(tau=6, bo=30, eps=3e-5, r_out=12, stretch=1e3, nu=0.3)
+SMALL = dict(nr=24, ntheta=64)
+
+
+def test_matches_cli_bit_for_bit(cli, tmp_path):
+    ref = cli("relax", "--tau", 6, "--bond", 30, "--eps", 3e-5, "--stretch",
+              1e3, "--rout", 12, "--nr", 24, "--ntheta", 64, "--max-steps",
+              200, "--out", tmp_path / "o")
+    with relax.Relaxer(P, **SMALL) as rx:
+        res = rx.run(max_steps=200)
+        assert res.stop == "steps" and ref["status"] == "max_steps"
+        assert res.steps == ref["steps"] == 200
+        assert res.energy._asdict() == ref["energy"]
+        assert res.force_inf == ref["force_inf"]
+        m = rx.measure()
+        assert m.L_measured == ref["L_measured"]
+        assert m.zeta_max == ref["zeta_max"]
+        assert ref["L_tft"] == tft.extent(P)
+        r = rx.radii
+        got = {float(a): float(b) for a, b in zip(r, m.m)}
+        for rr, mm in ref["m_of_r"]:
+            assert got[rr] == mm
+        s = rx.state()
+        for k in ("zeta", "u_r", "u_theta"):
+            assert np.array_equal(np.load(tmp_path / "o" / (k + ".npy")),
+                                  getattr(s, k))
+        assert np.array_equal(np.load(tmp_path / "o" / "radii.npy"), r)
+
+
+def test_lame_initial_state_has_exact_stresses():
+    with relax.Relaxer(P.replace(tau=3), zeta_noise=0.0, nr=200,
+                       ntheta=8) as rx:
+        st = rx.stresses()
+        lm = tft.lame(P.replace(tau=3), st.r)
+        np.testing.assert_allclose(st.sigma_rr, lm.sigma_rr, rtol=1e-3)
+        np.testing.assert_allclose(st.sigma_tt, lm.sigma_tt, rtol=1e-3,
+                                   atol=1e-3 * np.abs(lm.sigma_rr).max())
+        assert rx.options["zeta_noise"] == 0.0
+        assert rx.params == P.replace(tau=3)
+
+
+def test_gradient_by_central_differences():
+    with relax.Relaxer(P, nr=10, ntheta=16, zeta_noise=1e-3) as rx:
+        s = rx.state()
+        e, g = rx.energy(s, gradient=True)
+        assert e.total == pytest.approx(e.stretch + e.bend + e.substrate +
+                                        e.boundary, rel=1e-12)
+        rng = np.random.default_rng(1)
+        for field in range(3):
+            for _ in range(4):
+                i, j = rng.integers(1, 9), rng.integers(16)
+                h = 1e-6
+                a = [x.copy() for x in s]
+                b = [x.copy() for x in s]
+                a[field][i, j] += h
+                b[field][i, j] -= h
+                fd = (rx.energy(relax.State(*a)).total -
+                      rx.energy(relax.State(*b)).total) / (2 * h)
+                assert g[field][i, j] == pytest.approx(
+                    fd, rel=1e-5, abs=1e-7 * np.abs(g[field]).max())
+
+
+def test_callback_stop_exception_and_progress(capsys):
+    with relax.Relaxer(P, **SMALL) as rx:
+        res = rx.run(max_steps=1000, callback=lambda i: i.step >= 10,
+                     record_every=1)
+        assert res.stop == "monitor" and res.status == errors.ESTOPPED
+        assert res.steps == 10
+        assert [i.step for i in res.infos] == list(range(1, 11))
+
+        def boom(info):
+            if info.step == 13:
+                raise KeyError("inside the monitor")
+        with pytest.raises(KeyError, match="inside the monitor"):
+            rx.run(max_steps=1000, callback=boom)
+        assert rx.state().zeta.shape == rx.shape   # still consistent
+        res = rx.run(max_steps=30, progress=True)
+        assert res.steps == 30
+        assert "relax: step 30" in capsys.readouterr().err
+
+
+def test_checkpoint_resumes_bit_identically(tmp_path):
+    ck = tmp_path / "c.wrc"
+    with relax.Relaxer(P, **SMALL) as a:
+        a.run(max_steps=20)
+        a.checkpoint(ck)
+        a.run(max_steps=40)
+        want = a.state()
+    with relax.Relaxer.from_checkpoint(ck) as b:
+        b.run(max_steps=40)
+        got = b.state()
+    for x, y in zip(want, got):
+        assert np.array_equal(x, y)
+    data = bytearray(ck.read_bytes())
+    data[len(data) // 2] ^= 0xFF
+    bad = tmp_path / "bad.wrc"
+    bad.write_bytes(bytes(data))
+    with pytest.raises(wrinkle.WrinkleFormatError):
+        relax.Relaxer.from_checkpoint(bad)
+    with pytest.raises(OSError):
+        relax.Relaxer.from_checkpoint(tmp_path / "missing.wrc")
+
+
+def test_save_files_load(tmp_path):
+    with relax.Relaxer(P, **SMALL) as rx:
+        rx.run(max_steps=5)
+        rx.save(tmp_path / "run")
+        for k in ("zeta", "u_r", "u_theta"):
+            assert np.load(tmp_path / "run" / (k + ".npy")).shape == rx.shape
+        h = rx.history()
+        assert h.step.size >= 1 and h.step[-1] <= 5
+        assert np.isfinite(h.total).all()
+        text = (tmp_path / "run" / "energy.csv").read_text().splitlines()
+        assert len(text) - 1 >= len(h.step)    # the CSV adds the current step
+    vtk = pytest.importorskip("vtk")
+    rd = vtk.vtkXMLStructuredGridReader()
+    rd.SetFileName(str(tmp_path / "run" / "sheet.vts"))
+    rd.Update()
+    out = rd.GetOutput()
+    assert out.GetNumberOfPoints() == (SMALL["ntheta"] + 1) * SMALL["nr"]
+    assert out.GetPointData().GetArray("zeta") is not None
+
+
+def test_rejections():
+    with pytest.raises(ValueError) as ei:
+        relax.Relaxer(P.replace(r_out=math.inf), **SMALL)
+    assert ei.value.status == errors.EDOMAIN
+    with pytest.raises(ValueError, match="nr"):
+        relax.Relaxer(P, nr=2, ntheta=64)
+    with pytest.raises(ValueError, match="integrator must be one of"):
+        relax.Relaxer(P, integrator="verlet")
+    with pytest.raises(TypeError):
+        relax.Relaxer(P, no_such=1)
+    rx = relax.Relaxer(P, **SMALL)
+    with pytest.raises(ValueError, match="shape"):
+        rx.set_state(np.zeros((3, 3)), np.zeros((3, 3)), np.zeros((3, 3)))
+    z = rx.zeta
+    z[0, 0] = math.nan
+    s = rx.state()
+    with pytest.raises(ValueError, match="finite|nan"):
+        rx.set_state(s.u_r, s.u_theta, z)
+    with pytest.raises(ValueError, match="etol_window|window"):
+        rx.run(max_steps=10, etol_window=0)
+    rx.close()
+    with pytest.raises(ValueError, match="closed"):
+        rx.run(max_steps=1)

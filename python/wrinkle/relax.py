@@ -1,0 +1,433 @@
+"""The explicit-time Föppl-von Kármán relaxer of the Lamé set-up
+(physics.md Sec. 6; paper SI Sec. 7A; include/wrinkle/relax.h): FIRE 2.0 or
+damped dynamics on a stretched polar grid, with a Python monitor (progress,
+stop, Ctrl-C), energy history, measurements, .npy / .vts / CSV output and
+bit-identical checkpoints.
+
+    >>> p = wrinkle.Params(tau=6, bo=30, sqrt_bo_eps=0.03, r_out=12,
+    ...                    stretch=1e3)
+    >>> with wrinkle.Relaxer(p, nr=160, ntheta=512) as rx:
+    ...     res = rx.run(max_steps=20000, ftol=1e-4, progress=True)
+    ...     zeta = rx.state().zeta            # [nr][ntheta]
+    ...     rx.measure().L_measured, rx.history().total
+    ...     rx.save("out/run")                # zeta.npy ... sheet.vts
+
+A Python exception in ``callback`` (and KeyboardInterrupt) stops the run
+cleanly after the current step and is re-raised; the state stays
+consistent, so ``rx.checkpoint(path)`` afterwards resumes bit-identically.
+"""
+import ctypes
+import math
+import os
+import sys
+import time
+from collections import namedtuple
+
+import numpy as np
+
+from . import _lib, errors
+from ._callback import Monitor
+from ._handle import Handle
+from .params import Params, as_params
+
+_AVAILABLE = _lib.has("wr_relax_create")
+
+INTEGRATORS = {"fire": 0, "damped": 1}
+INITS = {"lame": 0, "zero": 1}
+STOPS = {0: "force", 1: "energy", 2: "steps", 3: "time", 4: "monitor"}
+
+RelaxEnergy = namedtuple("RelaxEnergy",
+                         "stretch bend substrate boundary total")
+Info = namedtuple("Info", "step energy force_inf energy_change dt elapsed")
+State = namedtuple("State", "u_r u_theta zeta")
+Stresses = namedtuple("Stresses", "r sigma_rr sigma_tt")
+Measure = namedtuple("Measure", "L_measured zeta_max amp m")
+History = namedtuple("History", "step stretch bend substrate boundary total "
+                     "force_inf dt")
+
+_u64 = ctypes.c_uint64
+_d = ctypes.c_double
+_sz = ctypes.c_size_t
+_i = ctypes.c_int
+_P = ctypes.POINTER
+_V = ctypes.c_void_p
+
+if _AVAILABLE:
+    class COptions(ctypes.Structure):
+        _fields_ = [("nr", _sz), ("ntheta", _sz), ("r_fine", _d),
+                    ("fine_fraction", _d), ("init", _i), ("seed", _u64),
+                    ("zeta_noise", _d), ("integrator", _i),
+                    ("dt_init", _d), ("dt_max", _d), ("damping", _d),
+                    ("mass_scale", _d * 3)]
+
+    class CEnergy(ctypes.Structure):
+        _fields_ = [(k, _d) for k in RelaxEnergy._fields]
+
+    class CInfo(ctypes.Structure):
+        _fields_ = [("step", _u64), ("energy", _d), ("force_inf", _d),
+                    ("energy_change", _d), ("dt", _d), ("elapsed", _d)]
+
+    MONITOR = ctypes.CFUNCTYPE(_i, _P(CInfo), _V)
+
+    class CRunOptions(ctypes.Structure):
+        _fields_ = [("max_steps", _u64), ("max_seconds", _d), ("ftol", _d),
+                    ("etol", _d), ("etol_window", _u64),
+                    ("history_every", _u64), ("checkpoint_every", _u64),
+                    ("checkpoint_path", ctypes.c_char_p),
+                    ("monitor", MONITOR), ("user", _V)]
+
+    class CResult(ctypes.Structure):
+        _fields_ = [("stop", _i), ("steps", _u64), ("steps_run", _u64),
+                    ("seconds", _d), ("energy", CEnergy),
+                    ("force_inf", _d), ("energy_change", _d), ("dt", _d)]
+
+    D = _lib.declare
+    F64, F64o, F64oo = _lib.F64, _lib.F64_OUT, _lib.F64_OUT_OPT
+    _options_default = D("wr_relax_options_default", [_P(COptions)])
+    _run_options_default = D("wr_relax_run_options_default",
+                             [_P(CRunOptions)])
+    _create = D("wr_relax_create", [_lib.PP, _P(COptions), _P(_V)])
+    _destroy = D("wr_relax_destroy", [_V], None, status=False)
+    _run = D("wr_relax_run", [_V, _P(CRunOptions), _P(CResult)],
+             status=False)
+    _shape = D("wr_relax_shape", [_V, _P(_sz), _P(_sz)])
+    _radii = D("wr_relax_radii", [_V, F64o])
+    _params = D("wr_relax_params", [_V, _lib.PP, _P(COptions)])
+    _get_state = D("wr_relax_get_state", [_V, F64oo, F64oo, F64oo])
+    _set_state = D("wr_relax_set_state", [_V, F64, F64, F64])
+    _energy_eval = D("wr_relax_energy_eval",
+                     [_V, F64, F64, F64, _P(CEnergy), F64oo, F64oo, F64oo])
+    _stresses = D("wr_relax_stresses", [_V, F64o, F64o, F64o])
+    _history = D("wr_relax_history", [_V, _P(_sz), F64oo, _sz])
+    _history_csv = D("wr_relax_history_write_csv", [_V, ctypes.c_char_p])
+    _measure = D("wr_relax_measure", [_V, _d, _P(_d), _P(_d), F64oo, F64oo])
+    _write_vts = D("wr_relax_write_vts", [_V, ctypes.c_char_p])
+    _ckpt_write = D("wr_relax_checkpoint_write", [_V, ctypes.c_char_p])
+    _ckpt_read = D("wr_relax_checkpoint_read", [ctypes.c_char_p, _P(_V)])
+    _radii_default = D("wr_relax_radii_default",
+                       [_d, _d, _d, _sz, F64o])
+
+
+def available():
+    """True if the loaded library has the relaxer."""
+    return _AVAILABLE
+
+
+def _need():
+    if not _AVAILABLE:
+        raise NotImplementedError("this build of libwrinkle (%s) has no "
+                                  "relaxer" % _lib.path)
+
+
+def _enum(table, v, name):
+    if isinstance(v, str):
+        if v.lower() not in table:
+            raise ValueError("%s must be one of %s, not %r"
+                             % (name, ", ".join(table), v))
+        return table[v.lower()]
+    return int(v)
+
+
+def _inv(table, v):
+    return {b: a for a, b in table.items()}.get(v, v)
+
+
+def default_options():
+    """wr_relax_options_default as a dict."""
+    _need()
+    c = COptions()
+    _options_default(ctypes.byref(c))
+    return _options_dict(c)
+
+
+def _options_dict(c):
+    d = {k: getattr(c, k) for k, _ in COptions._fields_}
+    d["mass_scale"] = tuple(c.mass_scale)
+    d["init"] = _inv(INITS, c.init)
+    d["integrator"] = _inv(INTEGRATORS, c.integrator)
+    return d
+
+
+def radii_default(r_out, r_fine, fine_fraction, nr):
+    """The relaxer's stretched radii: nr nodes on [1, r_out], a fraction
+    fine_fraction of the cells uniform over [1, r_fine]."""
+    _need()
+    out = np.empty(int(nr))
+    _radii_default(float(r_out), float(r_fine), float(fine_fraction),
+                   int(nr), out)
+    return out
+
+
+class RelaxResult:
+    """Outcome of Relaxer.run: status (int) / status_name, converged,
+    stop ("force", "energy", "steps", "time", "monitor"), steps (total),
+    steps_run, seconds, energy (RelaxEnergy), force_inf, energy_change,
+    dt, infos (recorded monitor infos, if asked)."""
+
+    def __init__(self, status, c, infos, detail):
+        self.status = status
+        self.status_name = errors.STATUS_NAMES.get(status, str(status))
+        self.reason = _lib.strerror(status)
+        self.detail = detail
+        self.converged = status == errors.OK
+        self.stop = STOPS.get(c.stop, c.stop)
+        self.steps = c.steps
+        self.steps_run = c.steps_run
+        self.seconds = c.seconds
+        e = c.energy
+        self.energy = RelaxEnergy(e.stretch, e.bend, e.substrate, e.boundary,
+                                  e.total)
+        self.force_inf = c.force_inf
+        self.energy_change = c.energy_change
+        self.dt = c.dt
+        self.infos = infos
+
+    def raise_for_status(self):
+        if not self.converged:
+            _lib.raise_status(self.status, "wr_relax_run", self.detail)
+        return self
+
+    def __repr__(self):
+        return ("RelaxResult(status=%s, stop=%s, steps=%d, seconds=%.3g, "
+                "energy=%.10g, force_inf=%.3g)"
+                % (self.status_name, self.stop, self.steps, self.seconds,
+                   self.energy.total, self.force_inf))
+
+
+class _Progress:
+    """At most one progress line per second on stderr."""
+
+    def __init__(self, stream=None):
+        self.stream = stream or sys.stderr
+        self.last = -math.inf
+
+    def __call__(self, info, final=False):
+        now = time.monotonic()
+        if final or now - self.last >= 1.0:
+            self.last = now
+            self.stream.write("relax: step %d  E %.10g  |F| %.3e  dE/E %.2e"
+                              "  dt %.3g  %.1f s\n"
+                              % (info.step, info.energy, info.force_inf,
+                                 info.energy_change, info.dt, info.elapsed))
+            self.stream.flush()
+
+
+class Relaxer(Handle):
+    """A wr_relax handle for params (finite r_out).  Keyword options as
+    wr_relax_options (see default_options()): nr, ntheta, r_fine,
+    fine_fraction, init ("lame" | "zero"), seed, zeta_noise, integrator
+    ("fire" | "damped"), dt_init, dt_max, damping, mass_scale."""
+
+    _destroy_fn = staticmethod(lambda h: _destroy(h))
+
+    def __init__(self, params=None, **options):
+        _need()
+        super().__init__()
+        p = as_params(params)
+        c = COptions()
+        _options_default(ctypes.byref(c))
+        for k, v in options.items():
+            if k == "integrator":
+                c.integrator = _enum(INTEGRATORS, v, k)
+            elif k == "init":
+                c.init = _enum(INITS, v, k)
+            elif k == "mass_scale":
+                c.mass_scale = (_d * 3)(*map(float, v))
+            elif k in ("nr", "ntheta", "seed"):
+                setattr(c, k, int(v))
+            elif k in ("r_fine", "fine_fraction", "zeta_noise", "dt_init",
+                       "dt_max", "damping"):
+                setattr(c, k, float(v))
+            else:
+                raise TypeError("Relaxer: unknown option %r" % k)
+        h = ctypes.c_void_p()
+        _create(p._ref, ctypes.byref(c), ctypes.byref(h))
+        self._set_handle(h)
+        self._init_shape()
+
+    def _init_shape(self):
+        nr, nt = _sz(), _sz()
+        _shape(self._ptr(), ctypes.byref(nr), ctypes.byref(nt))
+        self.nr, self.ntheta = nr.value, nt.value
+        self.shape = (self.nr, self.ntheta)
+
+    @classmethod
+    def from_checkpoint(cls, path):
+        """Resume from a checkpoint file (continues bit-identically)."""
+        _need()
+        self = cls.__new__(cls)
+        Handle.__init__(self)
+        h = ctypes.c_void_p()
+        _ckpt_read(_lib.fspath(path), ctypes.byref(h))
+        self._set_handle(h)
+        self._init_shape()
+        return self
+
+    @property
+    def radii(self):
+        out = np.empty(self.nr)
+        _radii(self._ptr(), out)
+        return out
+
+    r = radii
+
+    @property
+    def theta(self):
+        return 2 * np.pi * np.arange(self.ntheta) / self.ntheta
+
+    def _params_options(self):
+        cp, co = _lib.CParams(), COptions()
+        _params(self._ptr(), ctypes.byref(cp), ctypes.byref(co))
+        return cp, co
+
+    @property
+    def params(self):
+        return Params._from_c(self._params_options()[0], validate=False)
+
+    @property
+    def options(self):
+        return _options_dict(self._params_options()[1])
+
+    def state(self):
+        """Copies of the current u_r, u_theta, zeta ([nr][ntheta])."""
+        outs = [np.empty(self.shape) for _ in range(3)]
+        _get_state(self._ptr(), *outs)
+        return State(*outs)
+
+    @property
+    def zeta(self):
+        z = np.empty(self.shape)
+        _get_state(self._ptr(), None, None, z)
+        return z
+
+    def _field(self, a, name):
+        a = _lib.as_array(a)
+        if a.shape != self.shape:
+            raise ValueError("%s has shape %s, the relaxer is %s"
+                             % (name, a.shape, self.shape))
+        return a
+
+    def set_state(self, u_r, u_theta, zeta):
+        """Replace the state (resets velocities and integrator)."""
+        _set_state(self._ptr(), self._field(u_r, "u_r"),
+                   self._field(u_theta, "u_theta"), self._field(zeta, "zeta"))
+
+    def energy(self, state=None, gradient=False):
+        """Discrete energy (RelaxEnergy) of a State (default: the current
+        one); with gradient=True also (g_ur, g_ut, g_zeta)."""
+        s = self.state() if state is None else state
+        a = [self._field(x, n) for x, n in zip(s, State._fields)]
+        e = CEnergy()
+        g = [np.empty(self.shape) for _ in range(3)] if gradient \
+            else [None] * 3
+        _energy_eval(self._ptr(), *a, ctypes.byref(e), *g)
+        en = RelaxEnergy(e.stretch, e.bend, e.substrate, e.boundary, e.total)
+        return (en, State(*g)) if gradient else en
+
+    def stresses(self):
+        """Ring-averaged sigma_rr, sigma_tt at the nr-1 cell midpoints."""
+        rm, srr, stt = (np.empty(self.nr - 1) for _ in range(3))
+        _stresses(self._ptr(), rm, srr, stt)
+        return Stresses(rm, srr, stt)
+
+    def history(self):
+        """Energy history (History of column arrays)."""
+        n = _sz()
+        _history(self._ptr(), ctypes.byref(n), None, 0)
+        rows = np.empty((n.value, 8))
+        if n.value:
+            _history(self._ptr(), ctypes.byref(n), rows, n.value)
+        return History(*(rows[:, k].copy() for k in range(8)))
+
+    def measure(self, frac=0.0):
+        """L_measured, zeta_max, and per ring the rms amplitude and the
+        dominant azimuthal mode of zeta (wr_relax_measure)."""
+        L, zm = _d(), _d()
+        amp, m = np.empty(self.nr), np.empty(self.nr)
+        _measure(self._ptr(), float(frac), ctypes.byref(L), ctypes.byref(zm),
+                 amp, m)
+        return Measure(L.value, zm.value, amp, m)
+
+    def write_history_csv(self, path):
+        _history_csv(self._ptr(), _lib.fspath(path))
+
+    def write_vts(self, path):
+        """The deformed sheet as a VTK XML structured grid (ParaView)."""
+        _write_vts(self._ptr(), _lib.fspath(path))
+
+    def checkpoint(self, path):
+        """Versioned, checksummed checkpoint (crash-safe write)."""
+        _ckpt_write(self._ptr(), _lib.fspath(path))
+
+    def save(self, directory):
+        """The files `wrinkle relax --out DIR` writes: zeta.npy, u_r.npy,
+        u_theta.npy, radii.npy, sheet.vts, energy.csv, checkpoint.wrc."""
+        from . import npy
+        os.makedirs(directory, exist_ok=True)
+        s = self.state()
+        for k in ("zeta", "u_r", "u_theta"):
+            npy.save(os.path.join(directory, k + ".npy"), getattr(s, k))
+        npy.save(os.path.join(directory, "radii.npy"), self.radii)
+        self.write_vts(os.path.join(directory, "sheet.vts"))
+        self.write_history_csv(os.path.join(directory, "energy.csv"))
+        self.checkpoint(os.path.join(directory, "checkpoint.wrc"))
+        return directory
+
+    def run(self, max_steps=None, max_seconds=None, ftol=None, etol=None,
+            etol_window=None, history_every=None, checkpoint_every=0,
+            checkpoint_path=None, callback=None, progress=False,
+            record_every=0):
+        """Relax from the current state.  ``callback(info)`` (an Info) runs
+        after every step; a true return stops (status WR_ESTOPPED, stop
+        "monitor"); an exception stops and is re-raised here.
+        progress=True prints one line a second on stderr (or pass a
+        file).  record_every=k keeps every k-th Info in result.infos.
+        Limits and stops are reported in the result; argument errors and
+        WR_ENUMERIC raise."""
+        o = CRunOptions()
+        _run_options_default(ctypes.byref(o))
+        for k, v in (("max_steps", max_steps), ("etol_window", etol_window),
+                     ("history_every", history_every)):
+            if v is not None:
+                setattr(o, k, int(v))
+        for k, v in (("max_seconds", max_seconds), ("ftol", ftol),
+                     ("etol", etol)):
+            if v is not None:
+                setattr(o, k, float(v))
+        o.checkpoint_every = int(checkpoint_every)
+        ck = None if checkpoint_path is None else _lib.fspath(checkpoint_path)
+        o.checkpoint_path = ck
+        prog = None
+        if progress:
+            prog = _Progress(None if progress is True else progress)
+
+        def user(info):
+            if prog is not None:
+                prog(info)
+            return callback(info) if callback is not None else False
+        infos = [] if record_every else None
+        mon = Monitor(MONITOR, lambda c: Info(c.step, c.energy, c.force_inf,
+                                              c.energy_change, c.dt,
+                                              c.elapsed),
+                      user, every=record_every or 1, record=infos)
+        o.monitor = mon.c_fn
+        res = CResult()
+        status = _run(self._ptr(), ctypes.byref(o), ctypes.byref(res))
+        detail = _lib.last_error() if status else ""
+        mon.reraise()
+        if status in (errors.EINVAL, errors.EDOMAIN, errors.ENOMEM,
+                      errors.EIO):
+            _lib.raise_status(status, "wr_relax_run", detail)
+        out = RelaxResult(status, res, infos, detail)
+        if prog is not None:
+            prog(Info(out.steps, out.energy.total, out.force_inf,
+                      out.energy_change, out.dt, out.seconds), final=True)
+        if status == errors.ENUMERIC:
+            _lib.raise_status(status, "wr_relax_run", detail)
+        return out
+
+    def __repr__(self):
+        if self.closed:
+            return "Relaxer(closed)"
+        return "Relaxer(%r, nr=%d, ntheta=%d)" % (self.params, self.nr,
+                                                  self.ntheta)
