@@ -71,7 +71,7 @@ SHARED   := lib/libwrinkle.so.$(VERSION)
 PCFILE   := pkgconfig/libwrinkle.pc
 TOOL     := bin/wrinkle
 
-.PHONY: all deps deps-python deps-vtk deps-mpi check check-c check-python \
+.PHONY: all mpi deps deps-python deps-vtk deps-mpi check check-c check-python \
         check-symbols check-install check-cli demo bench install uninstall \
         clean valgrind
 .DELETE_ON_ERROR:
@@ -112,6 +112,18 @@ lib/libwrinkle.so: lib/$(SONAME)
 $(TOOL): $(CLI_OBJ) $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -o $@ $(CLI_OBJ) $(STATIC) $(LDLIBS_ALL)
+
+# Optional MPI sweep driver (mpi/), built only where mpicc exists
+# (`make deps-mpi` installs Open MPI); the library itself never needs MPI.
+MPICC    ?= mpicc
+MPI_TOOL := bin/wrinkle-sweep-mpi
+HAVE_MPICC := $(shell command -v $(MPICC) >/dev/null 2>&1 && echo yes)
+MPI_CLI_OBJ = $(filter-out build/cli/wrinkle.o,$(CLI_OBJ))
+all: $(if $(HAVE_MPICC),$(MPI_TOOL))
+mpi: $(MPI_TOOL)
+$(MPI_TOOL): mpi/wrinkle_sweep_mpi.c $(MPI_CLI_OBJ) $(STATIC)
+	@mkdir -p $(@D)
+	$(MPICC) $(BASE_CFLAGS) -Icli -o $@ $< $(MPI_CLI_OBJ) $(STATIC) $(LDLIBS_ALL)
 
 $(PCFILE): pkgconfig/libwrinkle.pc.in $(VERSION_H)
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \

@@ -1,0 +1,362 @@
+/* `wrinkle sweep` driver (see sweep_main.h; sweep.h; paper Fig. 2I, Eq. 3):
+ * a grid of (tau, Bo) cases, each relaxed and analysed (or, with
+ * --synthetic, classified by a given power law: a testing aid that costs
+ * nothing), results appended to DIR/results.csv as each case finishes, a
+ * rerun skipping finished cases, then DIR/phase.json with Bo_c(tau) and the
+ * fitted exponent beside the paper's -3.4 +- 0.3 and the theory's -4. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "sweep_case.h"
+#include "sweep_main.h"
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle sweep --taus T1,T2,... --bonds B1,B2,...\n"
+"                     (--sqrt-bo-eps S | --eps E) --out DIR\n"
+"                     [relax options] [--synthetic A,B] [--max-cases K] [--json]\n"
+"\n"
+"Phase-diagram sweep over the grid taus x bonds (case id = itau * nbo + ibo),\n"
+"with sqrt(Bo eps) = S fixed (eps = S^2 / Bo; the paper used S = 0.01) or a\n"
+"fixed eps.  Each case is relaxed and its zeta analysed (defect-free or\n"
+"defect-rich, wrinkle analysis of docs/analysis.md); DIR/results.csv gets one\n"
+"row per finished case, sorted by id, rewritten crash-safely after every\n"
+"case; a rerun with the same grid skips the finished cases.  At the end\n"
+"DIR/phase.json holds Bo_c(tau) (geometric mean of the bracketing cases) and\n"
+"the least-squares exponent of Bo_c ~ (tau - 2)^b with its standard error.\n"
+"--max-cases K: stop after K cases in this run (the rest on a rerun).\n"
+"--synthetic A,B: do not relax; a case is defect-rich iff Bo > A (tau-2)^B\n"
+"(tests the pipeline and MPI distribution at no cost).\n"
+"Under MPI (bin/wrinkle-sweep-mpi, run by mpirun -n N) the pending cases are\n"
+"dealt round-robin to the ranks and rank 0 writes the table; the table is\n"
+"identical to a serial run's.\n", f);
+    sweep_case_help(f);
+}
+
+typedef struct sweep_opts {
+    double *taus, *bos;
+    size_t ntau, nbo;
+    double sqrt_bo_eps, eps;
+    const char *out;
+    long max_cases;
+    int json, synthetic;
+    double syn_a, syn_b;
+    sweep_case_opts rc;
+} sweep_opts;
+
+static int parse_synthetic(const char *v, sweep_opts *o)
+{
+    double *ab = NULL;
+    size_t n = 0;
+    if (cli_parse_list("--synthetic", v, &ab, &n))
+        return -1;
+    if (n != 2 || !(ab[0] > 0)) {
+        cli_error("--synthetic: expected A,B with A > 0");
+        free(ab);
+        return -1;
+    }
+    o->synthetic = 1;
+    o->syn_a = ab[0];
+    o->syn_b = ab[1];
+    free(ab);
+    return 0;
+}
+
+static int parse_value(const char *a, const char *v, sweep_opts *o)
+{
+    if (!strcmp(a, "--taus")) {
+        free(o->taus);
+        o->taus = NULL;
+        return cli_parse_list(a, v, &o->taus, &o->ntau);
+    }
+    if (!strcmp(a, "--bonds")) {
+        free(o->bos);
+        o->bos = NULL;
+        return cli_parse_list(a, v, &o->bos, &o->nbo);
+    }
+    if (!strcmp(a, "--sqrt-bo-eps"))
+        return cli_parse_double(a, v, &o->sqrt_bo_eps);
+    if (!strcmp(a, "--eps"))
+        return cli_parse_double(a, v, &o->eps);
+    if (!strcmp(a, "--out")) {
+        o->out = v;
+        return 0;
+    }
+    if (!strcmp(a, "--max-cases"))
+        return cli_parse_long(a, v, 1, 1L << 30, &o->max_cases);
+    if (!strcmp(a, "--synthetic"))
+        return parse_synthetic(v, o);
+    int k = sweep_case_parse(a, v, &o->rc);
+    if (k != 0)
+        return k < 0 ? -1 : 0;
+    cli_error("sweep: unknown option '%s' (see wrinkle sweep --help)", a);
+    return -1;
+}
+
+/* Returns 0, 1 (help printed) or -1 (usage error). */
+static int parse(int argc, char **argv, sweep_opts *o, int rank)
+{
+    sweep_case_defaults(&o->rc);
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            if (rank == 0)
+                help(stdout);
+            return 1;
+        }
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+            continue;
+        }
+        if (strncmp(a, "--", 2) != 0) {
+            cli_error("sweep: unexpected argument '%s'", a);
+            return -1;
+        }
+        if (i + 1 >= argc) {
+            cli_error("sweep: option %s needs a value", a);
+            return -1;
+        }
+        if (parse_value(a, argv[++i], o))
+            return -1;
+    }
+    if (!o->taus || !o->bos || !o->out) {
+        cli_error("sweep: --taus, --bonds and --out are required");
+        return -1;
+    }
+    if ((o->sqrt_bo_eps > 0) == (o->eps > 0) || o->sqrt_bo_eps < 0 || o->eps < 0) {
+        cli_error("sweep: give exactly one of --sqrt-bo-eps S > 0 and --eps E > 0");
+        return -1;
+    }
+    return 0;
+}
+
+static void synthetic_case(const sweep_opts *o, const wr_sweep_case *c,
+                           wr_sweep_row *w)
+{
+    w->status = WR_OK;
+    if (!(c->tau > 2)) {
+        w->pattern = WR_SWEEP_NONE;
+        return;
+    }
+    double bc = o->syn_a * pow(c->tau - 2, o->syn_b);
+    w->pattern = c->bo > bc ? WR_PATTERN_DEFECT_RICH : WR_PATTERN_DEFECT_FREE;
+    w->L_measured = c->tau / 2;
+}
+
+static void run_case(const sweep_opts *o, const wr_sweep_case *c,
+                     wr_sweep_row *w)
+{
+    memset(w, 0, sizeof *w);
+    w->id = c->id;
+    w->tau = c->tau;
+    w->bo = c->bo;
+    w->eps = c->eps;
+    w->pattern = WR_SWEEP_NONE;
+    if (o->synthetic)
+        synthetic_case(o, c, w);
+    else
+        sweep_case_run(&o->rc, c, w);
+}
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* Rank 0: the pending case indices (into cases) of this run. */
+static int prepare(const sweep_opts *o, const wr_sweep_case *cases, size_t n,
+                   const char *table, size_t *pending, size_t *np)
+{
+    if (mkdir(o->out, 0777) != 0 && errno != EEXIST) {
+        cli_error("sweep: cannot create '%s': %s", o->out, strerror(errno));
+        return CLI_EXIT_FAIL;
+    }
+    size_t nd = 0;
+    wr_status s = wr_sweep_table_read(table, NULL, 0, &nd);
+    if (s)
+        return cli_lib_error("sweep", s);
+    wr_sweep_row *done = malloc((nd ? nd : 1) * sizeof *done);
+    if (!done) {
+        cli_error("sweep: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    if (!(s = wr_sweep_table_read(table, done, nd, &nd)))
+        s = wr_sweep_pending(cases, n, done, nd, pending, np);
+    free(done);
+    if (s)
+        return cli_lib_error("sweep", s);
+    if (o->max_cases > 0 && *np > (size_t)o->max_cases)
+        *np = (size_t)o->max_cases;
+    return CLI_EXIT_OK;
+}
+
+static int add_row(const char *table, const wr_sweep_row *w)
+{
+    wr_status s = wr_sweep_table_add(table, w);
+    if (s) {
+        cli_lib_error("sweep: results table", s);
+        return CLI_EXIT_FAIL;
+    }
+    return CLI_EXIT_OK;
+}
+
+/* Work through this rank's share; rank 0 also writes every row. */
+static int work(const sweep_opts *o, const sweep_comm *cm,
+                const wr_sweep_case *cases, const size_t *pending, size_t np,
+                const char *table)
+{
+    int rc = CLI_EXIT_OK;
+    size_t written = 0;
+    wr_sweep_row w;
+    for (size_t k = (size_t)cm->rank; k < np; k += (size_t)cm->size) {
+        run_case(o, &cases[pending[k]], &w);
+        if (cm->rank != 0) {
+            if (cm->send_row(cm->ctx, &w))
+                return CLI_EXIT_FAIL;
+            continue;
+        }
+        if (add_row(table, &w))
+            rc = CLI_EXIT_FAIL;
+        written++;
+        while (cm->size > 1 && cm->recv_row(cm->ctx, &w, 0) == 1) {
+            if (add_row(table, &w))
+                rc = CLI_EXIT_FAIL;
+            written++;
+        }
+    }
+    while (cm->rank == 0 && written < np) {
+        int got = cm->recv_row(cm->ctx, &w, 1);
+        if (got != 1)
+            return CLI_EXIT_FAIL;
+        if (add_row(table, &w))
+            rc = CLI_EXIT_FAIL;
+        written++;
+    }
+    return rc;
+}
+
+static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
+                        const wr_phase_fit *fit, int have_fit, size_t nrows,
+                        size_t ncases)
+{
+    if (o->json) {
+        printf("{\"cases\": %zu, \"finished\": %zu, \"exponent\": ", ncases, nrows);
+        json_number(stdout, have_fit ? fit->exponent : NAN);
+        fputs(", \"exponent_stderr\": ", stdout);
+        json_number(stdout, have_fit ? fit->exponent_stderr : NAN);
+        printf(", \"npoints\": %zu, \"paper_exponent\": -3.4, "
+               "\"paper_exponent_err\": 0.3, \"theory_exponent\": -4}\n",
+               have_fit ? fit->npoints : 0);
+        return;
+    }
+    printf("cases: %zu finished of %zu\n", nrows, ncases);
+    printf("# %8s %12s %12s %12s %6s %6s\n", "tau", "Bo_c", "Bo_lo", "Bo_hi",
+           "cases", "wrong");
+    for (size_t i = 0; i < n; i++)
+        printf("  %8.4g %12.6g %12.6g %12.6g %6zu %6zu%s\n", p[i].tau, p[i].bo_c,
+               p[i].bo_lo, p[i].bo_hi, p[i].n_cases, p[i].n_misclassified,
+               p[i].bracketed ? "" : "  (not bracketed)");
+    if (have_fit)
+        printf("Bo_c ~ (tau - 2)^b: b = %.4f +- %.4f (%zu points); paper "
+               "-3.4 +- 0.3, theory -4\n", fit->exponent, fit->exponent_stderr,
+               fit->npoints);
+    else
+        printf("Bo_c ~ (tau - 2)^b: not enough bracketed tau > 2 for a fit "
+               "(paper -3.4 +- 0.3, theory -4)\n");
+}
+
+/* Rank 0 at the end: phase boundary, fit, phase.json, summary. */
+static int finish(const sweep_opts *o, const char *table, size_t ncases)
+{
+    size_t n = 0, np = 0;
+    wr_status s = wr_sweep_table_read(table, NULL, 0, &n);
+    if (s)
+        return cli_lib_error("sweep", s);
+    wr_sweep_row *rows = malloc((n ? n : 1) * sizeof *rows);
+    wr_phase_point *p = malloc((n ? n : 1) * sizeof *p);
+    char *json = join(o->out, "phase.json");
+    int rc = CLI_EXIT_FAIL;
+    if (!rows || !p || !json) {
+        cli_error("sweep: out of memory");
+        goto out;
+    }
+    if ((s = wr_sweep_table_read(table, rows, n, &n)) ||
+        (s = wr_phase_boundary(rows, n, p, n, &np))) {
+        rc = cli_lib_error("sweep", s);
+        goto out;
+    }
+    wr_phase_fit fit;
+    int have_fit = wr_phase_fit_power_law(p, np, &fit) == WR_OK;
+    if ((s = wr_phase_write_json(json, p, np, have_fit ? &fit : NULL))) {
+        rc = cli_lib_error("sweep: phase.json", s);
+        goto out;
+    }
+    print_phase(o, p, np, &fit, have_fit, n, ncases);
+    rc = CLI_EXIT_OK;
+out:
+    free(rows);
+    free(p);
+    free(json);
+    return rc;
+}
+
+static int bcast_int(const sweep_comm *cm, int v)
+{
+    cm->bcast(cm->ctx, &v, sizeof v);
+    return v;
+}
+
+int sweep_main(int argc, char **argv, const sweep_comm *cm)
+{
+    sweep_opts o;
+    memset(&o, 0, sizeof o);
+    int pr = parse(argc, argv, &o, cm->rank);
+    int rc = pr < 0 ? CLI_EXIT_USAGE : CLI_EXIT_OK;
+    size_t n = o.ntau * o.nbo, np = 0;
+    wr_sweep_case *cases = NULL;
+    size_t *pending = NULL;
+    char *table = NULL;
+    if (pr != 0)
+        goto out;
+    cases = malloc((n ? n : 1) * sizeof *cases);
+    pending = malloc((n ? n : 1) * sizeof *pending);
+    table = join(o.out, "results.csv");
+    if (!cases || !pending || !table) {
+        cli_error("sweep: out of memory");
+        rc = CLI_EXIT_FAIL;
+        goto out;
+    }
+    wr_status s = wr_sweep_grid(o.taus, o.ntau, o.bos, o.nbo, o.sqrt_bo_eps,
+                                o.eps, cases);
+    if (s) {
+        rc = cli_lib_error("sweep", s); /* same on every rank */
+        goto out;
+    }
+    if (cm->rank == 0)
+        rc = prepare(&o, cases, n, table, pending, &np);
+    if ((rc = bcast_int(cm, rc)) != CLI_EXIT_OK)
+        goto out;
+    unsigned long long np64 = np;
+    cm->bcast(cm->ctx, &np64, sizeof np64);
+    np = (size_t)np64;
+    cm->bcast(cm->ctx, pending, np * sizeof *pending);
+    rc = work(&o, cm, cases, pending, np, table);
+    if (cm->rank == 0 && rc == CLI_EXIT_OK)
+        rc = finish(&o, table, n);
+    rc = bcast_int(cm, rc);
+out:
+    free(o.taus);
+    free(o.bos);
+    free(cases);
+    free(pending);
+    free(table);
+    return rc;
+}

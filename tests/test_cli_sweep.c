@@ -1,0 +1,193 @@
+/* Tests of `wrinkle sweep` (cli/sweep_main.c) and of the MPI driver
+ * bin/wrinkle-sweep-mpi when Open MPI is present: with --synthetic A,B
+ * (defect-rich iff Bo > A (tau-2)^B) the phase boundary is known exactly
+ * (geometric means of the grid neighbours of A (tau-2)^B); an interrupted
+ * sweep (--max-cases) resumes to the identical table; `mpirun -n 2` gives
+ * byte-identical results.csv and phase.json to the serial run, also when
+ * an MPI run is interrupted and resumed serially; a table of another sweep
+ * and bad usage are rejected. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "testutil.h"
+
+static char dir[] = "/tmp/wr_cli_sweep_XXXXXX";
+static char out[1 << 16];
+static char tool[512], mpitool[600];
+
+#define GRID "--taus 3,4,5,6 --bonds 0.1,0.3,1,3,10,30 --sqrt-bo-eps 0.01 " \
+             "--synthetic 20,-3.4"
+
+static int run(const char *prog, const char *args)
+{
+    char cmd[2048];
+    snprintf(cmd, sizeof cmd, "%s %s 2>&1", prog, args);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    int st = pclose(p);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+static int sweep(const char *sub, const char *extra)
+{
+    char a[1024];
+    snprintf(a, sizeof a, "sweep " GRID " --out %s/%s %s", dir, sub, extra);
+    return run(tool, a);
+}
+
+static char *slurp(const char *sub, const char *name)
+{
+    static char buf[2][1 << 15];
+    static int k;
+    char p[512];
+    snprintf(p, sizeof p, "%s/%s/%s", dir, sub, name);
+    FILE *f = fopen(p, "r");
+    if (!f)
+        return NULL;
+    char *b = buf[k++ & 1];
+    size_t n = fread(b, 1, sizeof buf[0] - 1, f);
+    b[n] = '\0';
+    fclose(f);
+    return b;
+}
+
+static void assert_same(const char *a, const char *b)
+{
+    const char *names[2] = {"results.csv", "phase.json"};
+    for (int i = 0; i < 2; i++) {
+        char *x = slurp(a, names[i]);
+        assert_non_null(x);
+        char *y = slurp(b, names[i]);
+        assert_non_null(y);
+        assert_string_equal(x, y);
+    }
+}
+
+static int setup(void **st)
+{
+    (void)st;
+    if (!mkdtemp(dir))
+        return -1;
+    const char *t = getenv("WRINKLE_TOOL");
+    snprintf(tool, sizeof tool, "%s", t ? t : "bin/wrinkle");
+    snprintf(mpitool, sizeof mpitool, "%s-sweep-mpi", tool);
+    return 0;
+}
+
+static int teardown(void **st)
+{
+    (void)st;
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void test_serial(void **st)
+{
+    (void)st;
+    assert_int_equal(sweep("a", ""), 0);
+    assert_non_null(strstr(out, "cases: 24 finished of 24"));
+    /* 20 (tau-2)^-3.4 = 20, 1.89, 0.48, 0.18: brackets (10,30), (1,3),
+     * (0.3,1), (0.1,0.3) */
+    assert_non_null(strstr(out, "3      17.3205           10           30"));
+    assert_non_null(strstr(out, "6     0.173205          0.1          0.3"));
+    assert_non_null(strstr(out, "b = -3.2671 +- 0.1083 (4 points)"));
+    char *csv = slurp("a", "results.csv");
+    assert_non_null(csv);
+    assert_non_null(strstr(csv, "\n23,6,30,3.3333333333333333e-06,0,0,defect-rich,"));
+    char *js = slurp("a", "phase.json");
+    assert_non_null(strstr(js, "\"bo_c\": 17.320508075688775"));
+    assert_non_null(strstr(js, "\"paper_exponent\": -3.4"));
+    /* rerun: nothing to do, same files */
+    assert_int_equal(sweep("a", "--json"), 0);
+    assert_non_null(strstr(out, "{\"cases\": 24, \"finished\": 24, \"exponent\": -3.267"));
+}
+
+static void test_resume(void **st)
+{
+    (void)st;
+    assert_int_equal(sweep("b", "--max-cases 5"), 0);
+    assert_non_null(strstr(out, "cases: 5 finished of 24"));
+    assert_int_equal(sweep("b", "--max-cases 7"), 0);
+    assert_non_null(strstr(out, "cases: 12 finished of 24"));
+    assert_int_equal(sweep("b", ""), 0);
+    assert_same("a", "b");
+    /* the same directory with another grid is refused */
+    char a[1024];
+    snprintf(a, sizeof a, "sweep --taus 3,4 --bonds 1,2 --sqrt-bo-eps 0.01 "
+             "--synthetic 20,-3.4 --out %s/b", dir);
+    assert_int_equal(run(tool, a), 1);
+    assert_non_null(strstr(out, "another sweep"));
+}
+
+static void test_usage(void **st)
+{
+    (void)st;
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --out x"), 2);
+    assert_non_null(strstr(out, "exactly one of"));
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --eps 1e-4 "
+                               "--sqrt-bo-eps 0.01 --out x"), 2);
+    assert_int_equal(run(tool, "sweep --bonds 1 --eps 1e-4 --out x"), 2);
+    assert_int_equal(run(tool, "sweep --taus 3,3 --bonds 1 --eps 1e-4 --out x"), 2);
+    assert_non_null(strstr(out, "repeats"));
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --eps 1e-4 --out x "
+                               "--synthetic 1"), 2);
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --eps 1e-4 --out x "
+                               "--max-cases 0"), 2);
+    assert_int_equal(run(tool, "sweep --taus 3 --bogus 1"), 2);
+    assert_int_equal(run(tool, "sweep --taus"), 2);
+    assert_int_equal(run(tool, "sweep --help"), 0);
+    assert_non_null(strstr(out, "usage: wrinkle sweep"));
+    char a[1024];
+    snprintf(a, sizeof a, "sweep " GRID " --out %s/nodir/sub", dir);
+    assert_int_equal(run(tool, a), 1);
+    assert_non_null(strstr(out, "cannot create"));
+}
+
+static int have_mpi(void)
+{
+    return access(mpitool, X_OK) == 0 && system("command -v mpirun >/dev/null") == 0;
+}
+
+static int mpirun2(const char *sub, const char *extra)
+{
+    char mp[1200], a[1024];
+    snprintf(mp, sizeof mp, "OMPI_ALLOW_RUN_AS_ROOT=1 "
+             "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 "
+             "mpirun -n 2 --oversubscribe %s", mpitool);
+    snprintf(a, sizeof a, GRID " --out %s/%s %s", dir, sub, extra);
+    return run(mp, a);
+}
+
+static void test_mpi(void **st)
+{
+    (void)st;
+    if (!have_mpi()) {
+        print_message("test_mpi: %s or mpirun missing: skipped\n", mpitool);
+        skip();
+    }
+    assert_int_equal(mpirun2("m", ""), 0);
+    assert_non_null(strstr(out, "cases: 24 finished of 24"));
+    assert_same("a", "m");
+    /* interrupted under MPI, resumed serially */
+    assert_int_equal(mpirun2("n", "--max-cases 9"), 0);
+    assert_non_null(strstr(out, "cases: 9 finished of 24"));
+    assert_int_equal(sweep("n", ""), 0);
+    assert_same("a", "n");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_serial),
+        cmocka_unit_test(test_resume),
+        cmocka_unit_test(test_usage),
+        cmocka_unit_test(test_mpi),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
