@@ -11,6 +11,7 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.Relaxer  FvK relaxation to a wrinkle pattern (relax)
   wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
   wrinkle.image    PGM/PNG images, background removal, polar resampling
+  wrinkle.sweep    phase-diagram sweeps: results table, Bo_c, fitted exponent
   wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
 
 Errors raise wrinkle.WrinkleError (ValueError/MemoryError/OSError
@@ -28,6 +29,7 @@ from . import tft, scales, npy
 from . import analysis, image, gl, relax
 from .gl import Grid, GL
 from .relax import Relaxer
+from . import sweep
 
 library_path = _lib.path
 
@@ -49,7 +51,7 @@ def __getattr__(name):
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
            "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "gl", "Grid", "GL", "relax",
-           "Relaxer",
+           "Relaxer", "sweep",
            "errors",
            "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
            "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
