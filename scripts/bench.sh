@@ -1,9 +1,26 @@
 #!/bin/sh
-# Run every benchmark program in build/bench and collect bench/results.json.
+# Run every benchmark of libwrinkle (docs/bench.md): the C programs in
+# build/bench (built with -O3 by `make bench`), then the NumPy/SciPy
+# reference (bench/reference/bench_numpy.py), then merge everything with a
+# description of the machine into bench/results.json and print the table
+# (bench/collect.py).  Intermediate outputs: build/bench/out/.
+# WR_BENCH_QUICK=1: few short repetitions (a smoke test, not for quoting).
 set -eu
 cd "$(dirname "$0")/.."
+PYTHON=${PYTHON:-/usr/bin/python3}
+WR_BENCH_OUT=${WR_BENCH_OUT:-$(pwd)/build/bench/out}
+WR_BENCH_LOAD_START=$(cat /proc/loadavg)
+WR_BENCH_T0=$(date +%s)
+export WR_BENCH_OUT WR_BENCH_LOAD_START WR_BENCH_T0
+rm -rf "$WR_BENCH_OUT"
+mkdir -p "$WR_BENCH_OUT"
+echo "load average before the run: $WR_BENCH_LOAD_START"
 for b in build/bench/bench_*; do
     [ -x "$b" ] || continue
     echo "== $b"
     "$b"
 done
+echo "== bench/reference/bench_numpy.py"
+PYTHONPATH=$(pwd)/python WRINKLE_LIBRARY=$(pwd)/lib/libwrinkle.so \
+    "$PYTHON" bench/reference/bench_numpy.py
+"$PYTHON" bench/collect.py --out bench/results.json

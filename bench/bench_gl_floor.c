@@ -1,0 +1,251 @@
+/* Benchmark of the Ginzburg-Landau energy + exact gradient (gl.h, the
+ * discrete Eqs. 10, 15, 16) against its FFT floor, and its 1 vs 2 thread
+ * speed-up.
+ *
+ * One wr_gl_eval with gradient executes exactly four batched FFTs (all nr
+ * rings at once, length ntheta, complex in place, src/gl_energy.c):
+ * forward + backward for D Psi, forward + backward for D^T T.  The floor
+ * kernel executes the grid's own two plans (src/grid_private.h; made with
+ * FFTW_MEASURE, plan_measure = 1) twice on two scratch buffers of the same
+ * alignment, nothing else, in the same process and interleaved with the
+ * evaluation runs.  The value-only evaluation needs two of them.
+ *
+ * Sizes nr x ntheta = 64x256 ... 512x2048 on [1, 3], Lame background of
+ * the default parameters (tau = 6, Bo = 27, sqrt(Bo eps) = 0.01, Y = 1e4),
+ * carrier 104 (m_bar at r = 2), default options, Psi = slaved amplitude +
+ * 10% complex noise.  Threads: OMP_NUM_THREADS-independent; for n = 1, 2
+ * the grid is planned after fftw_plan_with_nthreads(n) and
+ * omp_set_num_threads(n) is set, at 256 x 1024.
+ *
+ * Output: table on stdout, build/bench/out/gl_floor.json. */
+#include <complex.h>
+#include <fftw3.h>
+#include <omp.h>
+
+#include "bench_common.h"
+#include "grid_private.h"
+#include "wrinkle.h"
+
+typedef struct eval_ctx {
+    wr_gl *gl;
+    const wr_grid *g;
+    double complex *psi, *grad;
+    double complex *a, *b; /* floor buffers */
+    long calls;
+} eval_ctx;
+
+static int k_eval_grad(void *c)
+{
+    eval_ctx *x = c;
+    wr_gl_energy e;
+    return wr_gl_eval(x->gl, x->psi, &e, x->grad) != WR_OK;
+}
+
+static int k_eval_value(void *c)
+{
+    eval_ctx *x = c;
+    wr_gl_energy e;
+    return wr_gl_eval(x->gl, x->psi, &e, NULL) != WR_OK;
+}
+
+/* Unnormalised forward + backward multiplies by ntheta: refill the
+ * buffers every 32 calls (one copy per 128 FFTs) to stay far from
+ * overflow. */
+static void refill(eval_ctx *x)
+{
+    size_t n = x->g->nr * x->g->ntheta;
+    if (x->calls++ % 32 == 0) {
+        memcpy(x->a, x->psi, n * sizeof *x->a);
+        memcpy(x->b, x->psi, n * sizeof *x->b);
+    }
+}
+
+static int k_floor4(void *c)
+{
+    eval_ctx *x = c;
+    refill(x);
+    fftw_execute_dft(x->g->fwd, (fftw_complex *)x->a, (fftw_complex *)x->a);
+    fftw_execute_dft(x->g->bwd, (fftw_complex *)x->a, (fftw_complex *)x->a);
+    fftw_execute_dft(x->g->fwd, (fftw_complex *)x->b, (fftw_complex *)x->b);
+    fftw_execute_dft(x->g->bwd, (fftw_complex *)x->b, (fftw_complex *)x->b);
+    return 0;
+}
+
+static int k_floor2(void *c)
+{
+    eval_ctx *x = c;
+    refill(x);
+    fftw_execute_dft(x->g->fwd, (fftw_complex *)x->a, (fftw_complex *)x->a);
+    fftw_execute_dft(x->g->bwd, (fftw_complex *)x->a, (fftw_complex *)x->a);
+    return 0;
+}
+
+static void ctx_free(eval_ctx *x)
+{
+    wr_gl_destroy(x->gl);
+    wr_grid_destroy((wr_grid *)x->g);
+    free(x->psi);
+    free(x->grad);
+    wr_grid_priv_free(x->a);
+    wr_grid_priv_free(x->b);
+    memset(x, 0, sizeof *x);
+}
+
+static int ctx_make(eval_ctx *x, size_t nr, size_t nt)
+{
+    memset(x, 0, sizeof *x);
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = nr;
+    gp.ntheta = nt;
+    gp.r_min = 1.0;
+    gp.r_max = 3.0;
+    gp.plan_measure = 1;
+    wr_params p;
+    wr_params_default(&p);
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    o.carrier = 104;
+    wr_grid *g = NULL;
+    if (wr_grid_create(&gp, &g) != WR_OK)
+        return -1;
+    x->g = g;
+    size_t n = nr * nt;
+    x->psi = malloc(n * sizeof *x->psi);
+    x->grad = malloc(n * sizeof *x->grad);
+    x->a = wr_grid_priv_alloc(n);
+    x->b = wr_grid_priv_alloc(n);
+    if (!x->psi || !x->grad || !x->a || !x->b ||
+        wr_gl_create_lame(g, &p, &o, &x->gl) != WR_OK ||
+        wr_gl_init_slaved(x->gl, x->psi) != WR_OK ||
+        wr_gl_init_random(g, 0.1 * wr_gl_psi_scale(x->gl), 1, 1, x->psi) !=
+            WR_OK) {
+        ctx_free(x);
+        return -1;
+    }
+    return 0;
+}
+
+static void set_threads(int n)
+{
+    fftw_plan_with_nthreads(n);
+    omp_set_num_threads(n);
+}
+
+int main(void)
+{
+    static const size_t sizes[4][2] = {
+        {64, 256}, {128, 512}, {256, 1024}, {512, 2048}};
+    int quick = bench_quick(), runs = quick ? 3 : 9;
+    double tmin = quick ? 0.02 : 0.12;
+    if (!fftw_init_threads()) {
+        fprintf(stderr, "bench_gl_floor: fftw_init_threads failed\n");
+        return 1;
+    }
+    set_threads(1);
+    char path[512];
+    FILE *f = bench_open("gl_floor", path, sizeof path);
+    if (!f)
+        return 1;
+    bench_json j = {f, 1};
+    bj_open(&j, NULL, '{');
+    bj_str(&j, "fftw_version", fftw_version);
+    bj_str(&j, "planner", "FFTW_MEASURE (wr_grid_params.plan_measure = 1)");
+    bj_int(&j, "ffts_per_eval_with_gradient", 4);
+    bj_int(&j, "ffts_per_eval_value_only", 2);
+    bj_open(&j, "sizes", '[');
+    printf("GL energy+gradient against the FFT floor (1 thread; median of "
+           "%d runs)\n", runs);
+    printf("%10s %12s %10s %12s %8s %12s %12s %8s\n", "nr x nth",
+           "eval+grad s", "ns/point", "floor(4) s", "ratio", "value s",
+           "floor(2) s", "ratio");
+    for (int s = 0; s < 4; s++) {
+        size_t nr = sizes[s][0], nt = sizes[s][1];
+        eval_ctx x;
+        if (ctx_make(&x, nr, nt) != 0) {
+            fprintf(stderr, "bench_gl_floor: %s\n", wr_last_error());
+            return 1;
+        }
+        bench_fn fn[4] = {k_eval_grad, k_floor4, k_eval_value, k_floor2};
+        void *cx[4] = {&x, &x, &x, &x};
+        bench_stat st[4];
+        if (bench_interleaved(4, fn, cx, runs, tmin, st) != 0) {
+            fprintf(stderr, "bench_gl_floor: %s\n", wr_last_error());
+            return 1;
+        }
+        double npt = (double)(nr * nt);
+        printf("%4zux%-5zu %12.4g %10.2f %12.4g %8.2f %12.4g %12.4g %8.2f\n",
+               nr, nt, st[0].median, 1e9 * st[0].median / npt, st[1].median,
+               st[0].median / st[1].median, st[2].median, st[3].median,
+               st[2].median / st[3].median);
+        bj_open(&j, NULL, '{');
+        bj_int(&j, "nr", (long)nr);
+        bj_int(&j, "ntheta", (long)nt);
+        bj_int(&j, "points", (long)(nr * nt));
+        bj_stat(&j, "eval_grad_s", st[0]);
+        bj_stat(&j, "eval_grad_ns_per_point", bench_scale(st[0], 1e9 / npt));
+        bj_stat(&j, "fft_floor_grad_s", st[1]);
+        bj_num(&j, "ratio_grad", st[0].median / st[1].median);
+        bj_stat(&j, "eval_value_s", st[2]);
+        bj_stat(&j, "fft_floor_value_s", st[3]);
+        bj_num(&j, "ratio_value", st[2].median / st[3].median);
+        bj_close(&j, '}');
+        ctx_free(&x);
+    }
+    bj_close(&j, ']');
+
+    /* Threads: two objects planned with 1 and 2 FFTW threads, interleaved. */
+    size_t nr = 256, nt = 1024;
+    eval_ctx x1, x2;
+    set_threads(1);
+    int bad = ctx_make(&x1, nr, nt);
+    set_threads(2);
+    bad |= ctx_make(&x2, nr, nt);
+    if (bad) {
+        fprintf(stderr, "bench_gl_floor: %s\n", wr_last_error());
+        return 1;
+    }
+    bench_stat st[4];
+    bench_fn fn[4] = {k_eval_grad, k_floor4, k_eval_grad, k_floor4};
+    void *cx[4] = {&x1, &x1, &x2, &x2};
+    /* omp_set_num_threads is per calling thread and the kernels do not
+     * change it, so time the 1-thread pair, then the 2-thread pair, in
+     * alternating rounds. */
+    double t[4][64];
+    long calls[4];
+    for (int k = 0; k < 4; k++) {
+        set_threads(k < 2 ? 1 : 2);
+        calls[k] = bench_calibrate(fn[k], cx[k], tmin);
+    }
+    for (int r = 0; r < runs; r++)
+        for (int k = 0; k < 4; k++) {
+            omp_set_num_threads(k < 2 ? 1 : 2);
+            t[k][r] = bench_run(fn[k], cx[k], calls[k]);
+        }
+    for (int k = 0; k < 4; k++)
+        st[k] = bench_stats(t[k], runs);
+    printf("threads at %zux%zu: eval+grad %.4g s (1) %.4g s (2), speed-up "
+           "%.2f; FFT floor %.4g s (1) %.4g s (2), speed-up %.2f\n", nr, nt,
+           st[0].median, st[2].median, st[0].median / st[2].median,
+           st[1].median, st[3].median, st[1].median / st[3].median);
+    bj_open(&j, "threads", '{');
+    bj_int(&j, "nr", (long)nr);
+    bj_int(&j, "ntheta", (long)nt);
+    bj_stat(&j, "eval_grad_1_s", st[0]);
+    bj_stat(&j, "eval_grad_2_s", st[2]);
+    bj_num(&j, "speedup_eval", st[0].median / st[2].median);
+    bj_stat(&j, "fft_floor_1_s", st[1]);
+    bj_stat(&j, "fft_floor_2_s", st[3]);
+    bj_num(&j, "speedup_floor", st[1].median / st[3].median);
+    bj_close(&j, '}');
+    bj_close(&j, '}');
+    fputc('\n', f);
+    ctx_free(&x1);
+    ctx_free(&x2);
+    if (fclose(f) != 0) {
+        fprintf(stderr, "bench_gl_floor: cannot write %s\n", path);
+        return 1;
+    }
+    fftw_cleanup_threads();
+    return 0;
+}

@@ -1,0 +1,212 @@
+"""Merge the benchmark outputs of build/bench/out/*.json (bench/bench_*.c
+and bench/reference/bench_numpy.py) with a description of the machine
+into bench/results.json, and print the results table with the targets of
+the benchmark issue (docs/bench.md explains each figure).
+
+    python3 bench/collect.py [--out bench/results.json]
+
+The environment of scripts/bench.sh supplies WR_BENCH_LOAD_START (the
+/proc/loadavg line before the run) and WR_BENCH_T0 (its start, Unix
+seconds).
+"""
+import argparse
+import datetime
+import json
+import os
+import platform
+import re
+import subprocess
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def sh(*cmd):
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return None
+
+
+def machine():
+    cpu = None
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+        mem = re.search(r"MemTotal:\s+(\d+)",
+                        Path("/proc/meminfo").read_text())
+        mem = int(mem.group(1)) * 1024 if mem else None
+    except OSError:
+        mem = None
+    cc = sh(os.environ.get("CC", "cc"), "--version")
+    versions = {k: sh("pkg-config", "--modversion", k)
+                for k in ("fftw3", "nlopt", "gsl", "zlib")}
+    vh = (ROOT / "include/wrinkle/version.h").read_text()
+    ver = ".".join(re.search(r"WR_VERSION_%s (\d+)" % k, vh).group(1)
+                   for k in ("MAJOR", "MINOR", "PATCH"))
+    return dict(
+        cpu_model=cpu, logical_cpus=os.cpu_count(), memory_bytes=mem,
+        kernel=platform.release(), os=platform.platform(),
+        compiler=cc.splitlines()[0] if cc else None,
+        flags=dict(library="-std=c11 -O2 -fopenmp (Makefile OPT)",
+                   bench="-std=c11 -O3 -fopenmp"),
+        library_versions=versions, libwrinkle=ver,
+        git_commit=sh("git", "-C", str(ROOT), "rev-parse", "HEAD"),
+        date=datetime.datetime.now(datetime.timezone.utc).isoformat(
+            timespec="seconds"),
+        load_start=os.environ.get("WR_BENCH_LOAD_START"),
+        load_end=Path("/proc/loadavg").read_text().strip())
+
+
+def load(out, name):
+    p = out / ("%s.json" % name)
+    return json.loads(p.read_text()) if p.exists() else None
+
+
+def fmt(s, unit="", scale=1.0, prec=4):
+    if s is None:
+        return "n/a"
+    if isinstance(s, dict):
+        return "%.*g%s [%.*g, %.*g]" % (prec, s["median"] * scale, unit,
+                                        prec, s["min"] * scale, prec,
+                                        s["max"] * scale)
+    return "%.*g%s" % (prec, s * scale, unit)
+
+
+def table(res):
+    rows, targets = [], []
+    f = res.get("gl_floor")
+    if f:
+        for s in f["sizes"]:
+            n = "%dx%d" % (s["nr"], s["ntheta"])
+            rows.append(("GL eval+grad %s" % n, fmt(s["eval_grad_s"], " s")))
+            rows.append(("  ns per grid point",
+                         fmt(s["eval_grad_ns_per_point"], "", prec=3)))
+            rows.append(("  FFT floor (4 FFTs)",
+                         fmt(s["fft_floor_grad_s"], " s")))
+            rows.append(("  eval / floor", fmt(s["ratio_grad"], "x", prec=3)))
+            if (s["nr"], s["ntheta"]) == (256, 1024):
+                targets.append(("GL eval within 2x of FFT floor at 256x1024",
+                                s["ratio_grad"], "<= 2", s["ratio_grad"] <= 2))
+        t = f["threads"]
+        rows.append(("GL eval 1 thread 256x1024", fmt(t["eval_grad_1_s"], " s")))
+        rows.append(("GL eval 2 threads", fmt(t["eval_grad_2_s"], " s")))
+        rows.append(("  speed-up (FFT floor: %.2fx)" % t["speedup_floor"],
+                     fmt(t["speedup_eval"], "x", prec=3)))
+        targets.append(("2-thread speed-up, GL evaluation", t["speedup_eval"],
+                        ">= 1.6", t["speedup_eval"] >= 1.6))
+    npy = res.get("numpy")
+    if npy:
+        for s in npy["eval"]:
+            n = "%dx%d" % (s["nr"], s["ntheta"])
+            rows.append(("NumPy eval+grad %s" % n,
+                         fmt(s["numpy_eval_grad_s"], " s")))
+            rows.append(("  C (same process) / speed-up",
+                         "%s / %.3gx" % (fmt(s["c_eval_grad_s"], " s"),
+                                         s["speedup"])))
+            rows.append(("  agreement (energy, gradient)",
+                         "%.1e, %.1e" % (s["max_rel_diff_energy"],
+                                         s["max_rel_diff_gradient"])))
+        if npy["eval"]:
+            worst = min(s["speedup"] for s in npy["eval"])
+            targets.append(("C >= 10x faster than NumPy evaluation (worst "
+                            "size)", worst, ">= 10", worst >= 10))
+        for s in npy["minimize"]:
+            n = "%dx%d" % (s["nr"], s["ntheta"])
+            rows.append(("Time to E_t %s: C L-BFGS" % n,
+                         "%s (%d evals)" % (fmt(s["c_seconds"], " s"),
+                                            s["c_evaluations"]["median"])))
+            rows.append(("  SciPy L-BFGS-B + NumPy",
+                         "%s (%d evals)%s" % (
+                             fmt(s["scipy_seconds"], " s"),
+                             s["scipy_evaluations"]["median"],
+                             "" if s["reached"] else " NOT REACHED")))
+            rows.append(("  speed-up", fmt(s["speedup_time_to_solution"],
+                                           "x", prec=3)))
+        if npy["minimize"]:
+            worst = min(s["speedup_time_to_solution"]
+                        for s in npy["minimize"])
+            targets.append(("C >= 10x faster time-to-solution than SciPy "
+                            "(worst size)", worst, ">= 10", worst >= 10))
+    rx = res.get("relax")
+    if rx and rx.get("available"):
+        for s in rx["sizes"]:
+            n = "%dx%d" % (s["nr"], s["ntheta"])
+            rows.append(("Relax %s steps/s" % n,
+                         fmt(s["steps_per_second"], "", prec=4)))
+            rows.append(("  time to converge", "%s (%d steps, %s)" % (
+                fmt(s["converge_seconds"], " s"), s["converge_steps"],
+                s["converge_stop"])))
+        c = rx["compare"]
+        rows.append(("FIRE vs damped %dx%d steps" % (c["nr"], c["ntheta"]),
+                     "%d vs %d (%s)" % (c["fire_steps"], c["damped_steps"],
+                                        c["damped_stop"])))
+        rows.append(("  wall time", "%s vs %s" % (
+            fmt(c["fire_seconds"], " s"), fmt(c["damped_seconds"], " s"))))
+        targets.append(("FIRE >= 5x fewer steps than damped dynamics",
+                        c["step_ratio"], ">= 5", c["step_ratio"] >= 5))
+        sc = rx["scaling"]
+        rows.append(("Relax cost per step exponent in N",
+                     "%.3f over N = %d..%d" % (sc["exponent"], sc["n_min"],
+                                               sc["n_max"])))
+        targets.append(("per-step cost exponent", sc["exponent"], "<= 1.15",
+                        sc["exponent"] <= 1.15))
+        t = rx["threads"]
+        rows.append(("Relax step 1 / 2 threads %dx%d" % (t["nr"], t["ntheta"]),
+                     "%s / %s" % (fmt(t["step_1_s"], " s"),
+                                  fmt(t["step_2_s"], " s"))))
+        rows.append(("  speed-up", fmt(t["speedup"], "x", prec=3)))
+        targets.append(("2-thread speed-up, relaxer step", t["speedup"],
+                        ">= 1.6", t["speedup"] >= 1.6))
+    elif rx is not None:
+        rows.append(("Relaxer", "not in this build"))
+    m = res.get("memory")
+    if m:
+        for k in ("gl", "relax"):
+            if k in m:
+                rows.append(("Peak RSS per point, %s (slope)" % k,
+                             "%.0f bytes" % m[k]["slope_bytes_per_point"]))
+    return rows, targets
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--in", dest="inp", default=os.environ.get(
+        "WR_BENCH_OUT") or str(ROOT / "build/bench/out"))
+    ap.add_argument("--out", default=str(ROOT / "bench/results.json"))
+    a = ap.parse_args()
+    inp = Path(a.inp)
+    res = dict(machine=machine())
+    for name in ("gl_floor", "numpy", "gl_min", "relax", "memory"):
+        v = load(inp, name)
+        if v is not None:
+            res[name] = v
+    t0 = os.environ.get("WR_BENCH_T0")
+    if t0:
+        res["machine"]["bench_seconds"] = round(time.time() - float(t0), 1)
+    rows, targets = table(res)
+    res["targets"] = [dict(target=t, value=v, goal=g, met=bool(ok))
+                      for t, v, g, ok in targets]
+    Path(a.out).write_text(json.dumps(res, indent=1) + "\n")
+    mc = res["machine"]
+    print("\n== libwrinkle %s benchmarks on %s (%d CPUs), %s"
+          % (mc["libwrinkle"], mc["cpu_model"], mc["logical_cpus"],
+             mc["compiler"]))
+    print("   load before: %s; after: %s" % (mc["load_start"], mc["load_end"]))
+    print("   figures: median [min, max] over repeated runs\n")
+    w = max(len(r[0]) for r in rows) if rows else 10
+    for k, v in rows:
+        print("%-*s  %s" % (w, k, v))
+    print("\nTargets:")
+    for t, v, g, ok in targets:
+        print("  %-55s %8.3g  (%s)  %s" % (t, v, g, "met" if ok else
+                                           "MISSED"))
+    print("\nwrote %s" % a.out)
+
+
+if __name__ == "__main__":
+    main()
