@@ -93,6 +93,11 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
         nlopt_force_stop(R->opt);
         return HUGE_VAL;
     }
+    if (!isfinite(e.total / R->es)) { /* finite E, but E / E_0 overflows */
+        R->stop_reason = 2;
+        nlopt_force_stop(R->opt);
+        return HUGE_VAL;
+    }
     if (grad) {
         const double *g = (const double *)(R->grad + R->off);
         double c = R->xs / R->es;
