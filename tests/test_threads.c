@@ -1,10 +1,13 @@
 /* Thread safety (issue "robustness"): independent evaluations run from two
- * POSIX threads at once give results bit-identical to serial runs, and the
+ * POSIX threads at once give results bit-identical to serial runs -- the
+ * TFT functions, and two GL objects sharing one grid, evaluated and
+ * minimised concurrently (gl.h/grid.h thread-safety contract).  The
  * detail message of wr_last_error() is per thread (_Thread_local in
  * src/status.c): a failure in one thread neither overwrites nor clears the
  * message of another. */
-#include <pthread.h>
+#include <complex.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -101,6 +104,88 @@ static void test_tft_concurrent_equals_serial(void **state)
     }
 }
 
+/* Two GL objects sharing one grid, each evaluated and minimised (a fixed
+ * number of evaluations) in its own thread, equal serial runs bitwise. */
+#define GNR 24
+#define GNT 64
+
+typedef struct gl_job {
+    wr_gl *gl;
+    double complex psi[GNR * GNT], grad[GNR * GNT];
+    wr_gl_energy e;
+    wr_gl_min_result res;
+    wr_status status;
+} gl_job;
+
+static wr_status run_gl_job(gl_job *j, unsigned long seed)
+{
+    WR_TRY_T(wr_gl_init_random(wr_gl_grid(j->gl), 2.0 * wr_gl_psi_scale(j->gl),
+                               seed, 0, j->psi));
+    WR_TRY_T(wr_gl_eval(j->gl, j->psi, &j->e, j->grad));
+    wr_gl_min_options mo;
+    WR_TRY_T(wr_gl_min_options_default(&mo));
+    mo.maxeval = 150;
+    wr_status s = wr_gl_minimize(j->gl, j->psi, &mo, &j->res);
+    return s == WR_EMAXITER || s == WR_OK ? WR_OK : s;
+}
+
+static void *gl_thread(void *arg)
+{
+    gl_job *j = arg;
+    j->status = run_gl_job(j, 11);
+    return NULL;
+}
+
+static gl_job gser[2], gthr[2];
+
+static void test_gl_concurrent_equals_serial(void **state)
+{
+    (void)state;
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = GNR;
+    gp.ntheta = GNT;
+    gp.r_min = 1.0;
+    gp.r_max = 2.8;
+    wr_grid *g;
+    assert_ok(wr_grid_create(&gp, &g));
+    wr_params p[2];
+    wr_params_default(&p[0]);
+    wr_params_default(&p[1]);
+    p[0].r_out = 50;
+    p[1].r_out = 80;
+    p[1].tau = 7.5;
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    wr_gl *objs[2];
+    for (int k = 0; k < 2; k++) {
+        o.carrier = 40 + 7 * k;
+        assert_ok(wr_gl_create_lame(g, &p[k], &o, &objs[k]));
+        gser[k].gl = gthr[k].gl = objs[k];
+    }
+    for (int k = 0; k < 2; k++)
+        assert_ok(run_gl_job(&gser[k], 11));
+    pthread_t t[2];
+    for (int k = 0; k < 2; k++)
+        assert_int_equal(pthread_create(&t[k], NULL, gl_thread, &gthr[k]), 0);
+    for (int k = 0; k < 2; k++)
+        assert_int_equal(pthread_join(t[k], NULL), 0);
+    for (int k = 0; k < 2; k++) {
+        assert_int_equal(gthr[k].status, WR_OK);
+        assert_memory_equal(&gser[k].e, &gthr[k].e, sizeof gser[k].e);
+        assert_memory_equal(gser[k].grad, gthr[k].grad, sizeof gser[k].grad);
+        assert_memory_equal(gser[k].psi, gthr[k].psi, sizeof gser[k].psi);
+        assert_int_equal(gser[k].res.evaluations, gthr[k].res.evaluations);
+        assert_memory_equal(&gser[k].res.energy, &gthr[k].res.energy,
+                            sizeof gser[k].res.energy);
+    }
+    /* the two objects really differ */
+    assert_true(gser[0].e.total != gser[1].e.total);
+    for (int k = 0; k < 2; k++)
+        wr_gl_destroy(objs[k]);
+    wr_grid_destroy(g);
+}
+
 /* Per-thread error messages: each thread fails with its own argument, waits
  * until the other thread has failed too, then checks its own message. */
 typedef struct err_job {
@@ -162,6 +247,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tft_concurrent_equals_serial),
+        cmocka_unit_test(test_gl_concurrent_equals_serial),
         cmocka_unit_test(test_error_message_per_thread),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
