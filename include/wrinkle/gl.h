@@ -295,6 +295,15 @@ WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
  * objective is E / E_0 with E_0 the U_nonlin of Psi = 0 (or 1 if that is
  * 0), so NLopt's tolerances are relative.  psi is the initial field on
  * entry and the best field found on return (also on a limit or stop).
+ * Nyquist mode: for even ntheta the discrete d_theta (zero at the Nyquist
+ * bin, grid.h) does not see the ring mode (-1)^j, so that mode would cost
+ * nothing in U_psi and the covariant U_m and would survive from noisy
+ * initial fields as a checkerboard of |Psi|.  The minimiser therefore works
+ * in the subspace without it: the mode is removed from the free rings of
+ * psi on entry and from every gradient (the projected gradient is the
+ * exact gradient of the energy restricted to that subspace); grad_inf and
+ * the monitor report the projected gradient.  wr_gl_eval() itself is
+ * unchanged (the full discrete energy).  Odd ntheta has no such mode.
  * Returns res->status; NLopt results map as: SUCCESS, FTOL_REACHED,
  * XTOL_REACHED -> WR_OK; MAXEVAL_REACHED -> WR_EMAXITER; MAXTIME_REACHED
  * -> WR_EMAXTIME; FORCED_STOP by the monitor -> WR_ESTOPPED; by a
