@@ -13,7 +13,8 @@ static void help(FILE *f)
     fputs(
 "usage: wrinkle gl --tau T --bond BO --eps E [--stretch Y] [--rout R]\n"
 "                  [--poisson NU] --rmin R0 --rmax R1 --nr N --ntheta M\n"
-"                  [--sector K] [--carrier MA] [--init slaved|pure|random]\n"
+"                  [--sector K] [--carrier MA]\n"
+"                  [--init slaved|pure|random|local]\n"
 "                  [--in FILE.npy] [--noise A] [--seed S] [--maxeval K]\n"
 "                  [--maxtime SEC] [--ftol X] [--xtol X] [--memory N]\n"
 "                  [--hoop ring|pointwise] [--hoop-strain expanded|exact]\n"
@@ -26,7 +27,8 @@ static void help(FILE *f)
 "angles) for the Lame set-up (units of R_in and gamma_in; Y/gamma_in\n"
 "default 1e4).  --carrier defaults to round(m_bar) at the middle radius.\n"
 "--init: slaved 2 r Phi / m_a (default), pure state of Eq. 13 about the\n"
-"middle radius, or random; --in reads Psi from a complex128 (nr, ntheta)\n"
+"middle radius, random, or local (slaved with the local wrinkle number\n"
+"of each ring set to round(m_bar)); --in reads Psi from a complex128 (nr, ntheta)\n"
 ".npy file instead.  --noise A adds seeded complex Gaussian noise of\n"
 "amplitude A times the slaved scale (default 0; 1 for --init random).\n"
 "Energy options (see include/wrinkle/gl.h): hoop constraint ring-averaged\n"
@@ -92,8 +94,8 @@ static int parse_choice(const char *a, const char *v, struct opts *o)
         rc = pick(a, v, bc, 2, &k);
         o->gl.bc_inner = o->gl.bc_outer = (wr_gl_bc)k;
     } else if (!strcmp(a, "--init")) {
-        static const char *const in[] = {"slaved", "pure", "random"};
-        rc = pick(a, v, in, 3, &k);
+        static const char *const in[] = {"slaved", "pure", "random", "local"};
+        rc = pick(a, v, in, 4, &k);
         o->init = in[k < 0 ? 0 : k];
     } else {
         return 1; /* not a choice option */
@@ -240,6 +242,8 @@ static int init_field(const struct opts *o, struct state *st)
     else if (!strcmp(o->init, "pure"))
         s = wr_gl_init_pure(st->g, &o->p, 0.5 * (o->rmin + o->rmax),
                             o->gl.carrier, 1, st->psi, NULL);
+    else if (!strcmp(o->init, "local"))
+        s = wr_gl_init_local(st->gl, st->psi);
     else if (!strcmp(o->init, "random"))
         s = wr_gl_init_random(st->g, 0.0, 0, 0, st->psi);
     else

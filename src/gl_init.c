@@ -23,6 +23,25 @@ wr_status wr_gl_init_slaved(const wr_gl *gl, double complex *psi)
     return WR_OK;
 }
 
+wr_status wr_gl_init_local(const wr_gl *gl, double complex *psi)
+{
+    WR_TRY(wr_check_ptr(gl, "wr_gl_init_local", "gl"));
+    WR_TRY(wr_check_ptr(psi, "wr_gl_init_local", "psi"));
+    const wr_grid *g = gl->g;
+    double k = (double)g->sector;
+    for (size_t i = 0; i < g->nr; i++) {
+        double a = 2.0 * g->r[i] * sqrt(gl->phi2[i]) / (double)gl->o.carrier;
+        double n = k * round(gl->q_m[i] / k);
+        if (fabs(n) >= k * (double)g->ntheta / 2.0)
+            return wr_fail(WR_EDOMAIN, "wr_gl_init_local: local number "
+                           "m_bar - m_a = %g at r = %g is not resolved by "
+                           "ntheta = %zu", n, g->r[i], g->ntheta);
+        for (size_t j = 0; j < g->ntheta; j++)
+            psi[i * g->ntheta + j] = a * cexp(I * n * wr_grid_theta(g, j));
+    }
+    return WR_OK;
+}
+
 wr_status wr_gl_init_pure(const wr_grid *g, const wr_params *p, double r_a,
                           int carrier, int sign, double complex *psi,
                           int *n_out)

@@ -683,6 +683,38 @@ static void test_measurements(void **state)
     free(psi);
 }
 
+/* init_local: winding n_i = round(m_bar - m_a), U_m far below slaved. */
+static void test_init_local(void **state)
+{
+    (void)state;
+    const size_t nr = 16, nt = 128;
+    double r[16];
+    smooth_radii(1.5, 2.8, nr, r);
+    wr_grid *g = grid_on(r, nr, nt, 1);
+    wr_params p = lame_params();
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    o.carrier = 110;
+    wr_gl *gl;
+    assert_ok(wr_gl_create_lame(g, &p, &o, &gl));
+    double complex *psi = malloc(nr * nt * sizeof *psi);
+    double mb[16], um_loc, um_sl;
+    int w[16];
+    assert_ok(wr_gl_init_local(gl, psi));
+    assert_ok(wr_gl_winding(g, psi, w));
+    assert_ok(wr_gl_get_background(gl, NULL, NULL, NULL, mb, NULL));
+    for (size_t i = 0; i < nr; i++)
+        assert_int_equal(w[i], (int)lround(mb[i] - 110));
+    assert_ok(wr_gl_eval_term(gl, WR_GL_TERM_M, psi, &um_loc, NULL));
+    assert_ok(wr_gl_init_slaved(gl, psi));
+    assert_ok(wr_gl_eval_term(gl, WR_GL_TERM_M, psi, &um_sl, NULL));
+    assert_true(um_loc < 1e-3 * um_sl);
+    assert_status(wr_gl_init_local(gl, NULL), WR_EINVAL);
+    free(psi);
+    wr_gl_destroy(gl);
+    wr_grid_destroy(g);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off(); /* the test checks statuses itself */
@@ -696,6 +728,7 @@ int main(void)
         cmocka_unit_test(test_gauge),
         cmocka_unit_test(test_npy_io),
         cmocka_unit_test(test_measurements),
+        cmocka_unit_test(test_init_local),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -152,6 +152,32 @@ static void test_dirichlet_fixed(void **state)
     drop(&F);
 }
 
+/* The Nyquist ring mode (-1)^j is invisible to d_theta; the minimiser
+ * removes it (gl.h) and never brings it back. */
+static void test_nyquist_removed(void **state)
+{
+    (void)state;
+    fixture F;
+    make(&F, WR_GL_BC_NATURAL);
+    size_t nt = wr_grid_ntheta(F.g), nr = wr_grid_nr(F.g);
+    for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < nt; j++)
+            F.psi[i * nt + j] += (j % 2 ? -0.3 : 0.3) * wr_gl_psi_scale(F.gl);
+    wr_gl_min_options mo;
+    wr_gl_min_options_default(&mo);
+    mo.maxeval = 100;
+    wr_gl_min_result res;
+    wr_status s = wr_gl_minimize(F.gl, F.psi, &mo, &res);
+    assert_true(s == WR_OK || s == WR_EMAXITER);
+    for (size_t i = 0; i < nr; i++) {
+        double complex c = 0;
+        for (size_t j = 0; j < nt; j++)
+            c += (j % 2 ? -1.0 : 1.0) * F.psi[i * nt + j];
+        assert_true(cabs(c) / (double)nt < 1e-12 * wr_gl_psi_scale(F.gl));
+    }
+    drop(&F);
+}
+
 static void test_bad_options(void **state)
 {
     (void)state;
@@ -243,6 +269,7 @@ int main(void)
         cmocka_unit_test(test_limits),
         cmocka_unit_test(test_monitor_stop),
         cmocka_unit_test(test_dirichlet_fixed),
+        cmocka_unit_test(test_nyquist_removed),
         cmocka_unit_test(test_bad_options),
         cmocka_unit_test(test_cli),
     };

@@ -224,6 +224,13 @@ WR_API wr_status wr_gl_gradcheck(wr_gl *gl, const double complex *psi,
  * ansatz of the main text; U_nonlin = 0 for both hoop modes). */
 WR_API wr_status wr_gl_init_slaved(const wr_gl *gl, double complex *psi);
 
+/* Slaved amplitude with the local wrinkle number of each ring set to the
+ * favoured one: Psi = (2 r Phi / m_a) exp(i n_i theta), n_i the multiple
+ * of the sector k nearest to m_bar(r_i) - m_a, so m = m_a + n_i ~ m_bar
+ * (U_m ~ 0); the winding jumps between rings where n_i changes, i.e. the
+ * field starts with the phase slips a defect-rich pattern needs. */
+WR_API wr_status wr_gl_init_local(const wr_gl *gl, double complex *psi);
+
 /* Pure state of Eq. 13 about r_a (scales.h, wr_pure_state_*):
  * Psi = c exp(s kappa (r - r_a)) cos(n theta), with the azimuthal number
  * d r_a rounded to the nearest multiple n of the sector k (periodicity),

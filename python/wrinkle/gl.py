@@ -132,6 +132,7 @@ if _AVAILABLE:
     _gl_gradcheck = D("wr_gl_gradcheck", [_V, C128, _c_size_t,
                                           ctypes.c_ulong, _P(_c_double)])
     _gl_init_slaved = D("wr_gl_init_slaved", [_V, C128o])
+    _gl_init_local = D("wr_gl_init_local", [_V, C128o])
     _gl_init_pure = D("wr_gl_init_pure", [_V, _lib.PP, _c_double, _c_int,
                                           _c_int, C128o, _P(_c_int)])
     _gl_init_random = D("wr_gl_init_random", [_V, _c_double, ctypes.c_ulong,
@@ -533,6 +534,13 @@ class GL(Handle):
         """Slaved amplitude Psi = 2 r Phi(r) / m_a."""
         psi = self.grid.zeros()
         _gl_init_slaved(self._ptr(), psi)
+        return psi
+
+    def init_local(self):
+        """Slaved amplitude with each ring's local wrinkle number set to
+        the sector multiple nearest m_bar(r) (wr_gl_init_local)."""
+        psi = self.grid.zeros()
+        _gl_init_local(self._ptr(), psi)
         return psi
 
     def init_random(self, amplitude, seed=1, add_to=None):
