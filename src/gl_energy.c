@@ -16,6 +16,18 @@
 
 #include "gl_private.h"
 
+/* i z and Im(conj(a) b) in real arithmetic (a complex product would go
+ * through the C99 Annex G NaN-checking multiply). */
+static inline double complex mul_i(double complex z)
+{
+    return CMPLX(-cimag(z), creal(z));
+}
+
+static inline double im_conj_mul(double complex a, double complex b)
+{
+    return creal(a) * cimag(b) - cimag(a) * creal(b);
+}
+
 /* U_m.  Covariant: c |Z|^2, Z = D Psi - i q Psi.
  * Exact: c u^2 / (rho + eta^2), u = J - q rho. */
 static double term_m(const wr_gl *gl, const double complex *psi,
@@ -31,24 +43,24 @@ static double term_m(const wr_gl *gl, const double complex *psi,
         const double complex *p = psi + i * nt, *d = dpsi + i * nt;
         for (size_t j = 0; j < nt; j++) {
             if (!exact) {
-                double complex Z = d[j] - I * qm * p[j];
+                double complex Z = d[j] - qm * mul_i(p[j]);
                 ring += creal(Z) * creal(Z) + cimag(Z) * cimag(Z);
                 if (P) {
                     double complex G = 2.0 * wgt * c * Z;
                     T[i * nt + j] += G;
-                    P[i * nt + j] += I * qm * G;
+                    P[i * nt + j] += qm * mul_i(G);
                 }
             } else {
                 double rho = creal(p[j]) * creal(p[j]) + cimag(p[j]) * cimag(p[j]);
-                double J = cimag(conj(p[j]) * d[j]);
+                double J = im_conj_mul(p[j], d[j]);
                 double u = J - qm * rho, den = rho + eta2;
                 ring += u * u / den;
                 if (P) {
                     double a = 2.0 * wgt * c * u / den;
                     double b = wgt * c * u * u / (den * den);
-                    P[i * nt + j] += a * (-I * d[j] - 2.0 * qm * p[j]) -
+                    P[i * nt + j] += a * (-mul_i(d[j]) - 2.0 * qm * p[j]) -
                                      2.0 * b * p[j];
-                    T[i * nt + j] += a * I * p[j];
+                    T[i * nt + j] += a * mul_i(p[j]);
                 }
             }
         }
@@ -98,7 +110,7 @@ static inline double hoop_s(int exact, double ma, double complex p,
 {
     if (!exact)
         return ma * ma * (creal(p) * creal(p) + cimag(p) * cimag(p));
-    double complex Z = d + I * ma * p;
+    double complex Z = d + ma * mul_i(p);
     return creal(Z) * creal(Z) + cimag(Z) * cimag(Z);
 }
 
@@ -110,9 +122,9 @@ static inline void hoop_grad(int exact, double ma, double f, double complex p,
     if (!exact) {
         *P += f * 2.0 * ma * ma * p;
     } else {
-        double complex Z = d + I * ma * p;
+        double complex Z = d + ma * mul_i(p);
         *T += f * 2.0 * Z;
-        *P += f * 2.0 * (-I * ma) * Z;
+        *P -= f * 2.0 * ma * mul_i(Z);
     }
 }
 
@@ -143,7 +155,7 @@ static double term_nonlin(const wr_gl *gl, const double complex *psi,
                 h = kap * hoop_s(exact, ma, p[j], d[j]) - phi2;
                 hoop += h * h;
             }
-            double J = cimag(conj(p[j]) * d[j]);
+            double J = im_conj_mul(p[j], d[j]);
             shear += J * J;
             if (P) {
                 /* ring: d/dS_ij of ch H^2 = 2 ch H kap / nt;
@@ -153,8 +165,8 @@ static double term_nonlin(const wr_gl *gl, const double complex *psi,
                 hoop_grad(exact, ma, f, p[j], d[j], &P[i * nt + j],
                           &T[i * nt + j]);
                 double a = wgt * 2.0 * gl->c_sh[i] * J;
-                P[i * nt + j] += a * (-I * d[j]);
-                T[i * nt + j] += a * (I * p[j]);
+                P[i * nt + j] -= a * mul_i(d[j]);
+                T[i * nt + j] += a * mul_i(p[j]);
             }
         }
         e += ch * hoop + gl->c_sh[i] * shear;

@@ -182,8 +182,10 @@ void wr_grid_priv_dtheta(const wr_grid *g, double complex *buf)
     fftw_execute_dft(g->fwd, b, b);
     for (size_t i = 0; i < g->nr; i++) {
         double complex *row = buf + i * nt;
-        for (size_t j = 0; j < nt; j++)
-            row[j] *= I * (g->kn[j] * scale);
+        for (size_t j = 0; j < nt; j++) {
+            double k = g->kn[j] * scale; /* row *= i k, in real arithmetic */
+            row[j] = CMPLX(-k * cimag(row[j]), k * creal(row[j]));
+        }
     }
     fftw_execute_dft(g->bwd, b, b);
 }
