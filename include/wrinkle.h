@@ -13,5 +13,6 @@
 #include "wrinkle/gl.h"
 #include "wrinkle/analysis.h"
 #include "wrinkle/image.h"
+#include "wrinkle/sweep.h"
 
 #endif
