@@ -4,7 +4,8 @@
  *    WR_ENUMERIC with a message, and the energy struct is not a silent NaN;
  *  - wr_gl_minimize from a finite field whose energy overflows stops with
  *    WR_ENUMERIC and returns the field it was given (finite, unchanged up to
- *    the rounding of the variable scaling);
+ *    the projection the minimiser applies and the rounding of the variable
+ *    scaling);
  *  - a run stopped by its evaluation limit (WR_EMAXITER) or by the monitor
  *    (WR_ESTOPPED) returns the best field found: finite, and with an energy
  *    no higher than the start.
@@ -96,8 +97,24 @@ static void test_minimize_overflowing_start(void **state)
     assert_int_equal(r.status, WR_ENUMERIC);
     assert_true(r.evaluations >= 1);
     assert_all_finite(psi);
+    /* The minimiser works without the Nyquist mode of each ring (invisible
+     * to the spectral d_theta): the field it keeps is the given one with
+     * that mode projected out, up to the rounding of the variable scaling. */
+    double big = 0.0;
+    for (size_t i = 0; i < NR; i++) {
+        double complex *row = psi0 + i * NT, c = 0;
+        for (size_t j = 0; j < NT; j += 2)
+            c += row[j] - row[j + 1];
+        c /= NT;
+        for (size_t j = 0; j < NT; j += 2) {
+            row[j] -= c;
+            row[j + 1] += c;
+        }
+    }
     for (size_t k = 0; k < NR * NT; k++)
-        assert_true(cabs(psi[k] - psi0[k]) <= 4e-16 * cabs(psi0[k]));
+        big = fmax(big, cabs(psi0[k]));
+    for (size_t k = 0; k < NR * NT; k++)
+        assert_true(cabs(psi[k] - psi0[k]) <= 1e-15 * big);
 }
 
 /* Energy finite, but the minimiser's scaled objective E / E_0 overflows
