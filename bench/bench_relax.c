@@ -1,0 +1,287 @@
+/* Benchmark of the explicit Foppl-von Karman relaxer (relax.h; physics.md
+ * Sec. 6): steps per second and time to converge at three sizes, FIRE
+ * against damped velocity Verlet to the same force tolerance from the same
+ * start, the cost of one step against the number of grid points N (fitted
+ * exponent of t_step ~ N^a over a 64-fold range of N), and 1 vs 2 OpenMP
+ * threads for a step.
+ *
+ * Set-up: default parameters (tau = 6, Bo = 27, sqrt(Bo eps) = 0.01,
+ * Y = 1e4, nu = 0.3) with R_out = 10, default relaxer options (Lame start
+ * plus 1e-4 zeta noise, seed 1, stretched grid) at the given nr x ntheta;
+ * convergence is force_inf <= 1e-4 (the default ftol; etol off).
+ *
+ * Output: table on stdout, build/bench/out/relax.json.  Without the
+ * relaxer in the build it writes {"available": false}. */
+#include <math.h>
+#include <omp.h>
+
+#include "bench_common.h"
+#include "wrinkle.h"
+#if defined(__has_include)
+#if __has_include("wrinkle/relax.h")
+#include "wrinkle/relax.h"
+#define HAVE_RELAX 1
+#endif
+#endif
+
+#ifndef HAVE_RELAX
+int main(void)
+{
+    char path[512];
+    FILE *f = bench_open("relax", path, sizeof path);
+    if (!f)
+        return 1;
+    fputs("{\"available\": false}\n", f);
+    printf("relaxer: not in this build\n");
+    return fclose(f) != 0;
+}
+#else
+
+#define FTOL 1e-4
+
+static wr_relax *make(size_t nr, size_t nt, wr_relax_integrator integ)
+{
+    wr_params p;
+    wr_params_default(&p);
+    p.r_out = 10.0;
+    wr_relax_options o;
+    wr_relax_options_default(&o);
+    o.nr = nr;
+    o.ntheta = nt;
+    o.integrator = integ;
+    wr_relax *rx = NULL;
+    if (wr_relax_create(&p, &o, &rx) != WR_OK) {
+        fprintf(stderr, "bench_relax: %s\n", wr_last_error());
+        return NULL;
+    }
+    return rx;
+}
+
+typedef struct conv {
+    double seconds;
+    unsigned long steps;
+    wr_relax_stop stop;
+    double force;
+} conv;
+
+/* Relax from the start to force_inf <= FTOL (or the time cap). */
+static int converge(size_t nr, size_t nt, wr_relax_integrator integ,
+                    double cap, conv *c)
+{
+    wr_relax *rx = make(nr, nt, integ);
+    if (!rx)
+        return -1;
+    wr_relax_run_options ro;
+    wr_relax_run_options_default(&ro);
+    ro.ftol = FTOL;
+    ro.etol = 0.0;
+    ro.max_steps = 100000000;
+    ro.max_seconds = cap;
+    wr_relax_result r;
+    double t0 = bench_now();
+    wr_status s = wr_relax_run(rx, &ro, &r);
+    c->seconds = bench_now() - t0;
+    wr_relax_destroy(rx);
+    if (s != WR_OK && s != WR_EMAXTIME) {
+        fprintf(stderr, "bench_relax: %s\n", wr_last_error());
+        return -1;
+    }
+    c->steps = (unsigned long)r.steps;
+    c->stop = r.stop;
+    c->force = r.force_inf;
+    return 0;
+}
+
+static const char *stop_name(wr_relax_stop s)
+{
+    return s == WR_RELAX_STOP_FORCE ? "force" : s == WR_RELAX_STOP_TIME
+                                                    ? "time cap"
+                                                    : "other";
+}
+
+/* A kernel: `steps` more relaxer steps on one handle, no tolerance. */
+typedef struct step_ctx {
+    wr_relax *rx;
+    unsigned long done;
+    int threads;
+} step_ctx;
+
+static int k_steps(void *v)
+{
+    step_ctx *x = v;
+    wr_relax_run_options ro;
+    wr_relax_run_options_default(&ro);
+    ro.ftol = 0.0;
+    ro.etol = 0.0;
+    ro.max_steps = x->done + 10;
+    wr_relax_result r;
+    omp_set_num_threads(x->threads);
+    wr_status s = wr_relax_run(x->rx, &ro, &r);
+    x->done = (unsigned long)r.steps;
+    return !(s == WR_OK || s == WR_EMAXITER);
+}
+
+static void conv_json(bench_json *j, const char *key, const conv *c, int n)
+{
+    double t[16];
+    for (int k = 0; k < n; k++)
+        t[k] = c[k].seconds;
+    bj_stat(j, key, bench_stats(t, n));
+}
+
+int main(void)
+{
+    int quick = bench_quick(), runs = quick ? 1 : 3;
+    double tmin = quick ? 0.05 : 0.25, cap = quick ? 10.0 : 120.0;
+    char path[512];
+    FILE *f = bench_open("relax", path, sizeof path);
+    if (!f)
+        return 1;
+    bench_json j = {f, 1};
+    bj_open(&j, NULL, '{');
+    bj_key(&j, "available");
+    fputs("true", f);
+    bj_num(&j, "ftol", FTOL);
+    bj_num(&j, "r_out", 10.0);
+    omp_set_num_threads(1);
+
+    /* 1. steps per second and time to converge (FIRE), three sizes */
+    static const size_t cs[3][2] = {{24, 32}, {40, 64}, {80, 128}};
+    printf("Relaxer (FIRE, 1 thread) to force_inf <= %g, median of %d runs\n",
+           FTOL, runs);
+    printf("%10s %10s %8s %12s %10s\n", "nr x nth", "seconds", "steps",
+           "steps/s", "stop");
+    bj_open(&j, "sizes", '[');
+    for (int s = 0; s < (quick ? 2 : 3); s++) {
+        conv c[16];
+        double sps[16];
+        for (int r = 0; r < runs; r++) {
+            if (converge(cs[s][0], cs[s][1], WR_RELAX_FIRE, cap, &c[r]) != 0)
+                return 1;
+            sps[r] = (double)c[r].steps / c[r].seconds;
+        }
+        bench_stat st = bench_stats(sps, runs);
+        double tt[16];
+        for (int r = 0; r < runs; r++)
+            tt[r] = c[r].seconds;
+        printf("%4zux%-5zu %10.4g %8lu %12.4g %10s\n", cs[s][0], cs[s][1],
+               bench_stats(tt, runs).median, c[0].steps, st.median,
+               stop_name(c[0].stop));
+        bj_open(&j, NULL, '{');
+        bj_int(&j, "nr", (long)cs[s][0]);
+        bj_int(&j, "ntheta", (long)cs[s][1]);
+        bj_stat(&j, "steps_per_second", st);
+        conv_json(&j, "converge_seconds", c, runs);
+        bj_int(&j, "converge_steps", (long)c[0].steps);
+        bj_str(&j, "converge_stop", stop_name(c[0].stop));
+        bj_num(&j, "final_force_inf", c[0].force);
+        bj_close(&j, '}');
+    }
+    bj_close(&j, ']');
+
+    /* 2. FIRE against damped dynamics, same start and tolerance */
+    size_t nr = 40, nt = 64;
+    conv cf[16], cd[16];
+    for (int r = 0; r < runs; r++)
+        if (converge(nr, nt, WR_RELAX_FIRE, cap, &cf[r]) != 0 ||
+            converge(nr, nt, WR_RELAX_DAMPED, cap, &cd[r]) != 0)
+            return 1;
+    double ratio = (double)cd[0].steps / (double)cf[0].steps;
+    printf("FIRE vs damped at %zux%zu: %lu vs %lu steps (%.2fx fewer), "
+           "%.3g s vs %.3g s (damped stop: %s)\n", nr, nt, cf[0].steps,
+           cd[0].steps, ratio, cf[0].seconds, cd[0].seconds,
+           stop_name(cd[0].stop));
+    bj_open(&j, "compare", '{');
+    bj_int(&j, "nr", (long)nr);
+    bj_int(&j, "ntheta", (long)nt);
+    bj_int(&j, "fire_steps", (long)cf[0].steps);
+    bj_int(&j, "damped_steps", (long)cd[0].steps);
+    bj_str(&j, "damped_stop", stop_name(cd[0].stop));
+    bj_num(&j, "step_ratio", ratio);
+    conv_json(&j, "fire_seconds", cf, runs);
+    conv_json(&j, "damped_seconds", cd, runs);
+    bj_close(&j, '}');
+
+    /* 3. cost per step against N (1 thread), interleaved */
+    static const size_t ss[4][2] = {{32, 64}, {64, 128}, {128, 256},
+                                    {256, 512}};
+    int nsz = quick ? 3 : 4;
+    step_ctx sc[4];
+    bench_fn fn[4];
+    void *cx[4];
+    for (int s = 0; s < nsz; s++) {
+        if (!(sc[s].rx = make(ss[s][0], ss[s][1], WR_RELAX_FIRE)))
+            return 1;
+        sc[s].done = 0;
+        sc[s].threads = 1;
+        fn[s] = k_steps;
+        cx[s] = &sc[s];
+    }
+    bench_stat st[4];
+    if (bench_interleaved(nsz, fn, cx, quick ? 3 : 5, tmin, st) != 0) {
+        fprintf(stderr, "bench_relax: %s\n", wr_last_error());
+        return 1;
+    }
+    double lx[4], ly[4], mx = 0, my = 0, sxy = 0, sxx = 0;
+    bj_open(&j, "scaling", '{');
+    bj_open(&j, "sizes", '[');
+    for (int s = 0; s < nsz; s++) {
+        double n = (double)(ss[s][0] * ss[s][1]);
+        bench_stat one = bench_scale(st[s], 0.1); /* 10 steps per call */
+        lx[s] = log(n);
+        ly[s] = log(one.median);
+        mx += lx[s] / nsz;
+        my += ly[s] / nsz;
+        printf("step %4zux%-5zu (N = %7.0f): %.4g s, %.1f ns per point\n",
+               ss[s][0], ss[s][1], n, one.median, 1e9 * one.median / n);
+        bj_open(&j, NULL, '{');
+        bj_int(&j, "nr", (long)ss[s][0]);
+        bj_int(&j, "ntheta", (long)ss[s][1]);
+        bj_int(&j, "points", (long)n);
+        bj_stat(&j, "step_s", one);
+        bj_num(&j, "ns_per_point", 1e9 * one.median / n);
+        bj_close(&j, '}');
+        wr_relax_destroy(sc[s].rx);
+    }
+    bj_close(&j, ']');
+    for (int s = 0; s < nsz; s++) {
+        sxy += (lx[s] - mx) * (ly[s] - my);
+        sxx += (lx[s] - mx) * (lx[s] - mx);
+    }
+    double expo = sxy / sxx;
+    printf("cost per step ~ N^%.3f over N = %zu..%zu\n", expo,
+           ss[0][0] * ss[0][1], ss[nsz - 1][0] * ss[nsz - 1][1]);
+    bj_num(&j, "exponent", expo);
+    bj_int(&j, "n_min", (long)(ss[0][0] * ss[0][1]));
+    bj_int(&j, "n_max", (long)(ss[nsz - 1][0] * ss[nsz - 1][1]));
+    bj_close(&j, '}');
+
+    /* 4. 1 vs 2 threads for a step at 160 x 256 */
+    step_ctx t1 = {make(160, 256, WR_RELAX_FIRE), 0, 1};
+    step_ctx t2 = {make(160, 256, WR_RELAX_FIRE), 0, 2};
+    if (!t1.rx || !t2.rx)
+        return 1;
+    bench_fn tf[2] = {k_steps, k_steps};
+    void *tc[2] = {&t1, &t2};
+    bench_stat ts[2];
+    if (bench_interleaved(2, tf, tc, quick ? 3 : 7, tmin, ts) != 0)
+        return 1;
+    ts[0] = bench_scale(ts[0], 0.1);
+    ts[1] = bench_scale(ts[1], 0.1);
+    printf("step at 160x256: %.4g s (1 thread), %.4g s (2 threads), "
+           "speed-up %.2f\n", ts[0].median, ts[1].median,
+           ts[0].median / ts[1].median);
+    bj_open(&j, "threads", '{');
+    bj_int(&j, "nr", 160);
+    bj_int(&j, "ntheta", 256);
+    bj_stat(&j, "step_1_s", ts[0]);
+    bj_stat(&j, "step_2_s", ts[1]);
+    bj_num(&j, "speedup", ts[0].median / ts[1].median);
+    bj_close(&j, '}');
+    wr_relax_destroy(t1.rx);
+    wr_relax_destroy(t2.rx);
+    bj_close(&j, '}');
+    fputc('\n', f);
+    return fclose(f) != 0;
+}
+#endif
