@@ -3,7 +3,10 @@ and bench/reference/bench_numpy.py) with a description of the machine
 into bench/results.json, and print the results table with the targets of
 the benchmark issue (docs/bench.md explains each figure).
 
-    python3 bench/collect.py [--out bench/results.json]
+    python3 bench/collect.py [--out bench/results.json] [--markdown F]
+
+--markdown writes the same table (and the targets) as Markdown to F, for
+docs/bench.md.
 
 The environment of scripts/bench.sh supplies WR_BENCH_LOAD_START (the
 /proc/loadavg line before the run) and WR_BENCH_T0 (its start, Unix
@@ -43,6 +46,22 @@ def machine():
     except OSError:
         mem = None
     cc = sh(os.environ.get("CC", "cc"), "--version")
+    cache = {}
+    for idx in Path("/sys/devices/system/cpu/cpu0/cache").glob("index*"):
+        try:
+            lvl = (idx / "level").read_text().strip()
+            typ = (idx / "type").read_text().strip()
+            cache["L%s %s" % (lvl, typ.lower())] = \
+                (idx / "size").read_text().strip()
+        except OSError:
+            pass
+    if not cache:  # no sysfs (containers): getconf
+        for k, lab in (("LEVEL1_DCACHE_SIZE", "L1 data"),
+                       ("LEVEL2_CACHE_SIZE", "L2 unified"),
+                       ("LEVEL3_CACHE_SIZE", "L3 unified")):
+            v = sh("getconf", k)
+            if v and v.isdigit() and int(v) > 0:
+                cache[lab] = "%dK" % (int(v) // 1024)
     versions = {k: sh("pkg-config", "--modversion", k)
                 for k in ("fftw3", "nlopt", "gsl", "zlib")}
     vh = (ROOT / "include/wrinkle/version.h").read_text()
@@ -50,6 +69,7 @@ def machine():
                    for k in ("MAJOR", "MINOR", "PATCH"))
     return dict(
         cpu_model=cpu, logical_cpus=os.cpu_count(), memory_bytes=mem,
+        caches=dict(sorted(cache.items())),
         kernel=platform.release(), os=platform.platform(),
         compiler=cc.splitlines()[0] if cc else None,
         flags=dict(library="-std=c11 -O2 -fopenmp (Makefile OPT)",
@@ -178,6 +198,7 @@ def main():
     ap.add_argument("--in", dest="inp", default=os.environ.get(
         "WR_BENCH_OUT") or str(ROOT / "build/bench/out"))
     ap.add_argument("--out", default=str(ROOT / "bench/results.json"))
+    ap.add_argument("--markdown", default=None)
     a = ap.parse_args()
     inp = Path(a.inp)
     res = dict(machine=machine())
@@ -188,6 +209,9 @@ def main():
     t0 = os.environ.get("WR_BENCH_T0")
     if t0:
         res["machine"]["bench_seconds"] = round(time.time() - float(t0), 1)
+    if "numpy" in res:
+        for k in ("numpy_version", "scipy_version", "python_version"):
+            res["machine"][k] = res["numpy"].get(k)
     rows, targets = table(res)
     res["targets"] = [dict(target=t, value=v, goal=g, met=bool(ok))
                       for t, v, g, ok in targets]
@@ -206,6 +230,34 @@ def main():
         print("  %-55s %8.3g  (%s)  %s" % (t, v, g, "met" if ok else
                                            "MISSED"))
     print("\nwrote %s" % a.out)
+    if a.markdown:
+        Path(a.markdown).write_text(markdown(mc, rows, targets))
+        print("wrote %s" % a.markdown)
+
+
+def markdown(mc, rows, targets):
+    out = ["Machine: %s, %d logical CPUs (caches %s), %s; FFTW %s, NLopt %s, "
+           "GSL %s, NumPy %s, SciPy %s, Python %s; commit %s, %s; load "
+           "average before %s, after %s; whole run %s s."
+           % (mc["cpu_model"], mc["logical_cpus"],
+              ", ".join("%s %s" % kv for kv in mc["caches"].items()),
+              mc["compiler"],
+              mc["library_versions"]["fftw3"], mc["library_versions"]["nlopt"],
+              mc["library_versions"]["gsl"], mc.get("numpy_version"),
+              mc.get("scipy_version"), mc.get("python_version"),
+              (mc["git_commit"] or "?")[:10],
+              mc["date"], " ".join(mc["load_start"].split()[:3])
+              if mc["load_start"] else "?",
+              " ".join(mc["load_end"].split()[:3]),
+              mc.get("bench_seconds", "?")), "",
+           "| figure | median [min, max] |", "|---|---|"]
+    out += ["| %s | %s |" % (k.strip() if not k.startswith("  ")
+                             else "&nbsp;&nbsp;" + k.strip(), v)
+            for k, v in rows]
+    out += ["", "| target | value | goal | |", "|---|---|---|---|"]
+    out += ["| %s | %.3g | %s | %s |" % (t, v, g, "met" if ok else "**missed**")
+            for t, v, g, ok in targets]
+    return "\n".join(out) + "\n"
 
 
 if __name__ == "__main__":

@@ -23,4 +23,5 @@ done
 echo "== bench/reference/bench_numpy.py"
 PYTHONPATH=$(pwd)/python WRINKLE_LIBRARY=$(pwd)/lib/libwrinkle.so \
     "$PYTHON" bench/reference/bench_numpy.py
-"$PYTHON" bench/collect.py --out bench/results.json
+"$PYTHON" bench/collect.py --out bench/results.json \
+    --markdown "$WR_BENCH_OUT/table.md"
