@@ -97,6 +97,13 @@ def fmt(s, unit="", scale=1.0, prec=4):
     return "%.*g%s" % (prec, s * scale, unit)
 
 
+def floor_of(res, nr, nt):
+    for s in (res.get("gl_floor") or {}).get("sizes", []):
+        if (s["nr"], s["ntheta"]) == (nr, nt):
+            return s
+    return None
+
+
 def table(res):
     rows, targets = [], []
     f = res.get("gl_floor")
@@ -128,6 +135,11 @@ def table(res):
             rows.append(("  C (same process) / speed-up",
                          "%s / %.3gx" % (fmt(s["c_eval_grad_s"], " s"),
                                          s["speedup"])))
+            fl = floor_of(res, s["nr"], s["ntheta"])
+            if fl:
+                rows.append(("  NumPy / C FFT floor (best possible)",
+                             "%.3gx" % (s["numpy_eval_grad_s"]["median"] /
+                                        fl["fft_floor_grad_s"]["median"])))
             rows.append(("  agreement (energy, gradient)",
                          "%.1e, %.1e" % (s["max_rel_diff_energy"],
                                          s["max_rel_diff_gradient"])))
@@ -140,6 +152,12 @@ def table(res):
             rows.append(("Time to E_t %s: C L-BFGS" % n,
                          "%s (%d evals)" % (fmt(s["c_seconds"], " s"),
                                             s["c_evaluations"]["median"])))
+            fl = floor_of(res, s["nr"], s["ntheta"])
+            if fl:
+                per = s["c_seconds"]["median"] / s["c_evaluations"]["median"]
+                ev = fl["eval_grad_s"]["median"]
+                rows.append(("  C per evaluation: functional + NLopt",
+                             "%.3g s + %.3g s" % (ev, per - ev)))
             rows.append(("  SciPy L-BFGS-B + NumPy",
                          "%s (%d evals)%s" % (
                              fmt(s["scipy_seconds"], " s"),
