@@ -6,7 +6,8 @@
  *
  * Problem (per size nr x ntheta = 64x256, 128x512): [1, 3], Lame
  * background of the default parameters, carrier 104, default options;
- * start Psi_0 = slaved amplitude + 10% complex noise (seed 1), written to
+ * start Psi_0 = slaved amplitude + 10% complex noise (seed 1) without its
+ * ring Nyquist modes (see drop_nyquist), written to
  * build/bench/out/gl_min_psi0_<nr>x<nt>.npy for the SciPy run.  A tight
  * reference (ftol_rel = 1e-15, xtol_rel = 0, restarted from its result
  * until a restart gains less than 1e-13 relative: NLopt's L-BFGS also
@@ -63,7 +64,27 @@ static int problem_make(problem *P, size_t nr, size_t nt)
         wr_gl_init_random(P->g, 0.1 * wr_gl_psi_scale(P->gl), 1, 1,
                           P->psi0) != WR_OK)
         return -1;
+    drop_nyquist(nr, nt, P->psi0);
     return 0;
+}
+
+/* Remove the Nyquist mode (-1)^j of every ring (even ntheta), which the
+ * spectral d_theta does not see: the minimiser projects it out of its start
+ * and gradients, so the start both minimisers get is the projected one. */
+static void drop_nyquist(size_t nr, size_t nt, double complex *a)
+{
+    if (nt % 2 != 0)
+        return;
+    for (size_t i = 0; i < nr; i++) {
+        double complex *row = a + i * nt, c = 0;
+        for (size_t k = 0; k < nt; k += 2)
+            c += row[k] - row[k + 1];
+        c /= (double)nt;
+        for (size_t k = 0; k < nt; k += 2) {
+            row[k] -= c;
+            row[k + 1] += c;
+        }
+    }
 }
 
 static int stop_at(const wr_gl_iter_info *info, void *user)
