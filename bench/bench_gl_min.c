@@ -32,6 +32,25 @@ typedef struct problem {
     size_t n;
 } problem;
 
+/* Remove the Nyquist mode (-1)^j of every ring (even ntheta), which the
+ * spectral d_theta does not see: the minimiser projects it out of its start
+ * and gradients, so the start both minimisers get is the projected one. */
+static void drop_nyquist(size_t nr, size_t nt, double complex *a)
+{
+    if (nt % 2 != 0)
+        return;
+    for (size_t i = 0; i < nr; i++) {
+        double complex *row = a + i * nt, c = 0;
+        for (size_t k = 0; k < nt; k += 2)
+            c += row[k] - row[k + 1];
+        c /= (double)nt;
+        for (size_t k = 0; k < nt; k += 2) {
+            row[k] -= c;
+            row[k + 1] += c;
+        }
+    }
+}
+
 static void problem_free(problem *P)
 {
     wr_gl_destroy(P->gl);
@@ -66,25 +85,6 @@ static int problem_make(problem *P, size_t nr, size_t nt)
         return -1;
     drop_nyquist(nr, nt, P->psi0);
     return 0;
-}
-
-/* Remove the Nyquist mode (-1)^j of every ring (even ntheta), which the
- * spectral d_theta does not see: the minimiser projects it out of its start
- * and gradients, so the start both minimisers get is the projected one. */
-static void drop_nyquist(size_t nr, size_t nt, double complex *a)
-{
-    if (nt % 2 != 0)
-        return;
-    for (size_t i = 0; i < nr; i++) {
-        double complex *row = a + i * nt, c = 0;
-        for (size_t k = 0; k < nt; k += 2)
-            c += row[k] - row[k + 1];
-        c /= (double)nt;
-        for (size_t k = 0; k < nt; k += 2) {
-            row[k] -= c;
-            row[k + 1] += c;
-        }
-    }
 }
 
 static int stop_at(const wr_gl_iter_info *info, void *user)
