@@ -40,6 +40,7 @@ Energy = namedtuple("Energy", "u_m u_psi u_nonlin total")
 Energy.__doc__ = "GL energy breakdown (unweighted terms) and weighted total."
 IterInfo = namedtuple("IterInfo",
                       "iteration evaluations energy grad_inf seconds")
+Modulation = namedtuple("Modulation", "ell mode contrast")
 Background = namedtuple("Background",
                         "sigma_rr phi2 sigma_tt_abs m_bar dlogphi")
 
@@ -132,6 +133,7 @@ if _AVAILABLE:
     _gl_gradcheck = D("wr_gl_gradcheck", [_V, C128, _c_size_t,
                                           ctypes.c_ulong, _P(_c_double)])
     _gl_init_slaved = D("wr_gl_init_slaved", [_V, C128o])
+    _gl_init_local = D("wr_gl_init_local", [_V, C128o])
     _gl_init_pure = D("wr_gl_init_pure", [_V, _lib.PP, _c_double, _c_int,
                                           _c_int, C128o, _P(_c_int)])
     _gl_init_random = D("wr_gl_init_random", [_V, _c_double, ctypes.c_ulong,
@@ -287,12 +289,23 @@ class Grid(Handle):
         return out[:n.value]
 
     def modulation_length(self, psi):
-        """(ell, mode): arc length of one lobe of |Psi| per ring and the
-        wavenumber of |Psi|^2 it comes from (NaN if unmodulated)."""
-        ell = np.empty(self.nr)
-        mode = np.empty(self.nr)
-        _gl_modulation_length(self._ptr(), self.check(psi), ell, mode)
-        return ell, mode
+        """Modulation(ell, mode, contrast) per ring: ell = 2 pi r / p, the
+        arc length of one lobe of |Psi|, from the largest non-zero mode p of
+        |Psi|^2 (NaN if unmodulated; wr_gl_modulation_length), and that
+        mode's contrast 2 |c_p| / c_0 (1 for |cos(n theta)|, small for a
+        weakly rippled ring; judge ell with it), computed here by the same
+        direct sum as `wrinkle gl`."""
+        a = self.check(psi)
+        ell, mode = np.empty(self.nr), np.empty(self.nr)
+        _gl_modulation_length(self._ptr(), a, ell, mode)
+        rho = a.real ** 2 + a.imag ** 2
+        th = self.theta
+        con = np.full(self.nr, np.nan)
+        for i in np.flatnonzero(np.isfinite(mode)):
+            c0 = rho[i].sum()
+            cp = (rho[i] * np.exp(-1j * mode[i] * th)).sum()
+            con[i] = 2 * abs(cp) / c0 if c0 > 0 else np.nan
+        return Modulation(ell, mode, con)
 
     def init_random(self, amplitude, seed=1, add_to=None):
         """Seeded complex Gaussian noise of rms |Psi| = amplitude; with
@@ -533,6 +546,13 @@ class GL(Handle):
         """Slaved amplitude Psi = 2 r Phi(r) / m_a."""
         psi = self.grid.zeros()
         _gl_init_slaved(self._ptr(), psi)
+        return psi
+
+    def init_local(self):
+        """Slaved amplitude with each ring's local wrinkle number set to
+        the sector multiple nearest m_bar(r) (wr_gl_init_local)."""
+        psi = self.grid.zeros()
+        _gl_init_local(self._ptr(), psi)
         return psi
 
     def init_random(self, amplitude, seed=1, add_to=None):
