@@ -148,6 +148,22 @@ static void precompute(wr_gl *gl)
     gl->eta2 = eta * eta;
 }
 
+/* Allocation of wr_gl_create on g (saturating at SIZE_MAX). */
+static size_t gl_bytes(const wr_grid *g)
+{
+    size_t b = wr_bytes_add(sizeof(wr_gl), wr_bytes(12 * g->nr, sizeof(double)));
+    return wr_bytes_add(b, wr_bytes(wr_bytes(g->nr, g->ntheta),
+                                    2 * sizeof(double complex)));
+}
+
+wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes)
+{
+    WR_TRY(wr_check_ptr(g, "wr_gl_memory_bytes", "grid"));
+    WR_TRY(wr_check_ptr(bytes, "wr_gl_memory_bytes", "bytes"));
+    *bytes = gl_bytes(g);
+    return WR_OK;
+}
+
 wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
                        const wr_gl_options *o, wr_gl **out)
 {
@@ -157,6 +173,7 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     WR_TRY(wr_check_ptr(g, f, "grid"));
     WR_TRY(validate_options(o));
     WR_TRY(validate_background(bg, g->nr));
+    WR_TRY(wr_check_memory(f, "the GL functional", gl_bytes(g)));
     wr_gl *gl = calloc(1, sizeof *gl);
     if (!gl)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);
@@ -195,6 +212,8 @@ wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
         return wr_fail(WR_EDOMAIN, "%s: grid radii [%g, %g] are not inside "
                        "the sheet [1, %g]", f, g->r[0], g->r[nr - 1],
                        p->r_out);
+    WR_TRY(wr_check_memory(f, "the GL functional", wr_bytes_add(gl_bytes(g),
+                           wr_bytes(6 * nr, sizeof(double)))));
     double *buf = malloc(6 * nr * sizeof *buf);
     if (!buf)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);

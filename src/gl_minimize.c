@@ -205,6 +205,42 @@ static double energy_scale(wr_gl *gl, double complex *work, size_t n)
     return v;
 }
 
+/* Allocation of a run over n real variables on a field of ntot values:
+ * x, work and grad here, NLopt's copies (about 4 n doubles) and its L-BFGS
+ * workspace 4 n + 2 max(n, n m) + 2 max(n, m) doubles plus n ints, with
+ * NLopt's default m = max(1310720 / n, 10) when memory = 0
+ * (luksan_plis in NLopt's plis.c). */
+static size_t run_bytes(size_t n, size_t ntot, int memory)
+{
+    size_t m = memory > 0 ? (size_t)memory : 1310720 / (n ? n : 1);
+    if (m < 10)
+        m = 10;
+    size_t nm = wr_bytes(n, m) > n ? wr_bytes(n, m) : n;
+    size_t d = wr_bytes_add(wr_bytes(9, n), wr_bytes(2, nm));
+    d = wr_bytes_add(d, 2 * (m > n ? m : n));
+    size_t b = wr_bytes_add(wr_bytes(d, sizeof(double)), wr_bytes(n, sizeof(int)));
+    return wr_bytes_add(b, wr_bytes(ntot, 2 * sizeof(double complex)));
+}
+
+static size_t free_values(const wr_gl *gl)
+{
+    size_t i0 = gl->o.bc_inner == WR_GL_BC_DIRICHLET ? 1 : 0;
+    size_t i1 = gl->g->nr - (gl->o.bc_outer == WR_GL_BC_DIRICHLET ? 1 : 0);
+    return i1 > i0 ? (i1 - i0) * gl->g->ntheta : 0;
+}
+
+wr_status wr_gl_minimize_memory_bytes(const wr_gl *gl,
+                                      const wr_gl_min_options *o,
+                                      size_t *bytes)
+{
+    WR_TRY(wr_check_ptr(gl, "wr_gl_minimize_memory_bytes", "gl"));
+    WR_TRY(wr_check_ptr(bytes, "wr_gl_minimize_memory_bytes", "bytes"));
+    WR_TRY(validate(o));
+    *bytes = run_bytes(2 * free_values(gl), gl->g->nr * gl->g->ntheta,
+                       o->memory);
+    return WR_OK;
+}
+
 wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
                          const wr_gl_min_options *o, wr_gl_min_result *res)
 {
@@ -224,6 +260,8 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
     for (size_t k = 0; k < ntot; k++)
         if (!isfinite(creal(psi[k])) || !isfinite(cimag(psi[k])))
             return wr_fail(WR_EINVAL, "%s: psi[%zu] is not finite", f, k);
+    WR_TRY(wr_check_memory(f, "the minimisation",
+                           run_bytes(2 * free_values(gl), ntot, o->memory)));
     run R = {gl, o, NULL, NULL, NULL, i0 * nt, (i1 - i0) * nt, gl->psi_scale,
              1.0, 0, 0, HUGE_VAL, NAN, now(), 0, WR_OK};
     size_t n = 2 * R.nfree;

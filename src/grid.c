@@ -81,12 +81,31 @@ static void fill_geometry(wr_grid *g, const wr_grid_params *p)
     g->q = 2.0 * M_PI / (double)nt;
 }
 
+/* Allocation of a valid p (saturating at SIZE_MAX). */
+static size_t grid_bytes(const wr_grid_params *p)
+{
+    size_t b = sizeof(wr_grid);
+    b = wr_bytes_add(b, wr_bytes(3 * p->nr - 1, sizeof(double)));
+    b = wr_bytes_add(b, wr_bytes(p->ntheta, sizeof(double)));
+    return wr_bytes_add(b, wr_bytes(wr_bytes(p->nr, p->ntheta),
+                                    sizeof(fftw_complex)));
+}
+
+wr_status wr_grid_memory_bytes(const wr_grid_params *p, size_t *bytes)
+{
+    WR_TRY(wr_check_ptr(bytes, "wr_grid_memory_bytes", "bytes"));
+    WR_TRY(validate(p));
+    *bytes = grid_bytes(p);
+    return WR_OK;
+}
+
 wr_status wr_grid_create(const wr_grid_params *p, wr_grid **out)
 {
     static const char *f = "wr_grid_create";
     WR_TRY(wr_check_ptr(out, f, "out"));
     *out = NULL;
     WR_TRY(validate(p));
+    WR_TRY(wr_check_memory(f, "the grid", grid_bytes(p)));
     wr_grid *g = calloc(1, sizeof *g);
     if (!g)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);

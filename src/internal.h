@@ -29,6 +29,13 @@ wr_status wr_check_positive(double x, const char *func, const char *name);
 wr_status wr_check_result(const double *v, size_t n, const char *func,
                           const char *name);
 
+/* Memory estimates: saturating size arithmetic (SIZE_MAX = overflow) and the
+ * budget check (WR_ENOMEM naming func and what if bytes overflowed or
+ * exceed wr_memory_limit()). */
+size_t wr_bytes(size_t count, size_t size);
+size_t wr_bytes_add(size_t a, size_t b);
+wr_status wr_check_memory(const char *func, const char *what, size_t bytes);
+
 /* Return from the enclosing function if a check fails. */
 #define WR_TRY(expr)                 \
     do {                             \

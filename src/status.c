@@ -1,10 +1,12 @@
 /* Status codes, per-thread detail messages and the run-time version. */
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "internal.h"
 
 static _Thread_local char wr_errbuf[512];
+static _Thread_local size_t wr_memlimit; /* 0: no limit */
 
 const char *wr_strerror(wr_status status)
 {
@@ -74,4 +76,33 @@ wr_status wr_check_result(const double *v, size_t n, const char *func,
                            "inputs are outside the floating-point range of "
                            "the formula", func, name, v[i]);
     return WR_OK;
+}
+
+void wr_set_memory_limit(size_t bytes) { wr_memlimit = bytes; }
+
+size_t wr_memory_limit(void) { return wr_memlimit; }
+
+wr_status wr_check_memory(const char *func, const char *what, size_t bytes)
+{
+    if (bytes == SIZE_MAX)
+        return wr_fail(WR_ENOMEM, "%s: the memory needed for %s overflows "
+                       "size_t", func, what);
+    if (wr_memlimit && bytes > wr_memlimit)
+        return wr_fail(WR_ENOMEM, "%s: %s needs %zu bytes, more than the "
+                       "memory limit of %zu bytes (wr_set_memory_limit)", func,
+                       what, bytes, wr_memlimit);
+    return WR_OK;
+}
+
+size_t wr_bytes(size_t count, size_t size)
+{
+    if (count == SIZE_MAX || size == SIZE_MAX ||
+        (size != 0 && count > (SIZE_MAX - 1) / size))
+        return SIZE_MAX;
+    return count * size;
+}
+
+size_t wr_bytes_add(size_t a, size_t b)
+{
+    return (a == SIZE_MAX || b >= SIZE_MAX - a) ? SIZE_MAX : a + b;
 }

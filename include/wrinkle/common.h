@@ -48,6 +48,17 @@ WR_API const char *wr_last_error(void);
 /* Clear the calling thread's detail message. */
 WR_API void wr_clear_error(void);
 
+/* Memory budget of the calling thread in bytes; 0 (the default) means no
+ * limit.  Before allocating a big object (a grid, a GL functional, a GL
+ * minimisation run, ...) libwrinkle estimates what it will allocate (the
+ * same numbers the wr_*_memory_bytes() functions report) and, if that
+ * exceeds the budget, fails with WR_ENOMEM and a message giving both
+ * numbers, having allocated nothing.  Like wr_last_error() the budget is
+ * per thread: set it in every thread that creates objects.  Allocation
+ * failures are always reported as WR_ENOMEM, never fatal. */
+WR_API void wr_set_memory_limit(size_t bytes);
+WR_API size_t wr_memory_limit(void);
+
 /* Run-time version string, e.g. "0.1.0"; equals WR_VERSION_STRING of the
  * headers the library was built with. */
 WR_API const char *wr_version(void);

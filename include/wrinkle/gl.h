@@ -189,6 +189,12 @@ WR_API wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
                                    const wr_gl_options *o, wr_gl **out);
 WR_API void wr_gl_destroy(wr_gl *gl);
 
+/* Bytes wr_gl_create() allocates on grid g (coefficient arrays and two
+ * nr x ntheta complex scratch fields; the grid's own memory not included;
+ * wr_gl_create_lame() needs 6 nr doubles more while it runs).  Both create
+ * calls refuse with WR_ENOMEM when their need exceeds wr_memory_limit(). */
+WR_API wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes);
+
 /* Accessors. */
 WR_API const wr_grid *wr_gl_grid(const wr_gl *gl);
 WR_API wr_status wr_gl_get_options(const wr_gl *gl, wr_gl_options *o);
@@ -321,6 +327,15 @@ WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
 WR_API wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
                                 const wr_gl_min_options *o,
                                 wr_gl_min_result *res);
+
+/* Bytes wr_gl_minimize() allocates for gl with options o: its variable,
+ * field and gradient copies and NLopt's L-BFGS storage (about
+ * 8 n (2 m + 6) bytes for n real variables and m = o->memory pairs).
+ * wr_gl_minimize() refuses with WR_ENOMEM when it exceeds
+ * wr_memory_limit(). */
+WR_API wr_status wr_gl_minimize_memory_bytes(const wr_gl *gl,
+                                             const wr_gl_min_options *o,
+                                             size_t *bytes);
 
 /* ---- measurements (gl_measure.c; physics.md Sec. 7) --------------------- */
 

@@ -80,6 +80,12 @@ WR_API wr_status wr_grid_params_default(wr_grid_params *p);
 WR_API wr_status wr_grid_create(const wr_grid_params *p, wr_grid **out);
 WR_API void wr_grid_destroy(wr_grid *g);
 
+/* Bytes wr_grid_create(p) allocates: radii, weights, intervals,
+ * wavenumbers and the nr x ntheta complex FFT scratch (FFTW's plans add a
+ * few kilobytes more).  Validates p as wr_grid_create does.  The create
+ * call refuses with WR_ENOMEM when this exceeds wr_memory_limit(). */
+WR_API wr_status wr_grid_memory_bytes(const wr_grid_params *p, size_t *bytes);
+
 /* Accessors (0 or NULL for g == NULL). */
 WR_API size_t wr_grid_nr(const wr_grid *g);
 WR_API size_t wr_grid_ntheta(const wr_grid *g);
