@@ -381,3 +381,13 @@ V(phase_boundary_npts_null, WR_EINVAL, "npts", wr_sweep_row r = good_row(); retu
 V(phase_fit_null, WR_EINVAL, "fit", wr_phase_point p[2]; memset(p, 0, sizeof p); return wr_phase_fit_power_law(p, 2, NULL);)
 V(phase_fit_too_few, WR_EDOMAIN, "at least 2", wr_phase_point p[1]; memset(p, 0, sizeof p); wr_phase_fit f; return wr_phase_fit_power_law(p, 1, &f);)
 V(phase_write_json_path_null, WR_EINVAL, "path", wr_phase_point p[1]; memset(p, 0, sizeof p); return wr_phase_write_json(NULL, p, 1, NULL);)
+
+/* ---- memory estimates and budget ---- */
+V(grid_memory_bytes_null, WR_EINVAL, "bytes is NULL", wr_grid_params gp = good_grid_params(); return wr_grid_memory_bytes(&gp, NULL);)
+V(grid_memory_bytes_params_null, WR_EINVAL, "params is NULL", size_t b; return wr_grid_memory_bytes(NULL, &b);)
+V(grid_memory_bytes_bad, WR_EINVAL, "ntheta = 2", size_t b; wr_grid_params gp = good_grid_params(); gp.ntheta = 2; return wr_grid_memory_bytes(&gp, &b);)
+V(gl_memory_bytes_grid_null, WR_EINVAL, "grid is NULL", size_t b; return wr_gl_memory_bytes(NULL, &b);)
+V(gl_memory_bytes_null, WR_EINVAL, "bytes is NULL", return wr_gl_memory_bytes(grid(), NULL);)
+V(gl_min_memory_bytes_gl_null, WR_EINVAL, "gl is NULL", size_t b; wr_gl_min_options mo; wr_gl_min_options_default(&mo); return wr_gl_minimize_memory_bytes(NULL, &mo, &b);)
+V(gl_min_memory_bytes_options_bad, WR_EINVAL, "memory", size_t b; wr_gl_min_options mo; wr_gl_min_options_default(&mo); mo.memory = -1; return wr_gl_minimize_memory_bytes(gl(), &mo, &b);)
+V(grid_over_budget, WR_ENOMEM, "memory limit", wr_grid *g; wr_grid_params gp = good_grid_params(); wr_set_memory_limit(100); wr_status s = wr_grid_create(&gp, &g); wr_set_memory_limit(0); return s;)
