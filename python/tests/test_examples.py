@@ -9,7 +9,16 @@ import pytest
 
 from conftest import ROOT, png_size
 
-EXAMPLES = ["tft_fields.py", "pure_state.py"]
+import wrinkle
+
+EXAMPLES = [("tft_fields.py", []), ("pure_state.py", [])]
+if wrinkle.gl.available():
+    EXAMPLES.append(("gl_annulus.py", ["--nr", "12", "--ntheta", "256",
+                                       "--maxeval", "60"]))
+if wrinkle.sweep is not None and (ROOT / "bin" / "wrinkle").exists():
+    EXAMPLES.append(("phase_diagram.py", ["--synthetic", "20,-3.4",
+                                          "--taus", "3,4,5",
+                                          "--bonds", "0.3,1,3,10,30"]))
 
 
 def _env():
@@ -19,10 +28,12 @@ def _env():
     return env
 
 
-@pytest.mark.parametrize("script", EXAMPLES)
-def test_example_runs(tmp_path, script):
+@pytest.mark.parametrize("script, args", EXAMPLES,
+                         ids=[e[0] for e in EXAMPLES])
+def test_example_runs(tmp_path, script, args):
     r = subprocess.run([sys.executable, str(ROOT / "examples" / script),
-                        "--out", str(tmp_path)], env=_env(), cwd=str(ROOT),
+                        "--out", str(tmp_path), *args], env=_env(),
+                       cwd=str(ROOT),
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     pngs = list(tmp_path.glob("*.png"))
