@@ -1,15 +1,25 @@
 #!/usr/bin/env python3
 """The flagship run behind `make demo` (scripts/demo.sh runs it after the
-`wrinkle tft` report): the paper's defect-rich case tau = 6, Bo = 27,
-sqrt(Bo eps) = 0.01, R_out = 12 through the Python binding.
+`wrinkle tft` report), through the Python binding.
+
+1. TFT of the paper's defect-rich case tau = 6, Bo = 27, sqrt(Bo eps) = 0.01,
+   R_out = 12 (checked bit for bit against `wrinkle tft --json`).
+2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
+   (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
+   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), FIRE
+   within a wall-clock budget (--seconds, default 150), then the paper's
+   pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
+   comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
 Writes to --out (default out/demo):
   tft_fields.png      TFT stresses, Phi^2, m_bar(r), ell_par/lambda (Eq. 17)
-  tft_radii.npy       radii (float64, n)
-  tft_profiles.npy    rows sigma_rr, sigma_tt, u_r, Phi^2, m_bar,
-                      ell_par/lambda (NaN outside the wrinkled zone), (6, n)
-and prints a summary, including a check that the binding reproduces the
-numbers of `wrinkle tft --json` (out/demo/tft.json) bit for bit.
+  tft_radii.npy, tft_profiles.npy   radii; rows sigma_rr, sigma_tt, u_r,
+                      Phi^2, m_bar, ell_par/lambda (NaN outside), (6, n)
+  demo.png            the relaxed pattern, m(r) with m_bar, ell_par/lambda with
+                      Eq. 17, |Psi| with defects, energy convergence, stresses
+  relax/              zeta.npy u_r.npy u_theta.npy radii.npy psi.npy
+                      sheet.vts energy.csv checkpoint.wrc
+  summary.json        every number printed
 """
 import argparse
 import json
@@ -87,6 +97,145 @@ def tft_part(p, out):
     return cmp is None or cmp[1] == 0
 
 
+RELAX_CASE = dict(tau=6.0, bo=30.0, sqrt_bo_eps=0.03, r_out=12.0,
+                  stretch=1e3, nu=0.3)
+
+
+def _stats(x):
+    x = np.asarray(x, float)
+    x = x[np.isfinite(x)]
+    if x.size == 0:
+        return dict(n=0, mean=math.nan, min=math.nan, max=math.nan)
+    return dict(n=int(x.size), mean=float(x.mean()), min=float(x.min()),
+                max=float(x.max()))
+
+
+def relax_part(out, seconds, nr, ntheta, summary):
+    from wrinkle import analysis, relax
+    q = wrinkle.Params(**RELAX_CASE)
+    L = tft.extent(q)
+    print()
+    print("FvK relaxation: tau = %g, Bo = %g, sqrt(Bo eps) = %g, R_out = %g, "
+          "Y/gamma_in = %g, nu = %g" % (q.tau, q.bo, q.sqrt_bo_eps, q.r_out,
+                                        q.stretch, q.nu))
+    with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=1) as rx:
+        rf = rx.options["r_fine"]
+        print("  grid %d x %d (stretched in r, fine over [1, %s]), FIRE, "
+              "budget %g s" % (rx.nr, rx.ntheta,
+                               "%.3g" % rf if rf > 0 else "auto", seconds))
+        res = rx.run(max_steps=10 ** 7, max_seconds=seconds, ftol=1e-4,
+                     progress=True)
+        rdir = rx.save(os.path.join(out, "relax"))
+        r, zeta = rx.radii, rx.zeta
+        meas = rx.measure()
+        hist = rx.history()
+        st = rx.stresses()
+    e = res.energy
+    print("  %d steps in %.1f s, stop: %s (force_inf = %.3g, ftol 1e-4; "
+          "relative energy change %.2g)" % (res.steps, res.seconds, res.stop,
+                                            res.force_inf,
+                                            res.energy_change))
+    print("  energy %.8g = stretch %.6g + bend %.4g + substrate %.4g + "
+          "boundary %.6g" % (e.total, e.stretch, e.bend, e.substrate,
+                             e.boundary))
+    print("  wrinkled zone           L_measured = %.4f  vs TFT L = %.4f "
+          "(%+.1f%%)" % (meas.L_measured, L,
+                         100 * (meas.L_measured / L - 1)))
+    # analysis on the rings of the wrinkled zone
+    w = r <= max(meas.L_measured, 1.0 + 1e-9)
+    rw, zw = r[w], np.ascontiguousarray(zeta[w])
+    with analysis.Analysis(rw, zw.shape[1]) as an:
+        wn = an.wrinkle_number(zw)
+        d = an.defects(zw)
+        sm = an.summarize(zw)
+        ep = an.ell_par(zw)
+        psi, m_used = an.demodulate(zw)
+    npy.save(os.path.join(rdir, "psi.npy"), psi)
+    mb = scales.m_bar(q, rw)
+    band = (rw >= 1.3) & (rw <= 2.6) & (wn.m_acf > 0)
+    ratio = wn.m_acf[band] / mb[band]
+    rs = _stats(ratio)
+    print("  wrinkle number          m(r)/m_bar(r) over 1.3 <= r <= 2.6: mean "
+          "%.3f, range [%.3f, %.3f] (%d rings)" % (rs["mean"], rs["min"],
+                                                   rs["max"], rs["n"]))
+    print("  m at r = 1 and at L     %g, %g  (m_bar: %.1f, %.1f)"
+          % (sm.m_inner, sm.m_outer, scales.m_bar(q, 1.0),
+             scales.m_bar(q, rw[-1])))
+    print("  defects                 %d (net charge %+d), %.3f per wrinkle: "
+          "%s" % (sm.n_defects, sm.net_charge, sm.defects_per_wrinkle,
+                  sm.pattern))
+    # rings with at least two sectors (one sector gives only a lower bound)
+    inner = (rw > 1.0) & (rw < 0.9 * L) & (ep.n_sectors > 1)
+    eq17 = np.full(rw.size, np.nan)
+    eq17[inner] = scales.ell_par_over_lambda(q, rw[inner])
+    qm, qe = _stats(ep.ell_par_over_lambda[inner]), _stats(eq17[inner])
+    print("  ell_par/lambda          measured mean %.3g (range %.3g-%.3g) vs "
+          "Eq. 17 mean %.3g (range %.3g-%.3g)" % (qm["mean"], qm["min"],
+                                                  qm["max"], qe["mean"],
+                                                  qe["min"], qe["max"]))
+    wz = (st.r > 1.1) & (st.r < 0.8 * meas.L_measured)
+    lm = tft.lame(q, st.r)
+    hoop = float(np.median(st.sigma_tt[wz])) if wz.any() else math.nan
+    hoop9 = -2 * math.sqrt(q.eps * q.bo)
+    print("  hoop stress             ring-mean sigma_tt over 1.1 < r < 0.8 "
+          "L_measured: median %.4f; Eq. 9 residual -2 sqrt(B K) = %.4f, TFT "
+          "0, unwrinkled Lame state down to %.3f" % (hoop, hoop9,
+                                                    lm.sigma_tt.min()))
+    vts = os.path.join(rdir, "sheet.vts")
+    try:
+        import vtk
+        rd = vtk.vtkXMLStructuredGridReader()
+        rd.SetFileName(vts)
+        rd.Update()
+        npts = rd.GetOutput().GetNumberOfPoints()
+        print("  outputs                 %s (.npy, energy.csv, checkpoint); "
+              "sheet.vts read by VTK: %d points" % (rdir, npts))
+    except ImportError:
+        npts = None
+        print("  outputs                 %s (.npy, sheet.vts, energy.csv, "
+              "checkpoint)" % rdir)
+    # the figure
+    fig, axs = plot.new_figure((16, 9.5), 2, 3)
+    zoom = r <= 1.25 * L
+    plot.pattern(zeta[zoom], r[zoom], params=q, ax=axs[0, 0],
+                 title="relaxed zeta (tau 6, Bo 30)")
+    plot.wrinkle_number(rw[wn.m_acf > 0], wn.m_acf[wn.m_acf > 0], q,
+                        ax=axs[0, 1], label="m(r), autocorrelation")
+    plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
+                           ax=axs[0, 2], label="envelope sectors")
+    plot.amplitude(psi, rw, defects=d, ax=axs[1, 0],
+                   title="|Psi| (m_a = %d) and defects" % m_used)
+    plot.energy_convergence(hist.step, hist.total, hist.force_inf,
+                            ax=axs[1, 1], xlabel="step")
+    a = axs[1, 2]
+    a.plot(st.r, st.sigma_rr, "C0.", ms=3, label=r"$\sigma_{rr}$ relaxed")
+    a.plot(st.r, st.sigma_tt, "C1.", ms=3,
+           label=r"$\sigma_{\theta\theta}$ relaxed")
+    f = tft.fields(q, st.r)
+    a.plot(st.r, f.sigma_rr, "C0-", label=r"$\sigma_{rr}$ TFT")
+    a.plot(st.r, f.sigma_tt, "C1-", label=r"$\sigma_{\theta\theta}$ TFT")
+    a.plot(st.r, lm.sigma_tt, "C1:", label=r"$\sigma_{\theta\theta}$ Lamé")
+    a.axvline(L, color="k", ls="--", lw=0.7)
+    a.set_xlim(1, min(q.r_out, 2.5 * L))
+    a.set_xlabel("r / R_in")
+    a.set_ylabel(r"ring-averaged stress / $\gamma_{in}$")
+    a.legend(fontsize="small")
+    a.set_title("stresses: relaxed vs TFT")
+    png = plot.save(fig, os.path.join(out, "demo.png"))
+    print("  figure                  %s" % png)
+    summary["relax"] = dict(
+        params=q.as_dict(), nr=int(r.size), ntheta=int(zeta.shape[1]),
+        steps=int(res.steps), seconds=res.seconds, stop=res.stop,
+        status=res.status_name, force_inf=res.force_inf,
+        energy=e._asdict(), L_measured=meas.L_measured, L_tft=L,
+        zeta_max=meas.zeta_max, m_over_mbar=rs, defects=int(sm.n_defects),
+        net_charge=int(sm.net_charge), pattern=sm.pattern,
+        defects_per_wrinkle=sm.defects_per_wrinkle,
+        ell_par_over_lambda_measured=qm, ell_par_over_lambda_eq17=qe,
+        hoop_stress_median=hoop, hoop_stress_eq9=hoop9,
+        vts_points=npts, figure=png)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--tau", type=float, default=6.0)
@@ -96,11 +245,27 @@ def main(argv=None):
     ap.add_argument("--out", default="out/demo")
     ap.add_argument("--quick", action="store_true",
                     help="small, fast version (for the tests)")
+    ap.add_argument("--seconds", type=float,
+                    default=float(os.environ.get("WRINKLE_DEMO_SECONDS", 150)),
+                    help="wall-clock budget of the relaxation")
+    ap.add_argument("--nr", type=int, default=120)
+    ap.add_argument("--ntheta", type=int, default=512)
+    ap.add_argument("--no-relax", action="store_true")
     a = ap.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
     t0 = time.time()
     p = wrinkle.Params(tau=a.tau, bo=a.bond, eps=a.eps, r_out=a.rout)
     ok = tft_part(p, a.out)
+    summary = {"tft": tft.report(p)}
+    if wrinkle.relax.available() and not a.no_relax:
+        if a.quick:
+            a.seconds, a.nr, a.ntheta = min(a.seconds, 5.0), 24, 128
+        relax_part(a.out, a.seconds, a.nr, a.ntheta, summary)
+    else:
+        print("(no relaxer in this build: TFT part only)")
+    with open(os.path.join(a.out, "summary.json"), "w") as f:
+        json.dump(summary, f, indent=1, default=float,
+                  allow_nan=True)
     print("demo finished in %.1f s" % (time.time() - t0))
     return 0 if ok else 1
 

@@ -1,8 +1,11 @@
 #!/bin/sh
-# `make demo`: the flagship run of libwrinkle on the paper's defect-rich case
-# (tau = 6, Bo = 27, sqrt(Bo eps) = 0.01, R_out = 12): the TFT report of
-# `wrinkle tft`, then examples/demo.py (Python binding) writes out/demo/
-# with a PNG figure and .npy profiles and prints a summary.
+# `make demo`: the flagship run of libwrinkle.  The TFT report of `wrinkle
+# tft` for the paper's defect-rich case (tau = 6, Bo = 27, sqrt(Bo eps) =
+# 0.01, R_out = 12), then examples/demo.py (Python binding): the same TFT
+# checked bit for bit, an FvK relaxation of a defect-rich sheet within a
+# wall-clock budget (WRINKLE_DEMO_SECONDS, default 150), its pattern
+# analysis against the TFT and Eq. 17 predictions, a summary, and out/demo/
+# with PNG figures, .npy fields, the .vts sheet and summary.json.
 # Usage: scripts/demo.sh [TOOL]   (run from the repository root by make)
 set -eu
 cd "$(dirname "$0")/.."
@@ -10,6 +13,8 @@ tool=${1:-bin/wrinkle}
 OUT=${WRINKLE_DEMO_OUT:-out/demo}
 PY=${PYTHON:-/usr/bin/python3}
 scripts/deps.sh core python
+scripts/deps.sh vtk 2>/dev/null ||
+    echo "demo: python3-vtk9 missing: sheet.vts is written but not read back"
 mkdir -p "$OUT"
 
 CASE="--tau 6 --bond 27 --eps 3.7037037037037037e-06 --rout 12"  # eps = 1e-4/27

@@ -111,11 +111,14 @@ def _tft_L(params):
 
 
 def pattern(zeta, r, theta=None, params=None, ax=None, cmap="RdBu_r",
-            title=None, colorbar=True, max_cells=400_000,
+            title=None, colorbar=True, max_cells=400_000, clip=99.0,
             figsize=(5.5, 5.0)):
     """The deflection zeta(r, theta) seen from above, like the panels of
     Fig. 2A-D.  With params the inner edge r = 1 and the TFT extent L are
-    drawn as circles.  Large arrays are decimated to ~max_cells cells."""
+    drawn as circles.  The colour scale saturates at the clip-th percentile
+    of |zeta| (100: the maximum), so that the pattern away from the largest
+    amplitudes stays visible.  Large arrays are decimated to ~max_cells
+    cells."""
     z = np.asarray(zeta, dtype=float)
     r = np.asarray(r, dtype=float)
     if z.ndim != 2 or z.shape[0] != r.size:
@@ -125,7 +128,8 @@ def pattern(zeta, r, theta=None, params=None, ax=None, cmap="RdBu_r",
     zs, rs, ths = z[::si, ::sj], r[::si], th[::sj]
     fig, ax = _fig_ax(ax, figsize)
     X, Y = _polar_mesh(rs, ths)
-    lim = float(np.nanmax(np.abs(zs))) or 1.0
+    lim = float(np.nanpercentile(np.abs(zs), clip)) or \
+        float(np.nanmax(np.abs(zs))) or 1.0
     m = ax.pcolormesh(X, Y, zs, cmap=cmap, vmin=-lim, vmax=lim,
                       shading="flat", rasterized=True)
     L = _tft_L(params)
