@@ -224,6 +224,13 @@ WR_API wr_status wr_gl_gradcheck(wr_gl *gl, const double complex *psi,
  * ansatz of the main text; U_nonlin = 0 for both hoop modes). */
 WR_API wr_status wr_gl_init_slaved(const wr_gl *gl, double complex *psi);
 
+/* Slaved amplitude with the local wrinkle number of each ring set to the
+ * favoured one: Psi = (2 r Phi / m_a) exp(i n_i theta), n_i the multiple
+ * of the sector k nearest to m_bar(r_i) - m_a, so m = m_a + n_i ~ m_bar
+ * (U_m ~ 0); the winding jumps between rings where n_i changes, i.e. the
+ * field starts with the phase slips a defect-rich pattern needs. */
+WR_API wr_status wr_gl_init_local(const wr_gl *gl, double complex *psi);
+
 /* Pure state of Eq. 13 about r_a (scales.h, wr_pure_state_*):
  * Psi = c exp(s kappa (r - r_a)) cos(n theta), with the azimuthal number
  * d r_a rounded to the nearest multiple n of the sector k (periodicity),
@@ -295,6 +302,15 @@ WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
  * objective is E / E_0 with E_0 the U_nonlin of Psi = 0 (or 1 if that is
  * 0), so NLopt's tolerances are relative.  psi is the initial field on
  * entry and the best field found on return (also on a limit or stop).
+ * Nyquist mode: for even ntheta the discrete d_theta (zero at the Nyquist
+ * bin, grid.h) does not see the ring mode (-1)^j, so that mode would cost
+ * nothing in U_psi and the covariant U_m and would survive from noisy
+ * initial fields as a checkerboard of |Psi|.  The minimiser therefore works
+ * in the subspace without it: the mode is removed from the free rings of
+ * psi on entry and from every gradient (the projected gradient is the
+ * exact gradient of the energy restricted to that subspace); grad_inf and
+ * the monitor report the projected gradient.  wr_gl_eval() itself is
+ * unchanged (the full discrete energy).  Odd ntheta has no such mode.
  * Returns res->status; NLopt results map as: SUCCESS, FTOL_REACHED,
  * XTOL_REACHED -> WR_OK; MAXEVAL_REACHED -> WR_EMAXITER; MAXTIME_REACHED
  * -> WR_EMAXTIME; FORCED_STOP by the monitor -> WR_ESTOPPED; by a
