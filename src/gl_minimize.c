@@ -112,6 +112,11 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
         nlopt_force_stop(R->opt);
         return HUGE_VAL;
     }
+    if (!isfinite(e.total / R->es)) { /* finite E, but E / E_0 overflows */
+        R->stop_reason = 2;
+        nlopt_force_stop(R->opt);
+        return HUGE_VAL;
+    }
     drop_nyquist(R->gl->g->ntheta, R->nfree / R->gl->g->ntheta,
                  R->grad + R->off);
     if (grad) {
