@@ -183,6 +183,22 @@ def declare(name, argtypes, restype=c_int, status=True, errmsg=None,
     return fn
 
 
+# memory budget of the calling thread (common.h); 0 = no limit
+declare("wr_set_memory_limit", [c_size_t], None, status=False)
+declare("wr_memory_limit", [], c_size_t, status=False)
+
+
+def set_memory_limit(nbytes):
+    """wr_set_memory_limit: budget in bytes for objects created by the calling
+    thread (0: no limit); a create over it raises with WR_ENOMEM."""
+    lib.wr_set_memory_limit(int(nbytes))
+
+
+def memory_limit():
+    """wr_memory_limit: the calling thread's budget in bytes (0: none)."""
+    return int(lib.wr_memory_limit())
+
+
 def has(name):
     """True if the loaded library exports the symbol."""
     return hasattr(lib, name)

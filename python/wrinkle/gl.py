@@ -115,6 +115,10 @@ if _AVAILABLE:
     _grid_wavenumber = D("wr_grid_wavenumber", [_V, _c_size_t], _c_double,
                          status=False)
     _grid_integrate = D("wr_grid_integrate", [_V, F64, _P(_c_double)])
+    _grid_memory_bytes = D("wr_grid_memory_bytes",
+                           [_P(CGridParams), _P(_c_size_t)], optional=True)
+    _gl_memory_bytes = D("wr_gl_memory_bytes", [_V, _P(_c_size_t)],
+                         optional=True)
     _grid_dtheta = D("wr_grid_dtheta", [_V, C128, C128o])
 
     _opts_default = D("wr_gl_options_default", [_P(CGLOptions)])
@@ -143,6 +147,9 @@ if _AVAILABLE:
     _gl_psi_read = D("wr_gl_psi_read", [_V, ctypes.c_char_p, C128o])
     _gl_min_options_default = D("wr_gl_min_options_default",
                                 [_P(CMinOptions)])
+    _gl_minimize_memory_bytes = D("wr_gl_minimize_memory_bytes",
+                                  [_V, _P(CMinOptions), _P(_c_size_t)],
+                                  optional=True)
     _gl_minimize = D("wr_gl_minimize", [_V, C128o, _P(CMinOptions),
                                         _P(CMinResult)], status=False)
     _gl_winding = D("wr_gl_winding", [_V, C128,
