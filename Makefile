@@ -122,6 +122,7 @@ build/bench/bench_%: bench/bench_%.c $(STATIC)
 
 # ---- tests ---------------------------------------------------------------
 check: check-c check-symbols check-cli check-install check-python
+	@scripts/test_vts.sh $(TOOL)
 	@echo "make check: all tests passed"
 
 check-c: $(TEST_BIN) $(TOOL)

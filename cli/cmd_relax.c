@@ -1,10 +1,499 @@
-/* `wrinkle relax`: placeholder until the module lands; fails clearly. */
+/* `wrinkle relax`: relax a Foppl-von Karman annulus of the Lamé set-up to a
+ * wrinkle pattern with the explicit relaxer (include/wrinkle/relax.h,
+ * physics.md Sec. 6) and write zeta, u_r, u_theta, radii (.npy), the
+ * deformed sheet (.vts), the energy history (.csv) and a checkpoint. */
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
 #include "cli.h"
+
+static void help(FILE *f)
+{
+    fputs(
+"usage: wrinkle relax --tau T --bond BO --eps E [--stretch Y] [--poisson NU]\n"
+"                     [--rout R] [--nr N] [--ntheta M] [--seed S]\n"
+"                     [--integrator fire|damped] [--max-steps K] [--ftol F]\n"
+"                     [--etol F] [--max-seconds S] [--out DIR]\n"
+"                     [--checkpoint-every K] [--progress] [--json]\n"
+"                     [--noise A] [--init lame|zero] [--dt-max D]\n"
+"                     [--damping G] [--r-fine R] [--fine-fraction F]\n"
+"       wrinkle relax --resume FILE [run options] [--out DIR]\n"
+"\n"
+"Explicit relaxation (FIRE 2.0 by default, or damped velocity Verlet) of\n"
+"the FvK energy of the annulus [1, R_out] pulled by gamma_in = 1 at r = 1\n"
+"and gamma_out = 1/tau at R_out, on a Winkler substrate K = Bo, bending\n"
+"B = eps, stretching Y (library units R_in = 1, gamma_in = 1).\n"
+"Defaults: --stretch 1e3, --poisson 0.3, --rout 10, --seed 1, --noise 1e-4,\n"
+"--init lame, --max-steps 200000, --ftol 1e-4, --etol 1e-9 (over 1000\n"
+"steps), --dt-max 0.5, --damping 0.05, --out relax-out.  --nr and --ntheta\n"
+"default to a resolution from the TFT extent L and lambda_bar: ntheta >=\n"
+"4 m_bar(L) (at least 64), radial spacing <= min(lambda_bar/8, 0.02) over\n"
+"[1, 1.25 L], geometric beyond.  --resume continues a checkpoint\n"
+"bit-identically (parameters and grid come from the file; only run\n"
+"options may be given).  --max-steps counts all steps, across resumes.\n"
+"Outputs in DIR: zeta.npy, u_r.npy, u_theta.npy ([nr][ntheta]),\n"
+"radii.npy, sheet.vts, energy.csv, checkpoint.wrc (written at the end,\n"
+"every K steps with --checkpoint-every, and on SIGINT).  Progress goes to\n"
+"stderr at most once a second (if stderr is a terminal, or --progress).\n"
+"Exit status 0 if converged, 1 otherwise (outputs are still written).\n"
+"JSON keys: status (converged_force, converged_energy, max_steps,\n"
+"max_seconds, interrupted), steps, seconds, energy, force_inf,\n"
+"L_measured, L_tft, m_of_r, zeta_max.\n", f);
+}
+
+struct opts {
+    wr_params p;
+    wr_relax_options o;
+    wr_relax_run_options ro;
+    int have_tau, have_bo, have_eps, json, progress, physics_given;
+    const char *out, *resume;
+};
+
+static volatile sig_atomic_t interrupted = 0;
+static void on_sigint(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+static int parse_size(const char *a, const char *v, long min, long max,
+                      size_t *out)
+{
+    long x;
+    if (cli_parse_long(a, v, min, max, &x))
+        return -1;
+    *out = (size_t)x;
+    return 0;
+}
+
+static int parse_u64(const char *a, const char *v, long min, uint64_t *out)
+{
+    long x;
+    if (cli_parse_long(a, v, min, 4000000000000000000L, &x))
+        return -1;
+    *out = (uint64_t)x;
+    return 0;
+}
+
+/* Options that shape the physics or the grid (not allowed with --resume). */
+static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
+{
+    *rc = 0;
+    o->physics_given = 1;
+    if (!strcmp(a, "--tau")) {
+        *rc = cli_parse_double(a, v, &o->p.tau);
+        o->have_tau = 1;
+    } else if (!strcmp(a, "--bond")) {
+        *rc = cli_parse_double(a, v, &o->p.bo);
+        o->have_bo = 1;
+    } else if (!strcmp(a, "--eps")) {
+        *rc = cli_parse_double(a, v, &o->p.eps);
+        o->have_eps = 1;
+    } else if (!strcmp(a, "--stretch"))
+        *rc = cli_parse_double(a, v, &o->p.stretch);
+    else if (!strcmp(a, "--poisson"))
+        *rc = cli_parse_double(a, v, &o->p.nu);
+    else if (!strcmp(a, "--rout"))
+        *rc = cli_parse_double(a, v, &o->p.r_out);
+    else if (!strcmp(a, "--nr"))
+        *rc = parse_size(a, v, 8, 1000000, &o->o.nr);
+    else if (!strcmp(a, "--ntheta"))
+        *rc = parse_size(a, v, 4, 1000000, &o->o.ntheta);
+    else if (!strcmp(a, "--seed"))
+        *rc = parse_u64(a, v, 0, &o->o.seed);
+    else if (!strcmp(a, "--noise"))
+        *rc = cli_parse_double(a, v, &o->o.zeta_noise);
+    else if (!strcmp(a, "--dt-max"))
+        *rc = cli_parse_double(a, v, &o->o.dt_max);
+    else if (!strcmp(a, "--damping"))
+        *rc = cli_parse_double(a, v, &o->o.damping);
+    else if (!strcmp(a, "--r-fine"))
+        *rc = cli_parse_double(a, v, &o->o.r_fine);
+    else if (!strcmp(a, "--fine-fraction"))
+        *rc = cli_parse_double(a, v, &o->o.fine_fraction);
+    else if (!strcmp(a, "--integrator")) {
+        if (!strcmp(v, "fire"))
+            o->o.integrator = WR_RELAX_FIRE;
+        else if (!strcmp(v, "damped"))
+            o->o.integrator = WR_RELAX_DAMPED;
+        else {
+            cli_error("relax: --integrator must be fire or damped, not '%s'", v);
+            *rc = -1;
+        }
+    } else if (!strcmp(a, "--init")) {
+        if (!strcmp(v, "lame"))
+            o->o.init = WR_RELAX_INIT_LAME;
+        else if (!strcmp(v, "zero"))
+            o->o.init = WR_RELAX_INIT_ZERO;
+        else {
+            cli_error("relax: --init must be lame or zero, not '%s'", v);
+            *rc = -1;
+        }
+    } else {
+        o->physics_given = 0;
+        return 0;
+    }
+    return 1;
+}
+
+static int parse_run(const char *a, const char *v, struct opts *o, int *rc)
+{
+    *rc = 0;
+    if (!strcmp(a, "--max-steps"))
+        *rc = parse_u64(a, v, 0, &o->ro.max_steps);
+    else if (!strcmp(a, "--ftol"))
+        *rc = cli_parse_double(a, v, &o->ro.ftol);
+    else if (!strcmp(a, "--etol"))
+        *rc = cli_parse_double(a, v, &o->ro.etol);
+    else if (!strcmp(a, "--max-seconds"))
+        *rc = cli_parse_double(a, v, &o->ro.max_seconds);
+    else if (!strcmp(a, "--checkpoint-every"))
+        *rc = parse_u64(a, v, 0, &o->ro.checkpoint_every);
+    else if (!strcmp(a, "--out"))
+        o->out = v;
+    else if (!strcmp(a, "--resume"))
+        o->resume = v;
+    else
+        return 0;
+    return 1;
+}
+
+static int parse(int argc, char **argv, struct opts *o)
+{
+    int physics = 0;
+    wr_params_default(&o->p);
+    o->p.stretch = 1e3;
+    o->p.r_out = 10.0;
+    wr_relax_options_default(&o->o);
+    o->o.nr = o->o.ntheta = 0; /* auto */
+    wr_relax_run_options_default(&o->ro);
+    o->out = "relax-out";
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        int rc;
+        if (!strcmp(a, "--json")) {
+            o->json = 1;
+            continue;
+        }
+        if (!strcmp(a, "--progress")) {
+            o->progress = 1;
+            continue;
+        }
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            help(stdout);
+            exit(CLI_EXIT_OK);
+        }
+        if (strncmp(a, "--", 2) != 0) {
+            cli_error("relax: unexpected argument '%s'", a);
+            return -1;
+        }
+        if (i + 1 >= argc) {
+            cli_error("relax: option %s needs a value", a);
+            return -1;
+        }
+        const char *v = argv[++i];
+        if (parse_physics(a, v, o, &rc)) {
+            physics = 1;
+        } else if (!parse_run(a, v, o, &rc)) {
+            cli_error("relax: unknown option '%s' (see wrinkle relax --help)", a);
+            return -1;
+        }
+        if (rc)
+            return -1;
+    }
+    if (o->resume && physics) {
+        cli_error("relax: --resume takes parameters and grid from the "
+                  "checkpoint; give only run options with it");
+        return -1;
+    }
+    if (!o->resume && (!o->have_tau || !o->have_bo || !o->have_eps)) {
+        cli_error("relax: --tau, --bond and --eps are required");
+        return -1;
+    }
+    return 0;
+}
+
+/* Smallest 2^a 3^b >= n. */
+static size_t fft_size(size_t n)
+{
+    size_t best = (size_t)-1;
+    for (size_t p2 = 1; p2 < 4 * n + 8; p2 *= 2)
+        for (size_t p = p2; p < 4 * n + 8; p *= 3)
+            if (p >= n && p < best)
+                best = p;
+    return best;
+}
+
+static int auto_resolution(struct opts *o)
+{
+    double L, lb, mb;
+    wr_status s = wr_params_validate(&o->p);
+    if (s != WR_OK)
+        return cli_lib_error("relax", s);
+    int wr = wr_tft_extent(&o->p, &L) == WR_OK;
+    double rf = wr ? fmin(o->p.r_out, 1.25 * L) : o->p.r_out;
+    wr_lambda_bar(&o->p, &lb);
+    wr_m_bar(&o->p, wr ? L : 1.0, &mb);
+    if (o->o.r_fine > 0.0)
+        rf = o->o.r_fine;
+    if (o->o.ntheta == 0)
+        o->o.ntheta = fft_size((size_t)fmax(64.0, ceil(4.0 * mb)));
+    if (o->o.nr == 0) {
+        double h = fmin(lb / 8.0, 0.02);
+        double cells = ceil((rf - 1.0) / h);
+        if (rf < o->p.r_out)
+            cells = ceil(cells / o->o.fine_fraction);
+        o->o.nr = (size_t)fmax(16.0, cells + 1.0);
+    }
+    return 0;
+}
+
+struct monitor_ctx {
+    int show, tty;
+    double last;
+};
+
+static double wall(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static int monitor(const wr_relax_info *in, void *user)
+{
+    struct monitor_ctx *m = user;
+    if (interrupted)
+        return 1;
+    if (m->show) {
+        double t = wall();
+        if (t - m->last >= 1.0) {
+            m->last = t;
+            fprintf(stderr, "%srelax: step %llu  E %.10g  |F|inf %.3g  dE/E %.3g  "
+                    "dt %.3g  %.0f s%s", m->tty ? "\r" : "",
+                    (unsigned long long)in->step, in->energy, in->force_inf,
+                    in->energy_change, in->dt, in->elapsed, m->tty ? "" : "\n");
+            fflush(stderr);
+        }
+    }
+    return 0;
+}
+
+static int make_dir(const char *d)
+{
+    if (mkdir(d, 0755) != 0 && errno != EEXIST) {
+        cli_error("relax: cannot create directory '%s': %s", d, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *s = malloc(n);
+    if (s)
+        snprintf(s, n, "%s/%s", dir, name);
+    return s;
+}
+
+static int write_outputs(wr_relax *rx, const char *dir)
+{
+    size_t nr, nt;
+    wr_relax_shape(rx, &nr, &nt);
+    double *a = malloc(3 * nr * nt * sizeof *a), *r = malloc(nr * sizeof *r);
+    const char *names[] = {"u_r.npy", "u_theta.npy", "zeta.npy", "radii.npy",
+                           "sheet.vts", "energy.csv"};
+    int rc = 0;
+    if (!a || !r) {
+        cli_error("relax: out of memory");
+        rc = -1;
+    }
+    if (!rc) {
+        wr_relax_get_state(rx, a, a + nr * nt, a + 2 * nr * nt);
+        wr_relax_radii(rx, r);
+    }
+    for (int k = 0; k < 6 && !rc; k++) {
+        char *path = join(dir, names[k]);
+        size_t shape[2] = {nr, nt};
+        wr_status s;
+        if (!path) {
+            rc = -1;
+            break;
+        }
+        if (k < 3)
+            s = wr_npy_write(path, WR_DTYPE_FLOAT64, 2, shape, a + k * nr * nt);
+        else if (k == 3)
+            s = wr_npy_write(path, WR_DTYPE_FLOAT64, 1, shape, r);
+        else if (k == 4)
+            s = wr_relax_write_vts(rx, path);
+        else
+            s = wr_relax_history_write_csv(rx, path);
+        free(path);
+        if (s != WR_OK)
+            rc = cli_lib_error("relax: writing outputs", s);
+    }
+    free(a);
+    free(r);
+    return rc;
+}
+
+static const char *status_name(wr_status s, const wr_relax_result *res)
+{
+    if (s == WR_OK)
+        return res->stop == WR_RELAX_STOP_FORCE ? "converged_force"
+                                                : "converged_energy";
+    if (s == WR_EMAXITER)
+        return "max_steps";
+    if (s == WR_EMAXTIME)
+        return "max_seconds";
+    if (s == WR_ESTOPPED)
+        return "interrupted";
+    return "failed";
+}
+
+static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
+                   int json)
+{
+    wr_params p;
+    size_t nr, nt;
+    wr_relax_params(rx, &p, NULL);
+    wr_relax_shape(rx, &nr, &nt);
+    double Lm = NAN, zmax = NAN, Lt = NAN;
+    double *amp = malloc(nr * sizeof *amp), *m = malloc(nr * sizeof *m);
+    double *r = malloc(nr * sizeof *r);
+    if (!amp || !m || !r) {
+        free(amp);
+        free(m);
+        free(r);
+        cli_error("relax: out of memory");
+        return;
+    }
+    wr_relax_radii(rx, r);
+    wr_relax_measure(rx, 0.0, &Lm, &zmax, amp, m);
+    if (wr_tft_extent(&p, &Lt) != WR_OK)
+        Lt = NAN;
+    const wr_relax_energy *e = &res->energy;
+    FILE *f = stdout;
+    if (json) {
+        fputs("{\"status\": ", f);
+        json_string(f, status_name(s, res));
+        fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
+        json_number(f, res->seconds);
+        const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
+        double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
+        fputs(", \"energy\": {", f);
+        for (int i = 0; i < 5; i++) {
+            fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
+            json_number(f, v[i]);
+        }
+        fputs("}, \"force_inf\": ", f);
+        json_number(f, res->force_inf);
+        fputs(", \"L_measured\": ", f);
+        json_number(f, Lm);
+        fputs(", \"L_tft\": ", f);
+        json_number(f, Lt);
+        fputs(", \"m_of_r\": [", f);
+        int first = 1;
+        for (size_t i = 0; i < nr && Lm > 1.0; i++)
+            if (r[i] <= Lm) {
+                fputs(first ? "[" : ", [", f);
+                json_number(f, r[i]);
+                fputs(", ", f);
+                json_number(f, m[i]);
+                fputc(']', f);
+                first = 0;
+            }
+        fputs("], \"zeta_max\": ", f);
+        json_number(f, zmax);
+        fputs("}\n", f);
+    } else {
+        printf("relax: %s after %llu steps (%llu this run) in %.2f s, grid %zu x %zu\n",
+               status_name(s, res), (unsigned long long)res->steps,
+               (unsigned long long)res->steps_run, res->seconds, nr, nt);
+        printf("energy: total %.12g = stretch %.12g + bend %.12g + substrate %.12g "
+               "+ boundary %.12g\n", e->total, e->stretch, e->bend, e->substrate,
+               e->boundary);
+        printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
+               res->force_inf, res->energy_change, res->dt);
+        printf("L_measured %.5g, L_tft %.5g, zeta_max %.4g\n", Lm, Lt, zmax);
+        printf("%8s %8s %10s\n", "r", "m", "amplitude");
+        size_t stride = nr > 40 ? nr / 40 : 1;
+        for (size_t i = 0; i < nr && Lm > 1.0; i += stride)
+            if (r[i] <= Lm)
+                printf("%8.4f %8.0f %10.4g\n", r[i], m[i], amp[i]);
+    }
+    free(amp);
+    free(m);
+    free(r);
+}
 
 int cmd_relax(int argc, char **argv)
 {
-    (void)argc;
-    (void)argv;
-    cli_error("relax: not available in this build yet");
-    return CLI_EXIT_FAIL;
+    struct opts o;
+    memset(&o, 0, sizeof o);
+    if (parse(argc, argv, &o) != 0)
+        return CLI_EXIT_USAGE;
+    wr_relax *rx = NULL;
+    wr_status s;
+    if (o.resume) {
+        s = wr_relax_checkpoint_read(o.resume, &rx);
+        if (s != WR_OK)
+            return cli_lib_error("relax: --resume", s);
+    } else {
+        if (auto_resolution(&o) != 0)
+            return CLI_EXIT_FAIL;
+        s = wr_relax_create(&o.p, &o.o, &rx);
+        if (s != WR_OK)
+            return cli_lib_error("relax", s);
+    }
+    int rc = CLI_EXIT_FAIL;
+    char *ck = NULL;
+    if (make_dir(o.out) != 0 || !(ck = join(o.out, "checkpoint.wrc")))
+        goto done;
+    struct monitor_ctx mc = {o.progress || isatty(STDERR_FILENO),
+                             isatty(STDERR_FILENO), 0.0};
+    mc.last = wall();
+    o.ro.monitor = monitor;
+    o.ro.user = &mc;
+    o.ro.checkpoint_path = ck;
+    struct sigaction sa, old;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_sigint;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old);
+    wr_relax_result res;
+    memset(&res, 0, sizeof res);
+    s = wr_relax_run(rx, &o.ro, &res);
+    sigaction(SIGINT, &old, NULL);
+    if (mc.show && mc.tty)
+        fputc('\n', stderr);
+    if (s != WR_OK && s != WR_EMAXITER && s != WR_EMAXTIME && s != WR_ESTOPPED) {
+        cli_lib_error("relax", s);
+        goto done;
+    }
+    if (s != WR_OK)
+        cli_error("relax: %s", wr_last_error());
+    wr_status cs = wr_relax_checkpoint_write(rx, ck);
+    if (cs != WR_OK) {
+        cli_lib_error("relax: checkpoint", cs);
+        goto done;
+    }
+    if (s == WR_ESTOPPED)
+        cli_error("relax: interrupted at step %llu; checkpoint written to %s",
+                  (unsigned long long)res.steps, ck);
+    if (write_outputs(rx, o.out) != 0)
+        goto done;
+    report(rx, s, &res, o.json);
+    rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
+done:
+    free(ck);
+    wr_relax_destroy(rx);
+    return rc;
 }

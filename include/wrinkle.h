@@ -9,5 +9,6 @@
 #include "wrinkle/tft.h"
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
+#include "wrinkle/relax.h"
 
 #endif

@@ -1,0 +1,261 @@
+/* Explicit-time Foppl-von Karman relaxer of the Lamé set-up (physics.md
+ * Sec. 6; paper SI Sec. 7A, which used ABAQUS/Explicit with fictitious
+ * damping).
+ *
+ * State: in-plane displacements u_r, u_theta and deflection zeta on the
+ * annulus [1, R_out] (library units, params.h), nodes at radii r_i
+ * (i = 0..nr-1, r_0 = 1, r_{nr-1} = R_out, a stretched grid: uniform over
+ * [1, r_fine], geometric beyond) times ntheta uniform angles
+ * theta_j = 2 pi j / ntheta.  Arrays are C-contiguous [nr][ntheta].
+ *
+ * The discrete energy is the definition; forces are minus its exact
+ * gradient.  With h_i = r_{i+1} - r_i, midpoints m = (r_i + r_{i+1})/2,
+ * D the spectral d/dtheta (Nyquist mode zeroed) and D2 the spectral
+ * d^2/dtheta^2, C = Y/(1 - nu^2):
+ *
+ *   E_stretch = sum_{cells i, j} (C/2) [e_rr^2 + e_tt^2 + 2 nu e_rr e_tt
+ *               + 2 (1 - nu) e_rt^2]  m h_i dtheta, evaluated at midpoints:
+ *     e_rr = (u_r,i+1 - u_r,i)/h + z_r^2/2,  z_r = (zeta_i+1 - zeta_i)/h,
+ *     e_tt = (D u_t + u_r)/m + (D zeta)^2/(2 m^2),
+ *     e_rt = (1/2)(D u_r/m + (u_t,i+1 - u_t,i)/h - u_t/m + z_r D zeta/m)
+ *     (u_r, u_t, D u_r, ... at the midpoint are averages of the two nodes;
+ *     e_rt includes -u_theta/r: physics.md Sec. 3, item 4)
+ *   E_bend    = sum_{interior nodes} (B/2) (lap zeta)^2 r_i Delta_i dtheta,
+ *     lap zeta = [m_+ (zeta_i+1 - zeta_i)/h_i - m_- (zeta_i - zeta_i-1)/h_i-1]
+ *                / (r_i Delta_i) + D2 zeta / r_i^2,  Delta_i = (h_i-1 + h_i)/2
+ *     (the full polar Laplacian in conservative form; free edges)
+ *   E_subst   = sum_{nodes} (K/2) zeta^2 r_i Delta_i dtheta (trapezoid, half
+ *     cells at the two edges)
+ *   E_bdry    = dtheta [ sum_j u_r(1, theta_j) - (R_out/tau) sum_j u_r(R_out,
+ *     theta_j) ]  (dead loads gamma_in = 1 inward at r = 1, gamma_out =
+ *     1/tau outward at R_out, along the reference radial direction).
+ * Rigid rotations (u_theta = omega r) and translations (u_r = a cos theta,
+ * u_theta = -a sin theta) cost exactly zero (up to round-off).
+ *
+ * Dynamics: M dv/dt = F with per-field, per-ring masses M (mass scaling:
+ * the Jacobi estimate of the stiffness diagonal, times caller factors), so
+ * that a step of about 1 is stable for every field.  Integrators: FIRE 2.0
+ * (Guénolé et al. 2020, semi-implicit Euler, half step back on uphill steps,
+ * step cap dt_max) and damped velocity Verlet (viscous damping, step grown
+ * by 1.1 up to dt_max after 20 steps of falling mechanical energy and halved
+ * after a rise).
+ *
+ * Stopping: force_inf <= ftol (force_inf = max over nodes and fields of
+ * |dE/dx| / (r_i Delta_i dtheta), the functional derivative, in units of
+ * gamma_in / R_in), or relative energy change |E_n - E_{n-w}| / |E_n| <= etol
+ * over a window of w steps; max_steps (total, counted across resumes);
+ * max_seconds (wall clock of this run call).
+ *
+ * Determinism and threads: the energy and forces are computed with OpenMP
+ * over rings; every ring's FFTs are executed inside that loop (FFTW
+ * new-array execute of one 1-D plan), per-ring partial sums are added in a
+ * fixed order.  Results are therefore bit-identical for any number of
+ * threads, and a resumed run continues bit-identically.  FFTW's own threads
+ * are not used (the ring loop already parallelises the transforms).
+ *
+ * Thread-safety: FFTW planning happens only in wr_relax_create and
+ * wr_relax_checkpoint_read (serialise them with any other FFTW planning);
+ * calls on different handles may run concurrently, one handle is not
+ * reentrant. */
+#ifndef WRINKLE_RELAX_H
+#define WRINKLE_RELAX_H
+
+#include <stdint.h>
+
+#include "params.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct wr_relax wr_relax;
+
+typedef enum wr_relax_integrator {
+    WR_RELAX_FIRE = 0,  /* FIRE 2.0 (default) */
+    WR_RELAX_DAMPED = 1 /* damped velocity Verlet */
+} wr_relax_integrator;
+
+typedef enum wr_relax_init {
+    WR_RELAX_INIT_LAME = 0, /* exact axisymmetric Lamé displacement (default) */
+    WR_RELAX_INIT_ZERO = 1  /* undeformed sheet */
+} wr_relax_init;
+
+/* Creation options: grid, initial state, integrator.  Everything here is
+ * stored in a checkpoint.  Fill with wr_relax_options_default(). */
+typedef struct wr_relax_options {
+    size_t nr;            /* radial nodes, >= 8                               */
+    size_t ntheta;        /* azimuthal nodes, >= 4                            */
+    double r_fine;        /* end of the uniform fine part, 1 < r_fine <= R_out;
+                             0: min(R_out, 1.25 L_tft) (or R_out if no L)     */
+    double fine_fraction; /* fraction of radial cells in [1, r_fine], (0, 1]   */
+    wr_relax_init init;   /* initial displacement                              */
+    uint64_t seed;        /* seed of the zeta perturbation                     */
+    double zeta_noise;    /* amplitude of the uniform random zeta perturbation
+                             in [-a, a] (0: none, an axisymmetric run)         */
+    wr_relax_integrator integrator;
+    double dt_init;       /* initial step (scaled time), > 0                  */
+    double dt_max;        /* step cap, >= dt_init                              */
+    double damping;       /* viscous damping rate (damped integrator), >= 0    */
+    double mass_scale[3]; /* factors on the masses of u_r, u_theta, zeta, > 0  */
+} wr_relax_options;
+
+/* Defaults: nr = 160, ntheta = 256, r_fine = 0 (auto), fine_fraction = 0.8,
+ * init = Lamé, seed = 1, zeta_noise = 1e-4, FIRE, dt_init = 0.1,
+ * dt_max = 0.5, damping = 0.05, mass_scale = {1, 1, 1}. */
+WR_API wr_status wr_relax_options_default(wr_relax_options *o);
+
+/* Per-term breakdown of the discrete energy (units gamma_in R_in^2). */
+typedef struct wr_relax_energy {
+    double stretch;   /* E_stretch */
+    double bend;      /* E_bend    */
+    double substrate; /* E_subst   */
+    double boundary;  /* E_bdry    */
+    double total;     /* their sum */
+} wr_relax_energy;
+
+/* Monitor information, passed after every completed step. */
+typedef struct wr_relax_info {
+    uint64_t step;      /* steps completed (across resumes)     */
+    double energy;      /* total energy                          */
+    double force_inf;   /* max-norm force (see above)            */
+    double energy_change; /* relative energy change over the window, or
+                             INFINITY while the window is not full */
+    double dt;          /* current step                          */
+    double elapsed;     /* wall seconds of this run call         */
+} wr_relax_info;
+
+/* Nonzero return stops the run with WR_ESTOPPED (state stays consistent,
+ * a checkpoint written afterwards resumes bit-identically). */
+typedef int (*wr_relax_monitor)(const wr_relax_info *info, void *user);
+
+/* Run controls (not part of the trajectory; give them again on resume). */
+typedef struct wr_relax_run_options {
+    uint64_t max_steps;     /* stop when the total step count reaches it     */
+    double max_seconds;     /* wall-clock limit of this call, 0: none        */
+    double ftol;            /* force_inf tolerance, >= 0                      */
+    double etol;            /* relative energy change tolerance, >= 0 (0: off) */
+    uint64_t etol_window;   /* window w in steps, 1..1000                     */
+    uint64_t history_every; /* record the energy history every k steps, >= 1  */
+    uint64_t checkpoint_every; /* 0: never; else write every k steps          */
+    const char *checkpoint_path; /* required if checkpoint_every > 0         */
+    wr_relax_monitor monitor;    /* may be NULL */
+    void *user;
+} wr_relax_run_options;
+
+/* Defaults: max_steps = 200000, max_seconds = 0, ftol = 1e-4,
+ * etol = 1e-9, etol_window = 1000, history_every = 100, no checkpoints. */
+WR_API wr_status wr_relax_run_options_default(wr_relax_run_options *o);
+
+/* Stop reason and final measures of a run. */
+typedef enum wr_relax_stop {
+    WR_RELAX_STOP_FORCE = 0,   /* force_inf <= ftol            */
+    WR_RELAX_STOP_ENERGY = 1,  /* energy change <= etol        */
+    WR_RELAX_STOP_STEPS = 2,   /* max_steps reached            */
+    WR_RELAX_STOP_TIME = 3,    /* max_seconds reached          */
+    WR_RELAX_STOP_MONITOR = 4  /* monitor returned nonzero     */
+} wr_relax_stop;
+
+typedef struct wr_relax_result {
+    wr_relax_stop stop;
+    uint64_t steps;         /* total steps completed           */
+    uint64_t steps_run;     /* steps of this call              */
+    double seconds;         /* wall seconds of this call       */
+    wr_relax_energy energy; /* final breakdown                 */
+    double force_inf;
+    double energy_change;   /* relative, over the window (INFINITY if short) */
+    double dt;
+} wr_relax_result;
+
+/* Create a relaxer: grid, masses, FFTW plans, initial state (Lamé or zero
+ * displacement plus the seeded zeta perturbation).  The parameters need a
+ * finite r_out (WR_EDOMAIN otherwise); r_out >= tau is not required (a
+ * run beyond it simply has no planar equilibrium). */
+WR_API wr_status wr_relax_create(const wr_params *p, const wr_relax_options *o,
+                                 wr_relax **out);
+WR_API void wr_relax_destroy(wr_relax *rx);
+
+/* Relax from the current state.  Returns WR_OK if a tolerance was met,
+ * WR_EMAXITER, WR_EMAXTIME, WR_ESTOPPED (monitor), WR_ENUMERIC (NaN/Inf
+ * or runaway); res (may be NULL) is filled in every case but argument
+ * errors. */
+WR_API wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
+                              wr_relax_result *res);
+
+/* Grid, parameters and options of a handle. */
+WR_API wr_status wr_relax_shape(const wr_relax *rx, size_t *nr, size_t *ntheta);
+WR_API wr_status wr_relax_radii(const wr_relax *rx, double *r /* [nr] */);
+WR_API wr_status wr_relax_params(const wr_relax *rx, wr_params *p,
+                                 wr_relax_options *o);
+
+/* Copy the state out / in ([nr][ntheta] each; get: any may be NULL;
+ * set: all required, finite; set resets velocities and integrator). */
+WR_API wr_status wr_relax_get_state(const wr_relax *rx, double *u_r,
+                                    double *u_theta, double *zeta);
+WR_API wr_status wr_relax_set_state(wr_relax *rx, const double *u_r,
+                                    const double *u_theta, const double *zeta);
+
+/* Discrete energy of a given state with its exact gradient (any gradient
+ * pointer may be NULL; all three NULL: value only).  Uses the handle's
+ * scratch space: not concurrent with other calls on the same handle. */
+WR_API wr_status wr_relax_energy_eval(wr_relax *rx, const double *u_r,
+                                      const double *u_theta,
+                                      const double *zeta, wr_relax_energy *e,
+                                      double *g_ur, double *g_ut,
+                                      double *g_zeta);
+
+/* Ring-averaged (axisymmetric) stresses at the nr-1 midpoints
+ * rm[i] = (r_i + r_{i+1})/2 of the current state, from the discrete
+ * strains: sigma_rr = C (e_rr + nu e_tt), sigma_tt = C (e_tt + nu e_rr). */
+WR_API wr_status wr_relax_stresses(wr_relax *rx, double *rm,
+                                   double *sigma_rr, double *sigma_tt);
+
+/* Energy history: rows of (step, stretch, bend, substrate, boundary, total,
+ * force_inf, dt), one every history_every steps plus the last step of each
+ * run.  n receives the row count; rows (capacity cap rows of 8 doubles)
+ * may be NULL to query n. */
+WR_API wr_status wr_relax_history(const wr_relax *rx, size_t *n,
+                                  double *rows, size_t cap);
+/* The history as CSV with a header line (crash-safe write). */
+WR_API wr_status wr_relax_history_write_csv(const wr_relax *rx,
+                                            const char *path);
+
+/* Pattern measures of the current zeta (until the analysis module supplies
+ * the paper's method): per ring, the rms amplitude A(r) of zeta minus its
+ * ring mean and the dominant azimuthal Fourier mode m(r) (k >= 1, largest
+ * |zeta_k|).  L_measured is the largest radius where A(r) >= frac * max A
+ * (linear interpolation between rings; frac = 0.2 if 0 is given); if max A
+ * is below 1e-12 there is no wrinkled zone and L_measured = 1.
+ * amp and m: [nr], may be NULL. */
+WR_API wr_status wr_relax_measure(wr_relax *rx, double frac,
+                                  double *L_measured, double *zeta_max,
+                                  double *amp, double *m);
+
+/* Deformed sheet as a VTK XML structured grid (.vts, ASCII), points
+ * x = (r + u_r) cos t - u_theta sin t, y = (r + u_r) sin t + u_theta cos t,
+ * z = zeta, extent
+ * ntheta+1 x nr x 1 (closed in theta), point data u_r, u_theta, zeta,
+ * radius.  Crash-safe write. */
+WR_API wr_status wr_relax_write_vts(const wr_relax *rx, const char *path);
+
+/* Checkpoint: versioned binary file (magic "WRLXCKPT", version, endianness
+ * tag, sizes, parameters, options, step counter, integrator state,
+ * radii, state, velocities, history, CRC32 of everything before it),
+ * written to a temporary name, fsync'ed and renamed.  Reading rejects
+ * truncated, corrupted (CRC), foreign (magic), future-version or
+ * inconsistent files with WR_EFORMAT and a specific message, and creates a
+ * new handle that continues bit-identically. */
+WR_API wr_status wr_relax_checkpoint_write(const wr_relax *rx,
+                                           const char *path);
+WR_API wr_status wr_relax_checkpoint_read(const char *path, wr_relax **out);
+
+/* Default stretched radii: nr nodes from 1 to r_out, a fraction
+ * fine_fraction of the cells uniform over [1, r_fine], the rest growing
+ * geometrically (continuous spacing) to r_out. */
+WR_API wr_status wr_relax_radii_default(double r_out, double r_fine,
+                                        double fine_fraction, size_t nr,
+                                        double *r);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,62 @@
+#!/bin/sh
+# Tests of `wrinkle relax` outputs and behaviour: the .vts loads in a real VTK
+# reader and the .npy files in numpy (tests/test_vts.py), the JSON has the
+# documented keys, bad usage exits 2, --resume continues bit-identically,
+# SIGINT writes a final checkpoint, and a corrupted checkpoint is rejected.
+set -eu
+tool=${1:-bin/wrinkle}
+py=${PYTHON:-/usr/bin/python3}
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+run() { OMP_NUM_THREADS=1 "$tool" relax --tau 3 --bond 5 --eps 1e-3 --rout 3 \
+    --nr 24 --ntheta 32 --noise 1e-3 "$@"; }
+
+run --max-steps 300 --out "$dir/a" --json > "$dir/a.json" || test $? = 1
+"$py" - "$dir/a.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = ["status", "steps", "seconds", "energy", "force_inf", "L_measured",
+        "L_tft", "m_of_r", "zeta_max"]
+assert list(d) == keys, list(d)
+assert set(d["energy"]) == {"stretch", "bend", "substrate", "boundary", "total"}
+assert d["steps"] == 300 and d["status"] in ("max_steps", "converged_force",
+                                             "converged_energy"), d
+PY
+if "$py" -c "import vtk" 2>/dev/null; then
+    "$py" tests/test_vts.py "$dir/a" 24 32
+else
+    echo "test_vts: python3-vtk9 missing (make deps-vtk); VTK reader check skipped" >&2
+fi
+
+# Bad usage exits 2.
+st=0; "$tool" relax --tau 3 --bond 5 > /dev/null 2>&1 || st=$?
+test "$st" = 2
+st=0; "$tool" relax --resume x --tau 3 > /dev/null 2>&1 || st=$?
+test "$st" = 2
+
+# Resume: 150 steps, then on to 300, equals the straight 300-step run.
+run --max-steps 150 --out "$dir/b" > /dev/null || test $? = 1
+OMP_NUM_THREADS=1 "$tool" relax --resume "$dir/b/checkpoint.wrc" --max-steps 300 \
+    --out "$dir/b" > /dev/null || test $? = 1
+for f in zeta u_r u_theta; do cmp "$dir/a/$f.npy" "$dir/b/$f.npy"; done
+
+# SIGINT: a long run is interrupted, writes its checkpoint and exits 1.
+OMP_NUM_THREADS=1 "$tool" relax --tau 3 --bond 5 --eps 1e-3 --rout 3 --nr 24 \
+    --ntheta 32 --max-steps 100000000 --ftol 0 --etol 0 --out "$dir/c" \
+    > "$dir/c.txt" 2>&1 &
+pid=$!
+sleep 1
+kill -INT "$pid"
+st=0; wait "$pid" || st=$?
+test "$st" = 1
+grep -q "interrupted" "$dir/c.txt"
+OMP_NUM_THREADS=1 "$tool" relax --resume "$dir/c/checkpoint.wrc" --max-steps 1 \
+    --out "$dir/c" > /dev/null 2>&1 || test $? = 1
+
+# A corrupted checkpoint is rejected with a clear message, exit 1.
+cp "$dir/b/checkpoint.wrc" "$dir/bad.wrc"
+printf 'XXXX' | dd of="$dir/bad.wrc" bs=1 seek=2000 conv=notrunc 2>/dev/null
+st=0; "$tool" relax --resume "$dir/bad.wrc" --out "$dir/d" 2> "$dir/d.err" || st=$?
+test "$st" = 1
+grep -q "corrupted" "$dir/d.err"
+echo "test_vts: relax outputs, JSON keys, usage, resume, SIGINT, rejection: ok"
