@@ -32,6 +32,16 @@ SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 OPT := -O1
 endif
 
+# Objects of a sanitizer build and of a plain build must not mix: the build
+# records its flavour, and a different flavour wipes build/, lib/ and bin/
+# before anything is compiled (`make fuzz` builds into build/fuzz only).
+FLAVOUR := $(if $(filter 1,$(SANITIZE)),sanitize,plain)
+ifeq ($(filter clean fuzz fuzz-build,$(MAKECMDGOALS)),)
+ifneq ($(shell cat build/.flavour 2>/dev/null),$(FLAVOUR))
+$(shell rm -rf build lib bin; mkdir -p build; echo $(FLAVOUR) > build/.flavour)
+endif
+endif
+
 # Dependency flags are computed when a recipe runs, after `deps` has installed
 # what is missing (recursive variables are expanded late).
 DEP_CFLAGS = $(shell pkg-config --cflags gsl fftw3 nlopt zlib)
@@ -61,7 +71,7 @@ SHARED   := lib/libwrinkle.so.$(VERSION)
 PCFILE   := pkgconfig/libwrinkle.pc
 TOOL     := bin/wrinkle
 
-.PHONY: all deps deps-python deps-vtk deps-mpi check check-c check-python \
+.PHONY: all mpi deps deps-python deps-vtk deps-mpi check check-c check-python \
         check-symbols check-install check-cli demo bench install uninstall \
         clean valgrind
 .DELETE_ON_ERROR:
@@ -103,6 +113,18 @@ $(TOOL): $(CLI_OBJ) $(STATIC)
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -o $@ $(CLI_OBJ) $(STATIC) $(LDLIBS_ALL)
 
+# Optional MPI sweep driver (mpi/), built only where mpicc exists
+# (`make deps-mpi` installs Open MPI); the library itself never needs MPI.
+MPICC    ?= mpicc
+MPI_TOOL := bin/wrinkle-sweep-mpi
+HAVE_MPICC := $(shell command -v $(MPICC) >/dev/null 2>&1 && echo yes)
+MPI_CLI_OBJ = $(filter-out build/cli/wrinkle.o,$(CLI_OBJ))
+all: $(if $(HAVE_MPICC),$(MPI_TOOL))
+mpi: $(MPI_TOOL)
+$(MPI_TOOL): mpi/wrinkle_sweep_mpi.c $(MPI_CLI_OBJ) $(STATIC)
+	@mkdir -p $(@D)
+	$(MPICC) $(BASE_CFLAGS) -Icli -o $@ $< $(MPI_CLI_OBJ) $(STATIC) $(LDLIBS_ALL)
+
 $(PCFILE): pkgconfig/libwrinkle.pc.in $(VERSION_H)
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' $< > $@
@@ -132,21 +154,66 @@ check-c: $(TEST_BIN) $(TOOL)
 check-symbols: lib/libwrinkle.so
 	@scripts/check_symbols.sh lib/libwrinkle.so
 
-check-cli: $(TOOL)
+check-cli: $(TOOL) | deps-python
 	@scripts/test_cli.sh $(TOOL)
 
 check-install: all
-	@scripts/test_install.sh
+	@WR_SANFLAGS="$(SANFLAGS)" scripts/test_install.sh
 
+# Under SANITIZE=1 the interpreter is not instrumented: the ASan runtime is
+# preloaded, leak detection (which would report the interpreter's own
+# allocations) is off, and so is the free-memory quarantine (it holds freed
+# blocks and would defeat the resident-memory growth tests).
+PY_SANENV = $(if $(filter 1,$(SANITIZE)),LD_PRELOAD=$(shell $(CC) -print-file-name=libasan.so) ASAN_OPTIONS=detect_leaks=0:quarantine_size_mb=0)
 check-python: all | deps-python
 	@if [ -d python/tests ]; then \
-	    PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \
+	    $(PY_SANENV) PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/lib/libwrinkle.so \
 	    $(PYTHON) -m pytest -q python/tests; fi
 
-valgrind: $(TEST_BIN)
+valgrind: $(TEST_BIN) $(TOOL)
 	@set -e; for t in $(TEST_BIN); do echo "== valgrind $$t"; \
-	    CMOCKA_TEST_ABORT=1 valgrind --error-exitcode=1 --leak-check=full \
+	    WRINKLE_TOOL=$(CURDIR)/$(TOOL) CMOCKA_TEST_ABORT=1 valgrind --error-exitcode=1 --leak-check=full \
 	    --errors-for-leak-kinds=definite,indirect -q $$t; done
+
+# ---- fuzzing (clang libFuzzer + ASan + UBSan) -------------------------------
+# `make fuzz` builds every fuzz/fuzz_<name>.c against an instrumented copy of
+# the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
+# fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
+# fuzz/build/artifacts/).  Summary: fuzz/build/summary.txt.
+FUZZ_CC      ?= clang
+FUZZ_SECONDS ?= 30
+FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
+FUZZ_BIN  := $(patsubst fuzz/%.c,fuzz/build/%,$(FUZZ_SRC))
+FUZZ_OBJ  := $(patsubst src/%.c,fuzz/build/lib/%.o,$(LIB_SRC)) \
+             $(patsubst cli/%.c,fuzz/build/cli/%.o,$(filter-out cli/wrinkle.c,$(CLI_SRC)))
+FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=undefined
+FUZZ_CFLAGS = -std=c11 -g -O1 -fopenmp -D_POSIX_C_SOURCE=200809L -Iinclude \
+              -Isrc -Icli $(DEP_CFLAGS) $(FUZZ_SAN)
+
+fuzz/build/lib/%.o: src/%.c $(wildcard include/*.h include/wrinkle/*.h src/*.h) | deps
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+fuzz/build/cli/%.o: cli/%.c $(wildcard include/*.h include/wrinkle/*.h cli/*.h) | deps
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
+fuzz/build/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(FUZZ_OBJ)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJ) $(DEP_LIBS)
+
+.PHONY: fuzz fuzz-build
+.SECONDARY: $(FUZZ_OBJ)
+fuzz-build: $(FUZZ_BIN)
+fuzz: fuzz-build
+	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; set -e; \
+	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
+	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
+	    $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	        -artifact_prefix=fuzz/build/artifacts/$$n- \
+	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1 || \
+	        { tail -40 fuzz/build/$$n.log; exit 1; }; \
+	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' fuzz/build/$$n.log); \
+	    nc=$$(ls fuzz/build/corpus/$$n | wc -l); \
+	    echo "$$n: $$ex executions in $(FUZZ_SECONDS) s, no crash;" \
+	        "working corpus $$nc inputs" | tee -a fuzz/build/summary.txt; done
 
 # ---- demo and benchmarks ---------------------------------------------------
 demo: all
@@ -165,11 +232,13 @@ install: all
 	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libwrinkle.so
 	install -m 644 include/wrinkle.h $(DESTDIR)$(INCLUDEDIR)/
 	install -m 644 include/wrinkle/*.h $(DESTDIR)$(INCLUDEDIR)/wrinkle/
-	install -m 644 $(PCFILE) $(DESTDIR)$(PKGCONFIGDIR)/
+	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
+	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' \
+	    pkgconfig/libwrinkle.pc.in > $(DESTDIR)$(PKGCONFIGDIR)/libwrinkle.pc
 	install -m 755 $(TOOL) $(DESTDIR)$(BINDIR)/
-	@if [ -d python/wrinkle ]; then \
-	    install -d $(DESTDIR)$(PYTHONDIR)/wrinkle && \
-	    install -m 644 python/wrinkle/*.py $(DESTDIR)$(PYTHONDIR)/wrinkle/; fi
+	@if [ -d python/wrinkle ]; then cd python && find wrinkle -name '*.py' | \
+	    while read -r f; do install -D -m 644 "$$f" "$(DESTDIR)$(PYTHONDIR)/$$f" \
+	    || exit 1; done; fi
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwrinkle.a $(DESTDIR)$(LIBDIR)/$(notdir $(SHARED)) \

@@ -9,6 +9,11 @@
 #include "wrinkle/tft.h"
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
+#include "wrinkle/grid.h"
+#include "wrinkle/gl.h"
+#include "wrinkle/analysis.h"
+#include "wrinkle/image.h"
+#include "wrinkle/sweep.h"
 #include "wrinkle/relax.h"
 
 #endif
