@@ -286,8 +286,10 @@ wr_status wr_gl_gradcheck(wr_gl *gl, const double complex *psi,
         goto done;
     /* The energy is a quartic polynomial in (Re, Im) Psi except for the
      * exact U_m form, so the fourth-order stencil is exact up to round-off
-     * for a fairly large step, which keeps the round-off small. */
-    double h = 1e-3 * gl->psi_scale, fdmax = 0.0;
+     * for a fairly large step, which keeps the round-off small; the
+     * rational exact U_m needs a smaller step. */
+    double h = (gl->o.um_form == WR_GL_UM_EXACT ? 1e-3 : 1e-2) * gl->psi_scale;
+    double fdmax = 0.0;
     for (size_t k = 0; k < nsample; k++) {
         size_t idx = (size_t)gsl_rng_uniform_int(rng, (unsigned long)(2 * n));
         double *comp = (double *)x + idx;

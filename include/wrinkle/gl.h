@@ -211,8 +211,9 @@ WR_API wr_status wr_gl_eval_term(wr_gl *gl, wr_gl_term term,
 
 /* Finite-difference check of the total gradient at psi: nsample random
  * real components (chosen with a GSL RNG seeded by seed), fourth-order
- * central differences with step 1e-3 psi_scale (exact for the quartic
- * terms up to round-off); returns the largest
+ * central differences with step 1e-2 psi_scale (exact for the quartic
+ * polynomial energy up to round-off; 1e-3 psi_scale with the rational
+ * exact U_m); returns the largest
  * |g - fd| / max(|fd|, 1e-3 max|fd|) over the sample. */
 WR_API wr_status wr_gl_gradcheck(wr_gl *gl, const double complex *psi,
                                  size_t nsample, unsigned long seed,
