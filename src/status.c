@@ -38,10 +38,15 @@ int wr_version_number(void) { return WR_VERSION_NUMBER; }
 
 wr_status wr_fail(wr_status status, const char *fmt, ...)
 {
+    /* Format into a copy: callers may pass wr_last_error() itself as an
+     * argument (to wrap an inner message), which must not alias the
+     * destination of vsnprintf. */
+    char tmp[sizeof wr_errbuf];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(wr_errbuf, sizeof wr_errbuf, fmt, ap);
+    vsnprintf(tmp, sizeof tmp, fmt, ap);
     va_end(ap);
+    memcpy(wr_errbuf, tmp, sizeof wr_errbuf);
     return status;
 }
 
