@@ -248,10 +248,17 @@ static wr_status parse(const char *path, ck_in *in, const uint64_t dims[4],
     }
     s = wr_relax_alloc(rx, radii);
     free(radii);
+    if (s == WR_EINVAL) /* e.g. radii not increasing: the file is bad */
+        return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': invalid "
+                       "radii: %s", path, wr_last_error());
     if (s != WR_OK)
         return s;
     read_arr(in, rx->x, 3 * rx->n);
     read_arr(in, rx->v, 3 * rx->n);
+    for (size_t k = 0; k < 3 * rx->n; k++)
+        if (!isfinite(rx->x[k]) || !isfinite(rx->v[k]))
+            return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': state "
+                           "or velocity value %zu is not finite", path, k);
     rx->nhist = rx->hcap = (size_t)dims[2];
     if (rx->nhist) {
         rx->hist = malloc(rx->nhist * WR_RELAX_HCOLS * sizeof(double));
