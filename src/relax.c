@@ -688,13 +688,60 @@ static void fill_result(const wr_relax *rx, wr_relax_result *res,
     res->dt = rx->dt;
 }
 
+/* A FIRE step that makes the energy or force non-finite, or lets the
+ * energy run away above e_cap, is undone: state, velocities and integrator
+ * scalars return to the last good step (forces recomputed from it,
+ * bit-identical), and the run stops with WR_ENUMERIC.  bk holds 6 n
+ * doubles. */
+static wr_status fire_step_guarded(wr_relax *rx, double *bk, double e_cap)
+{
+    const size_t m = 3 * rx->n;
+    const double dt = rx->dt, alpha = rx->alpha;
+    const int64_t npos = rx->npos, nneg = rx->nneg;
+    memcpy(bk, rx->x, m * sizeof *bk);
+    memcpy(bk + m, rx->v, m * sizeof *bk);
+    fire_step(rx);
+    if (isfinite(rx->e.total) && isfinite(rx->force_inf) &&
+        rx->e.total <= e_cap)
+        return WR_OK;
+    const double bad_dt = rx->dt, bad_e = rx->e.total;
+    memcpy(rx->x, bk, m * sizeof *bk);
+    memcpy(rx->v, bk + m, m * sizeof *bk);
+    rx->dt = dt;
+    rx->alpha = alpha;
+    rx->npos = npos;
+    rx->nneg = nneg;
+    compute_force(rx);
+    return wr_fail(WR_ENUMERIC, "wr_relax_run: energy %s at step %llu "
+                   "(E = %g, dt = %g): the step is unstable or the load has "
+                   "no equilibrium; the state of step %llu is kept",
+                   isfinite(bad_e) && isfinite(rx->force_inf) ? "ran away"
+                                                              : "not finite",
+                   (unsigned long long)rx->step + 1, bad_e, bad_dt,
+                   (unsigned long long)rx->step);
+}
+
+/* Runaway cap of a run: a stable damped dynamics never gets above its
+ * starting mechanical energy E + KE (FIRE's uphill steps overshoot by far
+ * less than the energy scale); 10 times the starting energy scale above it
+ * is an unstable step, not physics. */
+static double runaway_cap(const wr_relax *rx)
+{
+    double P, vv, ff;
+    dots(rx, &P, &vv, &ff);
+    const wr_relax_energy *e = &rx->e;
+    double scale = fabs(e->stretch) + fabs(e->bend) + fabs(e->substrate) +
+                   fabs(e->boundary) + 0.5 * vv;
+    return e->total + 0.5 * vv + 10.0 * fmax(scale, 1e-300);
+}
+
 /* One step of the chosen integrator plus the bookkeeping after it. */
 static wr_status advance(wr_relax *rx, const wr_relax_run_options *ro,
-                         double *bk)
+                         double *bk, double e_cap)
 {
     wr_status s = WR_OK;
     if (rx->o.integrator == WR_RELAX_FIRE)
-        fire_step(rx);
+        s = fire_step_guarded(rx, bk, e_cap);
     else
         s = damped_step(rx, bk, bk + 3 * rx->n, bk + 6 * rx->n);
     if (s != WR_OK)
@@ -722,12 +769,11 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     WR_TRY(check_run_options(ro));
     const double t0 = now_seconds();
     const uint64_t step0 = rx->step, w = ro->etol_window;
-    double *bk = NULL;
-    if (rx->o.integrator == WR_RELAX_DAMPED) {
-        bk = malloc(9 * rx->n * sizeof *bk);
-        if (!bk)
-            return wr_fail(WR_ENOMEM, "%s: out of memory", f);
-    }
+    /* backup of the last good step: 9 n doubles (damped), 6 n (FIRE) */
+    double *bk = malloc((rx->o.integrator == WR_RELAX_DAMPED ? 9 : 6) * rx->n *
+                        sizeof *bk);
+    if (!bk)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
     if (!rx->have_force) {
         compute_force(rx);
         if (rx->step == 0 && rx->nhist == 0) {
@@ -742,6 +788,7 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     }
     wr_status s = WR_OK;
     wr_relax_stop stop;
+    const double e_cap = runaway_cap(rx);
     for (;;) {
         if (!isfinite(rx->e.total) || !isfinite(rx->force_inf)) {
             s = wr_fail(WR_ENUMERIC, "%s: energy or force not finite", f);
@@ -771,7 +818,7 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
                         (unsigned long long)rx->step);
             break;
         }
-        if ((s = advance(rx, ro, bk)) != WR_OK) {
+        if ((s = advance(rx, ro, bk, e_cap)) != WR_OK) {
             stop = WR_RELAX_STOP_STEPS;
             break;
         }
