@@ -9,11 +9,17 @@
  *  - a run stopped by its evaluation limit (WR_EMAXITER) or by the monitor
  *    (WR_ESTOPPED) returns the best field found: finite, and with an energy
  *    no higher than the start.
- * The relaxer's checks are in the relax tests once it lands. */
+ *  - the relaxer with an unstable FIRE step (dt far above the stability
+ *    limit) stops with WR_ENUMERIC when the energy runs away or turns
+ *    non-finite and keeps the state of the last good step: finite, its
+ *    energy recomputed from it equals the reported one, a checkpoint of it
+ *    loads; the damped integrator rejects such steps itself. */
 #include <complex.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "testutil.h"
 
@@ -177,6 +183,77 @@ static void test_limits_keep_best_state(void **state)
     assert_int_equal(r.iterations, 5);
 }
 
+static wr_relax *unstable_relax(wr_relax_integrator integ, double dt)
+{
+    wr_params p;
+    wr_params_default(&p);
+    p.tau = 3.0;
+    p.bo = 5.0;
+    p.eps = 1e-3;
+    p.stretch = 100.0;
+    p.r_out = 3.0;
+    wr_relax_options o;
+    assert_ok(wr_relax_options_default(&o));
+    o.nr = 16;
+    o.ntheta = 16;
+    o.zeta_noise = 1e-3;
+    o.integrator = integ;
+    o.dt_init = o.dt_max = dt;
+    wr_relax *rx;
+    assert_ok(wr_relax_create(&p, &o, &rx));
+    return rx;
+}
+
+static void test_relax_runaway_keeps_last_good_state(void **state)
+{
+    (void)state;
+    const size_t n = 16 * 16;
+    double dts[3] = {1.5, 2.0, 5.0};
+    for (int k = 0; k < 3; k++) {
+        wr_relax *rx = unstable_relax(WR_RELAX_FIRE, dts[k]);
+        wr_relax_run_options ro;
+        assert_ok(wr_relax_run_options_default(&ro));
+        ro.ftol = 0.0;
+        ro.etol = 0.0;
+        ro.max_steps = 3000;
+        wr_relax_result res;
+        assert_status(wr_relax_run(rx, &ro, &res), WR_ENUMERIC);
+        assert_non_null(strstr(wr_last_error(), "is kept"));
+        assert_true(res.steps < 100);
+        assert_true(isfinite(res.energy.total) && isfinite(res.force_inf));
+        double *x = malloc(3 * n * sizeof *x);
+        assert_non_null(x);
+        assert_ok(wr_relax_get_state(rx, x, x + n, x + 2 * n));
+        for (size_t i = 0; i < 3 * n; i++)
+            assert_true(isfinite(x[i]));
+        wr_relax_energy e;
+        assert_ok(wr_relax_energy_eval(rx, x, x + n, x + 2 * n, &e, NULL, NULL,
+                                       NULL));
+        assert_true(e.total == res.energy.total); /* the kept step, exactly */
+        free(x);
+        char path[64];
+        snprintf(path, sizeof path, "/tmp/wr_faults_%d.wrc", (int)getpid());
+        assert_ok(wr_relax_checkpoint_write(rx, path));
+        wr_relax *back;
+        assert_ok(wr_relax_checkpoint_read(path, &back));
+        wr_relax_destroy(back);
+        remove(path);
+        wr_relax_destroy(rx);
+    }
+    /* the damped integrator halves dt on a rise: same dt, no fault */
+    wr_relax *rx = unstable_relax(WR_RELAX_DAMPED, 5.0);
+    wr_relax_run_options ro;
+    assert_ok(wr_relax_run_options_default(&ro));
+    ro.ftol = 0.0;
+    ro.etol = 0.0;
+    ro.max_steps = 200;
+    wr_relax_result res;
+    assert_status(wr_relax_run(rx, &ro, &res), WR_EMAXITER);
+    assert_true(isfinite(res.energy.total));
+    assert_true(res.dt < 5.0);
+    wr_relax_destroy(rx);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -184,6 +261,7 @@ int main(void)
         cmocka_unit_test(test_minimize_overflowing_start),
         cmocka_unit_test(test_minimize_scaled_objective_overflow),
         cmocka_unit_test(test_limits_keep_best_state),
+        cmocka_unit_test(test_relax_runaway_keeps_last_good_state),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
