@@ -11,6 +11,7 @@ typedef struct sweep_case_opts {
     long nr, ntheta, max_steps;
     double ftol, noise, max_seconds;
     unsigned long long seed;
+    const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
 } sweep_case_opts;
 
 void sweep_case_defaults(sweep_case_opts *o);

@@ -181,6 +181,36 @@ static void test_mpi(void **st)
     assert_same("a", "n");
 }
 
+/* Real relax cases (tiny grids, few steps): serial and mpirun -n 2 give
+ * identical tables.  Skipped in a build without the relaxer. */
+static void test_mpi_relax(void **st)
+{
+    (void)st;
+    assert_int_equal(run(tool, "sweep --help"), 0);
+    if (!strstr(out, "relax options (as for wrinkle relax)")) {
+        print_message("test_mpi_relax: no relaxer in this build: skipped\n");
+        skip();
+    }
+    if (!have_mpi()) {
+        print_message("test_mpi_relax: %s or mpirun missing: skipped\n", mpitool);
+        skip();
+    }
+    const char *g = "--taus 3,4,5 --bonds 0.3,1,3,10 --sqrt-bo-eps 0.03 "
+                    "--nr 16 --ntheta 64 --max-steps 300 --rout 6";
+    char a[1024], mp[1200];
+    snprintf(a, sizeof a, "sweep %s --out %s/rs", g, dir);
+    assert_int_equal(run(tool, a), 0);
+    assert_non_null(strstr(out, "cases: 12 finished of 12"));
+    snprintf(mp, sizeof mp, "OMPI_ALLOW_RUN_AS_ROOT=1 "
+             "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 "
+             "mpirun -n 2 --oversubscribe %s", mpitool);
+    snprintf(a, sizeof a, "%s --out %s/rm", g, dir);
+    assert_int_equal(run(mp, a), 0);
+    assert_same("rs", "rm");
+    char *csv = slurp("rs", "results.csv");
+    assert_non_null(strstr(csv, "\n11,5,10,"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -188,6 +218,7 @@ int main(void)
         cmocka_unit_test(test_resume),
         cmocka_unit_test(test_usage),
         cmocka_unit_test(test_mpi),
+        cmocka_unit_test(test_mpi_relax),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
