@@ -1,33 +1,211 @@
-/* One case of `wrinkle sweep` (see sweep_case.h).  Placeholder until the
- * relaxer is available in this build: every case fails with a clear
- * status (class "none"), so only --synthetic sweeps are meaningful. */
+/* One case of `wrinkle sweep` (see sweep_case.h): relax the Lamé annulus at
+ * (tau, Bo, eps) with the explicit FvK relaxer (relax.h, physics.md Sec. 6)
+ * and classify its deflection with the pattern analysis (analysis.h,
+ * physics.md Sec. 7) over the wrinkled rings r <= L_measured.  Grid
+ * defaults follow `wrinkle relax`: ntheta the smallest 2^a 3^b >=
+ * max(64, 4 m_bar(L)), radial spacing <= min(lambda_bar/8, 0.02) over
+ * [1, 1.25 L] (a fraction 0.8 of the cells), geometric beyond. */
+#include <math.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "sweep_case.h"
+
+#define TRY(expr)                \
+    do {                         \
+        wr_status try_s_ = (expr); \
+        if (try_s_ != WR_OK)     \
+            return try_s_;       \
+    } while (0)
 
 void sweep_case_defaults(sweep_case_opts *o)
 {
     memset(o, 0, sizeof *o);
-}
-
-int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
-{
-    (void)a;
-    (void)v;
-    (void)o;
-    return 0;
+    o->r_out = 10.0;
+    o->stretch = 1e3;
+    o->nu = 0.3;
+    o->max_steps = 200000;
+    o->ftol = 1e-4;
+    o->noise = 1e-4;
+    o->seed = 1;
 }
 
 void sweep_case_help(FILE *f)
 {
-    fputs("relax options: none in this build (the relaxer is not available)\n", f);
+    fputs(
+"relax options (as for wrinkle relax): --rout R (10) --stretch Y (1e3)\n"
+"  --poisson NU (0.3) --nr N --ntheta M (default: from L and lambda_bar)\n"
+"  --max-steps K (200000) --ftol F (1e-4) --max-seconds S per case (none)\n"
+"  --seed S (1) --noise A (1e-4); --save-fields D: keep D/case-ID/zeta.npy\n"
+"  and radii.npy of every case (D must exist)\n", f);
+}
+
+int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
+{
+    long x;
+    int rc;
+    if (!strcmp(a, "--rout"))
+        rc = cli_parse_double(a, v, &o->r_out);
+    else if (!strcmp(a, "--stretch"))
+        rc = cli_parse_double(a, v, &o->stretch);
+    else if (!strcmp(a, "--poisson"))
+        rc = cli_parse_double(a, v, &o->nu);
+    else if (!strcmp(a, "--nr"))
+        rc = cli_parse_long(a, v, 8, 1000000, &o->nr);
+    else if (!strcmp(a, "--ntheta"))
+        rc = cli_parse_long(a, v, 16, 1000000, &o->ntheta);
+    else if (!strcmp(a, "--max-steps"))
+        rc = cli_parse_long(a, v, 1, 4000000000000000000L, &o->max_steps);
+    else if (!strcmp(a, "--ftol"))
+        rc = cli_parse_double(a, v, &o->ftol);
+    else if (!strcmp(a, "--max-seconds"))
+        rc = cli_parse_double(a, v, &o->max_seconds);
+    else if (!strcmp(a, "--noise"))
+        rc = cli_parse_double(a, v, &o->noise);
+    else if (!strcmp(a, "--seed")) {
+        rc = cli_parse_long(a, v, 0, 4000000000000000000L, &x);
+        o->seed = (unsigned long long)x;
+    } else if (!strcmp(a, "--save-fields")) {
+        o->save_dir = v;
+        rc = 0;
+    } else
+        return 0;
+    return rc ? -1 : 1;
+}
+
+/* Smallest 2^a 3^b >= n. */
+static size_t fft_size(size_t n)
+{
+    size_t best = (size_t)-1;
+    for (size_t p2 = 1; p2 < 4 * n + 8; p2 *= 2)
+        for (size_t p = p2; p < 4 * n + 8; p *= 3)
+            if (p >= n && p < best)
+                best = p;
+    return best;
+}
+
+static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
+                       wr_params *p, wr_relax_options *ro)
+{
+    wr_params_default(p);
+    p->tau = c->tau;
+    p->bo = c->bo;
+    p->eps = c->eps;
+    p->stretch = o->stretch;
+    p->nu = o->nu;
+    p->r_out = o->r_out;
+    TRY(wr_params_validate(p));
+    TRY(wr_relax_options_default(ro));
+    double L, lb, mb;
+    int wrinkled = wr_tft_extent(p, &L) == WR_OK;
+    double rf = wrinkled ? fmin(p->r_out, 1.25 * L) : p->r_out;
+    TRY(wr_lambda_bar(p, &lb));
+    TRY(wr_m_bar(p, wrinkled ? L : 1.0, &mb));
+    ro->ntheta = o->ntheta ? (size_t)o->ntheta
+                           : fft_size((size_t)fmax(64.0, ceil(4.0 * mb)));
+    if (o->nr) {
+        ro->nr = (size_t)o->nr;
+    } else {
+        double cells = ceil((rf - 1.0) / fmin(lb / 8.0, 0.02));
+        if (rf < p->r_out)
+            cells = ceil(cells / ro->fine_fraction);
+        ro->nr = (size_t)fmax(16.0, cells + 1.0);
+    }
+    ro->seed = o->seed;
+    ro->zeta_noise = o->noise;
+    return WR_OK;
+}
+
+static void save_fields(const char *dir, size_t id, const double *z,
+                        const double *r, size_t nr, size_t nt)
+{
+    char d[1024], f[1100];
+    snprintf(d, sizeof d, "%s/case-%zu", dir, id);
+    mkdir(d, 0777);
+    size_t sh[2] = {nr, nt}, s1[2] = {nr, 1};
+    snprintf(f, sizeof f, "%s/zeta.npy", d);
+    wr_npy_write(f, WR_DTYPE_FLOAT64, 2, sh, z);
+    snprintf(f, sizeof f, "%s/radii.npy", d);
+    wr_npy_write(f, WR_DTYPE_FLOAT64, 1, s1, r);
+}
+
+/* Analyse the rings r <= L (at least 2) of zeta into w. */
+static wr_status classify(const double *z, const double *r, size_t nr,
+                          size_t nt, double L, wr_sweep_row *w)
+{
+    size_t n = 0;
+    while (n < nr && r[n] <= L)
+        n++;
+    if (n < 2)
+        n = nr < 2 ? nr : 2;
+    wr_analysis *a;
+    TRY(wr_analysis_create(n, nt, r, NULL, &a));
+    wr_analysis_summary s;
+    wr_status st = wr_analysis_summarize(a, z, &s);
+    wr_analysis_destroy(a);
+    if (st)
+        return st;
+    w->n_defects = s.n_defects;
+    w->net_charge = s.net_charge;
+    w->defects_per_wrinkle = s.defects_per_wrinkle;
+    w->m_inner = s.m_inner;
+    w->m_outer = s.m_outer;
+    w->m_mean = s.m_mean;
+    w->pattern = s.n_wrinkled > 0 ? (int)s.pattern : WR_SWEEP_NONE;
+    return WR_OK;
+}
+
+/* Relax and measure; returns the relax status (the row is filled even for
+ * an unconverged run) or a setup/analysis failure. */
+static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
+                            wr_sweep_row *w)
+{
+    wr_params p;
+    wr_relax_options ro;
+    TRY(setup(o, c, &p, &ro));
+    wr_relax *rx;
+    TRY(wr_relax_create(&p, &ro, &rx));
+    wr_relax_run_options run;
+    wr_relax_run_options_default(&run);
+    run.max_steps = (uint64_t)o->max_steps;
+    run.ftol = o->ftol;
+    run.max_seconds = o->max_seconds;
+    wr_relax_result res;
+    memset(&res, 0, sizeof res);
+    wr_status st = wr_relax_run(rx, &run, &res);
+    w->steps = res.steps;
+    w->energy = res.energy.total;
+    w->force_inf = res.force_inf;
+    size_t nr = ro.nr, nt = ro.ntheta;
+    double *z = malloc(nr * nt * sizeof *z), *r = malloc(nr * sizeof *r);
+    double L = 1, zmax = 0;
+    wr_status sa = WR_ENOMEM;
+    if (z && r && st != WR_ENUMERIC) {
+        sa = wr_relax_get_state(rx, NULL, NULL, z);
+        if (!sa)
+            sa = wr_relax_radii(rx, r);
+        if (!sa)
+            sa = wr_relax_measure(rx, 0.1, &L, &zmax, NULL, NULL);
+        w->L_measured = L;
+        if (!sa && o->save_dir)
+            save_fields(o->save_dir, c->id, z, r, nr, nt);
+        if (!sa && zmax > 0)
+            sa = classify(z, r, nr, nt, L, w);
+    }
+    free(z);
+    free(r);
+    wr_relax_destroy(rx);
+    if (st == WR_OK && sa != WR_OK && st != WR_ENUMERIC)
+        st = sa;
+    return st;
 }
 
 void sweep_case_run(const sweep_case_opts *o, const wr_sweep_case *c,
                     wr_sweep_row *w)
 {
-    (void)o;
-    (void)c;
-    w->status = WR_EFAILED;
-    w->pattern = WR_SWEEP_NONE;
+    wr_status s = relax_case(o, c, w);
+    w->status = (int)s;
+    if (s == WR_ENUMERIC || (s != WR_OK && s != WR_EMAXITER && s != WR_EMAXTIME))
+        w->pattern = WR_SWEEP_NONE;
 }
