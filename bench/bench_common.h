@@ -114,6 +114,25 @@ static inline int bench_quick(void)
     return q && strcmp(q, "1") == 0;
 }
 
+/* WR_BENCH_THREADS_ONLY=1: only the 1 vs 2 thread figures, written to
+ * <name>_threads_<OMP_WAIT_POLICY>.json (scripts/bench.sh reruns them with
+ * OMP_WAIT_POLICY=passive: on a loaded machine a spinning OpenMP thread
+ * whose partner is descheduled wastes its time slice at every barrier). */
+static inline int bench_threads_only(void)
+{
+    const char *q = getenv("WR_BENCH_THREADS_ONLY");
+    return q && strcmp(q, "1") == 0;
+}
+
+static inline const char *bench_name(const char *base, char *buf, size_t cap)
+{
+    if (!bench_threads_only())
+        return base;
+    const char *w = getenv("OMP_WAIT_POLICY");
+    snprintf(buf, cap, "%s_threads_%s", base, w && *w ? w : "default");
+    return buf;
+}
+
 /* ---- JSON output ---------------------------------------------------- */
 
 typedef struct bench_json {

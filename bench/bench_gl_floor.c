@@ -143,8 +143,9 @@ int main(void)
         return 1;
     }
     set_threads(1);
-    char path[512];
-    FILE *f = bench_open("gl_floor", path, sizeof path);
+    char path[512], nb[128];
+    FILE *f = bench_open(bench_name("gl_floor", nb, sizeof nb), path,
+                         sizeof path);
     if (!f)
         return 1;
     bench_json j = {f, 1};
@@ -154,12 +155,14 @@ int main(void)
     bj_int(&j, "ffts_per_eval_with_gradient", 4);
     bj_int(&j, "ffts_per_eval_value_only", 2);
     bj_open(&j, "sizes", '[');
-    printf("GL energy+gradient against the FFT floor (1 thread; median of "
-           "%d runs)\n", runs);
-    printf("%10s %12s %10s %12s %8s %12s %12s %8s\n", "nr x nth",
-           "eval+grad s", "ns/point", "floor(4) s", "ratio", "value s",
-           "floor(2) s", "ratio");
-    for (int s = 0; s < 4; s++) {
+    if (!bench_threads_only()) {
+        printf("GL energy+gradient against the FFT floor (1 thread; median "
+               "of %d runs)\n", runs);
+        printf("%10s %12s %10s %12s %8s %12s %12s %8s\n", "nr x nth",
+               "eval+grad s", "ns/point", "floor(4) s", "ratio", "value s",
+               "floor(2) s", "ratio");
+    }
+    for (int s = 0; s < (bench_threads_only() ? 0 : 4); s++) {
         size_t nr = sizes[s][0], nt = sizes[s][1];
         eval_ctx x;
         if (ctx_make(&x, nr, nt) != 0) {
@@ -224,9 +227,10 @@ int main(void)
         }
     for (int k = 0; k < 4; k++)
         st[k] = bench_stats(t[k], runs);
-    printf("threads at %zux%zu: eval+grad %.4g s (1) %.4g s (2), speed-up "
-           "%.2f; FFT floor %.4g s (1) %.4g s (2), speed-up %.2f\n", nr, nt,
-           st[0].median, st[2].median, st[0].median / st[2].median,
+    const char *wp = getenv("OMP_WAIT_POLICY");
+    printf("threads at %zux%zu (OMP_WAIT_POLICY %s): eval+grad %.4g s (1) "
+           "%.4g s (2), speed-up %.2f; FFT floor %.4g s (1) %.4g s (2), "
+           "speed-up %.2f\n", nr, nt, wp ? wp : "default", st[0].median, st[2].median, st[0].median / st[2].median,
            st[1].median, st[3].median, st[1].median / st[3].median);
     bj_open(&j, "threads", '{');
     bj_int(&j, "nr", (long)nr);

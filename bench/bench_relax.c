@@ -133,8 +133,9 @@ int main(void)
 {
     int quick = bench_quick(), runs = quick ? 1 : 3;
     double tmin = quick ? 0.05 : 0.25, cap = quick ? 10.0 : 120.0;
-    char path[512];
-    FILE *f = bench_open("relax", path, sizeof path);
+    char path[512], nb[128];
+    FILE *f = bench_open(bench_name("relax", nb, sizeof nb), path,
+                         sizeof path);
     if (!f)
         return 1;
     bench_json j = {f, 1};
@@ -144,6 +145,8 @@ int main(void)
     bj_num(&j, "ftol", FTOL);
     bj_num(&j, "r_out", 10.0);
     omp_set_num_threads(1);
+    if (bench_threads_only())
+        goto threads;
 
     /* 1. steps per second and time to converge (FIRE), three sizes */
     static const size_t cs[3][2] = {{24, 32}, {40, 64}, {80, 128}};
@@ -257,6 +260,7 @@ int main(void)
     bj_close(&j, '}');
 
     /* 4. 1 vs 2 threads for a step at 160 x 256 */
+threads:;
     step_ctx t1 = {make(160, 256, WR_RELAX_FIRE), 0, 1};
     step_ctx t2 = {make(160, 256, WR_RELAX_FIRE), 0, 2};
     if (!t1.rx || !t2.rx)
@@ -268,8 +272,10 @@ int main(void)
         return 1;
     ts[0] = bench_scale(ts[0], 0.1);
     ts[1] = bench_scale(ts[1], 0.1);
-    printf("step at 160x256: %.4g s (1 thread), %.4g s (2 threads), "
-           "speed-up %.2f\n", ts[0].median, ts[1].median,
+    printf("step at 160x256 (OMP_WAIT_POLICY %s): %.4g s (1 thread), %.4g s "
+           "(2 threads), speed-up %.2f\n",
+           getenv("OMP_WAIT_POLICY") ? getenv("OMP_WAIT_POLICY") : "default",
+           ts[0].median, ts[1].median,
            ts[0].median / ts[1].median);
     bj_open(&j, "threads", '{');
     bj_int(&j, "nr", 160);

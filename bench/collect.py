@@ -126,6 +126,13 @@ def table(res):
                      fmt(t["speedup_eval"], "x", prec=3)))
         targets.append(("2-thread speed-up, GL evaluation", t["speedup_eval"],
                         ">= 1.6", t["speedup_eval"] >= 1.6))
+        tp = res.get("gl_floor_threads_passive")
+        if tp:
+            tp = tp["threads"]
+            rows.append(("  with OMP_WAIT_POLICY=passive", "%s / %s: %.3gx"
+                         % (fmt(tp["eval_grad_1_s"], " s"),
+                            fmt(tp["eval_grad_2_s"], " s"),
+                            tp["speedup_eval"])))
     npy = res.get("numpy")
     if npy:
         for s in npy["eval"]:
@@ -200,6 +207,12 @@ def table(res):
         rows.append(("  speed-up", fmt(t["speedup"], "x", prec=3)))
         targets.append(("2-thread speed-up, relaxer step", t["speedup"],
                         ">= 1.6", t["speedup"] >= 1.6))
+        tp = res.get("relax_threads_passive")
+        if tp and tp.get("available"):
+            tp = tp["threads"]
+            rows.append(("  with OMP_WAIT_POLICY=passive", "%s / %s: %.3gx"
+                         % (fmt(tp["step_1_s"], " s"), fmt(tp["step_2_s"], " s"),
+                            tp["speedup"])))
     elif rx is not None:
         rows.append(("Relaxer", "not in this build"))
     m = res.get("memory")
@@ -220,7 +233,8 @@ def main():
     a = ap.parse_args()
     inp = Path(a.inp)
     res = dict(machine=machine())
-    for name in ("gl_floor", "numpy", "gl_min", "relax", "memory"):
+    for name in ("gl_floor", "numpy", "gl_min", "relax", "memory",
+                 "gl_floor_threads_passive", "relax_threads_passive"):
         v = load(inp, name)
         if v is not None:
             res[name] = v

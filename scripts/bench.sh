@@ -20,6 +20,11 @@ for b in build/bench/bench_*; do
     echo "== $b"
     "$b"
 done
+echo "== 1 vs 2 threads again with OMP_WAIT_POLICY=passive"
+for b in build/bench/bench_gl_floor build/bench/bench_relax; do
+    [ -x "$b" ] || continue
+    OMP_WAIT_POLICY=passive WR_BENCH_THREADS_ONLY=1 "$b"
+done
 echo "== bench/reference/bench_numpy.py"
 PYTHONPATH=$(pwd)/python WRINKLE_LIBRARY=$(pwd)/lib/libwrinkle.so \
     "$PYTHON" bench/reference/bench_numpy.py
