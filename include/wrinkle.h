@@ -14,5 +14,6 @@
 #include "wrinkle/analysis.h"
 #include "wrinkle/image.h"
 #include "wrinkle/sweep.h"
+#include "wrinkle/relax.h"
 
 #endif
