@@ -169,6 +169,11 @@ def test_callback_stops_and_exceptions_propagate():
                 raise Boom("from the callback")
         with pytest.raises(Boom, match="from the callback"):
             f.minimize(psi0, maxeval=1000, callback=explode)
+
+        def ctrl_c(info):
+            raise KeyboardInterrupt
+        with pytest.raises(KeyboardInterrupt):
+            f.minimize(psi0, maxeval=1000, callback=ctrl_c)
         # in place: copy=False updates the caller's array
         x = psi0.copy()
         r2 = f.minimize(x, maxeval=50, copy=False)

@@ -382,8 +382,9 @@ class Relaxer(Handle):
         "monitor"); an exception stops and is re-raised here.
         progress=True prints one line a second on stderr (or pass a
         file).  record_every=k keeps every k-th Info in result.infos.
-        Limits and stops are reported in the result; argument errors and
-        WR_ENUMERIC raise."""
+        Limits, stops and numerical faults (WR_ENUMERIC) are reported in
+        the result (result.converged, result.status_name, and
+        result.raise_for_status()); argument and I/O errors raise."""
         o = CRunOptions()
         _run_options_default(ctypes.byref(o))
         for k, v in (("max_steps", max_steps), ("etol_window", etol_window),
@@ -422,8 +423,6 @@ class Relaxer(Handle):
         if prog is not None:
             prog(Info(out.steps, out.energy.total, out.force_inf,
                       out.energy_change, out.dt, out.seconds), final=True)
-        if status == errors.ENUMERIC:
-            _lib.raise_status(status, "wr_relax_run", detail)
         return out
 
     def __repr__(self):
