@@ -110,15 +110,17 @@ def _stats(x):
                 max=float(x.max()))
 
 
-def relax_part(out, seconds, nr, ntheta, summary):
+def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
+    """Relax case (Params keywords; default RELAX_CASE) within `seconds`,
+    analyse, compare with the predictions, print, draw out/demo.png."""
     from wrinkle import analysis, relax
-    q = wrinkle.Params(**RELAX_CASE)
+    q = wrinkle.Params(**(case or RELAX_CASE))
     L = tft.extent(q)
     print()
     print("FvK relaxation: tau = %g, Bo = %g, sqrt(Bo eps) = %g, R_out = %g, "
           "Y/gamma_in = %g, nu = %g" % (q.tau, q.bo, q.sqrt_bo_eps, q.r_out,
                                         q.stretch, q.nu))
-    with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=1) as rx:
+    with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=seed) as rx:
         rf = rx.options["r_fine"]
         print("  grid %d x %d (stretched in r, fine over [1, %s]), FIRE, "
               "budget %g s" % (rx.nr, rx.ntheta,
@@ -198,7 +200,7 @@ def relax_part(out, seconds, nr, ntheta, summary):
     fig, axs = plot.new_figure((16, 9.5), 2, 3)
     zoom = r <= 1.25 * L
     plot.pattern(zeta[zoom], r[zoom], params=q, ax=axs[0, 0],
-                 title="relaxed zeta (tau 6, Bo 30)")
+                 title="relaxed zeta (tau %g, Bo %g)" % (q.tau, q.bo))
     plot.wrinkle_number(rw[wn.m_acf > 0], wn.m_acf[wn.m_acf > 0], q,
                         ax=axs[0, 1], label="m(r), autocorrelation")
     plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
@@ -221,7 +223,8 @@ def relax_part(out, seconds, nr, ntheta, summary):
     a.set_ylabel(r"ring-averaged stress / $\gamma_{in}$")
     a.legend(fontsize="small")
     a.set_title("stresses: relaxed vs TFT")
-    png = plot.save(fig, os.path.join(out, "demo.png"))
+    png = plot.save(fig, os.path.join(out, summary.get("figure_name",
+                                                      "demo.png")))
     print("  figure                  %s" % png)
     summary["relax"] = dict(
         params=q.as_dict(), nr=int(r.size), ntheta=int(zeta.shape[1]),

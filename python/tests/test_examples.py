@@ -15,6 +15,9 @@ EXAMPLES = [("tft_fields.py", []), ("pure_state.py", [])]
 if wrinkle.gl.available():
     EXAMPLES.append(("gl_annulus.py", ["--nr", "12", "--ntheta", "256",
                                        "--maxeval", "60"]))
+if wrinkle.relax.available():
+    EXAMPLES.append(("relax_pattern.py", ["--nr", "16", "--ntheta", "64",
+                                          "--seconds", "2"]))
 if wrinkle.sweep is not None and (ROOT / "bin" / "wrinkle").exists():
     EXAMPLES.append(("phase_diagram.py", ["--synthetic", "20,-3.4",
                                           "--taus", "3,4,5",
