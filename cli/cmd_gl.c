@@ -19,7 +19,7 @@ static void help(FILE *f)
 "                  [--maxtime SEC] [--ftol X] [--xtol X] [--memory N]\n"
 "                  [--hoop ring|pointwise] [--hoop-strain expanded|exact]\n"
 "                  [--um covariant|exact] [--msq mbar|carrier] [--eta E]\n"
-"                  [--shear eq15|si] [--bc natural|dirichlet] [--gradcheck]\n"
+"                  [--shear eq15|si|none] [--bc natural|dirichlet] [--gradcheck]\n"
 "                  [--progress N] [--out psi.npy] [--json]\n"
 "\n"
 "Minimises the coarse-grained energy of Psi(r, theta), zeta = Re[Psi\n"
@@ -34,7 +34,8 @@ static void help(FILE *f)
 "Energy options (see include/wrinkle/gl.h): hoop constraint ring-averaged\n"
 "(default) or pointwise, hoop strain expanded (Eq. 15) or exact, U_m\n"
 "covariant (default) or exact with regulariser --eta, m^2 prefactor\n"
-"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8) or SI (1/16),\n"
+"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8), SI (1/16) or\n"
+"none (omitted; it is the square of the exact hoop strain's cross term),\n"
 "radial ends natural (default) or Dirichlet (held at the initial field).\n"
 "--maxeval K bounds L-BFGS evaluations (default 2000; 0: no minimisation).\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
@@ -72,7 +73,7 @@ static int parse_choice(const char *a, const char *v, struct opts *o)
     static const char *const hs[] = {"expanded", "exact"};
     static const char *const um[] = {"covariant", "exact"};
     static const char *const msq[] = {"mbar", "carrier"};
-    static const char *const sh[] = {"eq15", "si"};
+    static const char *const sh[] = {"eq15", "si", "none"};
     static const char *const bc[] = {"natural", "dirichlet"};
     int k, rc;
     if (!strcmp(a, "--hoop")) {
@@ -88,7 +89,7 @@ static int parse_choice(const char *a, const char *v, struct opts *o)
         rc = pick(a, v, msq, 2, &k);
         o->gl.msq = (wr_gl_msq)k;
     } else if (!strcmp(a, "--shear")) {
-        rc = pick(a, v, sh, 2, &k);
+        rc = pick(a, v, sh, 3, &k);
         o->gl.shear = (wr_gl_shear)k;
     } else if (!strcmp(a, "--bc")) {
         rc = pick(a, v, bc, 2, &k);

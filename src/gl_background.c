@@ -47,7 +47,7 @@ static wr_status validate_options(const wr_gl_options *o)
     WR_TRY(check_enum((int)o->msq, 1, "msq"));
     WR_TRY(check_enum((int)o->hoop, 1, "hoop"));
     WR_TRY(check_enum((int)o->hoop_strain, 1, "hoop_strain"));
-    WR_TRY(check_enum((int)o->shear, 1, "shear"));
+    WR_TRY(check_enum((int)o->shear, 2, "shear"));
     WR_TRY(check_enum((int)o->bc_inner, 1, "bc_inner"));
     WR_TRY(check_enum((int)o->bc_outer, 1, "bc_outer"));
     if (!isfinite(o->eta) || o->eta < 0)
@@ -122,7 +122,9 @@ static void precompute(wr_gl *gl)
     const wr_gl_options *o = &gl->o;
     size_t nr = g->nr;
     double q = g->q, ma = (double)o->carrier;
-    double fsh = o->shear == WR_GL_SHEAR_SI ? 0.5 : 1.0;
+    double fsh = o->shear == WR_GL_SHEAR_SI     ? 0.5
+                 : o->shear == WR_GL_SHEAR_NONE ? 0.0
+                                                : 1.0;
     double smax = 0.0, emax = 0.0;
     for (size_t i = 0; i < nr; i++) {
         double r = g->r[i], w = g->w[i];

@@ -77,6 +77,9 @@ static void test_rejections(void **state)
     o.hoop = -1;
     assert_status(wr_gl_create_lame(g, &p, &o, &gl), WR_EINVAL);
     o.hoop = 0;
+    o.shear = 3;
+    assert_status(wr_gl_create_lame(g, &p, &o, &gl), WR_EINVAL);
+    o.shear = 0;
     o.bc_outer = 2;
     assert_status(wr_gl_create_lame(g, &p, &o, &gl), WR_EINVAL);
     o.bc_outer = 0;

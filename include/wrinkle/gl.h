@@ -65,7 +65,17 @@
  *    shear term: f (Y/2) sum w_i q r_i (m_a^2/(4 r_i^4)) J^2, with
  *      f = 1 (WR_GL_SHEAR_EQ15, default, prefactor 1/8 of Eq. 15) or
  *      f = 1/2 (WR_GL_SHEAR_SI, the 1/16 of the SI's coarse-grained strain
- *      energy; physics.md Sec. 3, inconsistency 3).
+ *      energy; physics.md Sec. 3, inconsistency 3), or f = 0
+ *      (WR_GL_SHEAR_NONE).  Note: (m_a^2/(4 r^4)) J^2 is exactly the square
+ *      of the cross term 2 m_a J / (4 r^2) of the exact hoop strain S/(4r^2)
+ *      above, i.e. the pointwise hoop constraint expanded about J = 0.  For
+ *      Psi = a e^{i n theta} on the slaved amplitude it costs
+ *      n^2 |Psi|^2 ln(L/r) / (2 r^2) per area against U_m's
+ *      sqrt(BK) (n - q)^2 |Psi|^2 / (2 r), a ratio ln(L/r) / (r sqrt(BK))
+ *      of ~10 at r = 2.4 for tau = 6, sqrt(Bo eps) = 0.01: it pins the local
+ *      wrinkle number near m_a (n = q / (1 + ratio)).  With the ring-averaged
+ *      exact hoop strain the J dependence of the wasted length is already
+ *      counted, and WR_GL_SHEAR_NONE avoids counting it twice.
  *
  *  total = weight_m U_m + weight_psi U_psi + weight_nonlin U_nonlin
  *          (weights default 1; the breakdown reports unweighted terms).
@@ -130,7 +140,8 @@ typedef enum wr_gl_hoop_strain {
 
 typedef enum wr_gl_shear {
     WR_GL_SHEAR_EQ15 = 0, /* 1/8 (Eq. 15), default */
-    WR_GL_SHEAR_SI = 1    /* 1/16 (SI)              */
+    WR_GL_SHEAR_SI = 1,   /* 1/16 (SI)              */
+    WR_GL_SHEAR_NONE = 2  /* term omitted (see above) */
 } wr_gl_shear;
 
 typedef enum wr_gl_bc {

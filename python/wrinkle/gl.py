@@ -32,7 +32,7 @@ UM_FORM = {"covariant": 0, "exact": 1}
 MSQ = {"mbar": 0, "carrier": 1}
 HOOP = {"ring": 0, "pointwise": 1}
 HOOP_STRAIN = {"expanded": 0, "exact": 1}
-SHEAR = {"eq15": 0, "si": 1}
+SHEAR = {"eq15": 0, "si": 1, "none": 2}
 BC = {"natural": 0, "dirichlet": 1}
 TERMS = {"m": 0, "psi": 1, "nonlin": 2}
 
