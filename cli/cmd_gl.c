@@ -36,7 +36,8 @@ static void help(FILE *f)
 "covariant (default) or exact with regulariser --eta, m^2 prefactor\n"
 "m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8), SI (1/16) or\n"
 "none (omitted; it is the square of the exact hoop strain's cross term),\n"
-"radial ends natural (default) or Dirichlet (held at the initial field).\n"
+"radial ends natural (default) or Dirichlet (held at the slaved amplitude,\n"
+"or at the --in field).\n"
 "--maxeval K bounds L-BFGS evaluations (default 2000; 0: no minimisation).\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
 "differences on 256 random components.  --out writes Psi and the radii\n"
@@ -234,6 +235,28 @@ static int setup(struct opts *o, struct state *st)
     return 0;
 }
 
+/* Dirichlet ends (both, --bc dirichlet) are held at the slaved amplitude
+ * 2 r Phi / m_a unless the field comes from --in. */
+static void pin_ends(struct state *st)
+{
+    size_t nr = wr_grid_nr(st->g), nt = wr_grid_ntheta(st->g);
+    const double *r = wr_grid_radii(st->g);
+    double phi2[2];
+    double *bg = malloc(nr * sizeof *bg);
+    if (!bg)
+        return;
+    wr_gl_get_background(st->gl, NULL, bg, NULL, NULL, NULL);
+    phi2[0] = bg[0];
+    phi2[1] = bg[nr - 1];
+    free(bg);
+    wr_gl_options go;
+    wr_gl_get_options(st->gl, &go);
+    for (size_t j = 0; j < nt; j++) {
+        st->psi[j] = 2.0 * r[0] * sqrt(phi2[0]) / go.carrier;
+        st->psi[(nr - 1) * nt + j] = 2.0 * r[nr - 1] * sqrt(phi2[1]) / go.carrier;
+    }
+}
+
 static int init_field(const struct opts *o, struct state *st)
 {
     wr_status s;
@@ -254,6 +277,8 @@ static int init_field(const struct opts *o, struct state *st)
                               1, st->psi);
     if (s != WR_OK)
         return cli_lib_error("gl: initial field", s);
+    if (o->gl.bc_inner == WR_GL_BC_DIRICHLET && !o->in)
+        pin_ends(st);
     return 0;
 }
 
