@@ -19,7 +19,7 @@ static void help(FILE *f)
 "                  [--maxtime SEC] [--ftol X] [--xtol X] [--memory N]\n"
 "                  [--hoop ring|pointwise] [--hoop-strain expanded|exact]\n"
 "                  [--um covariant|exact] [--msq mbar|carrier] [--eta E]\n"
-"                  [--shear eq15|si] [--bc natural|dirichlet] [--gradcheck]\n"
+"                  [--shear eq15|si|none] [--bc natural|dirichlet] [--gradcheck]\n"
 "                  [--progress N] [--out psi.npy] [--json]\n"
 "\n"
 "Minimises the coarse-grained energy of Psi(r, theta), zeta = Re[Psi\n"
@@ -34,8 +34,10 @@ static void help(FILE *f)
 "Energy options (see include/wrinkle/gl.h): hoop constraint ring-averaged\n"
 "(default) or pointwise, hoop strain expanded (Eq. 15) or exact, U_m\n"
 "covariant (default) or exact with regulariser --eta, m^2 prefactor\n"
-"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8) or SI (1/16),\n"
-"radial ends natural (default) or Dirichlet (held at the initial field).\n"
+"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8), SI (1/16) or\n"
+"none (omitted; it is the square of the exact hoop strain's cross term),\n"
+"radial ends natural (default) or Dirichlet (held at the slaved amplitude,\n"
+"or at the --in field).\n"
 "--maxeval K bounds L-BFGS evaluations (default 2000; 0: no minimisation).\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
 "differences on 256 random components.  --out writes Psi and the radii\n"
@@ -72,7 +74,7 @@ static int parse_choice(const char *a, const char *v, struct opts *o)
     static const char *const hs[] = {"expanded", "exact"};
     static const char *const um[] = {"covariant", "exact"};
     static const char *const msq[] = {"mbar", "carrier"};
-    static const char *const sh[] = {"eq15", "si"};
+    static const char *const sh[] = {"eq15", "si", "none"};
     static const char *const bc[] = {"natural", "dirichlet"};
     int k, rc;
     if (!strcmp(a, "--hoop")) {
@@ -88,7 +90,7 @@ static int parse_choice(const char *a, const char *v, struct opts *o)
         rc = pick(a, v, msq, 2, &k);
         o->gl.msq = (wr_gl_msq)k;
     } else if (!strcmp(a, "--shear")) {
-        rc = pick(a, v, sh, 2, &k);
+        rc = pick(a, v, sh, 3, &k);
         o->gl.shear = (wr_gl_shear)k;
     } else if (!strcmp(a, "--bc")) {
         rc = pick(a, v, bc, 2, &k);
@@ -233,6 +235,28 @@ static int setup(struct opts *o, struct state *st)
     return 0;
 }
 
+/* Dirichlet ends (both, --bc dirichlet) are held at the slaved amplitude
+ * 2 r Phi / m_a unless the field comes from --in. */
+static void pin_ends(struct state *st)
+{
+    size_t nr = wr_grid_nr(st->g), nt = wr_grid_ntheta(st->g);
+    const double *r = wr_grid_radii(st->g);
+    double phi2[2];
+    double *bg = malloc(nr * sizeof *bg);
+    if (!bg)
+        return;
+    wr_gl_get_background(st->gl, NULL, bg, NULL, NULL, NULL);
+    phi2[0] = bg[0];
+    phi2[1] = bg[nr - 1];
+    free(bg);
+    wr_gl_options go;
+    wr_gl_get_options(st->gl, &go);
+    for (size_t j = 0; j < nt; j++) {
+        st->psi[j] = 2.0 * r[0] * sqrt(phi2[0]) / go.carrier;
+        st->psi[(nr - 1) * nt + j] = 2.0 * r[nr - 1] * sqrt(phi2[1]) / go.carrier;
+    }
+}
+
 static int init_field(const struct opts *o, struct state *st)
 {
     wr_status s;
@@ -253,6 +277,8 @@ static int init_field(const struct opts *o, struct state *st)
                               1, st->psi);
     if (s != WR_OK)
         return cli_lib_error("gl: initial field", s);
+    if (o->gl.bc_inner == WR_GL_BC_DIRICHLET && !o->in)
+        pin_ends(st);
     return 0;
 }
 
