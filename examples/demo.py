@@ -6,8 +6,8 @@
    R_out = 12 (checked bit for bit against `wrinkle tft --json`).
 2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
    (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
-   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), FIRE
-   within a wall-clock budget (--seconds, default 150), then the paper's
+   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), 1500
+   FIRE steps (--steps) capped at 170 s (--seconds), then the paper's
    pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
    comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
@@ -110,9 +110,11 @@ def _stats(x):
                 max=float(x.max()))
 
 
-def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
-    """Relax case (Params keywords; default RELAX_CASE) within `seconds`,
-    analyse, compare with the predictions, print, draw out/demo.png."""
+def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
+               steps=10 ** 7):
+    """Relax case (Params keywords; default RELAX_CASE) for at most `steps`
+    steps and `seconds` seconds (or to ftol = 1e-4), analyse, compare with
+    the predictions, print, draw out/demo.png."""
     from wrinkle import analysis, relax
     q = wrinkle.Params(**(case or RELAX_CASE))
     L = tft.extent(q)
@@ -123,9 +125,10 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
     with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=seed) as rx:
         rf = rx.options["r_fine"]
         print("  grid %d x %d (stretched in r, fine over [1, %s]), FIRE, "
-              "budget %g s" % (rx.nr, rx.ntheta,
-                               "%.3g" % rf if rf > 0 else "auto", seconds))
-        res = rx.run(max_steps=10 ** 7, max_seconds=seconds, ftol=1e-4,
+              "at most %d steps and %g s" % (rx.nr, rx.ntheta,
+                                             "%.3g" % rf if rf > 0 else
+                                             "auto", steps, seconds))
+        res = rx.run(max_steps=steps, max_seconds=seconds, ftol=1e-4,
                      progress=True)
         rdir = rx.save(os.path.join(out, "relax"))
         r, zeta = rx.radii, rx.zeta
@@ -207,7 +210,9 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
                            ax=axs[0, 2], label="envelope sectors")
     plot.amplitude(psi, rw, defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
-    plot.energy_convergence(hist.step, hist.total, hist.force_inf,
+    plot.energy_convergence(np.append(hist.step, res.steps),
+                            np.append(hist.total, e.total),
+                            np.append(hist.force_inf, res.force_inf),
                             ax=axs[1, 1], xlabel="step")
     a = axs[1, 2]
     a.plot(st.r, st.sigma_rr, "C0.", ms=3, label=r"$\sigma_{rr}$ relaxed")
@@ -248,9 +253,12 @@ def main(argv=None):
     ap.add_argument("--out", default="out/demo")
     ap.add_argument("--quick", action="store_true",
                     help="small, fast version (for the tests)")
+    ap.add_argument("--steps", type=int,
+                    default=int(os.environ.get("WRINKLE_DEMO_STEPS", 1500)),
+                    help="relaxation steps (FIRE)")
     ap.add_argument("--seconds", type=float,
-                    default=float(os.environ.get("WRINKLE_DEMO_SECONDS", 150)),
-                    help="wall-clock budget of the relaxation")
+                    default=float(os.environ.get("WRINKLE_DEMO_SECONDS", 170)),
+                    help="wall-clock cap of the relaxation")
     ap.add_argument("--nr", type=int, default=120)
     ap.add_argument("--ntheta", type=int, default=512)
     ap.add_argument("--no-relax", action="store_true")
@@ -262,8 +270,9 @@ def main(argv=None):
     summary = {"tft": tft.report(p)}
     if wrinkle.relax.available() and not a.no_relax:
         if a.quick:
-            a.seconds, a.nr, a.ntheta = min(a.seconds, 5.0), 24, 128
-        relax_part(a.out, a.seconds, a.nr, a.ntheta, summary)
+            a.seconds, a.nr, a.ntheta = min(a.seconds, 3.0), 24, 128
+        relax_part(a.out, a.seconds, a.nr, a.ntheta, summary,
+                   steps=a.steps)
     else:
         print("(no relaxer in this build: TFT part only)")
     with open(os.path.join(a.out, "summary.json"), "w") as f:

@@ -17,7 +17,7 @@ if wrinkle.gl.available():
                                        "--maxeval", "60"]))
 if wrinkle.relax.available():
     EXAMPLES.append(("relax_pattern.py", ["--nr", "16", "--ntheta", "64",
-                                          "--seconds", "2"]))
+                                          "--seconds", "1"]))
 if wrinkle.sweep is not None and (ROOT / "bin" / "wrinkle").exists():
     EXAMPLES.append(("phase_diagram.py", ["--synthetic", "20,-3.4",
                                           "--taus", "3,4,5",

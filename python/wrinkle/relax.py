@@ -200,11 +200,12 @@ class _Progress:
     def __init__(self, stream=None):
         self.stream = stream or sys.stderr
         self.last = -math.inf
+        self.step = None
 
     def __call__(self, info, final=False):
         now = time.monotonic()
-        if final or now - self.last >= 1.0:
-            self.last = now
+        if (final and info.step != self.step) or now - self.last >= 1.0:
+            self.last, self.step = now, info.step
             self.stream.write("relax: step %d  E %.10g  |F| %.3e  dE/E %.2e"
                               "  dt %.3g  %.1f s\n"
                               % (info.step, info.energy, info.force_inf,
