@@ -6,8 +6,8 @@
    R_out = 12 (checked bit for bit against `wrinkle tft --json`).
 2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
    (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
-   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), 1500
-   FIRE steps (--steps) capped at 170 s (--seconds), then the paper's
+   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), 2000
+   FIRE steps (--steps) capped at 175 s (--seconds), then the paper's
    pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
    comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
@@ -253,11 +253,12 @@ def main(argv=None):
     ap.add_argument("--out", default="out/demo")
     ap.add_argument("--quick", action="store_true",
                     help="small, fast version (for the tests)")
+    env = os.environ.get
     ap.add_argument("--steps", type=int,
-                    default=int(os.environ.get("WRINKLE_DEMO_STEPS", 1500)),
+                    default=int(env("WRINKLE_DEMO_STEPS", 2000)),
                     help="relaxation steps (FIRE)")
     ap.add_argument("--seconds", type=float,
-                    default=float(os.environ.get("WRINKLE_DEMO_SECONDS", 170)),
+                    default=float(env("WRINKLE_DEMO_SECONDS", 175)),
                     help="wall-clock cap of the relaxation")
     ap.add_argument("--nr", type=int, default=120)
     ap.add_argument("--ntheta", type=int, default=512)

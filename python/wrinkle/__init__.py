@@ -50,10 +50,9 @@ def __getattr__(name):
 
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
-           "units_from_dimensional", "tft", "scales", "npy", "analysis", "image", "gl", "Grid", "GL", "relax",
-           "Relaxer", "sweep",
-           "errors",
-           "WrinkleError", "WrinkleValueError", "WrinkleMemoryError",
-           "WrinkleIOError", "WrinkleFormatError", "WrinkleNumericError",
-           "WrinkleStopped", "strerror", "last_error", "library_path",
-           "library_version"]
+           "units_from_dimensional", "tft", "scales", "npy", "analysis",
+           "image", "gl", "Grid", "GL", "relax", "Relaxer", "sweep",
+           "errors", "WrinkleError", "WrinkleValueError",
+           "WrinkleMemoryError", "WrinkleIOError", "WrinkleFormatError",
+           "WrinkleNumericError", "WrinkleStopped", "strerror", "last_error",
+           "library_path", "library_version"]

@@ -58,8 +58,8 @@ def _load():
             lib = ctypes.CDLL(str(path))
         except OSError as e:
             if is_env:
-                raise ImportError("wrinkle: cannot load $WRINKLE_LIBRARY=%r: %s"
-                                  % (env, e)) from e
+                raise ImportError("wrinkle: cannot load $WRINKLE_LIBRARY="
+                                  "%r: %s" % (env, e)) from e
             tried.append("%s (%s)" % (path, e))
             continue
         return lib, str(path)

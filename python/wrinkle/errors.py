@@ -59,7 +59,8 @@ class WrinkleError(Exception):
 
 
 class WrinkleValueError(WrinkleError, ValueError):
-    """Invalid argument (WR_EINVAL) or outside the model's domain (WR_EDOMAIN)."""
+    """Invalid argument (WR_EINVAL) or outside the model's domain
+    (WR_EDOMAIN)."""
 
 
 class WrinkleMemoryError(WrinkleError, MemoryError):

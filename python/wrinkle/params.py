@@ -155,8 +155,8 @@ def _rebuild(d):
 
 
 Units = namedtuple("Units", "length tension energy bending stretching")
-Units.__doc__ = """SI scales of the library units (wr_units): length = R_in [m],
-tension = gamma_in [N/m], energy = gamma_in R_in^2 [J], bending = B [J],
+Units.__doc__ = """SI scales of the library units (wr_units):
+length = R_in [m], tension = gamma_in [N/m], energy = gamma_in R_in^2 [J], bending = B [J],
 stretching = Y [N/m]."""
 
 
