@@ -88,14 +88,16 @@ static void node_energy(wr_relax *rx, const double *x, size_t i, double *eb,
     double *lam = rx->lam + i * nt;
     double sb = 0.0, ss = 0.0;
     const int interior = i > 0 && i + 1 < rx->nr;
+    /* neighbour rings as pointers (z[j - nt] would wrap the size_t index) */
+    const double *zm = interior ? z - nt : z, *zp = interior ? z + nt : z;
     for (size_t j = 0; j < nt; j++) {
         ss += z[j] * z[j];
         if (!interior) {
             lam[j] = 0.0;
             continue;
         }
-        double lap = rx->la[i] * (z[j + nt] - z[j]) -
-                     rx->lb[i] * (z[j] - z[j - nt]) + d2[j] / ri2;
+        double lap = rx->la[i] * (zp[j] - z[j]) -
+                     rx->lb[i] * (z[j] - zm[j]) + d2[j] / ri2;
         sb += lap * lap;
         lam[j] = B * wd * lap;
     }
@@ -128,12 +130,13 @@ static void node_gradient(wr_relax *rx, const double *x, size_t i, double *g)
         p[j] = 0.5 * (CL(G_DUT) + CH(G_DUT));
     }
     wr_fvk_ring_adjoint(rx, i, p, NULL, gut);
+    const double *lamm = lo ? lam - nt : lam, *lamp = hi ? lam + nt : lam;
     for (size_t j = 0; j < nt; j++) {
         double b = -lam[j] * (rx->la[i] + rx->lb[i]);
         if (lo)
-            b += lam[j - nt] * rx->la[i - 1];
+            b += lamm[j] * rx->la[i - 1];
         if (hi)
-            b += lam[j + nt] * rx->lb[i + 1];
+            b += lamp[j] * rx->lb[i + 1];
         gz[j] = ihl * CL(G_ZR) - ihh * CH(G_ZR) + b + kw * z[j];
         p[j] = 0.5 * (CL(G_DZ) + CH(G_DZ));
         q[j] = lam[j] / ri2;
