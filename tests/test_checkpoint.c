@@ -292,6 +292,30 @@ static void test_tampered_content(void **state)
     free(b);
 }
 
+/* Regression (fuzz_checkpoint, first run): the smallest grid, 8 x 4, read
+ * from its checkpoint and stepped -- the bending stencil indexed the ring
+ * below as z[j - nt] with a size_t j < nt (wrapped index; undefined
+ * behaviour reported by clang's pointer-overflow check) in relax_fvk.c. */
+static void test_smallest_grid_roundtrip(void **state)
+{
+    (void)state;
+    wr_relax *rx = make_relax(8, 4);
+    wr_relax_run_options ro = steps(3);
+    ro.history_every = 1;
+    assert_status(wr_relax_run(rx, &ro, NULL), WR_EMAXITER);
+    char path[192];
+    snprintf(path, sizeof path, "%s/small.wrc", dir);
+    assert_ok(wr_relax_checkpoint_write(rx, path));
+    wr_relax_destroy(rx);
+    assert_ok(wr_relax_checkpoint_read(path, &rx));
+    wr_relax_result res;
+    ro = steps(4);
+    assert_status(wr_relax_run(rx, &ro, &res), WR_EMAXITER);
+    assert_true(isfinite(res.energy.total));
+    assert_int_equal(res.steps, 4);
+    wr_relax_destroy(rx);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -316,6 +340,7 @@ int main(void)
         cmocka_unit_test(test_kill_mid_checkpoint),
         cmocka_unit_test(test_byte_order_and_io),
         cmocka_unit_test(test_tampered_content),
+        cmocka_unit_test(test_smallest_grid_roundtrip),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
