@@ -179,7 +179,8 @@ valgrind: $(TEST_BIN) $(TOOL)
 # `make fuzz` builds every fuzz/fuzz_<name>.c against an instrumented copy of
 # the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
 # fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
-# fuzz/build/artifacts/).  Summary: fuzz/build/summary.txt.
+# fuzz/build/artifacts/); extra libFuzzer flags of a target in
+# fuzz/<name>.options.  Summary: fuzz/build/summary.txt.
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 30
 FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
@@ -188,6 +189,7 @@ FUZZ_OBJ  := $(patsubst src/%.c,fuzz/build/lib/%.o,$(LIB_SRC)) \
              $(patsubst cli/%.c,fuzz/build/cli/%.o,$(filter-out cli/wrinkle.c,$(CLI_SRC)))
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=undefined
 FUZZ_CFLAGS = -std=c11 -g -O1 -fopenmp -D_POSIX_C_SOURCE=200809L -Iinclude \
+              '-DCMPLX(x,y)=__builtin_complex((double)(x),(double)(y))' \
               -Isrc -Icli $(DEP_CFLAGS) $(FUZZ_SAN)
 
 fuzz/build/lib/%.o: src/%.c $(wildcard include/*.h include/wrinkle/*.h src/*.h) | deps
@@ -207,6 +209,7 @@ fuzz: fuzz-build
 	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
 	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
 	    $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	        $$(cat fuzz/$$n.options 2>/dev/null) \
 	        -artifact_prefix=fuzz/build/artifacts/$$n- \
 	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1 || \
 	        { tail -40 fuzz/build/$$n.log; exit 1; }; \
