@@ -53,7 +53,7 @@ class GLNumpy:
         self.c_hoop = col(0.5 * Y * w * r * (2 * np.pi if ring else q))
         self.kap = col(1.0 / (4 * r**2))
         self.phi2 = col(phi2)
-        f = 0.5 if shear == "si" else 1.0
+        f = {"eq15": 1.0, "si": 0.5, "none": 0.0}[shear]
         self.c_sh = col(f * 0.5 * Y * w * q * self.ma**2 / (4 * r**3))
         if eta <= 0:
             s = np.max(2 * r * np.sqrt(phi2) / mbar)

@@ -24,6 +24,8 @@ OPTIONS = [
          weight_nonlin=0.4),
     dict(um_form="exact", eta=1e-4),
 ]
+if "none" in wrinkle.gl.SHEAR:          # WR_GL_SHEAR_NONE, where available
+    OPTIONS.append(dict(shear="none", hoop_strain="exact"))
 
 
 @pytest.mark.parametrize("opts", OPTIONS)
