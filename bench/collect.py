@@ -34,12 +34,19 @@ def sh(*cmd):
 
 
 def machine():
-    cpu = None
+    cpu, fam, model, simd = None, None, None, []
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+            k, _, v = (x.strip() for x in line.partition(":"))
+            if k == "model name" and cpu is None:
+                cpu = v
+            elif k == "cpu family" and fam is None:
+                fam = v
+            elif k == "model" and model is None:
+                model = v
+            elif k == "flags" and not simd:
+                simd = [f for f in ("sse2", "avx", "avx2", "fma", "avx512f")
+                        if f in v.split()]
         mem = re.search(r"MemTotal:\s+(\d+)",
                         Path("/proc/meminfo").read_text())
         mem = int(mem.group(1)) * 1024 if mem else None
@@ -68,7 +75,8 @@ def machine():
     ver = ".".join(re.search(r"WR_VERSION_%s (\d+)" % k, vh).group(1)
                    for k in ("MAJOR", "MINOR", "PATCH"))
     return dict(
-        cpu_model=cpu, logical_cpus=os.cpu_count(), memory_bytes=mem,
+        cpu_model=cpu, cpu_family=fam, cpu_model_number=model, simd=simd,
+        logical_cpus=os.cpu_count(), memory_bytes=mem,
         caches=dict(sorted(cache.items())),
         kernel=platform.release(), os=platform.platform(),
         compiler=cc.splitlines()[0] if cc else None,
@@ -76,6 +84,8 @@ def machine():
                    bench="-std=c11 -O3 -fopenmp"),
         library_versions=versions, libwrinkle=ver,
         git_commit=sh("git", "-C", str(ROOT), "rev-parse", "HEAD"),
+        git_dirty=bool(sh("git", "-C", str(ROOT), "status", "--porcelain",
+                          "--untracked-files=no")),
         date=datetime.datetime.now(datetime.timezone.utc).isoformat(
             timespec="seconds"),
         load_start=os.environ.get("WR_BENCH_LOAD_START"),
@@ -268,10 +278,12 @@ def main():
 
 
 def markdown(mc, rows, targets):
-    out = ["Machine: %s, %d logical CPUs (caches %s), %s; FFTW %s, NLopt %s, "
+    out = ["Machine: %s (family %s model %s, %s), %d logical CPUs (caches "
+           "%s), %s; FFTW %s, NLopt %s, "
            "GSL %s, NumPy %s, SciPy %s, Python %s; commit %s, %s; load "
            "average before %s, after %s; whole run %s s."
-           % (mc["cpu_model"], mc["logical_cpus"],
+           % (mc["cpu_model"], mc["cpu_family"], mc["cpu_model_number"],
+              "/".join(mc["simd"]), mc["logical_cpus"],
               ", ".join("%s %s" % kv for kv in mc["caches"].items()),
               mc["compiler"],
               mc["library_versions"]["fftw3"], mc["library_versions"]["nlopt"],
