@@ -23,6 +23,17 @@ static inline double bench_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU seconds of the whole process (all threads).  For a single-threaded
+ * kernel this is the time it would take on an otherwise idle core: on a
+ * loaded machine the wall time also counts the time slices other jobs
+ * got, so single-thread figures are reported both ways. */
+static inline double bench_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* Median, min and max of n samples (n >= 1). */
 typedef struct bench_stat {
     double median, min, max;
@@ -60,14 +71,24 @@ static inline bench_stat bench_scale(bench_stat s, double f)
 /* A timed kernel: one call of fn(ctx) is one unit of work. */
 typedef int (*bench_fn)(void *ctx);
 
-/* Seconds per call of `calls` back-to-back calls; < 0 if a call failed. */
-static inline double bench_run(bench_fn fn, void *ctx, long calls)
+/* Wall seconds per call of `calls` back-to-back calls (< 0 if a call
+ * failed); *cpu (may be NULL) gets process CPU seconds per call. */
+static inline double bench_run_cpu(bench_fn fn, void *ctx, long calls,
+                                   double *cpu)
 {
-    double t0 = bench_now();
+    double c0 = bench_cpu(), t0 = bench_now();
     for (long c = 0; c < calls; c++)
         if (fn(ctx) != 0)
             return -1.0;
-    return (bench_now() - t0) / (double)calls;
+    double t = (bench_now() - t0) / (double)calls;
+    if (cpu)
+        *cpu = (bench_cpu() - c0) / (double)calls;
+    return t;
+}
+
+static inline double bench_run(bench_fn fn, void *ctx, long calls)
+{
+    return bench_run_cpu(fn, ctx, calls, NULL);
 }
 
 /* Number of calls that makes one run last about tmin seconds (>= 2). */
@@ -85,13 +106,15 @@ static inline long bench_calibrate(bench_fn fn, void *ctx, double tmin)
 
 /* Interleaved timing of nk kernels: runs rounds, each running every
  * kernel once for its calibrated number of calls, so that a change of
- * machine load affects all kernels alike.  out[k] gets seconds per call.
- * Returns 0, or -1 if a kernel failed. */
+ * machine load affects all kernels alike.  out[k] gets wall seconds per
+ * call, cpu[k] (cpu may be NULL) process CPU seconds per call.  Returns 0,
+ * or -1 if a kernel failed. */
 static inline int bench_interleaved(int nk, bench_fn *fn, void **ctx,
-                                    int runs, double tmin, bench_stat *out)
+                                    int runs, double tmin, bench_stat *out,
+                                    bench_stat *cpu)
 {
     long calls[8];
-    double t[8][64];
+    double t[8][64], c[8][64];
     if (nk > 8 || runs > 64)
         return -1;
     for (int k = 0; k < nk; k++)
@@ -99,10 +122,14 @@ static inline int bench_interleaved(int nk, bench_fn *fn, void **ctx,
             return -1;
     for (int r = 0; r < runs; r++)
         for (int k = 0; k < nk; k++)
-            if ((t[k][r] = bench_run(fn[k], ctx[k], calls[k])) < 0)
+            if ((t[k][r] = bench_run_cpu(fn[k], ctx[k], calls[k],
+                                         &c[k][r])) < 0)
                 return -1;
-    for (int k = 0; k < nk; k++)
+    for (int k = 0; k < nk; k++) {
         out[k] = bench_stats(t[k], runs);
+        if (cpu)
+            cpu[k] = bench_stats(c[k], runs);
+    }
     return 0;
 }
 

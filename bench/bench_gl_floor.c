@@ -158,9 +158,9 @@ int main(void)
     if (!bench_threads_only()) {
         printf("GL energy+gradient against the FFT floor (1 thread; median "
                "of %d runs)\n", runs);
-        printf("%10s %12s %10s %12s %8s %12s %12s %8s\n", "nr x nth",
+        printf("%10s %12s %10s %12s %8s %12s %12s %8s %10s\n", "nr x nth",
                "eval+grad s", "ns/point", "floor(4) s", "ratio", "value s",
-               "floor(2) s", "ratio");
+               "floor(2) s", "ratio", "cpu ratio");
     }
     for (int s = 0; s < (bench_threads_only() ? 0 : 4); s++) {
         size_t nr = sizes[s][0], nt = sizes[s][1];
@@ -171,16 +171,17 @@ int main(void)
         }
         bench_fn fn[4] = {k_eval_grad, k_floor4, k_eval_value, k_floor2};
         void *cx[4] = {&x, &x, &x, &x};
-        bench_stat st[4];
-        if (bench_interleaved(4, fn, cx, runs, tmin, st) != 0) {
+        bench_stat st[4], cp[4];
+        if (bench_interleaved(4, fn, cx, runs, tmin, st, cp) != 0) {
             fprintf(stderr, "bench_gl_floor: %s\n", wr_last_error());
             return 1;
         }
         double npt = (double)(nr * nt);
-        printf("%4zux%-5zu %12.4g %10.2f %12.4g %8.2f %12.4g %12.4g %8.2f\n",
-               nr, nt, st[0].median, 1e9 * st[0].median / npt, st[1].median,
-               st[0].median / st[1].median, st[2].median, st[3].median,
-               st[2].median / st[3].median);
+        printf("%4zux%-5zu %12.4g %10.2f %12.4g %8.2f %12.4g %12.4g %8.2f "
+               "%10.2f\n", nr, nt, st[0].median, 1e9 * st[0].median / npt,
+               st[1].median, st[0].median / st[1].median, st[2].median,
+               st[3].median, st[2].median / st[3].median,
+               cp[0].median / cp[1].median);
         bj_open(&j, NULL, '{');
         bj_int(&j, "nr", (long)nr);
         bj_int(&j, "ntheta", (long)nt);
@@ -192,6 +193,9 @@ int main(void)
         bj_stat(&j, "eval_value_s", st[2]);
         bj_stat(&j, "fft_floor_value_s", st[3]);
         bj_num(&j, "ratio_value", st[2].median / st[3].median);
+        bj_stat(&j, "eval_grad_cpu_s", cp[0]);
+        bj_stat(&j, "fft_floor_grad_cpu_s", cp[1]);
+        bj_num(&j, "ratio_grad_cpu", cp[0].median / cp[1].median);
         bj_close(&j, '}');
         ctx_free(&x);
     }

@@ -145,16 +145,17 @@ int main(void)
                 break;
         }
         double etarget = estar + TOL_REL * fabs(estar);
-        double t[64], ev[64], it[64];
+        double t[64], tc[64], ev[64], it[64];
         wr_gl_min_options_default(&mo);
         mo.monitor = stop_at;
         mo.user = &etarget;
         for (int r = 0; r < runs; r++) {
             wr_gl_min_result res;
             memcpy(P.psi, P.psi0, P.n * sizeof *P.psi);
-            double t0 = bench_now();
+            double c0 = bench_cpu(), t0 = bench_now();
             wr_gl_minimize(P.gl, P.psi, &mo, &res);
             t[r] = bench_now() - t0;
+            tc[r] = bench_cpu() - c0;
             ev[r] = (double)res.evaluations;
             it[r] = (double)res.iterations;
             if (res.energy.total > etarget) {
@@ -181,6 +182,7 @@ int main(void)
         bj_int(&j, "reference_evaluations", refevals);
         bj_str(&j, "reference_status", wr_strerror(ref.status));
         bj_stat(&j, "seconds", st);
+        bj_stat(&j, "cpu_seconds", bench_stats(tc, runs));
         bj_stat(&j, "evaluations", se);
         bj_stat(&j, "iterations", si);
         bj_num(&j, "seconds_per_evaluation", st.median / se.median);

@@ -220,21 +220,25 @@ int main(void)
         fn[s] = k_steps;
         cx[s] = &sc[s];
     }
-    bench_stat st[4];
-    if (bench_interleaved(nsz, fn, cx, quick ? 3 : 5, tmin, st) != 0) {
+    bench_stat st[4], cp[4];
+    if (bench_interleaved(nsz, fn, cx, quick ? 3 : 5, tmin, st, cp) != 0) {
         fprintf(stderr, "bench_relax: %s\n", wr_last_error());
         return 1;
     }
-    double lx[4], ly[4], mx = 0, my = 0, sxy = 0, sxx = 0;
+    double lx[4], ly[4], lyc[4], mx = 0, my = 0, myc = 0, sxy = 0, sxyc = 0,
+           sxx = 0;
     bj_open(&j, "scaling", '{');
     bj_open(&j, "sizes", '[');
     for (int s = 0; s < nsz; s++) {
         double n = (double)(ss[s][0] * ss[s][1]);
         bench_stat one = bench_scale(st[s], 0.1); /* 10 steps per call */
+        bench_stat onec = bench_scale(cp[s], 0.1);
         lx[s] = log(n);
         ly[s] = log(one.median);
+        lyc[s] = log(onec.median);
         mx += lx[s] / nsz;
         my += ly[s] / nsz;
+        myc += lyc[s] / nsz;
         printf("step %4zux%-5zu (N = %7.0f): %.4g s, %.1f ns per point\n",
                ss[s][0], ss[s][1], n, one.median, 1e9 * one.median / n);
         bj_open(&j, NULL, '{');
@@ -242,6 +246,7 @@ int main(void)
         bj_int(&j, "ntheta", (long)ss[s][1]);
         bj_int(&j, "points", (long)n);
         bj_stat(&j, "step_s", one);
+        bj_stat(&j, "step_cpu_s", onec);
         bj_num(&j, "ns_per_point", 1e9 * one.median / n);
         bj_close(&j, '}');
         wr_relax_destroy(sc[s].rx);
@@ -249,12 +254,15 @@ int main(void)
     bj_close(&j, ']');
     for (int s = 0; s < nsz; s++) {
         sxy += (lx[s] - mx) * (ly[s] - my);
+        sxyc += (lx[s] - mx) * (lyc[s] - myc);
         sxx += (lx[s] - mx) * (lx[s] - mx);
     }
     double expo = sxy / sxx;
-    printf("cost per step ~ N^%.3f over N = %zu..%zu\n", expo,
+    printf("cost per step ~ N^%.3f (CPU time: N^%.3f) over N = %zu..%zu\n",
+           expo, sxyc / sxx,
            ss[0][0] * ss[0][1], ss[nsz - 1][0] * ss[nsz - 1][1]);
     bj_num(&j, "exponent", expo);
+    bj_num(&j, "exponent_cpu", sxyc / sxx);
     bj_int(&j, "n_min", (long)(ss[0][0] * ss[0][1]));
     bj_int(&j, "n_max", (long)(ss[nsz - 1][0] * ss[nsz - 1][1]));
     bj_close(&j, '}');
@@ -268,7 +276,7 @@ threads:;
     bench_fn tf[2] = {k_steps, k_steps};
     void *tc[2] = {&t1, &t2};
     bench_stat ts[2];
-    if (bench_interleaved(2, tf, tc, quick ? 3 : 7, tmin, ts) != 0)
+    if (bench_interleaved(2, tf, tc, quick ? 3 : 7, tmin, ts, NULL) != 0)
         return 1;
     ts[0] = bench_scale(ts[0], 0.1);
     ts[1] = bench_scale(ts[1], 0.1);

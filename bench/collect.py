@@ -126,6 +126,9 @@ def table(res):
             rows.append(("  FFT floor (4 FFTs)",
                          fmt(s["fft_floor_grad_s"], " s")))
             rows.append(("  eval / floor", fmt(s["ratio_grad"], "x", prec=3)))
+            if "ratio_grad_cpu" in s:
+                rows.append(("  eval / floor in CPU time",
+                             fmt(s["ratio_grad_cpu"], "x", prec=3)))
             if (s["nr"], s["ntheta"]) == (256, 1024):
                 targets.append(("GL eval within 2x of FFT floor at 256x1024",
                                 s["ratio_grad"], "<= 2", s["ratio_grad"] <= 2))
@@ -152,6 +155,9 @@ def table(res):
             rows.append(("  C (same process) / speed-up",
                          "%s / %.3gx" % (fmt(s["c_eval_grad_s"], " s"),
                                          s["speedup"])))
+            if "speedup_cpu" in s:
+                rows.append(("  speed-up in CPU time",
+                             "%.3gx" % s["speedup_cpu"]))
             fl = floor_of(res, s["nr"], s["ntheta"])
             if fl:
                 rows.append(("  NumPy / C FFT floor (best possible)",
@@ -182,6 +188,9 @@ def table(res):
                              "" if s["reached"] else " NOT REACHED")))
             rows.append(("  speed-up", fmt(s["speedup_time_to_solution"],
                                            "x", prec=3)))
+            if s.get("speedup_time_to_solution_cpu"):
+                rows.append(("  speed-up in CPU time", "%.3gx"
+                             % s["speedup_time_to_solution_cpu"]))
         if npy["minimize"]:
             worst = min(s["speedup_time_to_solution"]
                         for s in npy["minimize"])
@@ -206,8 +215,9 @@ def table(res):
                         c["step_ratio"], ">= 5", c["step_ratio"] >= 5))
         sc = rx["scaling"]
         rows.append(("Relax cost per step exponent in N",
-                     "%.3f over N = %d..%d" % (sc["exponent"], sc["n_min"],
-                                               sc["n_max"])))
+                     "%.3f (CPU time %.3f) over N = %d..%d"
+                     % (sc["exponent"], sc.get("exponent_cpu", float("nan")),
+                        sc["n_min"], sc["n_max"])))
         targets.append(("per-step cost exponent", sc["exponent"], "<= 1.15",
                         sc["exponent"] <= 1.15))
         t = rx["threads"]

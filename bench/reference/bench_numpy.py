@@ -50,23 +50,27 @@ def make(nr, nt):
 
 
 def per_call(fn, tmin):
-    """Seconds per call of fn, over enough calls to last about tmin."""
+    """(wall, process CPU) seconds per call of fn, over enough calls to
+    last about tmin.  Both sides are single-threaded, so the CPU time is
+    the time on an otherwise idle core (less sensitive to machine load)."""
     t0 = time.perf_counter()
     fn()
     t1 = time.perf_counter() - t0
     calls = max(2, int(tmin / max(t1, 1e-9)) + 1)
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), time.perf_counter()
     for _ in range(calls):
         fn()
-    return (time.perf_counter() - t0) / calls
+    return ((time.perf_counter() - t0) / calls,
+            (time.process_time() - c0) / calls)
 
 
 def bench_eval(runs, tmin):
     rows = []
     print("GL energy+gradient: NumPy (numpy.fft) against the C library "
           "(median of %d interleaved runs)" % runs)
-    print("%10s %12s %12s %8s %12s %12s" % ("nr x nth", "numpy s", "C s",
-                                            "ratio", "rel dE", "rel dgrad"))
+    print("%10s %12s %12s %8s %10s %12s %12s" % (
+        "nr x nth", "numpy s", "C s", "ratio", "cpu ratio", "rel dE",
+        "rel dgrad"))
     for nr, nt in SIZES[: 2 if QUICK else 4]:
         g, gl = make(nr, nt)
         psi = gl.init_slaved() + gl.init_random(0.1 * gl.psi_scale, seed=1)
@@ -81,12 +85,16 @@ def bench_eval(runs, tmin):
             tn.append(per_call(lambda: ref.energy(psi), tmin))
             tc.append(per_call(lambda: gl.energy_and_gradient(psi, out),
                                tmin))
-        sn, sc = stat(tn), stat(tc)
+        sn, sc = stat([t[0] for t in tn]), stat([t[0] for t in tc])
+        snc, scc = stat([t[1] for t in tn]), stat([t[1] for t in tc])
         ratio = sn["median"] / sc["median"]
-        print("%4dx%-5d %12.4g %12.4g %8.1f %12.2g %12.2g"
-              % (nr, nt, sn["median"], sc["median"], ratio, de, dg))
+        print("%4dx%-5d %12.4g %12.4g %8.1f %10.1f %12.2g %12.2g"
+              % (nr, nt, sn["median"], sc["median"], ratio,
+                 snc["median"] / scc["median"], de, dg))
         rows.append(dict(nr=nr, ntheta=nt, numpy_eval_grad_s=sn,
                          c_eval_grad_s=sc, speedup=ratio,
+                         numpy_eval_grad_cpu_s=snc, c_eval_grad_cpu_s=scc,
+                         speedup_cpu=snc["median"] / scc["median"],
                          max_rel_diff_energy=de, max_rel_diff_gradient=dg))
         gl.close()
         g.close()
@@ -112,7 +120,7 @@ def scipy_run(ref, psi0, xs, es, etarget, maxfun):
         return e / es, g.reshape(-1).view(np.float64) * (xs / es)
 
     x0 = (psi0 / xs).reshape(-1).view(np.float64).copy()
-    t0 = time.perf_counter()
+    c0, t0 = time.process_time(), time.perf_counter()
     reached = False
     try:
         scipy.optimize.minimize(fun, x0, jac=True, method="L-BFGS-B",
@@ -121,7 +129,8 @@ def scipy_run(ref, psi0, xs, es, etarget, maxfun):
                                              maxfun=maxfun, maxls=20))
     except Reached:
         reached = True
-    return time.perf_counter() - t0, state["n"], state["best"], reached
+    return (time.perf_counter() - t0, state["n"], state["best"], reached,
+            time.process_time() - c0)
 
 
 def bench_min(runs):
@@ -133,9 +142,9 @@ def bench_min(runs):
     rows = []
     print("SciPy L-BFGS-B on the NumPy functional to the same target "
           "(median of %d runs)" % runs)
-    print("%10s %10s %8s %12s %10s %8s %8s" % ("nr x nth", "scipy s",
-                                               "evals", "C s", "C evals",
-                                               "ratio", "reached"))
+    print("%10s %10s %8s %12s %10s %8s %10s %8s" % (
+        "nr x nth", "scipy s", "evals", "C s", "C evals", "ratio",
+        "cpu ratio", "reached"))
     for c in cmin["sizes"]:
         nr, nt = c["nr"], c["ntheta"]
         g, gl = make(nr, nt)
@@ -150,15 +159,22 @@ def bench_min(runs):
         ev = stat([r[1] for r in res])
         reached = all(r[3] for r in res)
         ratio = t["median"] / c["seconds"]["median"]
-        print("%4dx%-5d %10.4g %8d %12.4g %10d %8.1f %8s"
+        tcpu = stat([r[4] for r in res])
+        print("%4dx%-5d %10.4g %8d %12.4g %10d %8.1f %10.1f %8s"
               % (nr, nt, t["median"], ev["median"], c["seconds"]["median"],
-                 c["evaluations"]["median"], ratio, reached))
+                 c["evaluations"]["median"], ratio,
+                 tcpu["median"] / c["cpu_seconds"]["median"], reached))
         rows.append(dict(nr=nr, ntheta=nt, E_target=c["E_target"],
                          scipy_seconds=t, scipy_evaluations=ev,
                          scipy_best_energy=min(r[2] for r in res),
                          reached=reached, c_seconds=c["seconds"],
                          c_evaluations=c["evaluations"],
-                         speedup_time_to_solution=ratio))
+                         speedup_time_to_solution=ratio,
+                         scipy_cpu_seconds=tcpu,
+                         c_cpu_seconds=c.get("cpu_seconds"),
+                         speedup_time_to_solution_cpu=(
+                             tcpu["median"] / c["cpu_seconds"]["median"]
+                             if "cpu_seconds" in c else None)))
         gl.close()
         g.close()
     return rows
