@@ -163,7 +163,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     print("  wrinkle number          m(r)/m_bar(r) over 1.3 <= r <= 2.6: mean "
           "%.3f, range [%.3f, %.3f] (%d rings)" % (rs["mean"], rs["min"],
                                                    rs["max"], rs["n"]))
-    print("  m at r = 1 and at L     %g, %g  (m_bar: %.1f, %.1f)"
+    print("  m at r = 1, L_measured  %g, %g  (m_bar: %.1f, %.1f)"
           % (sm.m_inner, sm.m_outer, scales.m_bar(q, 1.0),
              scales.m_bar(q, rw[-1])))
     print("  defects                 %d (net charge %+d), %.3f per wrinkle: "
