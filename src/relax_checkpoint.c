@@ -10,6 +10,7 @@
  * Written with src/fileio.h (temporary file, fsync, rename). */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include "fileio.h"
@@ -125,6 +126,11 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
     FILE *fp = fopen(path, "rb");
     if (!fp)
         return wr_fail(WR_EIO, "%s: cannot open '%s'", f, path);
+    struct stat st; /* a directory "opens" and reports a size of LONG_MAX */
+    if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fclose(fp);
+        return wr_fail(WR_EIO, "%s: '%s' is not a regular file", f, path);
+    }
     long len = -1;
     if (fseek(fp, 0, SEEK_END) == 0)
         len = ftell(fp);
