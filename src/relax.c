@@ -205,9 +205,38 @@ static void grid_tables(wr_relax *rx)
     }
 }
 
+/* Bytes of the arrays of wr_relax_alloc (sizes[] below: 13 nr + 24 n
+ * doubles) plus the FFT buffer and the handle (saturating at SIZE_MAX). */
+static size_t relax_bytes(size_t nr, size_t nt)
+{
+    size_t n = wr_bytes(nr, nt);
+    size_t d = wr_bytes_add(wr_bytes(13, nr), wr_bytes(24, n));
+    size_t b = wr_bytes_add(wr_bytes(d, sizeof(double)), sizeof(wr_relax));
+    return wr_bytes_add(b, wr_bytes(wr_bytes(2 * nr, nt / 2 + 1),
+                                    sizeof(fftw_complex)));
+}
+
+wr_status wr_relax_memory_bytes(const wr_relax_options *o, size_t *bytes)
+{
+    static const char *f = "wr_relax_memory_bytes";
+    WR_TRY(wr_check_ptr(o, f, "o"));
+    WR_TRY(wr_check_ptr(bytes, f, "bytes"));
+    if (o->nr < 8 || o->ntheta < 4)
+        return wr_fail(WR_EINVAL, "%s: grid %zu x %zu must be at least 8 x 4",
+                       f, o->nr, o->ntheta);
+    size_t b = relax_bytes(o->nr, o->ntheta);
+    size_t run = wr_bytes(wr_bytes(o->nr, o->ntheta),
+                          (o->integrator == WR_RELAX_DAMPED ? 9 : 6) *
+                              sizeof(double));
+    *bytes = wr_bytes_add(b, run);
+    return WR_OK;
+}
+
 wr_status wr_relax_alloc(wr_relax *rx, const double *radii)
 {
     const size_t nr = rx->nr, nt = rx->nt, n = nr * nt;
+    WR_TRY(wr_check_memory("wr_relax_create", "the relaxer",
+                           relax_bytes(nr, nt)));
     rx->n = n;
     rx->nk = nt / 2 + 1;
     rx->dth = 2.0 * M_PI / (double)nt;
@@ -770,6 +799,9 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     const double t0 = now_seconds();
     const uint64_t step0 = rx->step, w = ro->etol_window;
     /* backup of the last good step: 9 n doubles (damped), 6 n (FIRE) */
+    WR_TRY(wr_check_memory(f, "the run's backup of the state",
+                           wr_bytes(rx->n, (rx->o.integrator == WR_RELAX_DAMPED
+                                                ? 9 : 6) * sizeof(double))));
     double *bk = malloc((rx->o.integrator == WR_RELAX_DAMPED ? 9 : 6) * rx->n *
                         sizeof *bk);
     if (!bk)

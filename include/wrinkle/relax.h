@@ -174,6 +174,15 @@ WR_API wr_status wr_relax_create(const wr_params *p, const wr_relax_options *o,
                                  wr_relax **out);
 WR_API void wr_relax_destroy(wr_relax *rx);
 
+/* Bytes a relaxer with options o allocates: the handle's arrays (13 nr +
+ * 24 nr ntheta doubles) and FFT buffers, plus the 6 (FIRE) or 9 (damped)
+ * nr ntheta doubles a run keeps to undo an unstable step; the history grows
+ * by 64 bytes per recorded row on top.  wr_relax_create,
+ * wr_relax_checkpoint_read and wr_relax_run refuse with WR_ENOMEM when
+ * their part exceeds wr_memory_limit() (common.h). */
+WR_API wr_status wr_relax_memory_bytes(const wr_relax_options *o,
+                                       size_t *bytes);
+
 /* Relax from the current state.  Returns WR_OK if a tolerance was met,
  * WR_EMAXITER, WR_EMAXTIME, WR_ESTOPPED (monitor), WR_ENUMERIC (NaN/Inf
  * or runaway); res (may be NULL) is filled in every case but argument

@@ -84,6 +84,8 @@ if _AVAILABLE:
     D = _lib.declare
     F64, F64o, F64oo = _lib.F64, _lib.F64_OUT, _lib.F64_OUT_OPT
     _options_default = D("wr_relax_options_default", [_P(COptions)])
+    _memory_bytes = D("wr_relax_memory_bytes",
+                      [_P(COptions), _P(ctypes.c_size_t)], optional=True)
     _run_options_default = D("wr_relax_run_options_default",
                              [_P(CRunOptions)])
     _create = D("wr_relax_create", [_lib.PP, _P(COptions), _P(_V)])
