@@ -236,10 +236,12 @@ static void test_byte_order_and_io(void **state)
     free(b);
     expect_reject(spit("empty.wrc", (const unsigned char *)"", 0, 0), WR_EFORMAT,
                   "truncated");
+    /* a directory: fopen succeeds and ftell reports LONG_MAX; reading it
+     * used to malloc that (WR_ENOMEM, an abort under ASan) */
     wr_relax *out = NULL;
-    assert_true(wr_relax_checkpoint_read(dir, &out) != WR_OK);
+    assert_status(wr_relax_checkpoint_read(dir, &out), WR_EIO);
     assert_null(out);
-    assert_true(wr_last_error()[0] != '\0');
+    assert_non_null(strstr(wr_last_error(), "not a regular file"));
 }
 
 /* ---- valid CRC, bad content -------------------------------------------------- */

@@ -2,8 +2,8 @@
  * caller-set memory budget honoured with a clear refusal, allocation
  * failures reported (WR_ENOMEM), never fatal.
  *  - wr_grid_memory_bytes / wr_gl_memory_bytes / wr_gl_minimize_memory_bytes
- *    match the heap growth measured with mallinfo2 (glibc) to within FFTW's
- *    plan overhead;
+ *    / wr_relax_memory_bytes match the heap growth measured with mallinfo2
+ *    (glibc) to within FFTW's plan overhead;
  *  - with wr_set_memory_limit below the estimate, create/minimise refuse
  *    with WR_ENOMEM, a message naming both numbers, and allocate nothing;
  *  - the budget is per thread;
@@ -14,6 +14,7 @@
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "testutil.h"
 
@@ -152,6 +153,55 @@ static void test_budget_refusal(void **state)
     wr_grid_destroy(g);
 }
 
+static void test_relax_estimate_and_budget(void **state)
+{
+    (void)state;
+    wr_set_memory_limit(0);
+    wr_params p;
+    wr_params_default(&p);
+    p.tau = 3.0;
+    p.bo = 5.0;
+    p.eps = 1e-3;
+    p.stretch = 100.0;
+    p.r_out = 3.0;
+    wr_relax_options o;
+    assert_ok(wr_relax_options_default(&o));
+    o.nr = 64;
+    o.ntheta = 128;
+    size_t est;
+    assert_ok(wr_relax_memory_bytes(&o, &est));
+    size_t n = 64 * 128, run = 6 * n * sizeof(double);
+    assert_true(est >= (13 * 64 + 24 * n) * sizeof(double) + run);
+    size_t h0 = heap_in_use();
+    wr_relax *rx = NULL;
+    assert_ok(wr_relax_create(&p, &o, &rx));
+    size_t used = heap_in_use() - h0;
+    print_message("relaxer 64 x 128: estimate %zu bytes (handle %zu + run %zu),"
+                  " heap growth of create %zu\n", est, est - run, run, used);
+    if (heap_measurable())
+        assert_true(used + 4096 >= est - run && used <= est - run + (512u << 10));
+    /* a run needs its backup: refused below it, the handle untouched */
+    char path[64];
+    snprintf(path, sizeof path, "/tmp/wr_res_%d.wrc", (int)getpid());
+    assert_ok(wr_relax_checkpoint_write(rx, path));
+    wr_relax_run_options ro;
+    assert_ok(wr_relax_run_options_default(&ro));
+    ro.max_steps = 2;
+    wr_set_memory_limit(run - 1);
+    assert_status(wr_relax_run(rx, &ro, NULL), WR_ENOMEM);
+    assert_non_null(strstr(wr_last_error(), "memory limit"));
+    /* create and checkpoint read refuse over the budget */
+    wr_relax *other = (wr_relax *)&other;
+    assert_status(wr_relax_create(&p, &o, &other), WR_ENOMEM);
+    assert_null(other);
+    assert_status(wr_relax_checkpoint_read(path, &other), WR_ENOMEM);
+    assert_null(other);
+    wr_set_memory_limit(0);
+    assert_status(wr_relax_run(rx, &ro, NULL), WR_EMAXITER);
+    remove(path);
+    wr_relax_destroy(rx);
+}
+
 static void *limit_in_thread(void *arg)
 {
     size_t *seen = arg;
@@ -199,6 +249,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_estimates_match_heap),
         cmocka_unit_test(test_budget_refusal),
+        cmocka_unit_test(test_relax_estimate_and_budget),
         cmocka_unit_test(test_budget_per_thread),
         cmocka_unit_test(test_allocation_failure_reported),
     };

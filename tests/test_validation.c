@@ -176,6 +176,49 @@ static wr_gl_background good_bg(void)
     return bg;
 }
 
+/* A small relaxer (8 x 8, Lame state), created once. */
+static wr_relax *rx_obj;
+static double rx_buf[3 * 8 * 8];
+
+static wr_params relax_params(void)
+{
+    wr_params p;
+    wr_params_default(&p);
+    p.tau = 3.0;
+    p.bo = 5.0;
+    p.eps = 1e-3;
+    p.stretch = 100.0;
+    p.r_out = 3.0;
+    return p;
+}
+
+static wr_relax_options relax_options(void)
+{
+    wr_relax_options o;
+    wr_relax_options_default(&o);
+    o.nr = 8;
+    o.ntheta = 8;
+    return o;
+}
+
+static wr_relax *rx(void)
+{
+    if (!rx_obj) {
+        wr_params p = relax_params();
+        wr_relax_options o = relax_options();
+        wr_relax_create(&p, &o, &rx_obj);
+    }
+    return rx_obj;
+}
+
+static wr_relax_run_options run_opts(void)
+{
+    wr_relax_run_options ro;
+    wr_relax_run_options_default(&ro);
+    ro.max_steps = 1;
+    return ro;
+}
+
 static wr_sweep_row good_row(void)
 {
     wr_sweep_row r;
@@ -386,6 +429,7 @@ static int setup_dir(void **state)
 static int teardown_dir(void **state)
 {
     (void)state;
+    wr_relax_destroy(rx_obj);
     wr_analysis_destroy(an_obj);
     wr_gl_destroy(gl_obj);
     wr_grid_destroy(grid_obj);
