@@ -205,6 +205,12 @@ def test_rejections():
         f.energy(bad)
     del g                      # the functional keeps its grid alive
     assert np.isfinite(f.energy(f.init_slaved()).total)
+    g2 = gl.Grid(nr=4, ntheta=16, r_min=1.1, r_max=1.5)
+    f2 = gl.GL(g2, P, carrier=50)
+    g2.close()                 # deferred: f2 still uses the C grid
+    assert not g2.closed and np.isfinite(f2.energy(f2.init_slaved()).total)
+    f2.close()                 # the last user closes the grid too
+    assert g2.closed
     f.close()
     with pytest.raises(ValueError, match="closed"):
         f.energy(bad)

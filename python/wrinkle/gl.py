@@ -434,6 +434,7 @@ class GL(Handle):
             del keep
         self._set_handle(h)
         self._keep = [grid]        # the grid must outlive the functional
+        grid._attach(self)
 
     @staticmethod
     def _options(carrier, options):
