@@ -32,6 +32,17 @@ SANFLAGS := -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 OPT := -O1
 endif
 
+# Open MPI (bin/wrinkle-sweep-mpi) does not free everything at MPI_Finalize:
+# those leaks are suppressed by library (scripts/lsan.supp); the slow
+# unwinder lets the suppressions see through its unloaded components.
+# (Settings from the environment win: check-python's nested makes run
+# with the interpreter's ASAN_OPTIONS.)
+ifeq ($(SANITIZE),1)
+LSAN_OPTIONS ?= suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
+ASAN_OPTIONS ?= fast_unwind_on_malloc=0
+export LSAN_OPTIONS ASAN_OPTIONS
+endif
+
 # Objects of a sanitizer build and of a plain build must not mix: the build
 # records its flavour, and a different flavour wipes build/, lib/ and bin/
 # before anything is compiled (`make fuzz` builds into build/fuzz only).
