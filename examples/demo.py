@@ -143,11 +143,13 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     print("  energy %.8g = stretch %.6g + bend %.4g + substrate %.4g + "
           "boundary %.6g" % (e.total, e.stretch, e.bend, e.substrate,
                              e.boundary))
-    print("  wrinkled zone           L_measured = %.4f  vs TFT L = %.4f "
+    print("  wrinkled zone           L_measured = %.4f (wr_relax_measure, 10%% "
+          "of the max amplitude)  vs TFT L = %.4f "
           "(%+.1f%%)" % (meas.L_measured, L,
                          100 * (meas.L_measured / L - 1)))
-    # analysis on the rings of the wrinkled zone
-    w = r <= max(meas.L_measured, 1.0 + 1e-9)
+    # the paper's analysis on the rings r <= 1.25 L (it marks rings whose rms
+    # is below 5% of the largest as flat: m = 0, Psi = 0, no defects)
+    w = r <= 1.25 * L
     rw, zw = r[w], np.ascontiguousarray(zeta[w])
     with analysis.Analysis(rw, zw.shape[1]) as an:
         wn = an.wrinkle_number(zw)
@@ -156,6 +158,9 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
         ep = an.ell_par(zw)
         psi, m_used = an.demodulate(zw)
     npy.save(os.path.join(rdir, "psi.npy"), psi)
+    L_an = float(rw[wn.m_acf > 0].max()) if (wn.m_acf > 0).any() else 1.0
+    print("  outermost wrinkled ring %.4f (analysis: rms above 5%% of the "
+          "largest)  vs TFT L (%+.1f%%)" % (L_an, 100 * (L_an / L - 1)))
     mb = scales.m_bar(q, rw)
     band = (rw >= 1.3) & (rw <= 2.6) & (wn.m_acf > 0)
     ratio = wn.m_acf[band] / mb[band]
@@ -163,9 +168,9 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     print("  wrinkle number          m(r)/m_bar(r) over 1.3 <= r <= 2.6: mean "
           "%.3f, range [%.3f, %.3f] (%d rings)" % (rs["mean"], rs["min"],
                                                    rs["max"], rs["n"]))
-    print("  m at r = 1, L_measured  %g, %g  (m_bar: %.1f, %.1f)"
+    print("  m, innermost/outermost  %g, %g  (m_bar: %.1f, %.1f)"
           % (sm.m_inner, sm.m_outer, scales.m_bar(q, 1.0),
-             scales.m_bar(q, rw[-1])))
+             scales.m_bar(q, L_an)))
     print("  defects                 %d (net charge %+d), %.3f per wrinkle: "
           "%s" % (sm.n_defects, sm.net_charge, sm.defects_per_wrinkle,
                   sm.pattern))
@@ -208,7 +213,8 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
                         ax=axs[0, 1], label="m(r), autocorrelation")
     plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
                            ax=axs[0, 2], label="envelope sectors")
-    plot.amplitude(psi, rw, defects=d, ax=axs[1, 0],
+    keep = rw <= L_an
+    plot.amplitude(psi[keep], rw[keep], defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
     plot.energy_convergence(np.append(hist.step, res.steps),
                             np.append(hist.total, e.total),
@@ -236,6 +242,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
         steps=int(res.steps), seconds=res.seconds, stop=res.stop,
         status=res.status_name, force_inf=res.force_inf,
         energy=e._asdict(), L_measured=meas.L_measured, L_tft=L,
+        L_analysis=L_an,
         zeta_max=meas.zeta_max, m_over_mbar=rs, defects=int(sm.n_defects),
         net_charge=int(sm.net_charge), pattern=sm.pattern,
         defects_per_wrinkle=sm.defects_per_wrinkle,
