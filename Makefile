@@ -147,7 +147,7 @@ check: check-c check-symbols check-cli check-install check-python
 	@scripts/test_vts.sh $(TOOL)
 	@echo "make check: all tests passed"
 
-check-c: $(TEST_BIN) $(TOOL)
+check-c: $(TEST_BIN) $(TOOL) $(if $(HAVE_MPICC),$(MPI_TOOL))
 	@set -e; for t in $(TEST_BIN); do \
 	    echo "== $$t"; WRINKLE_TOOL=$(CURDIR)/$(TOOL) $$t; done
 
