@@ -34,12 +34,19 @@ def sh(*cmd):
 
 
 def machine():
-    cpu = None
+    cpu, fam, model, simd = None, None, None, []
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+            k, _, v = (x.strip() for x in line.partition(":"))
+            if k == "model name" and cpu is None:
+                cpu = v
+            elif k == "cpu family" and fam is None:
+                fam = v
+            elif k == "model" and model is None:
+                model = v
+            elif k == "flags" and not simd:
+                simd = [f for f in ("sse2", "avx", "avx2", "fma", "avx512f")
+                        if f in v.split()]
         mem = re.search(r"MemTotal:\s+(\d+)",
                         Path("/proc/meminfo").read_text())
         mem = int(mem.group(1)) * 1024 if mem else None
@@ -68,7 +75,8 @@ def machine():
     ver = ".".join(re.search(r"WR_VERSION_%s (\d+)" % k, vh).group(1)
                    for k in ("MAJOR", "MINOR", "PATCH"))
     return dict(
-        cpu_model=cpu, logical_cpus=os.cpu_count(), memory_bytes=mem,
+        cpu_model=cpu, cpu_family=fam, cpu_model_number=model, simd=simd,
+        logical_cpus=os.cpu_count(), memory_bytes=mem,
         caches=dict(sorted(cache.items())),
         kernel=platform.release(), os=platform.platform(),
         compiler=cc.splitlines()[0] if cc else None,
@@ -76,6 +84,8 @@ def machine():
                    bench="-std=c11 -O3 -fopenmp"),
         library_versions=versions, libwrinkle=ver,
         git_commit=sh("git", "-C", str(ROOT), "rev-parse", "HEAD"),
+        git_dirty=bool(sh("git", "-C", str(ROOT), "status", "--porcelain",
+                          "--untracked-files=no")),
         date=datetime.datetime.now(datetime.timezone.utc).isoformat(
             timespec="seconds"),
         load_start=os.environ.get("WR_BENCH_LOAD_START"),
@@ -116,6 +126,9 @@ def table(res):
             rows.append(("  FFT floor (4 FFTs)",
                          fmt(s["fft_floor_grad_s"], " s")))
             rows.append(("  eval / floor", fmt(s["ratio_grad"], "x", prec=3)))
+            if "ratio_grad_cpu" in s:
+                rows.append(("  eval / floor in CPU time",
+                             fmt(s["ratio_grad_cpu"], "x", prec=3)))
             if (s["nr"], s["ntheta"]) == (256, 1024):
                 targets.append(("GL eval within 2x of FFT floor at 256x1024",
                                 s["ratio_grad"], "<= 2", s["ratio_grad"] <= 2))
@@ -142,6 +155,9 @@ def table(res):
             rows.append(("  C (same process) / speed-up",
                          "%s / %.3gx" % (fmt(s["c_eval_grad_s"], " s"),
                                          s["speedup"])))
+            if "speedup_cpu" in s:
+                rows.append(("  speed-up in CPU time",
+                             "%.3gx" % s["speedup_cpu"]))
             fl = floor_of(res, s["nr"], s["ntheta"])
             if fl:
                 rows.append(("  NumPy / C FFT floor (best possible)",
@@ -172,6 +188,9 @@ def table(res):
                              "" if s["reached"] else " NOT REACHED")))
             rows.append(("  speed-up", fmt(s["speedup_time_to_solution"],
                                            "x", prec=3)))
+            if s.get("speedup_time_to_solution_cpu"):
+                rows.append(("  speed-up in CPU time", "%.3gx"
+                             % s["speedup_time_to_solution_cpu"]))
         if npy["minimize"]:
             worst = min(s["speedup_time_to_solution"]
                         for s in npy["minimize"])
@@ -196,8 +215,9 @@ def table(res):
                         c["step_ratio"], ">= 5", c["step_ratio"] >= 5))
         sc = rx["scaling"]
         rows.append(("Relax cost per step exponent in N",
-                     "%.3f over N = %d..%d" % (sc["exponent"], sc["n_min"],
-                                               sc["n_max"])))
+                     "%.3f (CPU time %.3f) over N = %d..%d"
+                     % (sc["exponent"], sc.get("exponent_cpu", float("nan")),
+                        sc["n_min"], sc["n_max"])))
         targets.append(("per-step cost exponent", sc["exponent"], "<= 1.15",
                         sc["exponent"] <= 1.15))
         t = rx["threads"]
@@ -268,10 +288,12 @@ def main():
 
 
 def markdown(mc, rows, targets):
-    out = ["Machine: %s, %d logical CPUs (caches %s), %s; FFTW %s, NLopt %s, "
+    out = ["Machine: %s (family %s model %s, %s), %d logical CPUs (caches "
+           "%s), %s; FFTW %s, NLopt %s, "
            "GSL %s, NumPy %s, SciPy %s, Python %s; commit %s, %s; load "
            "average before %s, after %s; whole run %s s."
-           % (mc["cpu_model"], mc["logical_cpus"],
+           % (mc["cpu_model"], mc["cpu_family"], mc["cpu_model_number"],
+              "/".join(mc["simd"]), mc["logical_cpus"],
               ", ".join("%s %s" % kv for kv in mc["caches"].items()),
               mc["compiler"],
               mc["library_versions"]["fftw3"], mc["library_versions"]["nlopt"],

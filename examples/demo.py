@@ -6,8 +6,8 @@
    R_out = 12 (checked bit for bit against `wrinkle tft --json`).
 2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
    (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
-   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), FIRE
-   within a wall-clock budget (--seconds, default 150), then the paper's
+   nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes), 2000
+   FIRE steps (--steps) capped at 175 s (--seconds), then the paper's
    pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
    comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
@@ -110,9 +110,11 @@ def _stats(x):
                 max=float(x.max()))
 
 
-def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
-    """Relax case (Params keywords; default RELAX_CASE) within `seconds`,
-    analyse, compare with the predictions, print, draw out/demo.png."""
+def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
+               steps=10 ** 7):
+    """Relax case (Params keywords; default RELAX_CASE) for at most `steps`
+    steps and `seconds` seconds (or to ftol = 1e-4), analyse, compare with
+    the predictions, print, draw out/demo.png."""
     from wrinkle import analysis, relax
     q = wrinkle.Params(**(case or RELAX_CASE))
     L = tft.extent(q)
@@ -123,9 +125,10 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
     with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=seed) as rx:
         rf = rx.options["r_fine"]
         print("  grid %d x %d (stretched in r, fine over [1, %s]), FIRE, "
-              "budget %g s" % (rx.nr, rx.ntheta,
-                               "%.3g" % rf if rf > 0 else "auto", seconds))
-        res = rx.run(max_steps=10 ** 7, max_seconds=seconds, ftol=1e-4,
+              "at most %d steps and %g s" % (rx.nr, rx.ntheta,
+                                             "%.3g" % rf if rf > 0 else
+                                             "auto", steps, seconds))
+        res = rx.run(max_steps=steps, max_seconds=seconds, ftol=1e-4,
                      progress=True)
         rdir = rx.save(os.path.join(out, "relax"))
         r, zeta = rx.radii, rx.zeta
@@ -140,11 +143,13 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
     print("  energy %.8g = stretch %.6g + bend %.4g + substrate %.4g + "
           "boundary %.6g" % (e.total, e.stretch, e.bend, e.substrate,
                              e.boundary))
-    print("  wrinkled zone           L_measured = %.4f  vs TFT L = %.4f "
+    print("  wrinkled zone           L_measured = %.4f (wr_relax_measure, 10%% "
+          "of the max amplitude)  vs TFT L = %.4f "
           "(%+.1f%%)" % (meas.L_measured, L,
                          100 * (meas.L_measured / L - 1)))
-    # analysis on the rings of the wrinkled zone
-    w = r <= max(meas.L_measured, 1.0 + 1e-9)
+    # the paper's analysis on the rings r <= 1.25 L (it marks rings whose rms
+    # is below 5% of the largest as flat: m = 0, Psi = 0, no defects)
+    w = r <= 1.25 * L
     rw, zw = r[w], np.ascontiguousarray(zeta[w])
     with analysis.Analysis(rw, zw.shape[1]) as an:
         wn = an.wrinkle_number(zw)
@@ -153,6 +158,9 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
         ep = an.ell_par(zw)
         psi, m_used = an.demodulate(zw)
     npy.save(os.path.join(rdir, "psi.npy"), psi)
+    L_an = float(rw[wn.m_acf > 0].max()) if (wn.m_acf > 0).any() else 1.0
+    print("  outermost wrinkled ring %.4f (analysis: rms above 5%% of the "
+          "largest)  vs TFT L (%+.1f%%)" % (L_an, 100 * (L_an / L - 1)))
     mb = scales.m_bar(q, rw)
     band = (rw >= 1.3) & (rw <= 2.6) & (wn.m_acf > 0)
     ratio = wn.m_acf[band] / mb[band]
@@ -160,9 +168,9 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
     print("  wrinkle number          m(r)/m_bar(r) over 1.3 <= r <= 2.6: mean "
           "%.3f, range [%.3f, %.3f] (%d rings)" % (rs["mean"], rs["min"],
                                                    rs["max"], rs["n"]))
-    print("  m at r = 1 and at L     %g, %g  (m_bar: %.1f, %.1f)"
+    print("  m, innermost/outermost  %g, %g  (m_bar: %.1f, %.1f)"
           % (sm.m_inner, sm.m_outer, scales.m_bar(q, 1.0),
-             scales.m_bar(q, rw[-1])))
+             scales.m_bar(q, L_an)))
     print("  defects                 %d (net charge %+d), %.3f per wrinkle: "
           "%s" % (sm.n_defects, sm.net_charge, sm.defects_per_wrinkle,
                   sm.pattern))
@@ -205,9 +213,12 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
                         ax=axs[0, 1], label="m(r), autocorrelation")
     plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
                            ax=axs[0, 2], label="envelope sectors")
-    plot.amplitude(psi, rw, defects=d, ax=axs[1, 0],
+    keep = rw <= L_an
+    plot.amplitude(psi[keep], rw[keep], defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
-    plot.energy_convergence(hist.step, hist.total, hist.force_inf,
+    plot.energy_convergence(np.append(hist.step, res.steps),
+                            np.append(hist.total, e.total),
+                            np.append(hist.force_inf, res.force_inf),
                             ax=axs[1, 1], xlabel="step")
     a = axs[1, 2]
     a.plot(st.r, st.sigma_rr, "C0.", ms=3, label=r"$\sigma_{rr}$ relaxed")
@@ -231,6 +242,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1):
         steps=int(res.steps), seconds=res.seconds, stop=res.stop,
         status=res.status_name, force_inf=res.force_inf,
         energy=e._asdict(), L_measured=meas.L_measured, L_tft=L,
+        L_analysis=L_an,
         zeta_max=meas.zeta_max, m_over_mbar=rs, defects=int(sm.n_defects),
         net_charge=int(sm.net_charge), pattern=sm.pattern,
         defects_per_wrinkle=sm.defects_per_wrinkle,
@@ -248,9 +260,13 @@ def main(argv=None):
     ap.add_argument("--out", default="out/demo")
     ap.add_argument("--quick", action="store_true",
                     help="small, fast version (for the tests)")
+    env = os.environ.get
+    ap.add_argument("--steps", type=int,
+                    default=int(env("WRINKLE_DEMO_STEPS", 2000)),
+                    help="relaxation steps (FIRE)")
     ap.add_argument("--seconds", type=float,
-                    default=float(os.environ.get("WRINKLE_DEMO_SECONDS", 150)),
-                    help="wall-clock budget of the relaxation")
+                    default=float(env("WRINKLE_DEMO_SECONDS", 175)),
+                    help="wall-clock cap of the relaxation")
     ap.add_argument("--nr", type=int, default=120)
     ap.add_argument("--ntheta", type=int, default=512)
     ap.add_argument("--no-relax", action="store_true")
@@ -262,8 +278,9 @@ def main(argv=None):
     summary = {"tft": tft.report(p)}
     if wrinkle.relax.available() and not a.no_relax:
         if a.quick:
-            a.seconds, a.nr, a.ntheta = min(a.seconds, 5.0), 24, 128
-        relax_part(a.out, a.seconds, a.nr, a.ntheta, summary)
+            a.seconds, a.nr, a.ntheta = min(a.seconds, 3.0), 24, 128
+        relax_part(a.out, a.seconds, a.nr, a.ntheta, summary,
+                   steps=a.steps)
     else:
         print("(no relaxer in this build: TFT part only)")
     with open(os.path.join(a.out, "summary.json"), "w") as f:

@@ -10,6 +10,7 @@
  * Written with src/fileio.h (temporary file, fsync, rename). */
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include "fileio.h"
@@ -125,6 +126,11 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
     FILE *fp = fopen(path, "rb");
     if (!fp)
         return wr_fail(WR_EIO, "%s: cannot open '%s'", f, path);
+    struct stat st; /* a directory "opens" and reports a size of LONG_MAX */
+    if (fstat(fileno(fp), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fclose(fp);
+        return wr_fail(WR_EIO, "%s: '%s' is not a regular file", f, path);
+    }
     long len = -1;
     if (fseek(fp, 0, SEEK_END) == 0)
         len = ftell(fp);
@@ -248,10 +254,17 @@ static wr_status parse(const char *path, ck_in *in, const uint64_t dims[4],
     }
     s = wr_relax_alloc(rx, radii);
     free(radii);
+    if (s == WR_EINVAL) /* e.g. radii not increasing: the file is bad */
+        return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': invalid "
+                       "radii: %s", path, wr_last_error());
     if (s != WR_OK)
         return s;
     read_arr(in, rx->x, 3 * rx->n);
     read_arr(in, rx->v, 3 * rx->n);
+    for (size_t k = 0; k < 3 * rx->n; k++)
+        if (!isfinite(rx->x[k]) || !isfinite(rx->v[k]))
+            return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': state "
+                           "or velocity value %zu is not finite", path, k);
     rx->nhist = rx->hcap = (size_t)dims[2];
     if (rx->nhist) {
         rx->hist = malloc(rx->nhist * WR_RELAX_HCOLS * sizeof(double));

@@ -84,6 +84,8 @@ if _AVAILABLE:
     D = _lib.declare
     F64, F64o, F64oo = _lib.F64, _lib.F64_OUT, _lib.F64_OUT_OPT
     _options_default = D("wr_relax_options_default", [_P(COptions)])
+    _memory_bytes = D("wr_relax_memory_bytes",
+                      [_P(COptions), _P(ctypes.c_size_t)], optional=True)
     _run_options_default = D("wr_relax_run_options_default",
                              [_P(CRunOptions)])
     _create = D("wr_relax_create", [_lib.PP, _P(COptions), _P(_V)])
@@ -200,11 +202,12 @@ class _Progress:
     def __init__(self, stream=None):
         self.stream = stream or sys.stderr
         self.last = -math.inf
+        self.step = None
 
     def __call__(self, info, final=False):
         now = time.monotonic()
-        if final or now - self.last >= 1.0:
-            self.last = now
+        if (final and info.step != self.step) or now - self.last >= 1.0:
+            self.last, self.step = now, info.step
             self.stream.write("relax: step %d  E %.10g  |F| %.3e  dE/E %.2e"
                               "  dt %.3g  %.1f s\n"
                               % (info.step, info.energy, info.force_inf,
