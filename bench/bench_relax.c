@@ -65,8 +65,8 @@ typedef struct conv {
 } conv;
 
 /* Relax from the start to force_inf <= FTOL (or the time cap). */
-static int converge(size_t nr, size_t nt, wr_relax_integrator integ,
-                    double cap, conv *c)
+static int converge_capped(size_t nr, size_t nt, wr_relax_integrator integ,
+                           double cap, unsigned long max_steps, conv *c)
 {
     wr_relax *rx = make(nr, nt, integ);
     if (!rx)
@@ -75,14 +75,14 @@ static int converge(size_t nr, size_t nt, wr_relax_integrator integ,
     wr_relax_run_options_default(&ro);
     ro.ftol = FTOL;
     ro.etol = 0.0;
-    ro.max_steps = 100000000;
+    ro.max_steps = max_steps;
     ro.max_seconds = cap;
     wr_relax_result r;
     double t0 = bench_now();
     wr_status s = wr_relax_run(rx, &ro, &r);
     c->seconds = bench_now() - t0;
     wr_relax_destroy(rx);
-    if (s != WR_OK && s != WR_EMAXTIME) {
+    if (s != WR_OK && s != WR_EMAXTIME && s != WR_EMAXITER) {
         fprintf(stderr, "bench_relax: %s\n", wr_last_error());
         return -1;
     }
@@ -92,11 +92,18 @@ static int converge(size_t nr, size_t nt, wr_relax_integrator integ,
     return 0;
 }
 
+static int converge(size_t nr, size_t nt, wr_relax_integrator integ,
+                    double cap, conv *c)
+{
+    return converge_capped(nr, nt, integ, cap, 100000000UL, c);
+}
+
 static const char *stop_name(wr_relax_stop s)
 {
-    return s == WR_RELAX_STOP_FORCE ? "force" : s == WR_RELAX_STOP_TIME
-                                                    ? "time cap"
-                                                    : "other";
+    return s == WR_RELAX_STOP_FORCE  ? "force"
+           : s == WR_RELAX_STOP_TIME ? "time cap"
+           : s == WR_RELAX_STOP_STEPS ? "step cap"
+                                      : "other";
 }
 
 /* A kernel: `steps` more relaxer steps on one handle, no tolerance. */
@@ -204,6 +211,35 @@ int main(void)
     conv_json(&j, "fire_seconds", cf, runs);
     conv_json(&j, "damped_seconds", cd, runs);
     bj_close(&j, '}');
+
+    /* ... and once on a finer grid, where damped dynamics is capped at
+     * 10x FIRE's steps (it needs far more): a lower bound on the ratio. */
+    if (!quick) {
+        conv lf, ld;
+        if (converge(64, 96, WR_RELAX_FIRE, cap, &lf) != 0 ||
+            converge_capped(64, 96, WR_RELAX_DAMPED, cap, 10 * lf.steps,
+                            &ld) != 0)
+            return 1;
+        int bound = ld.stop != WR_RELAX_STOP_FORCE;
+        double lr = (double)ld.steps / (double)lf.steps;
+        printf("FIRE vs damped at 64x96: %lu vs %s%lu steps (%s%.2fx fewer; "
+               "damped stop: %s, force_inf %.3g)\n", lf.steps,
+               bound ? "> " : "", ld.steps, bound ? "> " : "", lr,
+               stop_name(ld.stop), ld.force);
+        bj_open(&j, "compare_fine", '{');
+        bj_int(&j, "nr", 64);
+        bj_int(&j, "ntheta", 96);
+        bj_int(&j, "fire_steps", (long)lf.steps);
+        bj_int(&j, "damped_steps", (long)ld.steps);
+        bj_str(&j, "damped_stop", stop_name(ld.stop));
+        bj_num(&j, "damped_final_force_inf", ld.force);
+        bj_num(&j, "step_ratio", lr);
+        bj_key(&j, "step_ratio_is_lower_bound");
+        fputs(bound ? "true" : "false", f);
+        bj_num(&j, "fire_seconds", lf.seconds);
+        bj_num(&j, "damped_seconds", ld.seconds);
+        bj_close(&j, '}');
+    }
 
     /* 3. cost per step against N (1 thread), interleaved */
     static const size_t ss[4][2] = {{32, 64}, {64, 128}, {128, 256},

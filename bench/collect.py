@@ -211,8 +211,22 @@ def table(res):
                                         c["damped_stop"])))
         rows.append(("  wall time", "%s vs %s" % (
             fmt(c["fire_seconds"], " s"), fmt(c["damped_seconds"], " s"))))
-        targets.append(("FIRE >= 5x fewer steps than damped dynamics",
+        targets.append(("FIRE >= 5x fewer steps than damped, %dx%d"
+                        % (c["nr"], c["ntheta"]),
                         c["step_ratio"], ">= 5", c["step_ratio"] >= 5))
+        cf = rx.get("compare_fine")
+        if cf:
+            lb = cf["step_ratio_is_lower_bound"]
+            rows.append(("FIRE vs damped %dx%d steps" % (cf["nr"],
+                                                         cf["ntheta"]),
+                         "%d vs %s%d (%s)" % (cf["fire_steps"],
+                                              "> " if lb else "",
+                                              cf["damped_steps"],
+                                              cf["damped_stop"])))
+            targets.append(("FIRE >= 5x fewer steps than damped, %dx%d%s"
+                            % (cf["nr"], cf["ntheta"],
+                               " (lower bound)" if lb else ""),
+                            cf["step_ratio"], ">= 5", cf["step_ratio"] >= 5))
         sc = rx["scaling"]
         rows.append(("Relax cost per step exponent in N",
                      "%.3f (CPU time %.3f) over N = %d..%d"
