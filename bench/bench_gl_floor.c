@@ -80,6 +80,22 @@ static int k_floor2(void *c)
     return 0;
 }
 
+/* Control for the thread figures: a trivially parallel loop with no
+ * memory traffic (a harmonic sum), whose 2-thread speed-up is what the
+ * machine offers at the moment (about 2 on an idle 2-core machine). */
+static volatile double control_sink;
+
+static int k_control(void *c)
+{
+    (void)c;
+    double s = 0.0;
+#pragma omp parallel for reduction(+ : s) schedule(static)
+    for (long i = 0; i < 4000000L; i++)
+        s += 1.0 / (double)(i + 1);
+    control_sink = s;
+    return 0;
+}
+
 static void ctx_free(eval_ctx *x)
 {
     wr_gl_destroy(x->gl);
@@ -212,24 +228,26 @@ int main(void)
         fprintf(stderr, "bench_gl_floor: %s\n", wr_last_error());
         return 1;
     }
-    bench_stat st[4];
-    bench_fn fn[4] = {k_eval_grad, k_floor4, k_eval_grad, k_floor4};
-    void *cx[4] = {&x1, &x1, &x2, &x2};
+    bench_stat st[6];
+    bench_fn fn[6] = {k_eval_grad, k_floor4, k_eval_grad, k_floor4,
+                      k_control, k_control};
+    void *cx[6] = {&x1, &x1, &x2, &x2, NULL, NULL};
     /* omp_set_num_threads is per calling thread and the kernels do not
      * change it, so time the 1-thread pair, then the 2-thread pair, in
      * alternating rounds. */
-    double t[4][64];
-    long calls[4];
-    for (int k = 0; k < 4; k++) {
-        set_threads(k < 2 ? 1 : 2);
+    double t[6][64];
+    long calls[6];
+    static const int nth[6] = {1, 1, 2, 2, 1, 2};
+    for (int k = 0; k < 6; k++) {
+        set_threads(nth[k]);
         calls[k] = bench_calibrate(fn[k], cx[k], tmin);
     }
     for (int r = 0; r < runs; r++)
-        for (int k = 0; k < 4; k++) {
-            omp_set_num_threads(k < 2 ? 1 : 2);
+        for (int k = 0; k < 6; k++) {
+            omp_set_num_threads(nth[k]);
             t[k][r] = bench_run(fn[k], cx[k], calls[k]);
         }
-    for (int k = 0; k < 4; k++)
+    for (int k = 0; k < 6; k++)
         st[k] = bench_stats(t[k], runs);
     const char *wp = getenv("OMP_WAIT_POLICY");
     printf("threads at %zux%zu (OMP_WAIT_POLICY %s): eval+grad %.4g s (1) "
@@ -245,6 +263,11 @@ int main(void)
     bj_stat(&j, "fft_floor_1_s", st[1]);
     bj_stat(&j, "fft_floor_2_s", st[3]);
     bj_num(&j, "speedup_floor", st[1].median / st[3].median);
+    bj_stat(&j, "control_1_s", st[4]);
+    bj_stat(&j, "control_2_s", st[5]);
+    bj_num(&j, "speedup_control", st[4].median / st[5].median);
+    printf("control (trivially parallel loop): speed-up %.2f with 2 "
+           "threads\n", st[4].median / st[5].median);
     bj_close(&j, '}');
     bj_close(&j, '}');
     fputc('\n', f);

@@ -137,6 +137,9 @@ def table(res):
         rows.append(("GL eval 2 threads", fmt(t["eval_grad_2_s"], " s")))
         rows.append(("  speed-up (FFT floor: %.2fx)" % t["speedup_floor"],
                      fmt(t["speedup_eval"], "x", prec=3)))
+        if "speedup_control" in t:
+            rows.append(("  control: trivially parallel loop",
+                         "%.3gx" % t["speedup_control"]))
         targets.append(("2-thread speed-up, GL evaluation", t["speedup_eval"],
                         ">= 1.6", t["speedup_eval"] >= 1.6))
         tp = res.get("gl_floor_threads_passive")
