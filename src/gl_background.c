@@ -91,7 +91,7 @@ void wr_gl_destroy(wr_gl *gl)
         return;
     double *arrs[] = {gl->sigma_rr, gl->phi2, gl->stt, gl->mbar,
                       gl->dlogphi, gl->c_m, gl->q_m, gl->c_rad,
-                      gl->c_th, gl->c_hoop, gl->kap, gl->c_sh};
+                      gl->c_th, gl->c_hoop, gl->kap, gl->c_sh, gl->ering};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
         free(arrs[k]);
     wr_grid_priv_free(gl->dpsi);
@@ -103,7 +103,8 @@ static wr_status alloc_arrays(wr_gl *gl, size_t nr, size_t nt)
 {
     double **arrs[] = {&gl->sigma_rr, &gl->phi2, &gl->stt, &gl->mbar,
                        &gl->dlogphi, &gl->c_m, &gl->q_m, &gl->c_rad,
-                       &gl->c_th, &gl->c_hoop, &gl->kap, &gl->c_sh};
+                       &gl->c_th, &gl->c_hoop, &gl->kap, &gl->c_sh,
+                       &gl->ering};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
         if (!(*arrs[k] = calloc(nr, sizeof(double))))
             return wr_fail(WR_ENOMEM, "wr_gl_create: out of memory");
@@ -153,7 +154,7 @@ static void precompute(wr_gl *gl)
 /* Allocation of wr_gl_create on g (saturating at SIZE_MAX). */
 static size_t gl_bytes(const wr_grid *g)
 {
-    size_t b = wr_bytes_add(sizeof(wr_gl), wr_bytes(12 * g->nr, sizeof(double)));
+    size_t b = wr_bytes_add(sizeof(wr_gl), wr_bytes(13 * g->nr, sizeof(double)));
     return wr_bytes_add(b, wr_bytes(wr_bytes(g->nr, g->ntheta),
                                     2 * sizeof(double complex)));
 }

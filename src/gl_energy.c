@@ -28,6 +28,20 @@ static inline double im_conj_mul(double complex a, double complex b)
     return creal(a) * cimag(b) - cimag(a) * creal(b);
 }
 
+/* Rings are processed in parallel (OpenMP) above this many grid points;
+ * every per-point value is computed as in a serial loop and the per-ring
+ * energies are added in ring order, so results are bit-identical for any
+ * number of threads. */
+#define WR_GL_OMP_MIN 16384
+
+static double ring_sum(const double *e, size_t n)
+{
+    double s = 0.0;
+    for (size_t i = 0; i < n; i++)
+        s += e[i];
+    return s;
+}
+
 /* U_m.  Covariant: c |Z|^2, Z = D Psi - i q Psi.
  * Exact: c u^2 / (rho + eta^2), u = J - q rho. */
 static double term_m(const wr_gl *gl, const double complex *psi,
@@ -37,8 +51,10 @@ static double term_m(const wr_gl *gl, const double complex *psi,
     const wr_grid *g = gl->g;
     size_t nt = g->ntheta;
     int exact = gl->o.um_form == WR_GL_UM_EXACT;
-    double e = 0.0, eta2 = gl->eta2;
-    for (size_t i = 0; i < g->nr; i++) {
+    double eta2 = gl->eta2;
+#pragma omp parallel for schedule(static) if (g->nr * nt >= WR_GL_OMP_MIN)
+    for (long il = 0; il < (long)g->nr; il++) {
+        size_t i = (size_t)il;
         double c = gl->c_m[i], qm = gl->q_m[i], ring = 0.0;
         const double complex *p = psi + i * nt, *d = dpsi + i * nt;
         for (size_t j = 0; j < nt; j++) {
@@ -64,9 +80,9 @@ static double term_m(const wr_gl *gl, const double complex *psi,
                 }
             }
         }
-        e += c * ring;
+        gl->ering[i] = c * ring;
     }
-    return e;
+    return ring_sum(gl->ering, g->nr);
 }
 
 /* U_psi: radial differences (trapezoid per interval) + azimuthal term. */
@@ -76,22 +92,36 @@ static double term_psi(const wr_gl *gl, const double complex *psi,
 {
     const wr_grid *g = gl->g;
     size_t nt = g->ntheta, nr = g->nr;
-    double e = 0.0;
-    for (size_t i = 0; i + 1 < nr; i++) {
-        double c = gl->c_rad[i], ring = 0.0;
-        const double complex *a = psi + i * nt, *b = psi + (i + 1) * nt;
-        for (size_t j = 0; j < nt; j++) {
-            double complex dlt = b[j] - a[j];
-            ring += creal(dlt) * creal(dlt) + cimag(dlt) * cimag(dlt);
-            if (P) {
-                double complex G = 2.0 * wgt * c * dlt;
-                P[(i + 1) * nt + j] += G;
-                P[i * nt + j] -= G;
-            }
+    /* Ring i owns interval [i, i+1] for the energy and row i of P, to which
+     * the intervals below (+G) and above (-G) contribute in that order. */
+#pragma omp parallel for schedule(static) if (nr * nt >= WR_GL_OMP_MIN)
+    for (long il = 0; il < (long)nr; il++) {
+        size_t i = (size_t)il;
+        double ring = 0.0;
+        const double complex *a = psi + i * nt;
+        if (P && i > 0) {
+            double cb = gl->c_rad[i - 1];
+            const double complex *lo = psi + (i - 1) * nt;
+            for (size_t j = 0; j < nt; j++)
+                P[i * nt + j] += 2.0 * wgt * cb * (a[j] - lo[j]);
         }
-        e += c * ring;
+        if (i + 1 < nr) {
+            double c = gl->c_rad[i];
+            const double complex *b = psi + (i + 1) * nt;
+            for (size_t j = 0; j < nt; j++) {
+                double complex dlt = b[j] - a[j];
+                ring += creal(dlt) * creal(dlt) + cimag(dlt) * cimag(dlt);
+                if (P)
+                    P[i * nt + j] -= 2.0 * wgt * c * dlt;
+            }
+            ring *= c;
+        }
+        gl->ering[i] = ring;
     }
-    for (size_t i = 0; i < nr; i++) {
+    double e = ring_sum(gl->ering, nr - 1);
+#pragma omp parallel for schedule(static) if (nr * nt >= WR_GL_OMP_MIN)
+    for (long il = 0; il < (long)nr; il++) {
+        size_t i = (size_t)il;
         double c = gl->c_th[i], ring = 0.0;
         const double complex *d = dpsi + i * nt;
         for (size_t j = 0; j < nt; j++) {
@@ -99,8 +129,10 @@ static double term_psi(const wr_gl *gl, const double complex *psi,
             if (T)
                 T[i * nt + j] += 2.0 * wgt * c * d[j];
         }
-        e += c * ring;
+        gl->ering[i] = c * ring;
     }
+    for (size_t i = 0; i < nr; i++) /* continue the sum in ring order */
+        e += gl->ering[i];
     return e;
 }
 
@@ -137,8 +169,10 @@ static double term_nonlin(const wr_gl *gl, const double complex *psi,
     size_t nt = g->ntheta;
     int exact = gl->o.hoop_strain == WR_GL_HOOP_EXACT;
     int ring_avg = gl->o.hoop == WR_GL_HOOP_RING;
-    double ma = (double)gl->o.carrier, e = 0.0;
-    for (size_t i = 0; i < g->nr; i++) {
+    double ma = (double)gl->o.carrier;
+#pragma omp parallel for schedule(static) if (g->nr * nt >= WR_GL_OMP_MIN)
+    for (long il = 0; il < (long)g->nr; il++) {
+        size_t i = (size_t)il;
         const double complex *p = psi + i * nt, *d = dpsi + i * nt;
         double kap = gl->kap[i], phi2 = gl->phi2[i], ch = gl->c_hoop[i];
         double H = 0.0, hoop = 0.0, shear = 0.0;
@@ -169,9 +203,9 @@ static double term_nonlin(const wr_gl *gl, const double complex *psi,
                 T[i * nt + j] += a * mul_i(p[j]);
             }
         }
-        e += ch * hoop + gl->c_sh[i] * shear;
+        gl->ering[i] = ch * hoop + gl->c_sh[i] * shear;
     }
-    return e;
+    return ring_sum(gl->ering, g->nr);
 }
 
 static int all_finite(const double complex *a, size_t n)

@@ -21,6 +21,8 @@ struct wr_gl {
     double *c_hoop; /* ring: (Y/2) w_i r_i 2 pi; pointwise: (Y/2) w_i q r_i */
     double *kap;    /* 1 / (4 r_i^2)                                    */
     double *c_sh;   /* f (Y/2) w_i q r_i m_a^2 / (4 r_i^4)               */
+    double *ering;  /* scratch: per-ring (per-interval) energies, summed in
+                       ring order so results do not depend on the threads */
     double eta2, psi_scale;
     /* scratch, nr * ntheta, FFTW-aligned */
     double complex *dpsi, *tacc;
