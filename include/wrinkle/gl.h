@@ -101,6 +101,12 @@
  * Phi = 0 everywhere; used for defaults (eta, noise) and for scaling the
  * minimiser's variables.
  *
+ * Threads: above 16384 grid points each term runs OpenMP-parallel over rings
+ * (OMP_NUM_THREADS / omp_set_num_threads); per-point values are computed as
+ * in a serial loop and per-ring energies are added in ring order, so results
+ * are bit-identical for any thread count.  The two batched FFTs use FFTW's
+ * threads if the caller planned the grid after fftw_plan_with_nthreads().
+ *
  * Thread-safety: a wr_gl keeps its own scratch; use one thread per object.
  * Several objects may share one grid (grid.h contract).
  */
