@@ -8,6 +8,7 @@
 #ifndef WRINKLE_BENCH_COMMON_H
 #define WRINKLE_BENCH_COMMON_H
 
+#include <complex.h>
 #include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -15,6 +16,46 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+
+#include "wrinkle.h"
+
+/* The GL problem of every benchmark: the defect-rich Lamé case of
+ * wr_params_default() on nr radii uniform in [1, 3] and nt angles, carrier
+ * 104, and, if psi is not NULL, the start field (slaved amplitude plus 10%
+ * seeded noise).  On failure nothing is left allocated. */
+static inline wr_status bench_gl_problem(size_t nr, size_t nt,
+                                         int plan_measure, wr_grid **g,
+                                         wr_gl **gl, double complex *psi)
+{
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = nr;
+    gp.ntheta = nt;
+    gp.r_min = 1.0;
+    gp.r_max = 3.0;
+    gp.plan_measure = plan_measure;
+    wr_params p;
+    wr_params_default(&p);
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    o.carrier = 104;
+    *g = NULL;
+    *gl = NULL;
+    wr_status s = wr_grid_create(&gp, g);
+    if (s == WR_OK)
+        s = wr_gl_create_lame(*g, &p, &o, gl);
+    if (s == WR_OK && psi)
+        s = wr_gl_init_slaved(*gl, psi);
+    if (s == WR_OK && psi)
+        s = wr_gl_init_random(*g, 0.1 * wr_gl_psi_scale(*gl), 1, 1, psi);
+    if (s != WR_OK) {
+        wr_gl_destroy(*gl);
+        wr_grid_destroy(*g);
+        *g = NULL;
+        *gl = NULL;
+    }
+    return s;
+}
 
 static inline double bench_now(void)
 {

@@ -110,32 +110,16 @@ static void ctx_free(eval_ctx *x)
 static int ctx_make(eval_ctx *x, size_t nr, size_t nt)
 {
     memset(x, 0, sizeof *x);
-    wr_grid_params gp;
-    wr_grid_params_default(&gp);
-    gp.nr = nr;
-    gp.ntheta = nt;
-    gp.r_min = 1.0;
-    gp.r_max = 3.0;
-    gp.plan_measure = 1;
-    wr_params p;
-    wr_params_default(&p);
-    wr_gl_options o;
-    wr_gl_options_default(&o);
-    o.carrier = 104;
-    wr_grid *g = NULL;
-    if (wr_grid_create(&gp, &g) != WR_OK)
-        return -1;
-    x->g = g;
     size_t n = nr * nt;
     x->psi = malloc(n * sizeof *x->psi);
     x->grad = malloc(n * sizeof *x->grad);
     x->a = wr_grid_priv_alloc(n);
     x->b = wr_grid_priv_alloc(n);
-    if (!x->psi || !x->grad || !x->a || !x->b ||
-        wr_gl_create_lame(g, &p, &o, &x->gl) != WR_OK ||
-        wr_gl_init_slaved(x->gl, x->psi) != WR_OK ||
-        wr_gl_init_random(g, 0.1 * wr_gl_psi_scale(x->gl), 1, 1, x->psi) !=
-            WR_OK) {
+    wr_grid *g = NULL;
+    int bad = !x->psi || !x->grad || !x->a || !x->b ||
+              bench_gl_problem(nr, nt, 1, &g, &x->gl, x->psi) != WR_OK;
+    x->g = g;
+    if (bad) {
         ctx_free(x);
         return -1;
     }

@@ -62,26 +62,11 @@ static void problem_free(problem *P)
 static int problem_make(problem *P, size_t nr, size_t nt)
 {
     memset(P, 0, sizeof *P);
-    wr_grid_params gp;
-    wr_grid_params_default(&gp);
-    gp.nr = nr;
-    gp.ntheta = nt;
-    gp.r_min = 1.0;
-    gp.r_max = 3.0;
-    gp.plan_measure = 1;
-    wr_params p;
-    wr_params_default(&p);
-    wr_gl_options o;
-    wr_gl_options_default(&o);
-    o.carrier = 104;
     P->n = nr * nt;
     P->psi0 = malloc(P->n * sizeof *P->psi0);
     P->psi = malloc(P->n * sizeof *P->psi);
-    if (!P->psi0 || !P->psi || wr_grid_create(&gp, &P->g) != WR_OK ||
-        wr_gl_create_lame(P->g, &p, &o, &P->gl) != WR_OK ||
-        wr_gl_init_slaved(P->gl, P->psi0) != WR_OK ||
-        wr_gl_init_random(P->g, 0.1 * wr_gl_psi_scale(P->gl), 1, 1,
-                          P->psi0) != WR_OK)
+    if (!P->psi0 || !P->psi ||
+        bench_gl_problem(nr, nt, 1, &P->g, &P->gl, P->psi0) != WR_OK)
         return -1;
     drop_nyquist(nr, nt, P->psi0);
     return 0;

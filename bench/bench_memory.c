@@ -26,24 +26,10 @@
 
 static int child_gl(size_t nr, size_t nt)
 {
-    wr_grid_params gp;
-    wr_grid_params_default(&gp);
-    gp.nr = nr;
-    gp.ntheta = nt;
-    gp.r_min = 1.0;
-    gp.r_max = 3.0;
-    wr_params p;
-    wr_params_default(&p);
-    wr_gl_options o;
-    wr_gl_options_default(&o);
-    o.carrier = 104;
     wr_grid *g = NULL;
     wr_gl *gl = NULL;
     double complex *psi = malloc(nr * nt * sizeof *psi);
-    if (!psi || wr_grid_create(&gp, &g) != WR_OK ||
-        wr_gl_create_lame(g, &p, &o, &gl) != WR_OK ||
-        wr_gl_init_slaved(gl, psi) != WR_OK ||
-        wr_gl_init_random(g, 0.1 * wr_gl_psi_scale(gl), 1, 1, psi) != WR_OK)
+    if (!psi || bench_gl_problem(nr, nt, 0, &g, &gl, psi) != WR_OK)
         return 1;
     wr_gl_min_options mo;
     wr_gl_min_options_default(&mo);
