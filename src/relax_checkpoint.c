@@ -138,6 +138,16 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
         fclose(fp);
         return wr_fail(WR_EIO, "%s: cannot read '%s'", f, path);
     }
+    /* A foreign file is refused before its whole content is read. */
+    unsigned char magic[8];
+    if ((size_t)len >= sizeof magic &&
+        (fread(magic, 1, sizeof magic, fp) != sizeof magic ||
+         memcmp(magic, CK_MAGIC, sizeof magic) != 0 ||
+         fseek(fp, 0, SEEK_SET) != 0)) {
+        fclose(fp);
+        return wr_fail(WR_EFORMAT, "%s: '%s' is not a libwrinkle relaxer "
+                       "checkpoint (bad magic)", f, path);
+    }
     *buf = malloc(len > 0 ? (size_t)len : 1);
     if (!*buf) {
         fclose(fp);
@@ -194,8 +204,8 @@ static wr_status check_header(const char *path, ck_in *in, uint64_t dims[4])
                        (unsigned long long)(in->size - want));
     uint32_t crc_file;
     memcpy(&crc_file, in->buf + in->size - 4, 4);
-    uint32_t crc = (uint32_t)crc32(crc32(0L, Z_NULL, 0), in->buf,
-                                   (uInt)(in->size - 4));
+    uint32_t crc = (uint32_t)crc32_z(crc32(0L, Z_NULL, 0), in->buf,
+                                     (z_size_t)(in->size - 4));
     if (crc != crc_file)
         return wr_fail(WR_EFORMAT, "%s: '%s' is corrupted (CRC32 %08x, stored "
                        "%08x)", f, path, crc, crc_file);
