@@ -154,7 +154,7 @@ build/bench/bench_%: bench/bench_%.c $(STATIC)
 	$(CC) $(BASE_CFLAGS) -O3 -Isrc $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
 
 # ---- tests ---------------------------------------------------------------
-check: check-c check-symbols check-cli check-install check-python
+check: check-c check-symbols check-cli check-install check-python deps-vtk
 	@scripts/test_vts.sh $(TOOL)
 	@echo "make check: all tests passed"
 
