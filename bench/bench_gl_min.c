@@ -7,7 +7,7 @@
  * Problem (per size nr x ntheta = 64x256, 128x512): [1, 3], Lame
  * background of the default parameters, carrier 104, default options;
  * start Psi_0 = slaved amplitude + 10% complex noise (seed 1) without its
- * ring Nyquist modes (see drop_nyquist), written to
+ * ring Nyquist modes (see wr_gl_priv_drop_nyquist), written to
  * build/bench/out/gl_min_psi0_<nr>x<nt>.npy for the SciPy run.  A tight
  * reference (ftol_rel = 1e-15, xtol_rel = 0, restarted from its result
  * until a restart gains less than 1e-13 relative: NLopt's L-BFGS also
@@ -21,6 +21,7 @@
 #include <math.h>
 
 #include "bench_common.h"
+#include "gl_private.h"
 #include "wrinkle.h"
 
 #define TOL_REL 1e-6
@@ -31,25 +32,6 @@ typedef struct problem {
     double complex *psi0, *psi;
     size_t n;
 } problem;
-
-/* Remove the Nyquist mode (-1)^j of every ring (even ntheta), which the
- * spectral d_theta does not see: the minimiser projects it out of its start
- * and gradients, so the start both minimisers get is the projected one. */
-static void drop_nyquist(size_t nr, size_t nt, double complex *a)
-{
-    if (nt % 2 != 0)
-        return;
-    for (size_t i = 0; i < nr; i++) {
-        double complex *row = a + i * nt, c = 0;
-        for (size_t k = 0; k < nt; k += 2)
-            c += row[k] - row[k + 1];
-        c /= (double)nt;
-        for (size_t k = 0; k < nt; k += 2) {
-            row[k] -= c;
-            row[k + 1] += c;
-        }
-    }
-}
 
 static void problem_free(problem *P)
 {
@@ -68,7 +50,8 @@ static int problem_make(problem *P, size_t nr, size_t nt)
     if (!P->psi0 || !P->psi ||
         bench_gl_problem(nr, nt, 1, &P->g, &P->gl, P->psi0) != WR_OK)
         return -1;
-    drop_nyquist(nr, nt, P->psi0);
+    /* the start both minimisers get is the one wr_gl_minimize projects */
+    wr_gl_priv_drop_nyquist(nt, nr, P->psi0);
     return 0;
 }
 

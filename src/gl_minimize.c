@@ -72,7 +72,7 @@ static double now(void)
 /* Remove the Nyquist mode (-1)^j of each ring (even ntheta): the discrete
  * d_theta does not see it (grid.h), so it would be a zero-cost direction of
  * U_psi and the covariant U_m.  Orthogonal projection, O(ntheta) per ring. */
-static void drop_nyquist(size_t nt, size_t nrings, double complex *a)
+void wr_gl_priv_drop_nyquist(size_t nt, size_t nrings, double complex *a)
 {
     if (nt % 2 != 0)
         return;
@@ -117,7 +117,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
         nlopt_force_stop(R->opt);
         return HUGE_VAL;
     }
-    drop_nyquist(R->gl->g->ntheta, R->nfree / R->gl->g->ntheta,
+    wr_gl_priv_drop_nyquist(R->gl->g->ntheta, R->nfree / R->gl->g->ntheta,
                  R->grad + R->off);
     if (grad) {
         const double *g = (const double *)(R->grad + R->off);
@@ -274,7 +274,7 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
         goto done;
     }
     R.es = energy_scale(gl, R.work, ntot);
-    drop_nyquist(nt, i1 - i0, psi + R.off);
+    wr_gl_priv_drop_nyquist(nt, i1 - i0, psi + R.off);
     memcpy(R.work, psi, ntot * sizeof *psi);
     const double *p0 = (const double *)(psi + R.off);
     for (size_t k = 0; k < n; k++)
@@ -292,7 +292,7 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
     wr_status se = wr_gl_eval(gl, psi, &res->energy, R.grad);
     if (se != WR_OK && s == WR_OK)
         s = se;
-    drop_nyquist(nt, i1 - i0, R.grad + R.off);
+    wr_gl_priv_drop_nyquist(nt, i1 - i0, R.grad + R.off);
     res->grad_inf = se == WR_OK ? ginf_free(&R) : NAN;
     res->iterations = R.iters;
     res->evaluations = R.evals;

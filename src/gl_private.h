@@ -28,4 +28,9 @@ struct wr_gl {
     double complex *dpsi, *tacc;
 };
 
+/* Remove the Nyquist mode (-1)^j of each of nrings rings of nt angles (even
+ * nt; no-op for odd nt): the projection wr_gl_minimize applies to its start
+ * and gradients.  Hidden (not exported); used by gl_minimize.c and bench/. */
+void wr_gl_priv_drop_nyquist(size_t nt, size_t nrings, double complex *a);
+
 #endif
