@@ -29,6 +29,7 @@ void sweep_case_defaults(sweep_case_opts *o)
     o->nu = 0.3;
     o->max_steps = 200000;
     o->ftol = 1e-4;
+    o->etol = -1; /* the library's default */
     o->noise = 1e-4;
     o->seed = 1;
 }
@@ -38,7 +39,8 @@ void sweep_case_help(FILE *f)
     fputs(
 "relax options (as for wrinkle relax): --rout R (10) --stretch Y (1e4)\n"
 "  --poisson NU (0.3) --nr N --ntheta M (default: from L and lambda_bar)\n"
-"  --max-steps K (200000) --ftol F (1e-4) --max-seconds S per case (none)\n"
+"  --max-steps K (200000) --ftol F (1e-4) --etol F (1e-9 over 1000 steps)\n"
+"  --converge either|both (either) --max-seconds S per case (none)\n"
 "  --seed S (1) --noise A (1e-4); --save-fields D: keep D/case-ID/zeta.npy\n"
 "  and radii.npy of every case (D must exist)\n", f);
 }
@@ -61,7 +63,24 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
         rc = cli_parse_long(a, v, 1, 4000000000000000000L, &o->max_steps);
     else if (!strcmp(a, "--ftol"))
         rc = cli_parse_double(a, v, &o->ftol);
-    else if (!strcmp(a, "--max-seconds"))
+    else if (!strcmp(a, "--etol")) {
+        rc = cli_parse_double(a, v, &o->etol);
+        if (!rc && !(o->etol >= 0)) {
+            cli_error("sweep: --etol must be >= 0, not '%s'", v);
+            rc = -1;
+        }
+    }
+    else if (!strcmp(a, "--converge")) {
+        rc = 0;
+        if (!strcmp(v, "either"))
+            o->require_both = 0;
+        else if (!strcmp(v, "both"))
+            o->require_both = 1;
+        else {
+            cli_error("sweep: --converge must be either or both, not '%s'", v);
+            rc = -1;
+        }
+    } else if (!strcmp(a, "--max-seconds"))
         rc = cli_parse_double(a, v, &o->max_seconds);
     else if (!strcmp(a, "--noise"))
         rc = cli_parse_double(a, v, &o->noise);
@@ -170,6 +189,9 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
     wr_relax_run_options_default(&run);
     run.max_steps = (uint64_t)o->max_steps;
     run.ftol = o->ftol;
+    if (o->etol >= 0)
+        run.etol = o->etol;
+    run.require_both = o->require_both;
     run.max_seconds = o->max_seconds;
     wr_relax_result res;
     memset(&res, 0, sizeof res);

@@ -9,7 +9,8 @@
 typedef struct sweep_case_opts {
     double r_out, stretch, nu;
     long nr, ntheta, max_steps;
-    double ftol, noise, max_seconds;
+    double ftol, etol, noise, max_seconds;
+    int require_both;  /* --converge both */
     unsigned long long seed;
     const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
 } sweep_case_opts;

@@ -19,7 +19,9 @@ static void help(FILE *f)
 "usage: wrinkle sweep --taus T1,T2,... --bonds B1,B2,...\n"
 "                     (--sqrt-bo-eps S | --eps E) --out DIR\n"
 "                     [relax options] [--synthetic A,B] [--max-cases K]\n"
-"                     [--include-unconverged] [--json]\n"
+"                     [--include-unconverged] [--refine F]\n"
+"                     [--refine-extend X] [--refine-rounds K]\n"
+"                     [--bonds-follow A,B] [--json]\n"
 "\n"
 "Phase-diagram sweep over the grid taus x bonds (case id = itau * nbo + ibo),\n"
 "with sqrt(Bo eps) = S fixed (eps = S^2 / Bo; the paper used S = 0.01) or a\n"
@@ -38,7 +40,17 @@ static void help(FILE *f)
 "(tests the pipeline and MPI distribution at no cost).\n"
 "Under MPI (bin/wrinkle-sweep-mpi, run by mpirun -n N) the pending cases are\n"
 "dealt round-robin to the ranks and rank 0 writes the table; the table is\n"
-"identical to a serial run's.\n", f);
+"identical to a serial run's.\n"
+"--bonds-follow A,B: the grid follows an expected boundary: case (tau, k)\n"
+"has Bo = B_k A (tau - 2)^B (B_k from --bonds; every tau > 2).\n"
+"--refine F: after the grid, bisect each tau's bracket in log Bo until\n"
+"Bo_hi / Bo_lo <= F (wr_phase_refine); a tau whose cases are all of one\n"
+"class is extended by the factor X (--refine-extend, 3) beyond its range;\n"
+"a case that stays unconverged stops its tau.  Each round runs at most one\n"
+"new case per tau (the j-th of tau i has the id G + j ntau + i, G the\n"
+"grid's size), at most K\n"
+"rounds (--refine-rounds, 8).  A rerun resumes: the rounds are recomputed\n"
+"from the table.\n", f);
     sweep_case_help(f);
 }
 
@@ -50,6 +62,10 @@ typedef struct sweep_opts {
     long max_cases;
     int json, synthetic, include_unconverged;
     double syn_a, syn_b;
+    double refine, refine_extend;
+    int follow;
+    double follow_a, follow_b;
+    long refine_rounds;
     sweep_case_opts rc;
 } sweep_opts;
 
@@ -96,6 +112,34 @@ static int parse_value(const char *a, const char *v, void *user)
         return cli_parse_long(a, v, 1, 1L << 30, &o->max_cases);
     if (!strcmp(a, "--synthetic"))
         return parse_synthetic(v, o);
+    if (!strcmp(a, "--refine") || !strcmp(a, "--refine-extend")) {
+        double *t = strcmp(a, "--refine") ? &o->refine_extend : &o->refine;
+        if (cli_parse_double(a, v, t))
+            return -1;
+        if (!(*t > 1 && isfinite(*t))) {
+            cli_error("sweep: %s must be a finite number > 1, not '%s'", a, v);
+            return -1;
+        }
+        return 0;
+    }
+    if (!strcmp(a, "--bonds-follow")) {
+        double *ab = NULL;
+        size_t n = 0;
+        if (cli_parse_list(a, v, &ab, &n))
+            return -1;
+        int ok = n == 2 && ab[0] > 0;
+        if (ok) {
+            o->follow = 1;
+            o->follow_a = ab[0];
+            o->follow_b = ab[1];
+        }
+        free(ab);
+        if (!ok)
+            cli_error("sweep: --bonds-follow: expected A,B with A > 0");
+        return ok ? 0 : -1;
+    }
+    if (!strcmp(a, "--refine-rounds"))
+        return cli_parse_long(a, v, 0, 1000, &o->refine_rounds);
     int k = sweep_case_parse(a, v, &o->rc);
     return k == 0 ? 1 : (k < 0 ? -1 : 0);
 }
@@ -115,6 +159,8 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
     cli_command cmd = {"sweep", rank == 0 ? help : NULL, parse_flag,
                        parse_value, 1};
     sweep_case_defaults(&o->rc);
+    o->refine_extend = 3;
+    o->refine_rounds = 8;
     int rc = cli_parse_args(&cmd, argc, argv, o, &o->json, NULL);
     if (rc)
         return rc;
@@ -126,6 +172,12 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
         cli_error("sweep: give exactly one of --sqrt-bo-eps S > 0 and --eps E > 0");
         return -1;
     }
+    for (size_t i = 0; o->follow && i < o->ntau; i++)
+        if (!(o->taus[i] > 2)) {
+            cli_error("sweep: --bonds-follow needs every tau > 2 (got %g)",
+                      o->taus[i]);
+            return -1;
+        }
     return 0;
 }
 
@@ -245,7 +297,11 @@ static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
                have_fit ? fit->npoints : 0);
         return;
     }
-    printf("cases: %zu finished of %zu\n", nrows, ncases);
+    if (nrows > ncases)
+        printf("cases: %zu finished (%zu on the grid, %zu by refinement)\n",
+               nrows, ncases, nrows - ncases);
+    else
+        printf("cases: %zu finished of %zu\n", nrows, ncases);
     printf("# %8s %12s %12s %12s %6s %6s %11s\n", "tau", "Bo_c", "Bo_lo",
            "Bo_hi", "cases", "wrong", "unconverged");
     for (size_t i = 0; i < n; i++) {
@@ -307,10 +363,100 @@ out:
     return rc;
 }
 
+/* Rank 0: the next refinement round's cases (at most ntau) into c. */
+static int next_round(const sweep_opts *o, const char *table, size_t ngrid,
+                      wr_sweep_case *c, size_t *nc)
+{
+    size_t n = 0;
+    *nc = 0;
+    wr_status s = wr_sweep_table_read(table, NULL, 0, &n);
+    if (s)
+        return cli_lib_error("sweep", s);
+    wr_sweep_row *rows = malloc((n ? n : 1) * sizeof *rows);
+    if (!rows) {
+        cli_error("sweep: out of memory");
+        return CLI_EXIT_FAIL;
+    }
+    if (!(s = wr_sweep_table_read(table, rows, n, &n))) {
+        s = wr_phase_refine(rows, n,
+                            o->include_unconverged ? WR_PHASE_INCLUDE_UNCONVERGED
+                                                   : 0u,
+                            o->taus, o->ntau, o->refine, o->refine_extend,
+                            o->sqrt_bo_eps, o->eps, ngrid, c, o->ntau, nc);
+    }
+    free(rows);
+    return s ? cli_lib_error("sweep: refine", s) : CLI_EXIT_OK;
+}
+
+static int bcast_int(const sweep_comm *cm, int v);
+
+/* The refinement rounds after the grid (--refine); done cases of this run
+ * count against --max-cases. */
+static int refine(const sweep_opts *o, const sweep_comm *cm, const char *table,
+                  size_t ngrid, size_t ndone)
+{
+    wr_sweep_case *c = malloc(o->ntau * sizeof *c);
+    size_t *idx = malloc(o->ntau * sizeof *idx);
+    int rc = CLI_EXIT_OK;
+    if (!c || !idx) {
+        cli_error("sweep: out of memory");
+        rc = CLI_EXIT_FAIL;
+    }
+    for (long round = 0; round < o->refine_rounds; round++) {
+        size_t nc = 0;
+        if (cm->rank == 0 && rc == CLI_EXIT_OK)
+            rc = next_round(o, table, ngrid, c, &nc);
+        if ((rc = bcast_int(cm, rc)) != CLI_EXIT_OK)
+            break;
+        if (o->max_cases > 0) {
+            size_t left = ndone < (size_t)o->max_cases
+                              ? (size_t)o->max_cases - ndone : 0;
+            if (nc > left)
+                nc = left;
+        }
+        unsigned long long nc64 = nc;
+        cm->bcast(cm->ctx, &nc64, sizeof nc64);
+        nc = (size_t)nc64;
+        if (nc == 0)
+            break;
+        cm->bcast(cm->ctx, c, nc * sizeof *c);
+        for (size_t i = 0; i < nc; i++)
+            idx[i] = i;
+        rc = work(o, cm, c, idx, nc, table);
+        ndone += nc;
+        if ((rc = bcast_int(cm, rc)) != CLI_EXIT_OK)
+            break;
+    }
+    free(c);
+    free(idx);
+    return rc;
+}
+
 static int bcast_int(const sweep_comm *cm, int v)
 {
     cm->bcast(cm->ctx, &v, sizeof v);
     return v;
+}
+
+/* The grid: taus x bonds, or with --bonds-follow A,B the Bo of (tau, k)
+ * bonds[k] A (tau - 2)^B (ids itau * nbo + k either way; parse() checked
+ * tau > 2).  b: nbo doubles of scratch. */
+static wr_status make_grid(const sweep_opts *o, double *b, wr_sweep_case *cases)
+{
+    if (!o->follow)
+        return wr_sweep_grid(o->taus, o->ntau, o->bos, o->nbo, o->sqrt_bo_eps,
+                             o->eps, cases);
+    wr_status s = WR_OK;
+    for (size_t i = 0; i < o->ntau && s == WR_OK; i++) {
+        double f = o->follow_a * pow(o->taus[i] - 2, o->follow_b);
+        for (size_t k = 0; k < o->nbo; k++)
+            b[k] = o->bos[k] * f;
+        s = wr_sweep_grid(&o->taus[i], 1, b, o->nbo, o->sqrt_bo_eps, o->eps,
+                          &cases[i * o->nbo]);
+        for (size_t k = 0; k < o->nbo && s == WR_OK; k++)
+            cases[i * o->nbo + k].id = i * o->nbo + k;
+    }
+    return s;
 }
 
 int sweep_main(int argc, char **argv, const sweep_comm *cm)
@@ -322,19 +468,20 @@ int sweep_main(int argc, char **argv, const sweep_comm *cm)
     size_t n = o.ntau * o.nbo, np = 0;
     wr_sweep_case *cases = NULL;
     size_t *pending = NULL;
+    double *scratch = NULL;
     char *table = NULL;
     if (pr != 0)
         goto out;
     cases = malloc((n ? n : 1) * sizeof *cases);
     pending = malloc((n ? n : 1) * sizeof *pending);
+    scratch = malloc((o.nbo ? o.nbo : 1) * sizeof *scratch);
     table = cli_join(o.out, "results.csv");
-    if (!cases || !pending || !table) {
+    if (!cases || !pending || !scratch || !table) {
         cli_error("sweep: out of memory");
         rc = CLI_EXIT_FAIL;
         goto out;
     }
-    wr_status s = wr_sweep_grid(o.taus, o.ntau, o.bos, o.nbo, o.sqrt_bo_eps,
-                                o.eps, cases);
+    wr_status s = make_grid(&o, scratch, cases);
     if (s) {
         rc = cli_lib_error("sweep", s); /* same on every rank */
         goto out;
@@ -348,6 +495,8 @@ int sweep_main(int argc, char **argv, const sweep_comm *cm)
     np = (size_t)np64;
     cm->bcast(cm->ctx, pending, np * sizeof *pending);
     rc = work(&o, cm, cases, pending, np, table);
+    if (o.refine > 0 && rc == CLI_EXIT_OK)
+        rc = refine(&o, cm, table, n, np);
     if (cm->rank == 0 && rc == CLI_EXIT_OK)
         rc = finish(&o, table, n);
     rc = bcast_int(cm, rc);
@@ -356,6 +505,7 @@ out:
     free(o.bos);
     free(cases);
     free(pending);
+    free(scratch);
     free(table);
     return rc;
 }

@@ -2,7 +2,8 @@
  * docs/theory.md Sec. 3 "Phase boundary"): Bo_c(tau) from the bracketing
  * defect-free / defect-rich cases (geometric mean; converged cases only
  * unless asked), the least-squares fit
- * log Bo_c = log A + b log(tau - 2) (GSL), and phase.json. */
+ * log Bo_c = log A + b log(tau - 2) (GSL), the adaptive refinement of a
+ * sweep (bisection of each bracket in log Bo), and phase.json. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -180,6 +181,91 @@ wr_status wr_phase_fit_power_law(const wr_phase_point *pts, size_t n,
         fit->log_prefactor_stderr = sqrt(cov00);
         fit->cov = cov01;
     }
+    return WR_OK;
+}
+
+/* The boundary point at tau alone (rows of other taus ignored). */
+static wr_status point_at(const wr_sweep_row *rows, size_t n, unsigned flags,
+                          double tau, wr_phase_point *pt, int *found)
+{
+    size_t np = 0;
+    wr_phase_point *p = malloc((n ? n : 1) * sizeof *p);
+    if (!p)
+        return wr_fail(WR_ENOMEM, "wr_phase_refine: out of memory");
+    wr_status s = wr_phase_boundary(rows, n, flags, p, n, &np);
+    *found = 0;
+    for (size_t i = 0; s == WR_OK && i < np; i++)
+        if (p[i].tau == tau) {
+            *pt = p[i];
+            *found = 1;
+        }
+    free(p);
+    return s;
+}
+
+static int has_case(const wr_sweep_row *rows, size_t n, double tau, double bo)
+{
+    for (size_t i = 0; i < n; i++)
+        if (rows[i].tau == tau && fabs(rows[i].bo - bo) <= 1e-12 * bo)
+            return 1;
+    return 0;
+}
+
+wr_status wr_phase_refine(const wr_sweep_row *rows, size_t n, unsigned flags,
+                          const double *taus, size_t ntau, double factor,
+                          double extend, double sqrt_bo_eps, double eps,
+                          size_t first_id, wr_sweep_case *out, size_t cap,
+                          size_t *nout)
+{
+    const char *fn = "wr_phase_refine";
+    WR_TRY(wr_check_ptr(nout, fn, "nout"));
+    *nout = 0;
+    if (n > 0)
+        WR_TRY(wr_check_ptr(rows, fn, "rows"));
+    if (ntau > 0)
+        WR_TRY(wr_check_ptr(taus, fn, "taus"));
+    if (cap > 0)
+        WR_TRY(wr_check_ptr(out, fn, "out"));
+    if (!(isfinite(factor) && factor > 1))
+        return wr_fail(WR_EINVAL, "%s: factor = %g must be finite and > 1", fn,
+                       factor);
+    if (!(isfinite(extend) && extend > 1))
+        return wr_fail(WR_EINVAL, "%s: extend = %g must be finite and > 1", fn,
+                       extend);
+    WR_TRY(wr_check_finite(sqrt_bo_eps, fn, "sqrt_bo_eps"));
+    WR_TRY(wr_check_finite(eps, fn, "eps"));
+    if (sqrt_bo_eps < 0 || eps < 0 || (sqrt_bo_eps > 0) == (eps > 0))
+        return wr_fail(WR_EINVAL, "%s: give exactly one of sqrt_bo_eps > 0 "
+                       "(got %g) and eps > 0 (got %g)", fn, sqrt_bo_eps, eps);
+    size_t k = 0;
+    for (size_t i = 0; i < ntau; i++) {
+        wr_phase_point pt = {0};
+        int found = 0;
+        WR_TRY(point_at(rows, n, flags, taus[i], &pt, &found));
+        if (!found || pt.n_cases == 0)
+            continue;
+        double bo;
+        if (pt.bracketed) {
+            if (!(pt.bo_hi / pt.bo_lo > factor))
+                continue;
+            bo = sqrt(pt.bo_lo * pt.bo_hi);
+        } else if (isfinite(pt.bo_hi)) {
+            bo = pt.bo_hi / extend; /* all defect-rich */
+        } else {
+            bo = pt.bo_lo * extend; /* all defect-free */
+        }
+        double e = sqrt_bo_eps > 0 ? sqrt_bo_eps * sqrt_bo_eps / bo : eps;
+        if (!(isfinite(bo) && bo > 0 && isfinite(e) && e > 0) ||
+            has_case(rows, n, taus[i], bo))
+            continue;
+        size_t j = 0; /* refinement cases of this tau so far */
+        for (size_t r = 0; r < n; r++)
+            j += rows[r].id >= first_id && rows[r].tau == taus[i];
+        if (k < cap)
+            out[k] = (wr_sweep_case){first_id + j * ntau + i, taus[i], bo, e};
+        k++;
+    }
+    *nout = k;
     return WR_OK;
 }
 

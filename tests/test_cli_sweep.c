@@ -4,8 +4,10 @@
  * (geometric means of the grid neighbours of A (tau-2)^B); an interrupted
  * sweep (--max-cases) resumes to the identical table; `mpirun -n 2` gives
  * byte-identical results.csv and phase.json to the serial run, also when
- * an MPI run is interrupted and resumed serially; a table of another sweep
- * and bad usage are rejected. */
+ * an MPI run is interrupted and resumed serially; --refine bisects each
+ * bracket to the asked ratio (and resumes, and agrees under MPI);
+ * --bonds-follow scales the grid per tau; a table of another sweep and bad
+ * usage are rejected. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -211,6 +213,73 @@ static void test_mpi_relax(void **st)
     assert_non_null(strstr(csv, "\n11,5,10,"));
 }
 
+
+/* --refine 1.3: each bracket bisected in log Bo down to a ratio <= 1.3, and
+ * the all-one-class tau 3 (Bo_c = 20 above the grid's 10) extended by 3 until
+ * bracketed; the brackets contain the exact 20 (tau-2)^-3.4.  Interrupted
+ * (--max-cases) and resumed, and under mpirun -n 2, the tables are
+ * identical. */
+static void test_refine(void **st)
+{
+    (void)st;
+    const char *g = "sweep --taus 3,4,6 --bonds 0.1,1,10 --sqrt-bo-eps 0.03 "
+                    "--synthetic 20,-3.4 --refine 1.3";
+    char a[1024];
+    snprintf(a, sizeof a, "%s --out %s/ra", g, dir);
+    assert_int_equal(run(tool, a), 0);
+    assert_non_null(strstr(out, "on the grid"));
+    char *js = slurp("ra", "phase.json");
+    assert_non_null(js);
+    const double taus[3] = {3, 4, 6};
+    const char *p = js;
+    for (int i = 0; i < 3; i++) {
+        p = strstr(p, "\"bo_lo\": ");
+        assert_non_null(p);
+        double lo = atof(p + 9);
+        p = strstr(p, "\"bo_hi\": ");
+        assert_non_null(p);
+        double hi = atof(p + 9);
+        double bc = 20 * pow(taus[i] - 2, -3.4);
+        assert_true(lo < bc && bc < hi);
+        assert_true(hi / lo <= 1.3);
+    }
+    for (int k = 0; k < 6; k++) {
+        snprintf(a, sizeof a, "%s --out %s/rb --max-cases 4", g, dir);
+        assert_int_equal(run(tool, a), 0);
+    }
+    char *x = slurp("ra", "results.csv"), *y = slurp("rb", "results.csv");
+    assert_non_null(x);
+    assert_non_null(y);
+    assert_string_equal(x, y);
+    if (!have_mpi())
+        return;
+    char mp[1400];
+    snprintf(mp, sizeof mp, "OMPI_ALLOW_RUN_AS_ROOT=1 "
+             "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1 "
+             "mpirun -n 2 --oversubscribe %s %s --out %s/rr", mpitool, g + 6, dir);
+    int rc = run(mp, "");
+    if (rc)
+        print_message("%s\n", out);
+    assert_int_equal(rc, 0);
+    assert_same("ra", "rr");
+    /* --bonds-follow 20,-3.4: the grid is 0.5, 2 times the boundary, so each
+     * tau is bracketed by the grid: Bo of case 1 (tau 3) is 2 * 20 = 40 */
+    snprintf(a, sizeof a, "sweep --taus 3,4 --bonds 0.5,2 --bonds-follow 20,-3.4 "
+             "--sqrt-bo-eps 0.03 --synthetic 20,-3.4 --out %s/rf", dir);
+    assert_int_equal(run(tool, a), 0);
+    assert_non_null(strstr(out, "3           20           10           40"));
+    char *f = slurp("rf", "results.csv");
+    assert_non_null(strstr(f, "\n1,3,40,2.2499999999999998e-05,converged"));
+    assert_int_equal(run(tool, "sweep --taus 2,3 --bonds 1 --bonds-follow 1,1 "
+                               "--eps 1e-3 --out x"), 2);
+    assert_non_null(strstr(out, "needs every tau > 2"));
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --bonds-follow 0,1 "
+                               "--eps 1e-3 --out x"), 2);
+    assert_int_equal(run(tool, "sweep --taus 3 --bonds 1 --eps 1e-4 --out x "
+                               "--refine 1"), 2);
+    assert_non_null(strstr(out, "--refine must be"));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -219,6 +288,7 @@ int main(void)
         cmocka_unit_test(test_usage),
         cmocka_unit_test(test_mpi),
         cmocka_unit_test(test_mpi_relax),
+        cmocka_unit_test(test_refine),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

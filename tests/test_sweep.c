@@ -408,6 +408,73 @@ static void test_phase_unconverged(void **st)
     assert_close(p[0].bo_c, sqrt(0.125), 1e-15, 0);
 }
 
+
+/* Refinement proposals: tau 3 bracketed (1, 4) -> Bo 2, then at ratio 2 <=
+ * factor 2 nothing; tau 4 all defect-free up to 2 -> extension 6; tau 5 all
+ * rich from 2 -> 2/3; tau 6 only unconverged (left out) -> none; tau 7's
+ * bisection (1, 9) -> 3 is already in the table, unconverged -> stuck.
+ * Ids first_id + j ntau + i (j: earlier rows of tau i from first_id on);
+ * eps = S^2 / Bo. */
+static void test_phase_refine(void **st)
+{
+    (void)st;
+    wr_sweep_row rows[9] = {row(0, 3, 1, WR_PATTERN_DEFECT_FREE),
+                            row(1, 3, 4, WR_PATTERN_DEFECT_RICH),
+                            row(2, 4, 2, WR_PATTERN_DEFECT_FREE),
+                            row(3, 5, 2, WR_PATTERN_DEFECT_RICH),
+                            row(4, 6, 2, WR_PATTERN_DEFECT_RICH),
+                            row(5, 7, 1, WR_PATTERN_DEFECT_FREE),
+                            row(6, 7, 9, WR_PATTERN_DEFECT_RICH),
+                            row(7, 7, 3, WR_PATTERN_DEFECT_RICH),
+                            row(8, 8, 1, WR_SWEEP_NONE)};
+    rows[4].status = WR_EMAXITER;
+    rows[7].status = WR_EMAXITER;
+    const double taus[6] = {3, 4, 5, 6, 7, 8};
+    wr_sweep_case c[6];
+    size_t nc = 99;
+    assert_ok(wr_phase_refine(rows, 9, 0, taus, 6, 1.3, 3, 0.03, 0, 100, c, 6,
+                              &nc));
+    assert_int_equal(nc, 3);
+    assert_int_equal(c[0].id, 100); /* j = 0 for every tau */
+    assert_close(c[0].tau, 3, 0, 0);
+    assert_close(c[0].bo, 2, 1e-15, 0);
+    assert_close(c[0].eps, 9e-4 / 2, 1e-15, 0);
+    assert_int_equal(c[1].id, 101);
+    assert_close(c[1].tau, 4, 0, 0);
+    assert_close(c[1].bo, 6, 1e-15, 0);
+    assert_int_equal(c[2].id, 102);
+    assert_close(c[2].tau, 5, 0, 0);
+    assert_close(c[2].bo, 2.0 / 3, 1e-15, 0);
+    /* with unconverged cases: tau 6 extends below 2; tau 7 splits (1, 3)
+     * -> sqrt(3) */
+    assert_ok(wr_phase_refine(rows, 9, WR_PHASE_INCLUDE_UNCONVERGED, taus, 6,
+                              1.3, 3, 0, 1e-5, 7, c, 6, &nc));
+    assert_int_equal(nc, 5);
+    assert_close(c[3].tau, 6, 0, 0);
+    assert_close(c[3].bo, 2.0 / 3, 1e-15, 0);
+    assert_close(c[4].bo, sqrt(3), 1e-15, 0);
+    assert_close(c[4].eps, 1e-5, 0, 0);
+    /* first_id 7: rows 7 (tau 7) and 8 (tau 8) count, so j = 1 at tau 7:
+     * id 7 + 1 * 6 + 4 = 17; tau 6 (i = 3, j = 0): 10 */
+    assert_int_equal(c[4].id, 17);
+    assert_int_equal(c[3].id, 10);
+    /* factor 4 >= tau 3's ratio: not refined; count-only query */
+    assert_ok(wr_phase_refine(rows, 9, 0, taus, 6, 4, 3, 0.03, 0, 0, NULL, 0,
+                              &nc));
+    assert_int_equal(nc, 2);
+    /* bad arguments */
+    assert_status(wr_phase_refine(rows, 9, 0, taus, 6, 1, 3, 0.03, 0, 0, c, 6,
+                                  &nc), WR_EINVAL);
+    assert_status(wr_phase_refine(rows, 9, 0, taus, 6, 1.3, NAN, 0.03, 0, 0, c,
+                                  6, &nc), WR_EINVAL);
+    assert_status(wr_phase_refine(rows, 9, 0, taus, 6, 1.3, 3, 0.03, 1e-4, 0,
+                                  c, 6, &nc), WR_EINVAL);
+    assert_status(wr_phase_refine(rows, 9, 0, taus, 6, 1.3, 3, 0.03, 0, 0, NULL,
+                                  6, &nc), WR_EINVAL);
+    assert_status(wr_phase_refine(rows, 9, 8u, taus, 6, 1.3, 3, 0.03, 0, 0, c,
+                                  6, &nc), WR_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -418,6 +485,7 @@ int main(void)
         cmocka_unit_test(test_phase_noisy),
         cmocka_unit_test(test_phase_brackets),
         cmocka_unit_test(test_phase_unconverged),
+        cmocka_unit_test(test_phase_refine),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -157,6 +157,28 @@ WR_API wr_status wr_phase_boundary(const wr_sweep_row *rows, size_t n,
                                    unsigned flags, wr_phase_point *out,
                                    size_t cap, size_t *npts);
 
+/* Adaptive refinement of a sweep (bisection of each boundary in log Bo).
+ * For each taus[i], from the classified rows[n] (flags as for
+ * wr_phase_boundary): if the boundary is bracketed with bo_hi / bo_lo >
+ * factor, the next case is Bo = sqrt(bo_lo bo_hi); if every case is
+ * defect-rich (defect-free), the next is the smallest Bo / extend (the
+ * largest Bo * extend), an extension; no classified case: none.  A proposed
+ * (tau, Bo) that rows already hold (an unconverged or failed case, relative
+ * difference below 1e-12) is not proposed again: that tau is stuck.  The
+ * proposal for taus[i] gets the id first_id + j ntau + i, where j counts the
+ * rows with id >= first_id at that tau (its earlier refinement cases), so
+ * that the ids do not depend on how a sweep was interrupted; eps as in
+ * wr_sweep_grid (exactly one of sqrt_bo_eps > 0 and eps > 0).  Up to cap
+ * cases go to out (in the order of taus), *nout receives their number (at
+ * most ntau).
+ * factor > 1, extend > 1 (finite). */
+WR_API wr_status wr_phase_refine(const wr_sweep_row *rows, size_t n,
+                                 unsigned flags, const double *taus,
+                                 size_t ntau, double factor, double extend,
+                                 double sqrt_bo_eps, double eps,
+                                 size_t first_id, wr_sweep_case *out,
+                                 size_t cap, size_t *nout);
+
 typedef struct wr_phase_fit {
     double exponent, exponent_stderr;       /* b and its standard error  */
     double log_prefactor, log_prefactor_stderr; /* log A (natural log)   */
