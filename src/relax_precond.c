@@ -27,8 +27,8 @@
  * index; D2 has -q^2).  For mode q the in-plane unknowns are
  * (a_i, b_i) = (û_r, i û_theta)_i (interleaved), which makes both blocks
  * real symmetric banded matrices in r: half bandwidth 3 (in-plane) and 2
- * (zeta).  They are factored with GSL's banded Cholesky
- * (gsl_linalg_cholesky_band_decomp); applying P^-1 is a
+ * (zeta).  They are factored by the banded Cholesky of band.c (GSL's
+ * layout and algorithm); applying P^-1 is a
  * real FFT per ring, one banded solve per mode (real and imaginary parts
  * as two right-hand sides) and an inverse FFT: O(N log N).
  *
@@ -39,10 +39,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_linalg.h>
-#include <gsl/gsl_matrix.h>
-
+#include "band.h"
 #include "relax_internal.h"
 
 #define PC_BU 4 /* band columns (half bandwidth + 1), in-plane */
@@ -65,17 +62,6 @@ static double *pc_bz(const wr_relax *rx, size_t q)
 size_t wr_relax_pc_fac_len(size_t nr, size_t nk)
 {
     return nk * nr * (2 * PC_BU + PC_BZ);
-}
-
-/* A += w g g^T for a functional g with nt terms at distinct indices idx
- * (band matrix with bw columns, lower storage). */
-static void add_outer(double *A, size_t bw, int nt, const size_t *idx,
-                      const double *g, double w)
-{
-    for (int a = 0; a < nt; a++)
-        for (int b = 0; b < nt; b++)
-            if (idx[a] >= idx[b] && idx[a] - idx[b] < bw)
-                A[idx[b] * bw + (idx[a] - idx[b])] += w * g[a] * g[b];
 }
 
 static double k_odd(const wr_relax *rx, size_t q)
@@ -109,10 +95,10 @@ static void assemble_inplane(const wr_relax *rx, size_t q, double *A)
             ert[t] *= sc[t];
             sum[t] = err[t] + ett[t];
         }
-        add_outer(A, PC_BU, 4, idx, err, w * (1.0 - nu));
-        add_outer(A, PC_BU, 4, idx, ett, w * (1.0 - nu));
-        add_outer(A, PC_BU, 4, idx, sum, w * nu);
-        add_outer(A, PC_BU, 4, idx, ert, 2.0 * w * (1.0 - nu));
+        wr_band_add_outer(A, PC_BU, 4, idx, err, w * (1.0 - nu));
+        wr_band_add_outer(A, PC_BU, 4, idx, ett, w * (1.0 - nu));
+        wr_band_add_outer(A, PC_BU, 4, idx, sum, w * nu);
+        wr_band_add_outer(A, PC_BU, 4, idx, ert, 2.0 * w * (1.0 - nu));
     }
     for (size_t i = 0; i < rx->nr; i++) {
         const double d = PC_SHIFT * C * rx->wn[i] * rx->dth;
@@ -134,7 +120,7 @@ static void assemble_zeta(const wr_relax *rx, size_t q, double *A)
         const size_t idx[3] = {b0, b0 + 1, b0 + 2};
         double l[3] = {rx->lc[3 * i], rx->lc[3 * i + 1], rx->lc[3 * i + 2]};
         l[i - b0] -= q2 / ri2;
-        add_outer(A, PC_BZ, 3, idx, l, s * B * wd);
+        wr_band_add_outer(A, PC_BZ, 3, idx, l, s * B * wd);
         A[i * PC_BZ] += s * K * wd;
     }
     const double *srr = rx->pc_ref, *stt = srr + rx->nr;
@@ -142,8 +128,8 @@ static void assemble_zeta(const wr_relax *rx, size_t q, double *A)
         const double h = rx->h[c], m = rx->rm[c], w = m * h * rx->dth;
         const size_t idx[2] = {c, c + 1};
         const double gr[2] = {-1.0 / h, 1.0 / h}, av[2] = {0.5, 0.5};
-        add_outer(A, PC_BZ, 2, idx, gr, s * w * fmax(srr[c], 0.0));
-        add_outer(A, PC_BZ, 2, idx, av,
+        wr_band_add_outer(A, PC_BZ, 2, idx, gr, s * w * fmax(srr[c], 0.0));
+        wr_band_add_outer(A, PC_BZ, 2, idx, av,
                   s * w * fmax(stt[c], 0.0) * k * k / (m * m));
     }
 }
@@ -159,10 +145,8 @@ wr_status wr_relax_pc_build(wr_relax *rx)
         double *bu = pc_bu(rx, q), *bz = pc_bz(rx, q);
         assemble_inplane(rx, q, bu);
         assemble_zeta(rx, q, bz);
-        gsl_matrix_view U = gsl_matrix_view_array(bu, 2 * rx->nr, PC_BU);
-        gsl_matrix_view Z = gsl_matrix_view_array(bz, rx->nr, PC_BZ);
-        if (gsl_linalg_cholesky_band_decomp(&U.matrix) != GSL_SUCCESS ||
-            gsl_linalg_cholesky_band_decomp(&Z.matrix) != GSL_SUCCESS)
+        if (wr_band_factor(bu, 2 * rx->nr, PC_BU) != 0 ||
+            wr_band_factor(bz, rx->nr, PC_BZ) != 0)
             bad = 1;
     }
     if (bad)
@@ -280,37 +264,6 @@ static void from_modes(wr_relax *rx, double *out, int part)
     }
 }
 
-/* Solve L L^T y = y in place for a factor in GSL's band storage (bw
- * columns) and two interleaved right-hand sides (real and imaginary
- * parts): the substitutions of gsl_linalg_cholesky_band_svxm, done for
- * both columns in one pass over the factor (GSL's runs the reference
- * CBLAS dtbsv once per column). */
-static void band_llt_solve(const double *L, size_t N, size_t bw, double *y)
-{
-    for (size_t i = 0; i < N; i++) { /* L t = y */
-        double a = y[2 * i], b = y[2 * i + 1];
-        for (size_t k = 1; k < bw && k <= i; k++) {
-            const double l = L[(i - k) * bw + k];
-            a -= l * y[2 * (i - k)];
-            b -= l * y[2 * (i - k) + 1];
-        }
-        const double d = 1.0 / L[i * bw];
-        y[2 * i] = a * d;
-        y[2 * i + 1] = b * d;
-    }
-    for (size_t j = N; j-- > 0;) { /* L^T y = t */
-        double a = y[2 * j], b = y[2 * j + 1];
-        for (size_t k = 1; k < bw && j + k < N; k++) {
-            const double l = L[j * bw + k];
-            a -= l * y[2 * (j + k)];
-            b -= l * y[2 * (j + k) + 1];
-        }
-        const double d = 1.0 / L[j * bw];
-        y[2 * j] = a * d;
-        y[2 * j + 1] = b * d;
-    }
-}
-
 void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part)
 {
     to_modes(rx, F, part);
@@ -319,38 +272,11 @@ void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part)
     for (long ql = 0; ql < nkl; ql++) {
         const size_t q = (size_t)ql;
         if (part & WR_PC_INPLANE)
-            band_llt_solve(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q));
+            wr_band_solve(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q));
         if (part & WR_PC_ZETA)
-            band_llt_solve(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q));
+            wr_band_solve(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q));
     }
     from_modes(rx, g, part);
-}
-
-/* y = L L^T y for a factor in GSL band storage (bw columns), two columns
- * of right-hand side interleaved. */
-static void band_llt_mul(const double *L, size_t N, size_t bw, double *y,
-                         double *t)
-{
-    /* t = L^T y: t_j = sum_{k} L(j + k, j) y_{j+k} */
-    for (size_t j = 0; j < N; j++) {
-        double a = 0.0, b = 0.0;
-        for (size_t k = 0; k < bw && j + k < N; k++) {
-            a += L[j * bw + k] * y[2 * (j + k)];
-            b += L[j * bw + k] * y[2 * (j + k) + 1];
-        }
-        t[2 * j] = a;
-        t[2 * j + 1] = b;
-    }
-    /* y = L t: y_i = sum_k L(i, i - k) t_{i-k} */
-    for (size_t i = 0; i < N; i++) {
-        double a = 0.0, b = 0.0;
-        for (size_t k = 0; k < bw && k <= i; k++) {
-            a += L[(i - k) * bw + k] * t[2 * (i - k)];
-            b += L[(i - k) * bw + k] * t[2 * (i - k) + 1];
-        }
-        y[2 * i] = a;
-        y[2 * i + 1] = b;
-    }
 }
 
 wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
@@ -360,8 +286,11 @@ wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
         return wr_fail(WR_ENOMEM, "wr_relax_run: out of memory (P v)");
     to_modes(rx, v, WR_PC_ALL);
     for (size_t q = 0; q < rx->nk; q++) {
-        band_llt_mul(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q), t);
-        band_llt_mul(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q), t);
+        double *u = mode_u(rx, q), *z = mode_z(rx, q);
+        wr_band_mul_lt(pc_bu(rx, q), 2 * rx->nr, PC_BU, u, t);
+        wr_band_mul_l(pc_bu(rx, q), 2 * rx->nr, PC_BU, t, u);
+        wr_band_mul_lt(pc_bz(rx, q), rx->nr, PC_BZ, z, t);
+        wr_band_mul_l(pc_bz(rx, q), rx->nr, PC_BZ, t, z);
     }
     free(t);
     from_modes(rx, out, WR_PC_ALL);
