@@ -8,11 +8,13 @@ Problem, start field and energy target are those of bench/bench_gl_min.c
 (read from $WR_BENCH_OUT/gl_min.json and its gl_min_psi0_<nr>x<nt>.npy):
 grid [1, 3], default Lame parameters, carrier 104, default options,
 slaved + 10% noise without its ring Nyquist modes; target E_t = E* + 1e-6
-|E*|.  SciPy gets the scaling of wr_gl_minimize (x = Psi / psi_scale,
+|E*| (E* the higher of the two C methods' final energies).  SciPy gets the
+scaling of wr_gl_minimize without a preconditioner (x = Psi / psi_scale,
 f = E / E_0, E_0 = U_nonlin(0)), memory maxcor = 10, no tolerances of its
-own, and stops at the first evaluation with E <= E_t.  No preconditioner
-on either side yet.  Time to solution: wall and process CPU seconds,
-median of 3 runs (1 with WR_BENCH_QUICK=1).
+own, and stops at the first evaluation with E <= E_t.  The ratio is
+SciPy's time over the C time with the preconditioner (the default) and
+without it.  Time to solution: wall and process CPU seconds, median of 3
+runs (1 with WR_BENCH_QUICK=1).
 
     PYTHONPATH=python WRINKLE_LIBRARY=lib/libwrinkle.so \\
         /usr/bin/python3 bench/bench_gl_scipy.py
@@ -57,10 +59,11 @@ def main():
     runs = 1 if QUICK else 3
     rows = []
     print("SciPy L-BFGS-B on the C functional against wr_gl_minimize, time to "
-          "the same energy (median of %d runs; no preconditioner)" % runs)
-    print("%10s %10s %8s %10s %8s %10s %10s %8s" % (
+          "the same energy (median of %d runs; C with and without its "
+          "preconditioner)" % runs)
+    print("%10s %10s %8s %10s %8s %10s %10s %10s %8s" % (
         "nr x nth", "scipy s", "evals", "C s", "C evals", "ratio",
-        "cpu ratio", "reached"))
+        "cpu ratio", "ratio none", "reached"))
     for c in cmin["sizes"]:
         nr, nt = c["nr"], c["ntheta"]
         g, gl = make(nr, nt)
@@ -78,9 +81,11 @@ def main():
         ratio = t["median"] / c["seconds"]["median"]
         cratio = tc["median"] / c["cpu_seconds"]["median"] \
             if "cpu_seconds" in c else float("nan")
-        print("%4dx%-5d %10.4g %8d %10.4g %8d %10.2f %10.2f %8s" % (
+        rnone = t["median"] / c["seconds_none"]["median"] \
+            if "seconds_none" in c else float("nan")
+        print("%4dx%-5d %10.4g %8d %10.4g %8d %10.2f %10.2f %10.2f %8s" % (
             nr, nt, t["median"], ev["median"], c["seconds"]["median"],
-            c["evaluations"]["median"], ratio, cratio, reached))
+            c["evaluations"]["median"], ratio, cratio, rnone, reached))
         rows.append(dict(nr=nr, ntheta=nt, E_target=c["E_target"],
                          scipy_seconds=t, scipy_cpu_seconds=tc,
                          scipy_evaluations=ev, reached=reached,
@@ -88,12 +93,16 @@ def main():
                          c_seconds=c["seconds"],
                          c_cpu_seconds=c.get("cpu_seconds"),
                          c_evaluations=c["evaluations"],
-                         ratio_time=ratio, ratio_cpu=cratio))
+                         c_seconds_none=c.get("seconds_none"),
+                         c_evaluations_none=c.get("evaluations_none"),
+                         ratio_time=ratio, ratio_cpu=cratio,
+                         ratio_time_none=rnone))
         gl.close()
         g.close()
     doc = dict(scipy_version=scipy.__version__, numpy_version=np.__version__,
                functional="C (wr_gl_eval via the Python binding)",
-               preconditioner=None, minimize=rows)
+               preconditioner="C side: linear (default) and none; SciPy: "
+               "none", minimize=rows)
     OUT.mkdir(parents=True, exist_ok=True)
     (OUT / "gl_scipy.json").write_text(json.dumps(doc, indent=1) + "\n")
     return 0

@@ -199,6 +199,31 @@ def table(res):
                         for s in npy["minimize"])
             targets.append(("C >= 10x faster time-to-solution than SciPy "
                             "(worst size)", worst, ">= 10", worst >= 10))
+    gm = res.get("gl_min")
+    for s in (gm or {}).get("sizes", []):
+        if "seconds_none" not in s:
+            continue
+        n = "%dx%d" % (s["nr"], s["ntheta"])
+        rows.append(("GL L-BFGS %s to E_t: preconditioned / plain" % n,
+                     "%s (%d evals) / %s (%d evals): %.3gx" % (
+                         fmt(s["seconds"], " s"), s["evaluations"]["median"],
+                         fmt(s["seconds_none"], " s"),
+                         s["evaluations_none"]["median"],
+                         s["precond_speedup"])))
+    gs = res.get("gl_scipy")
+    for s in (gs or {}).get("minimize", []):
+        n = "%dx%d" % (s["nr"], s["ntheta"])
+        rows.append(("  SciPy L-BFGS-B (C functional) %s" % n,
+                     "%s (%d evals)%s: preconditioned C %.3gx faster, "
+                     "plain C %.3gx" % (
+                         fmt(s["scipy_seconds"], " s"),
+                         s["scipy_evaluations"]["median"],
+                         "" if s["reached"] else " NOT REACHED",
+                         s["ratio_time"], s.get("ratio_time_none", float("nan")))))
+        if s["nr"] == 128 and s["ntheta"] == 512:
+            targets.append(("preconditioned GL L-BFGS >= 10x faster than SciPy "
+                            "L-BFGS-B, 128x512", s["ratio_time"], ">= 10",
+                            s["ratio_time"] >= 10))
     rx = res.get("relax")
     if rx and rx.get("available"):
         for s in rx["sizes"]:
@@ -270,7 +295,7 @@ def main():
     a = ap.parse_args()
     inp = Path(a.inp)
     res = dict(machine=machine())
-    for name in ("gl_floor", "numpy", "gl_min", "relax", "memory",
+    for name in ("gl_floor", "numpy", "gl_min", "gl_scipy", "relax", "memory",
                  "gl_floor_threads_passive", "relax_threads_passive"):
         v = load(inp, name)
         if v is not None:

@@ -38,7 +38,8 @@ static void help(FILE *f)
 "                  [--init slaved|pure|random|local]\n"
 "                  [--in FILE.npy] [--noise A] [--seed S] [--max-evals K]\n"
 "                  [--max-seconds SEC] [--ftol X] [--xtol X]\n"
-"                  [--lbfgs-pairs N]\n", f);
+"                  [--lbfgs-pairs N] [--precond linear|none]\n"
+"                  [--precond-every K]\n", f);
     cli_gl_energy_usage(f);
     fprintf(f, "                  [--bc %s] [--gradcheck]\n", bc);
     fputs(
@@ -67,7 +68,11 @@ static void help(FILE *f)
 "or at the --in field).\n"
 "--max-evals K bounds L-BFGS evaluations (default 2000; 0: no\n"
 "minimisation), --max-seconds its wall time (default none), --lbfgs-pairs\n"
-"the correction pairs L-BFGS keeps (default 10).  --sqrt-bo-eps S gives\n"
+"the correction pairs L-BFGS keeps (default 10).  --precond linear\n"
+"(default) minimises over the preconditioned variables of docs/gl.md (the\n"
+"quadratic part of the energy per azimuthal mode, banded in r), none over\n"
+"Psi itself; --precond-every K rebuilds the preconditioner and restarts\n"
+"L-BFGS every K evaluations (default 0: never).  --sqrt-bo-eps S gives\n"
 "eps = S^2/Bo.\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
 "differences on 256 random components.  --out writes Psi and the radii\n"
@@ -86,6 +91,8 @@ struct opts {
     int have_sbe, progress_tty;
     double last_progress;
     long nr, nt, sector, carrier, seed, maxeval, memory, progress;
+    long precond_every;
+    int precond; /* wr_gl_precond */
     const char *init, *in, *out;
     wr_gl_options gl;
     int gradcheck, json, progress_number_follows;
@@ -195,6 +202,19 @@ static int parse_value(const char *a, const char *v, void *user)
     if (!strcmp(a, "--seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->seed);
     if (!strcmp(a, "--max-evals")) return cli_parse_long(a, v, 0, 2000000000L, &o->maxeval);
     if (!strcmp(a, "--lbfgs-pairs")) return cli_parse_long(a, v, 0, 1000, &o->memory);
+    if (!strcmp(a, "--precond-every"))
+        return cli_parse_long(a, v, 0, 2000000000L, &o->precond_every);
+    if (!strcmp(a, "--precond")) {
+        if (!strcmp(v, "linear"))
+            o->precond = WR_GL_PRECOND_LINEAR;
+        else if (!strcmp(v, "none"))
+            o->precond = WR_GL_PRECOND_NONE;
+        else {
+            cli_error("gl: --precond must be linear or none, not '%s'", v);
+            return -1;
+        }
+        return 0;
+    }
     if (!strcmp(a, "--progress-every")) return cli_parse_long(a, v, 0, 1L << 30, &o->progress);
     if (!strcmp(a, "--noise")) return cli_parse_double(a, v, &o->noise);
     if (!strcmp(a, "--max-seconds")) return cli_parse_double(a, v, &o->maxtime);
@@ -227,6 +247,7 @@ static int parse(int argc, char **argv, struct opts *o)
     o->sector = 1;
     o->maxeval = 2000;
     o->memory = 10;
+    o->precond = WR_GL_PRECOND_LINEAR;
     o->noise = -1;
     o->ftol = 1e-12;
     o->xtol = 1e-10;
@@ -447,8 +468,9 @@ static void print_json(const struct opts *o, const struct state *st,
     json_energy(f, &R->e0);
     fputs(", \"energy\": ", f);
     json_energy(f, &R->res.energy);
-    fprintf(f, ", \"iterations\": %ld, \"evaluations\": %ld, \"status\": ",
-            R->res.iterations, R->res.evaluations);
+    fprintf(f, ", \"precond\": \"%s\", \"iterations\": %ld, \"evaluations\": "
+            "%ld, \"status\": ", o->precond == WR_GL_PRECOND_LINEAR ? "linear"
+            : "none", R->res.iterations, R->res.evaluations);
     json_string(f, status_name(R->res.status));
     fputs(", \"status_detail\": ", f);
     json_string(f, R->msg);
@@ -577,6 +599,8 @@ static int run(struct opts *o, struct state *st, struct report *R)
         mo.ftol_rel = o->ftol;
         mo.xtol_rel = o->xtol;
         mo.memory = (int)o->memory;
+        mo.precond = o->precond;
+        mo.precond_every = o->precond_every;
         mo.monitor = o->progress != 0 ? monitor : NULL;
         mo.user = o;
         o->last_progress = cli_now();

@@ -1,8 +1,10 @@
 /* L-BFGS minimisation of the Ginzburg-Landau energy (gl.h) with NLopt
  * NLOPT_LD_LBFGS over the real and imaginary parts of Psi on the free
- * rings; monitor callback, result struct, NLopt results mapped to
- * wr_status (docs/theory.md Sec. 5: the discrete energy and its exact gradient
- * are the pair L-BFGS sees). */
+ * rings, or (precond = WR_GL_PRECOND_LINEAR) over the preconditioned
+ * variables y of gl_precond.c, Psi = T y, gradient T^T dE/dPsi; monitor
+ * callback, result struct, NLopt results mapped to wr_status
+ * (docs/theory.md Sec. 5: the discrete energy and its exact gradient are
+ * the pair L-BFGS sees). */
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +21,8 @@ wr_status wr_gl_min_options_default(wr_gl_min_options *o)
     o->maxeval = 20000;
     o->maxtime = 0.0;
     o->memory = 10;
+    o->precond = WR_GL_PRECOND_LINEAR;
+    o->precond_every = 0;
     return WR_OK;
 }
 
@@ -41,6 +45,12 @@ static wr_status validate(const wr_gl_min_options *o)
     if (o->memory < 0 || o->memory > 1000)
         return wr_fail(WR_EINVAL, "%s: memory = %d must be in [0, 1000]", f,
                        o->memory);
+    if (o->precond != WR_GL_PRECOND_NONE && o->precond != WR_GL_PRECOND_LINEAR)
+        return wr_fail(WR_EINVAL, "%s: precond = %d is not a wr_gl_precond", f,
+                       o->precond);
+    if (o->precond_every < 0)
+        return wr_fail(WR_EINVAL, "%s: precond_every = %ld must be >= 0", f,
+                       o->precond_every);
     if (o->ftol_rel == 0 && o->xtol_rel == 0 && o->maxeval == 0 &&
         o->maxtime == 0)
         return wr_fail(WR_EINVAL, "%s: no stopping criterion (ftol_rel, "
@@ -55,6 +65,8 @@ typedef struct run {
     double complex *work, *grad; /* full fields                     */
     size_t off, nfree;           /* free complex values: [off, off+nfree) */
     double xs, es;               /* variable and energy scales       */
+    wr_gl_pc *pc;                /* preconditioner, or NULL           */
+    double *ybuf;                /* its scratch (nvars)               */
     long evals, iters;
     double best, best_ginf, t0;
     int stop_reason;             /* 0 none, 1 monitor, 2 non-finite   */
@@ -92,9 +104,15 @@ static double ginf_free(const run *R)
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
     run *R = data;
-    double *w = (double *)(R->work + R->off);
-    for (unsigned k = 0; k < n; k++)
-        w[k] = x[k] * R->xs;
+    if (R->pc) {
+        memcpy(R->ybuf, x, n * sizeof *x);
+        wr_gl_pc_solve_lt(R->pc, R->ybuf);
+        wr_gl_pc_from_modes(R->pc, R->ybuf, R->work + R->off);
+    } else {
+        double *w = (double *)(R->work + R->off);
+        for (unsigned k = 0; k < n; k++)
+            w[k] = x[k] * R->xs;
+    }
     wr_gl_energy e;
     wr_status s = wr_gl_eval(R->gl, R->work, &e, R->grad);
     R->evals++;
@@ -111,7 +129,13 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
     }
     wr_gl_priv_drop_nyquist(R->gl->g->ntheta, R->nfree / R->gl->g->ntheta,
                  R->grad + R->off);
-    if (grad) {
+    if (grad && R->pc) {
+        wr_gl_pc_to_modes(R->pc, R->grad + R->off, grad);
+        wr_gl_pc_solve_l(R->pc, grad);
+        const double c = 1.0 / R->es;
+        for (unsigned k = 0; k < n; k++)
+            grad[k] *= c;
+    } else if (grad) {
         const double *g = (const double *)(R->grad + R->off);
         double c = R->xs / R->es;
         for (unsigned k = 0; k < n; k++)
@@ -202,7 +226,8 @@ static double energy_scale(wr_gl *gl, double complex *work, size_t n)
  * workspace 4 n + 2 max(n, n m) + 2 max(n, m) doubles plus n ints, with
  * NLopt's default m = max(1310720 / n, 10) when memory = 0
  * (luksan_plis in NLopt's plis.c). */
-static size_t run_bytes(size_t n, size_t ntot, int memory)
+static size_t run_bytes(size_t n, size_t ntot, int memory, int pcon,
+                        size_t nf, size_t nt)
 {
     size_t m = memory > 0 ? (size_t)memory : 1310720 / (n ? n : 1);
     if (m < 10)
@@ -210,6 +235,8 @@ static size_t run_bytes(size_t n, size_t ntot, int memory)
     size_t nm = wr_bytes(n, m) > n ? wr_bytes(n, m) : n;
     size_t d = wr_bytes_add(wr_bytes(9, n), wr_bytes(2, nm));
     d = wr_bytes_add(d, 2 * (m > n ? m : n));
+    if (pcon) /* y scratch, factors (8 nf per mode), spectra and modes */
+        d = wr_bytes_add(d, wr_bytes_add(n, wr_bytes(16 * nf, nt / 2 + 1)));
     size_t b = wr_bytes_add(wr_bytes(d, sizeof(double)), wr_bytes(n, sizeof(int)));
     return wr_bytes_add(b, wr_bytes(ntot, 2 * sizeof(double complex)));
 }
@@ -221,6 +248,13 @@ static size_t free_values(const wr_gl *gl)
     return i1 > i0 ? (i1 - i0) * gl->g->ntheta : 0;
 }
 
+/* NLopt's variables: 2 per free value, or the preconditioned y. */
+static size_t nvars_of(const wr_gl *gl, int pcon)
+{
+    size_t nf = free_values(gl) / gl->g->ntheta;
+    return pcon ? 4 * nf * (gl->g->ntheta / 2 + 1) : 2 * nf * gl->g->ntheta;
+}
+
 wr_status wr_gl_minimize_memory_bytes(const wr_gl *gl,
                                       const wr_gl_min_options *o,
                                       size_t *bytes)
@@ -228,9 +262,62 @@ wr_status wr_gl_minimize_memory_bytes(const wr_gl *gl,
     WR_TRY(wr_check_ptr(gl, "wr_gl_minimize_memory_bytes", "gl"));
     WR_TRY(wr_check_ptr(bytes, "wr_gl_minimize_memory_bytes", "bytes"));
     WR_TRY(validate(o));
-    *bytes = run_bytes(2 * free_values(gl), gl->g->nr * gl->g->ntheta,
-                       o->memory);
+    const int pcon = o->precond == WR_GL_PRECOND_LINEAR;
+    *bytes = run_bytes(nvars_of(gl, pcon), gl->g->nr * gl->g->ntheta,
+                       o->memory, pcon, free_values(gl) / gl->g->ntheta,
+                       gl->g->ntheta);
     return WR_OK;
+}
+
+/* Variables of the start psi (free rings, Nyquist already dropped). */
+static void start_vars(run *R, const double complex *psi, double *x, size_t n)
+{
+    if (R->pc) {
+        wr_gl_pc_to_modes(R->pc, psi + R->off, x);
+        wr_gl_pc_mul_lt(R->pc, x);
+        return;
+    }
+    const double *p0 = (const double *)(psi + R->off);
+    for (size_t k = 0; k < n; k++)
+        x[k] = p0[k] / R->xs;
+}
+
+/* psi (free rings) from the variables x. */
+static void vars_to_psi(run *R, const double *x, size_t n, double complex *psi)
+{
+    if (R->pc) {
+        memcpy(R->ybuf, x, n * sizeof *x);
+        wr_gl_pc_solve_lt(R->pc, R->ybuf);
+        wr_gl_pc_from_modes(R->pc, R->ybuf, psi + R->off);
+        return;
+    }
+    double *pw = (double *)(psi + R->off);
+    for (size_t k = 0; k < n; k++)
+        pw[k] = x[k] * R->xs;
+}
+
+/* One NLopt run from psi (updated to the best point); maxeval as given. */
+static nlopt_result one_run(run *R, double complex *psi, size_t n, double *x,
+                            long maxeval, wr_status *s)
+{
+    if (R->pc && (*s = wr_gl_pc_build(R->pc, R->gl, psi, R->es)) != WR_OK)
+        return NLOPT_FAILURE;
+    start_vars(R, psi, x, n);
+    if (R->opt)
+        nlopt_destroy(R->opt);
+    R->opt = NULL;
+    wr_gl_min_options o = *R->o;
+    o.maxeval = maxeval;
+    const wr_gl_min_options *keep = R->o;
+    R->o = &o;
+    *s = setup(R, n);
+    R->o = keep;
+    if (*s != WR_OK)
+        return NLOPT_FAILURE;
+    double minf;
+    nlopt_result nr = nlopt_optimize(R->opt, x, &minf);
+    vars_to_psi(R, x, n, psi); /* NLopt returns the best point in x */
+    return nr;
 }
 
 wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
@@ -252,35 +339,48 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
     for (size_t k = 0; k < ntot; k++)
         if (!isfinite(creal(psi[k])) || !isfinite(cimag(psi[k])))
             return wr_fail(WR_EINVAL, "%s: psi[%zu] is not finite", f, k);
+    const int pcon = o->precond == WR_GL_PRECOND_LINEAR;
     WR_TRY(wr_check_memory(f, "the minimisation",
-                           run_bytes(2 * free_values(gl), ntot, o->memory)));
+                           run_bytes(nvars_of(gl, pcon), ntot, o->memory, pcon,
+                                     i1 - i0, nt)));
     run R = {gl, o, NULL, NULL, NULL, i0 * nt, (i1 - i0) * nt, gl->psi_scale,
-             1.0, 0, 0, HUGE_VAL, NAN, wr_seconds(), 0, WR_OK};
+             1.0, NULL, NULL, 0, 0, HUGE_VAL, NAN, wr_seconds(), 0, WR_OK};
     size_t n = 2 * R.nfree;
+    wr_status s = WR_OK;
+    if (pcon) {
+        if ((s = wr_gl_pc_create(gl, i0, i1 - i0, &R.pc)) != WR_OK)
+            return s;
+        n = wr_gl_pc_nvars(R.pc);
+        R.ybuf = malloc(n * sizeof *R.ybuf);
+    }
     double *x = malloc(n * sizeof *x);
     R.work = malloc(ntot * sizeof *R.work);
     R.grad = malloc(ntot * sizeof *R.grad);
-    wr_status s = WR_OK;
-    if (!x || !R.work || !R.grad) {
+    if (!x || !R.work || !R.grad || (pcon && !R.ybuf)) {
         s = wr_fail(WR_ENOMEM, "%s: out of memory", f);
         goto done;
     }
     R.es = energy_scale(gl, R.work, ntot);
     wr_gl_priv_drop_nyquist(nt, i1 - i0, psi + R.off);
     memcpy(R.work, psi, ntot * sizeof *psi);
-    const double *p0 = (const double *)(psi + R.off);
-    for (size_t k = 0; k < n; k++)
-        x[k] = p0[k] / R.xs;
-    if ((s = setup(&R, n)) != WR_OK)
-        goto done;
-    double minf;
-    nlopt_result nr = nlopt_optimize(R.opt, x, &minf);
+    /* Runs of at most precond_every evaluations, each with P rebuilt at its
+     * start, until one ends for another reason than its budget. */
+    nlopt_result nr;
+    for (;;) {
+        long left = o->maxeval > 0 ? o->maxeval - R.evals : 0;
+        long budget = left;
+        if (pcon && o->precond_every > 0 &&
+            (budget == 0 || budget > o->precond_every))
+            budget = o->precond_every;
+        nr = one_run(&R, psi, n, x, budget, &s);
+        if (s != WR_OK)
+            goto done;
+        if (nr != NLOPT_MAXEVAL_REACHED || budget == left)
+            break;
+    }
     res->nlopt_result = (int)nr;
     s = map_result(&R, nr);
-    /* NLopt returns the best point found in x. */
-    double *pw = (double *)(psi + R.off);
-    for (size_t k = 0; k < n; k++)
-        pw[k] = x[k] * R.xs;
+    memcpy(R.work, psi, ntot * sizeof *psi);
     wr_status se = wr_gl_eval(gl, psi, &res->energy, R.grad);
     if (se != WR_OK && s == WR_OK)
         s = se;
@@ -292,6 +392,8 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
 done:
     if (R.opt)
         nlopt_destroy(R.opt);
+    wr_gl_pc_destroy(R.pc);
+    free(R.ybuf);
     free(x);
     free(R.work);
     free(R.grad);

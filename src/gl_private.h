@@ -42,4 +42,24 @@ struct wr_gl {
  * and gradients.  Hidden (not exported); used by gl_minimize.c and bench/. */
 void wr_gl_priv_drop_nyquist(size_t nt, size_t nrings, double complex *a);
 
+/* The minimiser's preconditioner (gl_precond.c): the change of variables
+ * Psi = exp(i phi) F^-1 L^-T y over the free rings [i0, i0 + nf). */
+typedef struct wr_gl_pc wr_gl_pc;
+wr_status wr_gl_pc_create(const wr_gl *gl, size_t i0, size_t nf,
+                          wr_gl_pc **out);
+void wr_gl_pc_destroy(wr_gl_pc *pc);
+/* Number of doubles of y (4 nf (ntheta/2 + 1), some of them fixed at 0:
+ * the imaginary parts of the real modes and the Nyquist mode). */
+size_t wr_gl_pc_nvars(const wr_gl_pc *pc);
+/* Assemble and factor P at psi (the full field), scaled by 1 / es. */
+wr_status wr_gl_pc_build(wr_gl_pc *pc, const wr_gl *gl,
+                         const double complex *psi, double es);
+/* y = F exp(-i phi) v and out = exp(i phi) F^-1 y, v and out the free
+ * rings (nf ntheta values). */
+void wr_gl_pc_to_modes(wr_gl_pc *pc, const double complex *v, double *y);
+void wr_gl_pc_from_modes(wr_gl_pc *pc, const double *y, double complex *out);
+void wr_gl_pc_solve_lt(const wr_gl_pc *pc, double *y); /* y = L^-T y */
+void wr_gl_pc_solve_l(const wr_gl_pc *pc, double *y);  /* y = L^-1 y */
+void wr_gl_pc_mul_lt(const wr_gl_pc *pc, double *y);   /* y = L^T y  */
+
 #endif

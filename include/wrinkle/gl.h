@@ -333,6 +333,14 @@ typedef struct wr_gl_iter_info {
  * (WR_ESTOPPED). */
 typedef int (*wr_gl_monitor)(const wr_gl_iter_info *info, void *user);
 
+/* Preconditioner of the minimiser (wr_gl_min_options.precond). */
+typedef enum wr_gl_precond {
+    WR_GL_PRECOND_NONE = 0,   /* variables Psi / psi_scale                   */
+    WR_GL_PRECOND_LINEAR = 1  /* Psi = T y with T^T H T ~ 1: the quadratic
+                                 part of the energy per azimuthal mode,
+                                 banded in r (docs/gl.md, gl_precond.c)     */
+} wr_gl_precond;
+
 typedef struct wr_gl_min_options {
     double ftol_rel;  /* >= 0, relative energy change (default 1e-12)    */
     double xtol_rel;  /* >= 0, relative step (default 1e-10)             */
@@ -341,6 +349,10 @@ typedef struct wr_gl_min_options {
     int memory;       /* L-BFGS pairs, 0 = NLopt default, <= 1000 (10)   */
     wr_gl_monitor monitor; /* may be NULL                                */
     void *user;
+    int precond;      /* wr_gl_precond (default WR_GL_PRECOND_LINEAR)    */
+    long precond_every; /* >= 0: rebuild the preconditioner at the current
+                           field and restart L-BFGS every this many
+                           evaluations (0: never; default 0)             */
 } wr_gl_min_options;
 
 typedef struct wr_gl_min_result {

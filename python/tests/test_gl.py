@@ -61,7 +61,7 @@ def test_matches_cli_bit_for_bit(cli, tmp_path):
             ref["ell_par_measured"]          # the CLI lists finite rings
         con = [b for a, b in ref["modulation_contrast"]]
         np.testing.assert_allclose(mod.contrast, np.array(con, float),
-                                   rtol=1e-12)    # numpy vs C summation
+                                   rtol=1e-12, atol=1e-14)  # summation order
         eq17 = f.ell_par_eq17()
         assert [[a, b] for a, b in zip(r, eq17) if np.isfinite(b)] == \
             ref["ell_par_eq17"]

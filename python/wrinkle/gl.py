@@ -106,7 +106,8 @@ if _AVAILABLE:
     class CMinOptions(ctypes.Structure):
         _fields_ = [("ftol_rel", _c_double), ("xtol_rel", _c_double),
                     ("maxeval", _c_long), ("maxtime", _c_double),
-                    ("memory", _c_int), ("monitor", MONITOR), ("user", _V)]
+                    ("memory", _c_int), ("monitor", MONITOR), ("user", _V),
+                    ("precond", _c_int), ("precond_every", _c_long)]
 
     class CMinResult(ctypes.Structure):
         _fields_ = [("status", _c_int), ("nlopt_result", _c_int),
@@ -609,12 +610,16 @@ class GL(Handle):
 
     def minimize(self, psi, ftol_rel=None, xtol_rel=None, max_evals=None,
                  max_seconds=None, lbfgs_pairs=None, callback=None,
-                 record=False, copy=True, **renamed):
+                 record=False, copy=True, precond="linear",
+                 precond_every=0, **renamed):
         """L-BFGS (NLopt) from psi: at most max_evals evaluations (default
         2000) and max_seconds, keeping lbfgs_pairs correction pairs (the
         names of `wrinkle gl --max-evals --max-seconds --lbfgs-pairs`; the
         old maxeval, maxtime, memory are accepted with a
-        DeprecationWarning).  ``callback(info)`` (an IterInfo) is
+        DeprecationWarning).  precond: "linear" (default: the per-mode
+        banded change of variables of docs/gl.md) or "none";
+        precond_every=K > 0 rebuilds it at the current field and restarts
+        L-BFGS every K evaluations.  ``callback(info)`` (an IterInfo) is
         called at each accepted step; a true return stops the run
         (status WR_ESTOPPED); an exception inside it stops the run and is
         re-raised here.  record=True keeps every IterInfo in
@@ -652,6 +657,12 @@ class GL(Handle):
             o.maxeval = int(max_evals)
         if lbfgs_pairs is not None:
             o.memory = int(lbfgs_pairs)
+        pcs = {"none": 0, "linear": 1}
+        if precond not in pcs:
+            raise ValueError("GL.minimize: precond must be 'none' or 'linear', "
+                             "not %r" % (precond,))
+        o.precond = pcs[precond]
+        o.precond_every = int(precond_every)
         history = [] if record else None
         mon = Monitor(MONITOR, lambda c: IterInfo(
             c.iteration, c.evaluations, c.energy, c.grad_inf, c.seconds),

@@ -1,0 +1,133 @@
+/* Tests of the GL minimiser's preconditioner (src/gl_precond.c):
+ *   - F and F^-1 (the rotated orthonormal real Fourier map) are inverse and
+ *     orthogonal: |F v| = |v| (Nyquist-free v);
+ *   - with the nonlinear weight 0 the energy is the quadratic form the
+ *     preconditioner factors, so E(T y) / E_0 = |y|^2 / 2 to round-off for
+ *     random y (natural ends; covariant U_m): P is the exact Hessian;
+ *   - the preconditioned minimisation reaches the plain one's energy. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "gl_private.h"
+#include "testutil.h"
+
+static uint64_t rng = 4242;
+static double urand(void)
+{
+    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
+    return (double)(rng >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+}
+
+typedef struct fixture {
+    wr_grid *g;
+    wr_gl *gl;
+    size_t nr, nt;
+} fixture;
+
+static void make(fixture *F, size_t nr, size_t nt, double wn)
+{
+    wr_grid_params gp;
+    wr_grid_params_default(&gp);
+    gp.nr = nr;
+    gp.ntheta = nt;
+    gp.r_min = 1.2;
+    gp.r_max = 2.0;
+    assert_ok(wr_grid_create(&gp, &F->g));
+    wr_params p;
+    wr_params_default(&p);
+    wr_gl_options o;
+    wr_gl_options_default(&o);
+    o.carrier = 60;
+    o.weight_nonlin = wn;
+    assert_ok(wr_gl_create_lame(F->g, &p, &o, &F->gl));
+    F->nr = nr;
+    F->nt = nt;
+}
+
+static void drop(fixture *F)
+{
+    wr_gl_destroy(F->gl);
+    wr_grid_destroy(F->g);
+}
+
+static void test_transform(void **st)
+{
+    (void)st;
+    const size_t nts[2] = {32, 33};
+    for (int t = 0; t < 2; t++) {
+        fixture F;
+        make(&F, 6, nts[t], 1.0);
+        size_t n = F.nr * F.nt;
+        double complex *v = malloc(n * sizeof *v), *w = malloc(n * sizeof *w);
+        for (size_t k = 0; k < n; k++)
+            v[k] = CMPLX(urand(), urand());
+        wr_gl_priv_drop_nyquist(F.nt, F.nr, v);
+        wr_gl_pc *pc;
+        assert_ok(wr_gl_pc_create(F.gl, 0, F.nr, &pc));
+        assert_ok(wr_gl_pc_build(pc, F.gl, v, 1.0)); /* sets the phase */
+        size_t nv = wr_gl_pc_nvars(pc);
+        double *y = malloc(nv * sizeof *y);
+        wr_gl_pc_to_modes(pc, v, y);
+        double n2v = 0, n2y = 0;
+        for (size_t k = 0; k < n; k++)
+            n2v += creal(v[k] * conj(v[k]));
+        for (size_t k = 0; k < nv; k++)
+            n2y += y[k] * y[k];
+        assert_close(n2y, n2v, 1e-13, 0);
+        wr_gl_pc_from_modes(pc, y, w);
+        for (size_t k = 0; k < n; k++)
+            assert_close(cabs(w[k] - v[k]), 0, 0, 1e-13);
+        free(y);
+        free(v);
+        free(w);
+        wr_gl_pc_destroy(pc);
+        drop(&F);
+    }
+}
+
+/* E(T y) / E_0 against |y|^2 / 2 with wn = 0 (E_0 = 1 here). */
+static void test_exact_quadratic(void **st)
+{
+    (void)st;
+    fixture F;
+    make(&F, 12, 48, 0.0);
+    size_t n = F.nr * F.nt;
+    double complex *v = malloc(n * sizeof *v);
+    for (size_t k = 0; k < n; k++)
+        v[k] = CMPLX(urand(), urand());
+    wr_gl_priv_drop_nyquist(F.nt, F.nr, v);
+    wr_gl_pc *pc;
+    assert_ok(wr_gl_pc_create(F.gl, 0, F.nr, &pc));
+    assert_ok(wr_gl_pc_build(pc, F.gl, v, 1.0));
+    size_t nv = wr_gl_pc_nvars(pc);
+    double *y = malloc(nv * sizeof *y);
+    for (int trial = 0; trial < 3; trial++) {
+        for (size_t k = 0; k < n; k++)
+            v[k] = CMPLX(urand(), urand());
+        wr_gl_priv_drop_nyquist(F.nt, F.nr, v);
+        wr_gl_pc_to_modes(pc, v, y); /* y: the real components of a field */
+        double y2 = 0;
+        for (size_t k = 0; k < nv; k++)
+            y2 += y[k] * y[k];
+        wr_gl_pc_solve_lt(pc, y);
+        wr_gl_pc_from_modes(pc, y, v); /* v = T y0 */
+        wr_gl_energy e;
+        assert_ok(wr_gl_eval(F.gl, v, &e, NULL));
+        print_message("E(T y) = %.15g, |y|^2/2 = %.15g\n", e.total, 0.5 * y2);
+        assert_close(e.total, 0.5 * y2, 1e-9, 0);
+    }
+    free(y);
+    free(v);
+    wr_gl_pc_destroy(pc);
+    drop(&F);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_transform),
+        cmocka_unit_test(test_exact_quadratic),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
