@@ -1,0 +1,257 @@
+"""The paper's Figs. 2E-H, 2I and 4E redone from converged relaxed sheets
+(docs/figures.md): reads a phase-diagram sweep run with --save-fields (the
+table DIR/results.csv, DIR/phase.json and FIELDS/case-ID/{zeta,radii}.npy,
+sheet.json) and writes three figures and their tables.
+
+    /usr/bin/python3 examples/paper_figures.py SWEEP_DIR FIELDS_DIR \\
+        [--figures docs/figures] [--data docs/data] [--tau-eh T]
+
+(a) Fig. 2E-H (fig2eh_m_of_r.png, fig2eh.json): the top view and m(r)
+    against m_bar(r) of the defect-free case of smallest Bo and the
+    defect-rich case of largest Bo at tau = --tau-eh (default: the tau
+    with the most cases).
+(b) Fig. 2I (fig2i_phase.png, fig2i_phase.json): every converged case,
+    Bo_c(tau) with its bracket [Bo_lo, Bo_hi] and the fit of phase.json
+    (wr_phase_fit_power_law) against the paper's -3.4 +- 0.3 and the
+    theory's -4.
+(c) Fig. 4E (fig4e_ell_par.png, fig4e_ell_par.json): for every converged
+    defect-rich case, the zone width ell_par/lambda (SI Sec. 7,
+    wr_analysis_zones) against Eq. 17 at up to five radii evenly spread
+    over the wrinkled rings that have a zone (rings without one have no
+    value; their number is printed, and a case with fewer than two such
+    rings is left out).
+Every number printed is computed here from the files; nothing is typed in.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "python"))
+import wrinkle  # noqa: E402
+from wrinkle import analysis, plot, scales, sweep, tft  # noqa: E402
+
+
+def read_table(sweep):
+    with open(os.path.join(sweep, "results.csv")) as f:
+        rows = list(csv.DictReader(f))
+    for w in rows:
+        for k in ("tau", "bo", "eps", "L_measured", "L_fit", "energy"):
+            w[k] = float(w[k])
+        w["id"] = int(w["id"])
+    return rows
+
+
+def case_params(w, fields):
+    sj = json.load(open(os.path.join(fields, "case-%d" % w["id"],
+                                     "sheet.json")))
+    p = wrinkle.Params(tau=sj["tau"], bo=sj["Bo"], eps=sj["eps"],
+                       stretch=sj["stretch"], r_out=sj["r_out"], nu=sj["nu"])
+    return p
+
+
+def measure(w, fields):
+    d = os.path.join(fields, "case-%d" % w["id"])
+    z = np.load(os.path.join(d, "zeta.npy"))
+    r = np.load(os.path.join(d, "radii.npy")).reshape(-1)
+    p = case_params(w, fields)
+    ap = analysis.params_for_sheet(p)
+    with analysis.Analysis(r, z.shape[1], **ap) as a:
+        ext = a.extent(z)
+        wn = a.wrinkle_number(z)
+        amp = a.ring_amplitude(z)
+        zones = a.zones(z)
+    L = ext.L_measured
+    inside = amp.wrinkled & (r <= L) if np.isfinite(L) else amp.wrinkled
+    L_tft = tft.extent(p)
+    eq17 = np.full(r.size, np.nan)  # Eq. 17 exists inside the TFT zone
+    zone = r < L_tft
+    eq17[zone] = scales.ell_par_over_lambda(p, r[zone])
+    return dict(p=p, z=z, r=r, L=L, m=wn.m_acf, mbar=scales.m_bar(p, r),
+                inside=inside, width=zones.width_over_lambda, eq17=eq17)
+
+
+def finite_or_none(x):
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def fig_eh(rows, fields, tau, figdir, datadir):
+    conv = [w for w in rows if w["converged"] == "yes" and w["tau"] == tau]
+    free = sorted((w for w in conv if w["class"] == "defect-free"),
+                  key=lambda w: w["bo"])
+    rich = sorted((w for w in conv if w["class"] == "defect-rich"),
+                  key=lambda w: w["bo"])
+    if not free or not rich:
+        print("(a) tau %g: no converged pair of classes" % tau)
+        return None
+    pick = [free[0], rich[-1]]
+    fig, ax = plot.new_figure(nrows=2, ncols=2, figsize=(10.0, 9.0))
+    out = []
+    for k, w in enumerate(pick):
+        m = measure(w, fields)
+        plot.pattern(m["z"], m["r"], params=m["p"], ax=ax[0][k],
+                     title="%s: tau %g, Bo %.4g" % (w["class"], w["tau"],
+                                                    w["bo"]))
+        lim = 1.15 * tft.extent(m["p"])
+        ax[0][k].set_xlim(-lim, lim)
+        ax[0][k].set_ylim(-lim, lim)
+        ins = m["inside"]
+        plot.wrinkle_number(m["r"][ins], m["m"][ins], params=m["p"],
+                            ax=ax[1][k], title="m(r) against m_bar(r), %s"
+                            % w["class"])
+        ratio = m["m"][ins] / m["mbar"][ins]
+        ok = np.isfinite(ratio)
+        print("(a) case %d tau %g Bo %.6g %s: rings %d, m %g..%g, m/m_bar "
+              "%.3f..%.3f, resolved defects %s, dm %s" % (
+                  w["id"], w["tau"], w["bo"], w["class"], ins.sum(),
+                  np.nanmin(m["m"][ins]), np.nanmax(m["m"][ins]),
+                  ratio[ok].min(), ratio[ok].max(), w["n_defects"], w["dm"]))
+        out.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"], eps=w["eps"],
+                        cls=w["class"], n_defects=int(w["n_defects"]),
+                        dm=int(w["dm"]), L_measured=finite_or_none(m["L"]),
+                        r=[float(x) for x in m["r"][ins]],
+                        m=[finite_or_none(x) for x in m["m"][ins]],
+                        m_bar=[float(x) for x in m["mbar"][ins]]))
+    plot.save(fig, os.path.join(figdir, "fig2eh_m_of_r.png"))
+    json.dump(dict(cases=out), open(os.path.join(datadir, "fig2eh.json"),
+                                    "w"), indent=1)
+    return out
+
+
+def fig_i(rows, sweepdir, figdir, datadir):
+    """The boundary and fit from the table itself (wr_phase_boundary,
+    wr_phase_fit_power_law, converged cases only), as phase.json has them
+    at the end of a sweep."""
+    trows = sweep.read_table(os.path.join(sweepdir, "results.csv"))
+    points = sweep.phase_boundary(trows)
+    try:
+        pf = sweep.fit_power_law(points)
+        fit = dict(exponent=pf.exponent, exponent_stderr=pf.exponent_stderr,
+                   log_prefactor=pf.log_prefactor,
+                   log_prefactor_stderr=pf.log_prefactor_stderr,
+                   npoints=pf.npoints)
+    except wrinkle.WrinkleError:
+        fit = None
+    if fit and not fit["npoints"]:
+        fit = None
+    conv = [w for w in rows if w["converged"] == "yes" and
+            w["class"] in ("defect-free", "defect-rich")]
+    fig, ax = plot.new_figure(figsize=(6.5, 5.0))
+    f3 = None
+    if fit:
+        f3 = (math.exp(fit["log_prefactor"]), fit["exponent"],
+              fit["exponent_stderr"])
+    plot.phase_diagram([w["tau"] for w in conv], [w["bo"] for w in conv],
+                       [w["class"] == "defect-rich" for w in conv], fit=f3,
+                       ax=ax, title="Fig. 2I at sqrt(Bo eps) = %.3g (converged "
+                       "cases)" % math.sqrt(conv[0]["bo"] * conv[0]["eps"]))
+    ph = dict(points=[{k: (finite_or_none(v) if isinstance(v, float) else v)
+                       for k, v in q._asdict().items()} for q in points])
+    pts = []
+    for q in ph["points"]:
+        lo, hi = q["bo_lo"], q["bo_hi"]
+        ratio = hi / lo if lo and hi else None
+        if lo and hi:
+            ax.plot([q["tau"], q["tau"]], [lo, hi], "k-", lw=3, alpha=0.4)
+        print("(b) tau %g: Bo_c %s in [%s, %s], ratio %s, cases %d, "
+              "misclassified %d, unconverged %d" % (
+                  q["tau"], q["bo_c"], lo, hi,
+                  "%.3f" % ratio if ratio else None, q["n_cases"],
+                  q["n_misclassified"], q["n_unconverged"]))
+        pts.append(dict(q, bracket_ratio=ratio))
+    if fit:
+        print("(b) fit Bo_c = %.4g (tau - 2)^(%.3f +- %.3f) over %d taus; "
+              "paper -3.4 +- 0.3 (%.1f sigma), theory -4 (%.1f sigma)" % (
+                  f3[0], f3[1], f3[2], fit["npoints"],
+                  abs(f3[1] + 3.4) / math.hypot(f3[2], 0.3),
+                  abs(f3[1] + 4) / f3[2]))
+    plot.save(fig, os.path.join(figdir, "fig2i_phase.png"))
+    json.dump(dict(points=pts, fit=fit, cases=[
+        dict(id=w["id"], tau=w["tau"], bo=w["bo"], cls=w["class"],
+             steps=int(w["steps"])) for w in conv]),
+        open(os.path.join(datadir, "fig2i_phase.json"), "w"), indent=1)
+    return pts, fit
+
+
+def fig_4e(rows, fields, figdir, datadir, nradii=5):
+    rich = [w for w in rows if w["converged"] == "yes" and
+            w["class"] == "defect-rich"]
+    fig, ax = plot.new_figure(figsize=(6.0, 5.5))
+    out, allm, alle = [], [], []
+    for w in rich:
+        m = measure(w, fields)
+        ins = np.flatnonzero(m["inside"])
+        okr = ins[np.isfinite(m["width"][ins]) & np.isfinite(m["eq17"][ins])]
+        if okr.size < 2:
+            print("(c) case %d tau %g Bo %.5g: %d of %d wrinkled rings have a "
+                  "zone: left out" % (w["id"], w["tau"], w["bo"], okr.size,
+                                      ins.size))
+            continue
+        k = min(nradii, okr.size)
+        pick = okr[np.linspace(0, okr.size - 1, k).round().astype(int)]
+        meas = m["width"][pick]
+        e17 = m["eq17"][pick]
+        ok = np.isfinite(meas) & np.isfinite(e17)
+        allm += list(meas[ok])
+        alle += list(e17[ok])
+        ax.plot(e17[ok], meas[ok], "o", ms=4,
+                label="tau %g, Bo %.3g" % (w["tau"], w["bo"]))
+        out.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"],
+                        r=[float(x) for x in m["r"][pick]],
+                        measured=[finite_or_none(x) for x in meas],
+                        eq17=[finite_or_none(x) for x in e17]))
+        print("(c) case %d tau %g Bo %.5g (%d of %d wrinkled rings with a "
+              "zone): measured/Eq. 17 at r = %s: %s" % (
+            w["id"], w["tau"], w["bo"], okr.size, ins.size,
+            " ".join("%.3f" % x for x in m["r"][pick]),
+            " ".join("%.3f" % (a / b) if math.isfinite(a / b) else "nan"
+                     for a, b in zip(meas, e17))))
+    allm, alle = np.array(allm), np.array(alle)
+    if allm.size:
+        lim = [0, 1.1 * max(allm.max(), alle.max())]
+        ax.plot(lim, lim, "k--", lw=1, label="measured = Eq. 17")
+        q = allm / alle
+        print("(c) %d cases, %d points: measured/Eq. 17 median %.3f, "
+              "quartiles %.3f..%.3f" % (len(out), allm.size, np.median(q),
+                                        np.percentile(q, 25),
+                                        np.percentile(q, 75)))
+    ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$")
+    ax.set_ylabel(r"measured zone width $\ell_\parallel/\lambda$")
+    ax.set_title("Fig. 4E: defect-rich cases, up to 5 radii each")
+    ax.legend(fontsize="x-small", ncol=2)
+    plot.save(fig, os.path.join(figdir, "fig4e_ell_par.png"))
+    json.dump(dict(cases=out, median_ratio=finite_or_none(
+        np.median(allm / alle)) if allm.size else None,
+        points=int(allm.size)),
+        open(os.path.join(datadir, "fig4e_ell_par.json"), "w"), indent=1)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("sweep")
+    ap.add_argument("fields")
+    ap.add_argument("--figures", default="docs/figures")
+    ap.add_argument("--data", default="docs/data")
+    ap.add_argument("--tau-eh", type=float, default=None)
+    a = ap.parse_args()
+    rows = read_table(a.sweep)
+    os.makedirs(a.figures, exist_ok=True)
+    os.makedirs(a.data, exist_ok=True)
+    taus = sorted({w["tau"] for w in rows})
+    tau = a.tau_eh if a.tau_eh is not None else max(
+        taus, key=lambda t: sum(w["tau"] == t for w in rows))
+    fig_eh(rows, a.fields, tau, a.figures, a.data)
+    fig_i(rows, a.sweep, a.figures, a.data)
+    fig_4e(rows, a.fields, a.figures, a.data)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
