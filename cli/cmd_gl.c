@@ -39,7 +39,8 @@ static void help(FILE *f)
 "                  [--in FILE.npy] [--noise A] [--seed S] [--max-evals K]\n"
 "                  [--max-seconds SEC] [--ftol X] [--xtol X]\n"
 "                  [--lbfgs-pairs N] [--precond linear|none]\n"
-"                  [--precond-every K]\n", f);
+"                  [--precond-every K] [--starts K] [--start-noise A]\n"
+"                  [--start-seed S]\n", f);
     cli_gl_energy_usage(f);
     fprintf(f, "                  [--bc %s] [--gradcheck]\n", bc);
     fputs(
@@ -72,7 +73,12 @@ static void help(FILE *f)
 "(default) minimises over the preconditioned variables of docs/gl.md (the\n"
 "quadratic part of the energy per azimuthal mode, banded in r), none over\n"
 "Psi itself; --precond-every K rebuilds the preconditioner and restarts\n"
-"L-BFGS every K evaluations (default 0: never).  --sqrt-bo-eps S gives\n"
+"L-BFGS every K evaluations (default 0: never).  --starts K > 1 is the\n"
+"global strategy, a multistart: run 1 from the initial field, run k from\n"
+"it plus complex noise of amplitude A (--start-noise, default 0.1) times\n"
+"the slaved scale with seed S + k (--start-seed, default 1), the lowest\n"
+"final state kept (iterations, evaluations and seconds of all runs).\n"
+"--sqrt-bo-eps S gives\n"
 "eps = S^2/Bo.\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
 "differences on 256 random components.  --out writes Psi and the radii\n"
@@ -91,7 +97,8 @@ struct opts {
     int have_sbe, progress_tty;
     double last_progress;
     long nr, nt, sector, carrier, seed, maxeval, memory, progress;
-    long precond_every;
+    long precond_every, starts, start_seed;
+    double start_noise;
     int precond; /* wr_gl_precond */
     const char *init, *in, *out;
     wr_gl_options gl;
@@ -202,6 +209,9 @@ static int parse_value(const char *a, const char *v, void *user)
     if (!strcmp(a, "--seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->seed);
     if (!strcmp(a, "--max-evals")) return cli_parse_long(a, v, 0, 2000000000L, &o->maxeval);
     if (!strcmp(a, "--lbfgs-pairs")) return cli_parse_long(a, v, 0, 1000, &o->memory);
+    if (!strcmp(a, "--starts")) return cli_parse_long(a, v, 1, 1000000, &o->starts);
+    if (!strcmp(a, "--start-seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->start_seed);
+    if (!strcmp(a, "--start-noise")) return cli_parse_double(a, v, &o->start_noise);
     if (!strcmp(a, "--precond-every"))
         return cli_parse_long(a, v, 0, 2000000000L, &o->precond_every);
     if (!strcmp(a, "--precond")) {
@@ -248,6 +258,9 @@ static int parse(int argc, char **argv, struct opts *o)
     o->maxeval = 2000;
     o->memory = 10;
     o->precond = WR_GL_PRECOND_LINEAR;
+    o->starts = 1;
+    o->start_noise = 0.1;
+    o->start_seed = 1;
     o->noise = -1;
     o->ftol = 1e-12;
     o->xtol = 1e-10;
@@ -468,9 +481,10 @@ static void print_json(const struct opts *o, const struct state *st,
     json_energy(f, &R->e0);
     fputs(", \"energy\": ", f);
     json_energy(f, &R->res.energy);
-    fprintf(f, ", \"precond\": \"%s\", \"iterations\": %ld, \"evaluations\": "
-            "%ld, \"status\": ", o->precond == WR_GL_PRECOND_LINEAR ? "linear"
-            : "none", R->res.iterations, R->res.evaluations);
+    fprintf(f, ", \"precond\": \"%s\", \"starts\": %ld, \"iterations\": %ld, "
+            "\"evaluations\": %ld, \"status\": ",
+            o->precond == WR_GL_PRECOND_LINEAR ? "linear" : "none", o->starts,
+            R->res.iterations, R->res.evaluations);
     json_string(f, status_name(R->res.status));
     fputs(", \"status_detail\": ", f);
     json_string(f, R->msg);
@@ -601,6 +615,9 @@ static int run(struct opts *o, struct state *st, struct report *R)
         mo.memory = (int)o->memory;
         mo.precond = o->precond;
         mo.precond_every = o->precond_every;
+        mo.starts = (int)o->starts;
+        mo.start_noise = o->start_noise;
+        mo.start_seed = (unsigned long)o->start_seed;
         mo.monitor = o->progress != 0 ? monitor : NULL;
         mo.user = o;
         o->last_progress = cli_now();

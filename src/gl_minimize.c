@@ -23,6 +23,9 @@ wr_status wr_gl_min_options_default(wr_gl_min_options *o)
     o->memory = 10;
     o->precond = WR_GL_PRECOND_LINEAR;
     o->precond_every = 0;
+    o->starts = 1;
+    o->start_noise = 0.1;
+    o->start_seed = 1;
     return WR_OK;
 }
 
@@ -51,6 +54,12 @@ static wr_status validate(const wr_gl_min_options *o)
     if (o->precond_every < 0)
         return wr_fail(WR_EINVAL, "%s: precond_every = %ld must be >= 0", f,
                        o->precond_every);
+    if (o->starts < 1 || o->starts > 1000000)
+        return wr_fail(WR_EINVAL, "%s: starts = %d must be in [1, 1e6]", f,
+                       o->starts);
+    if (!isfinite(o->start_noise) || o->start_noise < 0)
+        return wr_fail(WR_EINVAL, "%s: start_noise = %g must be finite and "
+                       ">= 0", f, o->start_noise);
     if (o->ftol_rel == 0 && o->xtol_rel == 0 && o->maxeval == 0 &&
         o->maxtime == 0)
         return wr_fail(WR_EINVAL, "%s: no stopping criterion (ftol_rel, "
@@ -320,14 +329,11 @@ static nlopt_result one_run(run *R, double complex *psi, size_t n, double *x,
     return nr;
 }
 
-wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
-                         const wr_gl_min_options *o, wr_gl_min_result *res)
+static wr_status minimize_one(wr_gl *gl, double complex *psi,
+                              const wr_gl_min_options *o,
+                              wr_gl_min_result *res)
 {
     static const char *f = "wr_gl_minimize";
-    WR_TRY(wr_check_ptr(gl, f, "gl"));
-    WR_TRY(wr_check_ptr(psi, f, "psi"));
-    WR_TRY(wr_check_ptr(res, f, "result"));
-    WR_TRY(validate(o));
     memset(res, 0, sizeof *res);
     const wr_grid *g = gl->g;
     size_t nt = g->ntheta, ntot = g->nr * nt;
@@ -398,5 +404,69 @@ done:
     free(R.work);
     free(R.grad);
     res->status = s;
+    return s;
+}
+
+wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
+                         const wr_gl_min_options *o, wr_gl_min_result *res)
+{
+    static const char *f = "wr_gl_minimize";
+    WR_TRY(wr_check_ptr(gl, f, "gl"));
+    WR_TRY(wr_check_ptr(psi, f, "psi"));
+    WR_TRY(wr_check_ptr(res, f, "result"));
+    WR_TRY(validate(o));
+    if (o->starts == 1)
+        return minimize_one(gl, psi, o, res);
+    /* Multistart: every run gets the full budget; the lowest final state
+     * (of the runs that did not fail) is returned, with the counts of all
+     * runs and the time of the whole. */
+    const size_t n = gl->g->nr * gl->g->ntheta;
+    double complex *start = malloc(n * sizeof *start);
+    double complex *best = malloc(n * sizeof *best);
+    if (!start || !best) {
+        free(start);
+        free(best);
+        return wr_fail(WR_ENOMEM, "%s: out of memory (multistart)", f);
+    }
+    memcpy(start, psi, n * sizeof *psi);
+    const double t0 = wr_seconds();
+    long iters = 0, evals = 0;
+    int have = 0;
+    wr_gl_min_result r, keep;
+    memset(&keep, 0, sizeof keep);
+    wr_status s = WR_OK, ks = WR_OK;
+    for (int k = 0; k < o->starts; k++) {
+        memcpy(psi, start, n * sizeof *psi);
+        if (k > 0 && o->start_noise > 0 &&
+            (s = wr_gl_init_random(gl->g, o->start_noise * gl->psi_scale,
+                                   o->start_seed + (unsigned long)k, 1, psi)))
+            break;
+        s = minimize_one(gl, psi, o, &r);
+        iters += r.iterations;
+        evals += r.evaluations;
+        if (s == WR_EINVAL || s == WR_ENOMEM || s == WR_ESTOPPED)
+            break;
+        if (s == WR_ENUMERIC || s == WR_EFAILED)
+            continue;
+        if (!have || r.energy.total < keep.energy.total) {
+            keep = r;
+            ks = s;
+            memcpy(best, psi, n * sizeof *psi);
+            have = 1;
+        }
+    }
+    if (have && s != WR_EINVAL && s != WR_ENOMEM && s != WR_ESTOPPED) {
+        memcpy(psi, best, n * sizeof *psi);
+        *res = keep;
+        s = ks;
+    } else {
+        *res = r;
+    }
+    res->iterations = iters;
+    res->evaluations = evals;
+    res->seconds = wr_seconds() - t0;
+    res->status = s;
+    free(start);
+    free(best);
     return s;
 }

@@ -219,6 +219,69 @@ static void test_bad_options(void **state)
 }
 
 /* `wrinkle gl --gradcheck --json`: every key of the issue, err <= 1e-6. */
+
+/* The preconditioned and the plain L-BFGS reach the same minimum of the
+ * small fixture (an energy landscape with one basin from this start), the
+ * preconditioned one in fewer evaluations; rebuilding every 15 evaluations
+ * (precond_every) reaches it too; a multistart of 3 returns a state no
+ * higher than its first run's, with the evaluations of all runs. */
+static void test_precond_and_multistart(void **state)
+{
+    (void)state;
+    fixture F;
+    make(&F, WR_GL_BC_NATURAL);
+    double complex *p0 = malloc(F.n * sizeof *p0);
+    memcpy(p0, F.psi, F.n * sizeof *p0);
+    wr_gl_min_options mo;
+    assert_ok(wr_gl_min_options_default(&mo));
+    assert_int_equal(mo.precond, WR_GL_PRECOND_LINEAR);
+    mo.ftol_rel = 1e-13;
+    mo.xtol_rel = 0;
+    wr_gl_min_result rn, rl, re, rm;
+    mo.precond = WR_GL_PRECOND_NONE;
+    assert_ok(wr_gl_minimize(F.gl, F.psi, &mo, &rn));
+    memcpy(F.psi, p0, F.n * sizeof *p0);
+    mo.precond = WR_GL_PRECOND_LINEAR;
+    assert_ok(wr_gl_minimize(F.gl, F.psi, &mo, &rl));
+    memcpy(F.psi, p0, F.n * sizeof *p0);
+    mo.precond_every = 15;
+    wr_status se = wr_gl_minimize(F.gl, F.psi, &mo, &re);
+    print_message("none: %ld evals E %.15g; linear: %ld evals E %.15g; "
+                  "rebuilt every 15: %ld evals E %.15g (%d)\n", rn.evaluations,
+                  rn.energy.total, rl.evaluations, rl.energy.total,
+                  re.evaluations, re.energy.total, (int)se);
+    /* the plain run creeps to the minimum (about 1.6e-7 above it at its
+     * ftol stop): the same minimum to 1e-6, the preconditioned not higher */
+    assert_close(rl.energy.total, rn.energy.total, 1e-6, 0);
+    assert_close(re.energy.total, rn.energy.total, 1e-6, 0);
+    assert_true(rl.energy.total <= rn.energy.total);
+    assert_true(rl.evaluations < rn.evaluations);
+    mo.precond_every = 0;
+    mo.starts = 3;
+    mo.start_noise = 0.3;
+    memcpy(F.psi, p0, F.n * sizeof *p0);
+    assert_ok(wr_gl_minimize(F.gl, F.psi, &mo, &rm));
+    assert_true(rm.energy.total <= rl.energy.total * (1 + 1e-12));
+    assert_true(rm.evaluations > rl.evaluations);
+    wr_gl_energy e;
+    assert_ok(wr_gl_eval(F.gl, F.psi, &e, NULL));
+    assert_close(e.total, rm.energy.total, 1e-15, 0); /* the kept field */
+    /* bad values */
+    mo.starts = 0;
+    assert_status(wr_gl_minimize(F.gl, F.psi, &mo, &rm), WR_EINVAL);
+    mo.starts = 2;
+    mo.start_noise = NAN;
+    assert_status(wr_gl_minimize(F.gl, F.psi, &mo, &rm), WR_EINVAL);
+    mo.start_noise = 0.1;
+    mo.precond = 7;
+    assert_status(wr_gl_minimize(F.gl, F.psi, &mo, &rm), WR_EINVAL);
+    mo.precond = WR_GL_PRECOND_LINEAR;
+    mo.precond_every = -1;
+    assert_status(wr_gl_minimize(F.gl, F.psi, &mo, &rm), WR_EINVAL);
+    free(p0);
+    drop(&F);
+}
+
 static void test_cli(void **state)
 {
     (void)state;
@@ -274,6 +337,7 @@ int main(void)
         cmocka_unit_test(test_dirichlet_fixed),
         cmocka_unit_test(test_nyquist_removed),
         cmocka_unit_test(test_bad_options),
+        cmocka_unit_test(test_precond_and_multistart),
         cmocka_unit_test(test_cli),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

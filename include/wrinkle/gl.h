@@ -353,6 +353,13 @@ typedef struct wr_gl_min_options {
     long precond_every; /* >= 0: rebuild the preconditioner at the current
                            field and restart L-BFGS every this many
                            evaluations (0: never; default 0)             */
+    int starts;         /* >= 1: multistart, the global strategy: run 1 is
+                           from psi, run k > 1 from psi plus complex
+                           Gaussian noise of amplitude start_noise *
+                           psi_scale (wr_gl_init_random, seed start_seed +
+                           k); the lowest final state is kept (default 1) */
+    double start_noise; /* >= 0, finite (default 0.1)                     */
+    unsigned long start_seed; /* (default 1)                              */
 } wr_gl_min_options;
 
 typedef struct wr_gl_min_result {
@@ -369,7 +376,8 @@ typedef struct wr_gl_min_result {
 WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
 
 /* Minimise the total energy over the free rings (all, minus Dirichlet
- * ends) with NLopt NLOPT_LD_LBFGS; variables are Psi / psi_scale and the
+ * ends) with NLopt NLOPT_LD_LBFGS; variables (without the preconditioner)
+ * are Psi / psi_scale and the
  * objective is E / E_0 with E_0 the U_nonlin of Psi = 0 (or 1 if that is
  * 0), so NLopt's tolerances are relative.  psi is the initial field on
  * entry and the best field found on return (also on a limit or stop).
@@ -388,7 +396,16 @@ WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
  * non-finite energy -> WR_ENUMERIC; ROUNDOFF_LIMITED -> WR_EROUNDOFF (not
  * a success); OUT_OF_MEMORY -> WR_ENOMEM; INVALID_ARGS, FAILURE and
  * anything else -> WR_EFAILED (NLopt's L-BFGS reports a line-search
- * breakdown as FAILURE). */
+ * breakdown as FAILURE).
+ * Preconditioner (precond, default WR_GL_PRECOND_LINEAR): L-BFGS runs over
+ * y with Psi = T y, T^T H T ~ 1 (docs/gl.md); the variables, not the
+ * energy or its minima, change; precond_every > 0 rebuilds T at the current
+ * field every that many evaluations (each rebuild restarts L-BFGS).
+ * Multistart (starts > 1): each run has the full budget; psi returns the
+ * lowest final state of the runs (numeric or NLopt failures skipped), res
+ * that run's status and energy with the iterations, evaluations and
+ * seconds of all runs; a monitor stop ends the whole with the stopped
+ * run's field. */
 WR_API wr_status wr_gl_minimize(wr_gl *gl, wr_complex *psi,
                                 const wr_gl_min_options *o,
                                 wr_gl_min_result *res);

@@ -107,7 +107,9 @@ if _AVAILABLE:
         _fields_ = [("ftol_rel", _c_double), ("xtol_rel", _c_double),
                     ("maxeval", _c_long), ("maxtime", _c_double),
                     ("memory", _c_int), ("monitor", MONITOR), ("user", _V),
-                    ("precond", _c_int), ("precond_every", _c_long)]
+                    ("precond", _c_int), ("precond_every", _c_long),
+                    ("starts", _c_int), ("start_noise", _c_double),
+                    ("start_seed", ctypes.c_ulong)]
 
     class CMinResult(ctypes.Structure):
         _fields_ = [("status", _c_int), ("nlopt_result", _c_int),
@@ -611,7 +613,8 @@ class GL(Handle):
     def minimize(self, psi, ftol_rel=None, xtol_rel=None, max_evals=None,
                  max_seconds=None, lbfgs_pairs=None, callback=None,
                  record=False, copy=True, precond="linear",
-                 precond_every=0, **renamed):
+                 precond_every=0, starts=1, start_noise=0.1, start_seed=1,
+                 **renamed):
         """L-BFGS (NLopt) from psi: at most max_evals evaluations (default
         2000) and max_seconds, keeping lbfgs_pairs correction pairs (the
         names of `wrinkle gl --max-evals --max-seconds --lbfgs-pairs`; the
@@ -619,7 +622,10 @@ class GL(Handle):
         DeprecationWarning).  precond: "linear" (default: the per-mode
         banded change of variables of docs/gl.md) or "none";
         precond_every=K > 0 rebuilds it at the current field and restarts
-        L-BFGS every K evaluations.  ``callback(info)`` (an IterInfo) is
+        L-BFGS every K evaluations.  starts=K > 1: multistart (run 1 from
+        psi, run k from psi + start_noise * psi_scale complex noise of seed
+        start_seed + k), the lowest final state kept; the counts are those
+        of all runs.  ``callback(info)`` (an IterInfo) is
         called at each accepted step; a true return stops the run
         (status WR_ESTOPPED); an exception inside it stops the run and is
         re-raised here.  record=True keeps every IterInfo in
@@ -663,6 +669,9 @@ class GL(Handle):
                              "not %r" % (precond,))
         o.precond = pcs[precond]
         o.precond_every = int(precond_every)
+        o.starts = int(starts)
+        o.start_noise = float(start_noise)
+        o.start_seed = int(start_seed)
         history = [] if record else None
         mon = Monitor(MONITOR, lambda c: IterInfo(
             c.iteration, c.evaluations, c.energy, c.grad_inf, c.seconds),
