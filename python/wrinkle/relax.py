@@ -455,12 +455,14 @@ class Relaxer(Handle):
     def run(self, max_steps=None, max_seconds=None, ftol=None, etol=None,
             etol_window=None, history_every=None, checkpoint_every=0,
             checkpoint_path=None, callback=None, progress=False,
-            record_every=0):
+            record_every=0, require_both=False):
         """Relax from the current state.  ``callback(info)`` (an Info) runs
         after every step; a true return stops (status WR_ESTOPPED, stop
         "monitor"); an exception stops and is re-raised here.
         progress=True prints one line a second on stderr (or pass a
         file).  record_every=k keeps every k-th Info in result.infos.
+        require_both=True stops only when the force and the energy
+        criteria both hold (`--converge both`; etol > 0 needed).
         Limits, stops and numerical faults (WR_ENUMERIC) are reported in
         the result (result.converged, result.status_name, and
         result.raise_for_status()); argument and I/O errors raise.
@@ -478,6 +480,7 @@ class Relaxer(Handle):
             if v is not None:
                 setattr(o, k, float(v))
         o.checkpoint_every = int(checkpoint_every)
+        o.require_both = 1 if require_both else 0
         ck = None if checkpoint_path is None else _lib.fspath(checkpoint_path)
         o.checkpoint_path = ck
         prog = None
