@@ -399,8 +399,10 @@ static int refine(const sweep_opts *o, const sweep_comm *cm, const char *table,
     size_t *idx = malloc(o->ntau * sizeof *idx);
     int rc = CLI_EXIT_OK;
     if (!c || !idx) {
-        cli_error("sweep: out of memory");
-        rc = CLI_EXIT_FAIL;
+        /* the ranks cannot agree on a failure without a broadcast from each:
+         * stop this process (mpirun then ends the job) */
+        cli_error("sweep: out of memory (refinement, rank %d)", cm->rank);
+        exit(CLI_EXIT_FAIL);
     }
     for (long round = 0; round < o->refine_rounds; round++) {
         size_t nc = 0;
@@ -495,6 +497,7 @@ int sweep_main(int argc, char **argv, const sweep_comm *cm)
     np = (size_t)np64;
     cm->bcast(cm->ctx, pending, np * sizeof *pending);
     rc = work(&o, cm, cases, pending, np, table);
+    rc = bcast_int(cm, rc); /* every rank takes the same branch below */
     if (o.refine > 0 && rc == CLI_EXIT_OK)
         rc = refine(&o, cm, table, n, np);
     if (cm->rank == 0 && rc == CLI_EXIT_OK)

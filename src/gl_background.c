@@ -105,6 +105,10 @@ void wr_gl_destroy(wr_gl *gl)
         fftw_destroy_plan(gl->rbwd);
     if (gl->rfwd_oop)
         fftw_destroy_plan(gl->rfwd_oop);
+    fftw_plan pcp[4] = {gl->pc_fa, gl->pc_fb, gl->pc_ba, gl->pc_bb};
+    for (int k = 0; k < 4; k++)
+        if (pcp[k])
+            fftw_destroy_plan(pcp[k]);
     wr_grid_priv_free(gl->dpsi);
     wr_grid_priv_free(gl->tacc);
     free(gl);
@@ -142,11 +146,12 @@ static wr_status alloc_arrays(wr_gl *gl, size_t nr, size_t nt,
     fftw_complex *src = (fftw_complex *)gl->tacc;
     gl->rfwd_oop = fftw_plan_dft_1d((int)nt, src, b, FFTW_FORWARD, flags);
     gl->oop_align = fftw_alignment_of((double *)src);
+    wr_status ps = wr_gl_pc_plan(gl);
     if (nth > 1)
         fftw_plan_with_nthreads(nth);
     if (!gl->rfwd || !gl->rbwd || !gl->rfwd_oop)
         return wr_fail(WR_EFAILED, "wr_gl_create: FFTW planning failed");
-    return WR_OK;
+    return ps;
 }
 
 /* Coefficients of the discrete sums of gl.h, once per object. */

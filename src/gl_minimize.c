@@ -307,7 +307,7 @@ static void vars_to_psi(run *R, const double *x, size_t n, double complex *psi)
 
 /* One NLopt run from psi (updated to the best point); maxeval as given. */
 static nlopt_result one_run(run *R, double complex *psi, size_t n, double *x,
-                            long maxeval, wr_status *s)
+                            long maxeval, double maxtime, wr_status *s)
 {
     if (R->pc && (*s = wr_gl_pc_build(R->pc, R->gl, psi, R->es)) != WR_OK)
         return NLOPT_FAILURE;
@@ -317,6 +317,7 @@ static nlopt_result one_run(run *R, double complex *psi, size_t n, double *x,
     R->opt = NULL;
     wr_gl_min_options o = *R->o;
     o.maxeval = maxeval;
+    o.maxtime = maxtime;
     const wr_gl_min_options *keep = R->o;
     R->o = &o;
     *s = setup(R, n);
@@ -371,21 +372,30 @@ static wr_status minimize_one(wr_gl *gl, double complex *psi,
     memcpy(R.work, psi, ntot * sizeof *psi);
     /* Runs of at most precond_every evaluations, each with P rebuilt at its
      * start, until one ends for another reason than its budget. */
-    nlopt_result nr;
+    nlopt_result nr = NLOPT_FAILURE;
     for (;;) {
         long left = o->maxeval > 0 ? o->maxeval - R.evals : 0;
         long budget = left;
         if (pcon && o->precond_every > 0 &&
             (budget == 0 || budget > o->precond_every))
             budget = o->precond_every;
-        nr = one_run(&R, psi, n, x, budget, &s);
+        double tleft = 0.0; /* maxtime counts the whole minimisation */
+        if (o->maxtime > 0) {
+            tleft = o->maxtime - (wr_seconds() - R.t0);
+            if (tleft <= 0) {
+                nr = NLOPT_MAXTIME_REACHED;
+                break;
+            }
+        }
+        nr = one_run(&R, psi, n, x, budget, tleft, &s);
         if (s != WR_OK)
-            goto done;
+            break; /* a rebuild or set-up failure: report it with the field */
         if (nr != NLOPT_MAXEVAL_REACHED || budget == left)
             break;
     }
     res->nlopt_result = (int)nr;
-    s = map_result(&R, nr);
+    if (s == WR_OK)
+        s = map_result(&R, nr);
     memcpy(R.work, psi, ntot * sizeof *psi);
     wr_status se = wr_gl_eval(gl, psi, &res->energy, R.grad);
     if (se != WR_OK && s == WR_OK)
@@ -437,10 +447,18 @@ wr_status wr_gl_minimize(wr_gl *gl, double complex *psi,
     wr_status s = WR_OK, ks = WR_OK;
     for (int k = 0; k < o->starts; k++) {
         memcpy(psi, start, n * sizeof *psi);
-        if (k > 0 && o->start_noise > 0 &&
-            (s = wr_gl_init_random(gl->g, o->start_noise * gl->psi_scale,
-                                   o->start_seed + (unsigned long)k, 1, psi)))
-            break;
+        if (k > 0 && o->start_noise > 0) {
+            if ((s = wr_gl_init_random(gl->g, o->start_noise * gl->psi_scale,
+                                       o->start_seed + (unsigned long)k, 1,
+                                       psi)))
+                break;
+            /* Dirichlet rings keep their values */
+            const size_t nt = gl->g->ntheta;
+            if (gl->o.bc_inner == WR_GL_BC_DIRICHLET)
+                memcpy(psi, start, nt * sizeof *psi);
+            if (gl->o.bc_outer == WR_GL_BC_DIRICHLET)
+                memcpy(psi + n - nt, start + n - nt, nt * sizeof *psi);
+        }
         s = minimize_one(gl, psi, o, &r);
         iters += r.iterations;
         evals += r.evaluations;

@@ -28,8 +28,10 @@
  * Each block P_q (divided by the objective's scale E_0) is factored,
  * P_q = L_q L_q^T (band.c, shared with the relaxer's preconditioner), and
  *   Psi = exp(i phi) F^-1 L^-T y,    dE/dy = L^-1 F exp(-i phi) dE/dPsi,
- * one strided r2c (or c2r) FFT of each field over all free rings and a
- * banded substitution per mode.  The Nyquist mode (even ntheta) is not a
+ * one strided r2c (or c2r) FFT of each field over all free rings (plans
+ * made by wr_gl_create, so that minimising never calls the planner) and a
+ * banded substitution per mode.  With Dirichlet ends the radial intervals
+ * to the fixed rings add to the diagonal of the first and last free ring.  The Nyquist mode (even ntheta) is not a
  * variable: it is the mode wr_gl_minimize projects out. */
 #include <stdlib.h>
 #include <string.h>
@@ -47,7 +49,7 @@ struct wr_gl_pc {
     double *spec;           /* r2c spectra: field (a, b) x ring x mode   */
     double *mode;           /* mode-major unknowns: nk x 2 nf complex    */
     double *alpha;          /* nk orthonormal scales                     */
-    fftw_plan fa, fb, ba, bb;
+    fftw_plan fa, fb, ba, bb; /* the wr_gl's (not owned)                 */
 };
 
 size_t wr_gl_pc_nvars(const wr_gl_pc *pc)
@@ -69,14 +71,6 @@ void wr_gl_pc_destroy(wr_gl_pc *pc)
 {
     if (!pc)
         return;
-    if (pc->fa)
-        fftw_destroy_plan(pc->fa);
-    if (pc->fb)
-        fftw_destroy_plan(pc->fb);
-    if (pc->ba)
-        fftw_destroy_plan(pc->ba);
-    if (pc->bb)
-        fftw_destroy_plan(pc->bb);
     fftw_free(pc->spec);
     free(pc->fac);
     free(pc->mode);
@@ -84,36 +78,41 @@ void wr_gl_pc_destroy(wr_gl_pc *pc)
     free(pc);
 }
 
-/* Strided plans over the nf free rings of an interleaved complex field:
- * field f (0: re, 1: im) of row i at ((double *)psi)[2 (i nt + j) + f]. */
-static wr_status make_plans(wr_gl_pc *pc)
+/* Strided plans over the free rings of an interleaved complex field: field
+ * f (0: re, 1: im) of row i at ((double *)psi)[2 (i nt + j) + f], spectra
+ * as spec_at.  Made by wr_gl_create with the planner single-threaded. */
+wr_status wr_gl_pc_plan(wr_gl *gl)
 {
-    const int n = (int)pc->nt, how = (int)pc->nf, nk = (int)pc->nk;
-    double *tmp = fftw_alloc_real(2 * pc->nt * pc->nf);
-    if (!tmp)
-        return wr_fail(WR_ENOMEM, "wr_gl_minimize: out of memory (FFT plans)");
-    fftw_complex *sa = (fftw_complex *)spec_at(pc, 0, 0);
-    fftw_complex *sb = (fftw_complex *)spec_at(pc, 1, 0);
+    const size_t nt = gl->g->ntheta, nr = gl->g->nr, nk = nt / 2 + 1;
+    const size_t i0 = gl->o.bc_inner == WR_GL_BC_DIRICHLET ? 1 : 0;
+    const size_t i1 = nr - (gl->o.bc_outer == WR_GL_BC_DIRICHLET ? 1 : 0);
+    gl->pc_i0 = i0;
+    gl->pc_nf = i1 > i0 ? i1 - i0 : 0;
+    if (gl->pc_nf == 0)
+        return WR_OK; /* nothing to minimise; wr_gl_minimize says so */
+    const int n = (int)nt, how = (int)gl->pc_nf, nki = (int)nk;
+    double *tmp = fftw_alloc_real(2 * nt * gl->pc_nf);
+    double *sp = fftw_alloc_real(4 * nk * gl->pc_nf);
+    if (!tmp || !sp) {
+        fftw_free(tmp);
+        fftw_free(sp);
+        return wr_fail(WR_ENOMEM, "wr_gl_create: out of memory (FFT plans)");
+    }
+    fftw_complex *sa = (fftw_complex *)sp;
+    fftw_complex *sb = (fftw_complex *)(sp + 2 * gl->pc_nf * nk);
     const unsigned fl = FFTW_ESTIMATE | FFTW_UNALIGNED;
-    /* single-threaded plans (as gl_background.c's); fftw_plan_with_nthreads
-     * is only called when there is something to change: without
-     * fftw_init_threads it runs fftw_cleanup, which frees live plans' data */
-    int nth = fftw_planner_nthreads();
-    if (nth > 1)
-        fftw_plan_with_nthreads(1);
-    pc->fa = fftw_plan_many_dft_r2c(1, &n, how, tmp, NULL, 2, 2 * n, sa, NULL,
-                                    1, nk, fl);
-    pc->fb = fftw_plan_many_dft_r2c(1, &n, how, tmp + 1, NULL, 2, 2 * n, sb,
-                                    NULL, 1, nk, fl);
-    pc->ba = fftw_plan_many_dft_c2r(1, &n, how, sa, NULL, 1, nk, tmp, NULL, 2,
-                                    2 * n, fl);
-    pc->bb = fftw_plan_many_dft_c2r(1, &n, how, sb, NULL, 1, nk, tmp + 1, NULL,
-                                    2, 2 * n, fl);
-    if (nth > 1)
-        fftw_plan_with_nthreads(nth);
+    gl->pc_fa = fftw_plan_many_dft_r2c(1, &n, how, tmp, NULL, 2, 2 * n, sa,
+                                       NULL, 1, nki, fl);
+    gl->pc_fb = fftw_plan_many_dft_r2c(1, &n, how, tmp + 1, NULL, 2, 2 * n,
+                                       sb, NULL, 1, nki, fl);
+    gl->pc_ba = fftw_plan_many_dft_c2r(1, &n, how, sa, NULL, 1, nki, tmp,
+                                       NULL, 2, 2 * n, fl);
+    gl->pc_bb = fftw_plan_many_dft_c2r(1, &n, how, sb, NULL, 1, nki, tmp + 1,
+                                       NULL, 2, 2 * n, fl);
     fftw_free(tmp);
-    if (!pc->fa || !pc->fb || !pc->ba || !pc->bb)
-        return wr_fail(WR_EFAILED, "wr_gl_minimize: FFTW could not plan the "
+    fftw_free(sp);
+    if (!gl->pc_fa || !gl->pc_fb || !gl->pc_ba || !gl->pc_bb)
+        return wr_fail(WR_EFAILED, "wr_gl_create: FFTW could not plan the "
                        "preconditioner's transforms");
     return WR_OK;
 }
@@ -211,6 +210,16 @@ static void assemble(const wr_gl *gl, const wr_gl_pc *pc, size_t q,
         A[(2 * f + 1) * PC_BW] += dc * inv_es;
         A[2 * f * PC_BW + 1] += -2.0 * wm * 2.0 * gl->c_m[i] * Q * k * inv_es;
     }
+    if (wp != 0.0 && i0 > 0) { /* interval to the fixed inner ring */
+        const double w = 2.0 * wp * gl->c_rad[i0 - 1] * inv_es;
+        A[0] += w;
+        A[PC_BW] += w;
+    }
+    if (wp != 0.0 && i0 + nf < gl->g->nr) { /* to the fixed outer ring */
+        const double w = 2.0 * wp * gl->c_rad[i0 + nf - 1] * inv_es;
+        A[2 * (nf - 1) * PC_BW] += w;
+        A[(2 * nf - 1) * PC_BW] += w;
+    }
     if (wp != 0.0)
         for (size_t f = 0; f + 1 < nf; f++) {
             const double w = 2.0 * wp * gl->c_rad[i0 + f] * inv_es;
@@ -293,11 +302,15 @@ wr_status wr_gl_pc_create(const wr_gl *gl, size_t i0, size_t nf,
     for (size_t q = 0; q < pc->nk; q++)
         pc->alpha[q] = (q == 0 || nyquist(pc, q)) ? 1.0 / sqrt((double)pc->nt)
                                                   : sqrt(2.0 / (double)pc->nt);
-    wr_status s = make_plans(pc);
-    if (s) {
+    if (!gl->pc_fa || gl->pc_i0 != i0 || gl->pc_nf != nf) {
         wr_gl_pc_destroy(pc);
-        return s;
+        return wr_fail(WR_EFAILED, "wr_gl_minimize: no preconditioner plans "
+                       "for free rings [%zu, %zu)", i0, i0 + nf);
     }
+    pc->fa = gl->pc_fa;
+    pc->fb = gl->pc_fb;
+    pc->ba = gl->pc_ba;
+    pc->bb = gl->pc_bb;
     *out = pc;
     return WR_OK;
 }

@@ -35,6 +35,12 @@ struct wr_gl {
     fftw_plan rfwd_oop;   /* out-of-place forward, a Psi row into dpsi,
                              used when the row's alignment allows it     */
     int oop_align;        /* fftw_alignment_of of its planning input     */
+    /* the minimiser's preconditioner transforms (gl_precond.c), planned here
+     * so that wr_gl_minimize never calls the FFTW planner: r2c / c2r of the
+     * real (a) and imaginary (b) parts of the free rings, strided over the
+     * interleaved field, FFTW_UNALIGNED (new-array execute) */
+    size_t pc_i0, pc_nf;
+    fftw_plan pc_fa, pc_fb, pc_ba, pc_bb;
 };
 
 /* Remove the Nyquist mode (-1)^j of each of nrings rings of nt angles (even
@@ -45,6 +51,9 @@ void wr_gl_priv_drop_nyquist(size_t nt, size_t nrings, double complex *a);
 /* The minimiser's preconditioner (gl_precond.c): the change of variables
  * Psi = exp(i phi) F^-1 L^-T y over the free rings [i0, i0 + nf). */
 typedef struct wr_gl_pc wr_gl_pc;
+/* The four plans of gl->pc_* (called by wr_gl_create; single-threaded
+ * planner as for the ring plans). */
+wr_status wr_gl_pc_plan(wr_gl *gl);
 wr_status wr_gl_pc_create(const wr_gl *gl, size_t i0, size_t nf,
                           wr_gl_pc **out);
 void wr_gl_pc_destroy(wr_gl_pc *pc);

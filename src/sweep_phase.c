@@ -254,6 +254,16 @@ wr_status wr_phase_refine(const wr_sweep_row *rows, size_t n, unsigned flags,
         } else {
             bo = pt.bo_lo * extend; /* all defect-free */
         }
+        /* a bisection point the table holds (an unconverged or failed
+         * case, left out of the boundary): bisect the half below it, then
+         * the half above, before giving the tau up */
+        if (pt.bracketed && has_case(rows, n, taus[i], bo)) {
+            const double mid = bo, lo = sqrt(pt.bo_lo * mid),
+                         hi = sqrt(mid * pt.bo_hi);
+            bo = !has_case(rows, n, taus[i], lo)   ? lo
+                 : !has_case(rows, n, taus[i], hi) ? hi
+                                                   : mid;
+        }
         double e = sqrt_bo_eps > 0 ? sqrt_bo_eps * sqrt_bo_eps / bo : eps;
         if (!(isfinite(bo) && bo > 0 && isfinite(e) && e > 0) ||
             has_case(rows, n, taus[i], bo))

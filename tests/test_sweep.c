@@ -412,7 +412,8 @@ static void test_phase_unconverged(void **st)
 /* Refinement proposals: tau 3 bracketed (1, 4) -> Bo 2, then at ratio 2 <=
  * factor 2 nothing; tau 4 all defect-free up to 2 -> extension 6; tau 5 all
  * rich from 2 -> 2/3; tau 6 only unconverged (left out) -> none; tau 7's
- * bisection (1, 9) -> 3 is already in the table, unconverged -> stuck.
+ * bisection (1, 9) -> 3 is already in the table, unconverged -> the
+ * lower half's sqrt(3); tau 8 unclassified -> none.
  * Ids first_id + j ntau + i (j: earlier rows of tau i from first_id on);
  * eps = S^2 / Bo. */
 static void test_phase_refine(void **st)
@@ -434,7 +435,10 @@ static void test_phase_refine(void **st)
     size_t nc = 99;
     assert_ok(wr_phase_refine(rows, 9, 0, taus, 6, 1.3, 3, 0.03, 0, 100, c, 6,
                               &nc));
-    assert_int_equal(nc, 3);
+    assert_int_equal(nc, 4);
+    assert_int_equal(c[3].id, 104);
+    assert_close(c[3].tau, 7, 0, 0);
+    assert_close(c[3].bo, sqrt(3), 1e-15, 0);
     assert_int_equal(c[0].id, 100); /* j = 0 for every tau */
     assert_close(c[0].tau, 3, 0, 0);
     assert_close(c[0].bo, 2, 1e-15, 0);
@@ -461,7 +465,16 @@ static void test_phase_refine(void **st)
     /* factor 4 >= tau 3's ratio: not refined; count-only query */
     assert_ok(wr_phase_refine(rows, 9, 0, taus, 6, 4, 3, 0.03, 0, 0, NULL, 0,
                               &nc));
-    assert_int_equal(nc, 2);
+    assert_int_equal(nc, 3);
+    /* both halves of tau 7 held too: stuck */
+    wr_sweep_row more[11];
+    memcpy(more, rows, sizeof rows);
+    more[9] = row(9, 7, sqrt(3), WR_PATTERN_DEFECT_RICH);
+    more[10] = row(10, 7, sqrt(27), WR_PATTERN_DEFECT_RICH);
+    more[9].status = more[10].status = WR_EMAXITER;
+    assert_ok(wr_phase_refine(more, 11, 0, taus, 6, 1.3, 3, 0.03, 0, 100, c, 6,
+                              &nc));
+    assert_int_equal(nc, 3);
     /* bad arguments */
     assert_status(wr_phase_refine(rows, 9, 0, taus, 6, 1, 3, 0.03, 0, 0, c, 6,
                                   &nc), WR_EINVAL);

@@ -162,9 +162,11 @@ WR_API wr_status wr_phase_boundary(const wr_sweep_row *rows, size_t n,
  * wr_phase_boundary): if the boundary is bracketed with bo_hi / bo_lo >
  * factor, the next case is Bo = sqrt(bo_lo bo_hi); if every case is
  * defect-rich (defect-free), the next is the smallest Bo / extend (the
- * largest Bo * extend), an extension; no classified case: none.  A proposed
- * (tau, Bo) that rows already hold (an unconverged or failed case, relative
- * difference below 1e-12) is not proposed again: that tau is stuck.  The
+ * largest Bo * extend), an extension; no classified case: none.  If the
+ * table already holds the bisection point (an unconverged or failed case,
+ * relative difference below 1e-12), the geometric mean of its lower half,
+ * else of its upper half, is proposed; when those are held too, or an
+ * extension point is, that tau is stuck (nothing proposed).  The
  * proposal for taus[i] gets the id first_id + j ntau + i, where j counts the
  * rows with id >= first_id at that tau (its earlier refinement cases), so
  * that the ids do not depend on how a sweep was interrupted; eps as in
