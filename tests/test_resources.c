@@ -88,7 +88,9 @@ static void test_estimates_match_heap(void **state)
     print_message("GL functional: estimate %zu bytes, heap growth %zu\n",
                   gl_est, used);
     if (measure)
-        assert_true(used + 1024 >= gl_est && used <= gl_est + (16u << 10));
+        assert_true(used + 1024 >= gl_est &&
+                    used <= gl_est + (256u << 10)); /* + FFTW's plans: ring
+                    plans and the minimiser's strided transforms (< 256 KiB) */
 
     wr_gl_min_options mo;
     assert_ok(wr_gl_min_options_default(&mo));

@@ -242,7 +242,8 @@ WR_API wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
 WR_API void wr_gl_destroy(wr_gl *gl);
 
 /* Bytes wr_gl_create() allocates on grid g (coefficient arrays and two
- * nr x ntheta complex scratch fields; the grid's own memory not included;
+ * nr x ntheta complex scratch fields; the grid's own memory and FFTW's
+ * plans, a few 10 KiB, not included;
  * wr_gl_create_lame() needs 6 nr doubles more while it runs).  Both create
  * calls refuse with WR_ENOMEM when their need exceeds wr_memory_limit(). */
 WR_API wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes);
