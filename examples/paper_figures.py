@@ -142,6 +142,9 @@ def fig_i(rows, sweepdir, figdir, datadir):
         fit = None
     conv = [w for w in rows if w["converged"] == "yes" and
             w["class"] in ("defect-free", "defect-rich")]
+    if not conv:
+        print("(b) no converged classified case: no figure")
+        return [], None
     fig, ax = plot.new_figure(figsize=(6.5, 5.0))
     f3 = None
     if fit:
@@ -214,8 +217,13 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
                      for a, b in zip(meas, e17))))
     allm, alle = np.array(allm), np.array(alle)
     if allm.size:
-        lim = [0, 1.1 * max(allm.max(), alle.max())]
+        lim = [0.5 * min(allm.min(), alle.min()),
+               2.0 * max(allm.max(), alle.max())]
         ax.plot(lim, lim, "k--", lw=1, label="measured = Eq. 17")
+        ax.plot(lim, [0.5 * x for x in lim], "k:", lw=1,
+                label="measured = Eq. 17 / 2")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
         q = allm / alle
         print("(c) %d cases, %d points: measured/Eq. 17 median %.3f, "
               "quartiles %.3f..%.3f" % (len(out), allm.size, np.median(q),

@@ -75,3 +75,29 @@ def test_installed_package_imports(tmp_path):
     lines = r.stdout.split()
     assert lines[0] == str(dest / "opt/wr/lib/libwrinkle.so.0")
     assert float(lines[1]) == 2.5
+
+
+@pytest.mark.skipif(not (wrinkle.relax.available() and tool_path()),
+                    reason="needs the relaxer and the wrinkle tool")
+def test_paper_figures_on_a_small_sweep(tmp_path):
+    """examples/paper_figures.py on a real (tiny, short) sweep: it writes
+    the figures the converged cases allow and says which it cannot, without
+    failing."""
+    fields = tmp_path / "fields"
+    fields.mkdir()
+    r = subprocess.run([tool_path(), "sweep", "--taus", "5,6", "--bonds",
+                        "3,30", "--sqrt-bo-eps", "0.1", "--nr", "24",
+                        "--ntheta", "64", "--rout", "6", "--max-steps", "400",
+                        "--ftol", "1e-3", "--save-fields", str(fields),
+                        "--out", str(tmp_path / "sw")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    out = tmp_path / "figs"
+    r = subprocess.run([sys.executable, str(ROOT / "examples" /
+                                            "paper_figures.py"),
+                        str(tmp_path / "sw"), str(fields), "--figures",
+                        str(out), "--data", str(out)], env=_env(),
+                       cwd=str(ROOT), capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "(b)" in r.stdout
