@@ -15,11 +15,20 @@ wr_status wr_gl_options_default(wr_gl_options *o)
     o->msq = WR_GL_MSQ_MBAR;
     o->hoop = WR_GL_HOOP_RING;
     o->hoop_strain = WR_GL_HOOP_EXPANDED;
-    o->shear = WR_GL_SHEAR_EQ15;
+    o->shear = WR_GL_SHEAR_SI;
     o->weight_m = o->weight_psi = o->weight_nonlin = 1.0;
     o->bc_inner = o->bc_outer = WR_GL_BC_NATURAL;
+    o->um_prefactor = WR_GL_UM_PREF_SI;
+    o->psi_prefactor = WR_GL_PSI_PREF_SI;
+    return WR_OK;
+}
+
+wr_status wr_gl_options_published(wr_gl_options *o)
+{
+    WR_TRY(wr_check_ptr(o, "wr_gl_options_published", "o"));
     o->um_prefactor = WR_GL_UM_PREF_EQ10;
     o->psi_prefactor = WR_GL_PSI_PREF_EQ16;
+    o->shear = WR_GL_SHEAR_EQ15;
     return WR_OK;
 }
 

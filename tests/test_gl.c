@@ -188,6 +188,7 @@ static void test_gradients_random(void **state)
         for (int combo = 0; combo < 32; combo++) {
             wr_gl_options o;
             wr_gl_options_default(&o);
+            wr_gl_options_published(&o); /* the published forms */
             o.carrier = 124;
             o.um_form = combo & 1;
             o.hoop = (combo >> 1) & 1;
@@ -247,6 +248,7 @@ static wr_gl *analytic_gl(const wr_grid *g, double s0, int stt_prop_r,
     wr_gl_background bg = {1.0, 1.0, 1.0, srr, phi2, stt, mb, NULL};
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     o.carrier = 10;
     o.bc_inner = o.bc_outer = bc;
     wr_gl *gl;
@@ -334,6 +336,7 @@ static void test_unonlin_slaved(void **state)
         for (int hs = 0; hs < 2; hs++) {
             wr_gl_options o;
             wr_gl_options_default(&o);
+            wr_gl_options_published(&o); /* the published forms */
             o.carrier = 90;
             o.hoop = hoop;
             o.hoop_strain = hs;
@@ -376,6 +379,7 @@ static void test_um_at_mbar(void **state)
         for (int msq = 0; msq < 2; msq++) {
             wr_gl_options o;
             wr_gl_options_default(&o);
+            wr_gl_options_published(&o); /* the published forms */
             o.carrier = ma;
             o.um_form = form;
             o.msq = msq;
@@ -518,6 +522,7 @@ static void test_gauge(void **state)
     for (int combo = 0; combo < 8; combo++) {
         wr_gl_options o;
         wr_gl_options_default(&o);
+        wr_gl_options_published(&o); /* the published forms */
         o.um_form = combo & 1;
         o.hoop = (combo >> 1) & 1;
         o.hoop_strain = WR_GL_HOOP_EXACT;
@@ -549,6 +554,7 @@ static void test_gauge(void **state)
     /* expanded hoop strain is not invariant */
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     wr_gl *a, *b;
     o.carrier = ma;
     assert_ok(wr_gl_create_lame(g, &p, &o, &a));
@@ -660,6 +666,7 @@ static void test_measurements(void **state)
     wr_grid *g4 = grid_on(rr, 4, 8, 1);
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     o.carrier = 100;
     wr_gl *gl;
     assert_ok(wr_gl_create_lame(g4, &p, &o, &gl));
@@ -686,6 +693,7 @@ static void test_init_local(void **state)
     wr_params p = lame_params();
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     o.carrier = 110;
     wr_gl *gl;
     assert_ok(wr_gl_create_lame(g, &p, &o, &gl));

@@ -92,6 +92,7 @@ static struct cmp demod_compare(const double *rgl, size_t nr, size_t nt,
     c.psi_err = num / den;
     wr_gl_options go;
     wr_gl_options_default(&go);
+    wr_gl_options_published(&go); /* the published forms */
     go.carrier = c.info.carrier;
     wr_gl *gl;
     assert_ok(wr_gl_create_lame(g, &p, &go, &gl));
@@ -307,6 +308,7 @@ static void test_c_bar(void **state)
     wr_grid *g = grid_on(r, NR, 8, 1);
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     o.carrier = 40;
     wr_gl *gl;
     assert_ok(wr_gl_create_lame(g, &p, &o, &gl));
@@ -342,6 +344,7 @@ static void test_prefactor_variants(void **state)
         }
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the published forms */
     assert_int_equal(o.um_prefactor, WR_GL_UM_PREF_EQ10);
     assert_int_equal(o.psi_prefactor, WR_GL_PSI_PREF_EQ16);
     o.carrier = 46;

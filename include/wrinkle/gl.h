@@ -63,8 +63,8 @@
  *                 Phi_i^2 ]^2  (Eq. 15 literally; charges every amplitude
  *                 modulation at the stiff scale Y).
  *    shear term: f (Y/2) sum w_i q r_i (m_a^2/(4 r_i^4)) J^2, with
- *      f = 1 (WR_GL_SHEAR_EQ15, default, prefactor 1/8 of Eq. 15) or
- *      f = 1/2 (WR_GL_SHEAR_SI, the 1/16 of the SI's coarse-grained strain
+ *      f = 1 (WR_GL_SHEAR_EQ15, prefactor 1/8 of Eq. 15) or f = 1/2
+ *      (WR_GL_SHEAR_SI, default, the 1/16 of the SI's coarse-grained strain
  *      energy; docs/theory.md Sec. 3, inconsistency 3), or f = 0
  *      (WR_GL_SHEAR_NONE).  Note: (m_a^2/(4 r^4)) J^2 is exactly the square
  *      of the cross term 2 m_a J / (4 r^2) of the exact hoop strain S/(4r^2)
@@ -77,8 +77,10 @@
  *      exact hoop strain the J dependence of the wasted length is already
  *      counted, and WR_GL_SHEAR_NONE avoids counting it twice.
  *
- *  Prefactor variants (docs/theory.md Sec. 8.2; all published forms are the
- *  defaults and stay available):
+ *  Prefactor variants (docs/theory.md Sec. 8.2).  The SI forms are the
+ *  defaults: they predicted the FvK energy differences between metastable
+ *  states better than the published ones (docs/gl.md, "The energy test");
+ *  wr_gl_options_published() selects the published forms:
  *    U_m:   B/2 (Eq. 10, WR_GL_UM_PREF_EQ10) or B (WR_GL_UM_PREF_SI: the
  *           SI's ring energy r^3 Phi^2 (B m^2/r^4 + K/m^2) of the slaved
  *           amplitude expanded to second order about m_bar, second
@@ -164,8 +166,8 @@ typedef enum wr_gl_hoop_strain {
 } wr_gl_hoop_strain;
 
 typedef enum wr_gl_shear {
-    WR_GL_SHEAR_EQ15 = 0, /* 1/8 (Eq. 15), default */
-    WR_GL_SHEAR_SI = 1,   /* 1/16 (SI)              */
+    WR_GL_SHEAR_EQ15 = 0, /* 1/8 (Eq. 15)           */
+    WR_GL_SHEAR_SI = 1,   /* 1/16 (SI), default     */
     WR_GL_SHEAR_NONE = 2  /* term omitted (see above) */
 } wr_gl_shear;
 
@@ -180,16 +182,16 @@ typedef enum wr_gl_term {
     WR_GL_TERM_NONLIN = 2
 } wr_gl_term;
 
-/* Prefactors in doubt (docs/theory.md Sec. 8.2); the published forms are the
- * defaults until the energy test against the FvK sheet settles them. */
+/* Prefactors in doubt (docs/theory.md Sec. 8.2); the SI forms are the
+ * defaults since the energy test against the FvK sheet (docs/gl.md). */
 typedef enum wr_gl_um_prefactor {
-    WR_GL_UM_PREF_EQ10 = 0, /* B/2 (Eq. 10), default                      */
-    WR_GL_UM_PREF_SI = 1    /* B (expansion of the SI ring energy)        */
+    WR_GL_UM_PREF_EQ10 = 0, /* B/2 (Eq. 10)                               */
+    WR_GL_UM_PREF_SI = 1    /* B (expansion of the SI ring energy), default */
 } wr_gl_um_prefactor;
 
 typedef enum wr_gl_psi_prefactor {
-    WR_GL_PSI_PREF_EQ16 = 0, /* (1/2) sigma_rr, 2 |sigma_tt| (Eq. 16), default */
-    WR_GL_PSI_PREF_SI = 1    /* (1/4) sigma_rr, (1/2) |sigma_tt| (SI)      */
+    WR_GL_PSI_PREF_EQ16 = 0, /* (1/2) sigma_rr, 2 |sigma_tt| (Eq. 16)      */
+    WR_GL_PSI_PREF_SI = 1    /* (1/4) sigma_rr, (1/2) |sigma_tt| (SI), default */
 } wr_gl_psi_prefactor;
 
 typedef struct wr_gl_options {
@@ -207,9 +209,13 @@ typedef struct wr_gl_options {
 } wr_gl_options;
 
 /* Defaults: carrier 0 (must be set), covariant U_m, m_bar^2, ring hoop,
- * expanded hoop strain, Eq. 15 shear, eta 0, weights 1, natural ends,
- * published prefactors (Eq. 10 B/2, Eq. 16 1/2 and 2 |sigma_tt|). */
+ * expanded hoop strain, eta 0, weights 1, natural ends, the SI prefactors
+ * (U_m B, U_psi 1/4 and 1/2, shear 1/16; docs/gl.md "The energy test").
+ * Note: a zeroed struct has the published prefactors (the enum values 0). */
 WR_API wr_status wr_gl_options_default(wr_gl_options *o);
+/* Set the three prefactor options of o to the published forms (Eq. 10's
+ * B/2, Eq. 16's 1/2 and 2 |sigma_tt|, Eq. 15's 1/8), leaving the rest. */
+WR_API wr_status wr_gl_options_published(wr_gl_options *o);
 
 /* Background fields at the grid radii, caller-owned arrays of nr values
  * (copied by wr_gl_create): any TFT geometry (Eq. 18) can be used.

@@ -66,11 +66,13 @@ def test_demodulate_rejections():
 
 def test_prefactor_options():
     with gl.Grid(nr=12, ntheta=32, r_min=1.8, r_max=2.2) as g, \
-            gl.GL(g, P, carrier=MA) as a, \
-            gl.GL(g, P, carrier=MA, um_prefactor="si", psi_prefactor="si",
-                  shear="si") as b:
+            gl.GL(g, P, carrier=MA, um_prefactor="eq10", psi_prefactor="eq16",
+                  shear="eq15") as a, \
+            gl.GL(g, P, carrier=MA) as b:
         assert a.options["um_prefactor"] == "eq10"
+        # the SI forms are the defaults (docs/gl.md, the energy test)
         assert b.options["psi_prefactor"] == "si"
+        assert b.options["um_prefactor"] == "si" and b.options["shear"] == "si"
         psi = 0.01 * np.exp(3j * g.theta)[None, :].repeat(12, 0)
         ea, eb = a.energy(psi), b.energy(psi)
         assert abs(eb.u_m - 2 * ea.u_m) < 1e-14 * eb.u_m

@@ -17,6 +17,9 @@ from gl_numpy import from_binding  # noqa: E402
 pytestmark = pytest.mark.skipif(not wrinkle.gl.available(),
                                 reason="library without the GL module")
 
+# the NumPy reference implements the published prefactors (Eq. 10, 16, 15);
+# an option set may override the shear
+PUBLISHED = dict(um_prefactor="eq10", psi_prefactor="eq16", shear="eq15")
 OPTIONS = [
     {},
     dict(um_form="exact", msq="carrier", hoop="pointwise",
@@ -34,7 +37,7 @@ def test_numpy_reference_equals_c(opts, ntheta, sector):
     p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01)
     radii = 2.2 + 0.4 * np.linspace(0, 1, 20)**1.3      # non-uniform
     with wrinkle.gl.Grid(radii=radii, ntheta=ntheta, sector=sector) as g, \
-            wrinkle.gl.GL(g, p, carrier=129, **opts) as gl:
+            wrinkle.gl.GL(g, p, carrier=129, **dict(PUBLISHED, **opts)) as gl:
         psi = gl.init_slaved() + gl.init_random(0.3 * gl.psi_scale, seed=3)
         ec, gc = gl.energy_and_gradient(psi)
         en, gn = from_binding(gl).energy(psi)
