@@ -26,18 +26,18 @@ done
 expect 0 gl --from "$tmp/r1" --json
 pycheck "abs(j['energy']['total'] - (j['U_m'] + j['U_psi'] + j['U_nonlin'])) <= 1e-15 * abs(j['energy']['total'])"
 pycheck "abs(j['C_bar_plus_total'] - (j['C_bar'] + j['total'])) <= 1e-15 * j['C_bar_plus_total'] and j['C_bar'] > 0"
-pycheck "j['background'] == 'tft' and j['prefactors'] == {'um': 'eq10', 'psi': 'eq16', 'shear': 'eq15'}"
-pycheck "len(j['variants']) == 8 and j['variants'][0]['total'] == j['total']"
+pycheck "j['background'] == 'tft' and j['prefactors'] == {'um': 'si', 'psi': 'si', 'shear': 'si'}"
+pycheck "len(j['variants']) == 8 and j['variants'][7]['total'] == j['total']"
 pycheck "all(abs(j['variants'][k + 1]['U_m'] - 2 * j['variants'][k]['U_m']) <= 1e-14 * j['variants'][k + 1]['U_m'] for k in (0, 2, 4, 6))"
 pycheck "all(j['variants'][k + 4]['U_m'] == j['variants'][k]['U_m'] and j['variants'][k + 4]['U_psi'] == j['variants'][k]['U_psi'] for k in range(4))"
 pycheck "j['relax_grid'] == [24, 64] and j['gl_grid']['nr'] == 24 and j['gl_grid']['ntheta'] == 64"
 pycheck "abs(j['fvk']['total'] - sum(j['fvk'][k] for k in ('stretch', 'bend', 'substrate', 'boundary'))) < 1e-12"
 pycheck "abs(j['fvk_minus_u_dom_exact'] - (j['fvk']['total'] - j['u_dom_exact'])) < 1e-15"
 pycheck "1 <= j['band'] < j['carrier'] and 0 < j['captured'] <= 1"
-expect 0 gl --from "$tmp/r1" --background relax --prefactors si --rmin 1.2 --rmax 2.5 --ntheta 32 --carrier 12 --band 6 --out "$tmp/psi.npy" --json
-pycheck "j['background'] == 'relax' and j['prefactors'] == {'um': 'si', 'psi': 'si', 'shear': 'si'}"
+expect 0 gl --from "$tmp/r1" --background relax --prefactors published --rmin 1.2 --rmax 2.5 --ntheta 32 --carrier 12 --band 6 --out "$tmp/psi.npy" --json
+pycheck "j['background'] == 'relax' and j['prefactors'] == {'um': 'eq10', 'psi': 'eq16', 'shear': 'eq15'}"
 pycheck "j['carrier'] == 12 and j['band'] == 6 and j['gl_grid']['ntheta'] == 32 and j['gl_grid']['rmin'] >= 1.2 and j['gl_grid']['rmax'] <= 2.5"
-pycheck "j['variants'][7]['total'] == j['total']"
+pycheck "j['variants'][0]['total'] == j['total']"
 [ -f "$tmp/psi.npy" ] && [ -f "$tmp/psi_r.npy" ] || { echo "FAIL: --out files"; fails=$((fails + 1)); }
 expect 0 gl --from "$tmp/r2"
 grep -q "^C_bar " "$tmp/out" || { echo "FAIL: text output"; fails=$((fails + 1)); }
