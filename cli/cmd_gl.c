@@ -217,15 +217,11 @@ static int parse_value(const char *a, const char *v, void *user)
     if (!strcmp(a, "--precond-every"))
         return cli_parse_long(a, v, 0, 2000000000L, &o->precond_every);
     if (!strcmp(a, "--precond")) {
-        if (!strcmp(v, "linear"))
-            o->precond = WR_GL_PRECOND_LINEAR;
-        else if (!strcmp(v, "none"))
-            o->precond = WR_GL_PRECOND_NONE;
-        else {
-            cli_error("gl: --precond must be linear or none, not '%s'", v);
-            return -1;
-        }
-        return 0;
+        wr_gl_precond pc;
+        int rc = cli_parse_name(a, wr_gl_precond_from_name(v, &pc));
+        if (rc == 0)
+            o->precond = (int)pc;
+        return rc;
     }
     if (!strcmp(a, "--progress-every")) return cli_parse_long(a, v, 0, 1L << 30, &o->progress);
     if (!strcmp(a, "--noise")) return cli_parse_double(a, v, &o->noise);
@@ -485,7 +481,7 @@ static void print_json(const struct opts *o, const struct state *st,
     json_energy(f, &R->res.energy);
     fprintf(f, ", \"precond\": \"%s\", \"starts\": %ld, \"iterations\": %ld, "
             "\"evaluations\": %ld, \"status\": ",
-            o->precond == WR_GL_PRECOND_LINEAR ? "linear" : "none", o->starts,
+            wr_gl_precond_name((wr_gl_precond)o->precond), o->starts,
             R->res.iterations, R->res.evaluations);
     json_string(f, status_name(R->res.status));
     fputs(", \"status_detail\": ", f);

@@ -65,6 +65,10 @@ WR_API wr_status wr_gl_um_prefactor_from_name(const char *name,
 WR_API const char *wr_gl_psi_prefactor_name(wr_gl_psi_prefactor v);
 WR_API wr_status wr_gl_psi_prefactor_from_name(const char *name,
                                                wr_gl_psi_prefactor *out);
+/* GL minimiser's preconditioner: "none"|"linear". */
+WR_API const char *wr_gl_precond_name(wr_gl_precond v);
+WR_API wr_status wr_gl_precond_from_name(const char *name,
+                                         wr_gl_precond *out);
 
 /* Pattern classes (analysis.h): "defect-free", "defect-rich", "flat". */
 WR_API wr_status wr_pattern_class_from_name(const char *name,

@@ -145,6 +145,8 @@ if _AVAILABLE:
     _grid_dtheta = D("wr_grid_dtheta", [_V, C128, C128o])
 
     _opts_default = D("wr_gl_options_default", [_P(CGLOptions)])
+    _opts_published = D("wr_gl_options_published", [_P(CGLOptions)],
+                        optional=True)
     _gl_create = D("wr_gl_create", [_V, _P(CBackground), _P(CGLOptions),
                                     _P(_V)])
     _gl_create_lame = D("wr_gl_create_lame", [_V, _lib.PP, _P(CGLOptions),
@@ -193,6 +195,19 @@ if _AVAILABLE:
     _gl_background_relax = D("wr_gl_background_relax", [_V, _V] + [F64o] * 4,
                              optional=True)
     _gl_c_bar = D("wr_gl_c_bar", [_V, _P(_c_double)], optional=True)
+
+
+def published_prefactors():
+    """The keyword options of the published prefactors (Eq. 10's B/2, Eq.
+    16's 1/2 and 2 |sigma_tt|, Eq. 15's 1/8), as wr_gl_options_published()
+    sets them: GL(grid, params, carrier, **published_prefactors()).  The
+    defaults are the SI forms (docs/gl.md, the energy test)."""
+    _need()
+    c = CGLOptions()
+    _opts_default(ctypes.byref(c))
+    _opts_published(ctypes.byref(c))
+    return {k: _lib.enum_name(_OPTION_ENUMS[k], getattr(c, k))
+            for k in ("um_prefactor", "psi_prefactor", "shear")}
 
 
 def available():
@@ -619,8 +634,8 @@ class GL(Handle):
         2000) and max_seconds, keeping lbfgs_pairs correction pairs (the
         names of `wrinkle gl --max-evals --max-seconds --lbfgs-pairs`; the
         old maxeval, maxtime, memory are accepted with a
-        DeprecationWarning).  precond: "linear" (default: the per-mode
-        banded change of variables of docs/gl.md) or "none";
+        DeprecationWarning).  precond: 'linear' (default: the per-mode
+        banded change of variables of docs/gl.md) or 'none';
         precond_every=K > 0 rebuilds it at the current field and restarts
         L-BFGS every K evaluations.  starts=K > 1: multistart (run 1 from
         psi, run k from psi + start_noise * psi_scale complex noise of seed
@@ -663,11 +678,7 @@ class GL(Handle):
             o.maxeval = int(max_evals)
         if lbfgs_pairs is not None:
             o.memory = int(lbfgs_pairs)
-        pcs = {"none": 0, "linear": 1}
-        if precond not in pcs:
-            raise ValueError("GL.minimize: precond must be 'none' or 'linear', "
-                             "not %r" % (precond,))
-        o.precond = pcs[precond]
+        o.precond = _lib.enum_value("gl_precond", precond, "precond")
         o.precond_every = int(precond_every)
         o.starts = int(starts)
         o.start_noise = float(start_noise)

@@ -68,6 +68,11 @@ _lib.declare("wr_sweep_status_from_name", [ctypes.c_char_p, ctypes.POINTER(c_int
 
 INCLUDE_UNCONVERGED = 1
 _lib.declare("wr_phase_fit_power_law", [P(_CPoint), c_size_t, P(_CFit)])
+_lib.declare("wr_phase_refine", [P(_CRow), c_size_t, ctypes.c_uint,
+                                 P(ctypes.c_double), c_size_t, ctypes.c_double,
+                                 ctypes.c_double, ctypes.c_double,
+                                 ctypes.c_double, c_size_t, P(_CCase),
+                                 c_size_t, P(c_size_t)])
 _lib.declare("wr_phase_write_json", [ctypes.c_char_p, P(_CPoint), c_size_t,
                                      P(_CFit)])
 
@@ -149,6 +154,22 @@ def phase_boundary(rows, include_unconverged=False):
     _lib.lib.wr_phase_boundary(rs, len(rows), fl, out, n.value,
                                ctypes.byref(n))
     return [_tuple(PhasePoint, p) for p in out[:n.value]]
+
+
+def refine(rows, taus, factor=1.3, extend=3.0, sqrt_bo_eps=0.0, eps=0.0,
+           first_id=0, include_unconverged=False):
+    """The next cases of an adaptive sweep (wr_phase_refine): per tau the
+    bisection of a bracket wider than factor, or an extension by extend;
+    a list of Case (ids first_id + j len(taus) + i)."""
+    rs = (_CRow * max(len(rows), 1))(*[_struct(_CRow, r) for r in rows])
+    ts = (ctypes.c_double * max(len(taus), 1))(*map(float, taus))
+    out = (_CCase * max(len(taus), 1))()
+    n = c_size_t()
+    fl = INCLUDE_UNCONVERGED if include_unconverged else 0
+    _lib.lib.wr_phase_refine(rs, len(rows), fl, ts, len(taus), float(factor),
+                             float(extend), float(sqrt_bo_eps), float(eps),
+                             int(first_id), out, len(taus), ctypes.byref(n))
+    return [_tuple(Case, c) for c in out[:n.value]]
 
 
 def fit_power_law(points):
