@@ -4,7 +4,11 @@ table DIR/results.csv, DIR/phase.json and FIELDS/case-ID/{zeta,radii}.npy,
 sheet.json) and writes three figures and their tables.
 
     /usr/bin/python3 examples/paper_figures.py SWEEP_DIR FIELDS_DIR \\
-        [--figures docs/figures] [--data docs/data] [--tau-eh T]
+        [--also SWEEP_DIR2 FIELDS_DIR2 ...] [--figures docs/figures]
+        [--data docs/data] [--tau-eh T]
+
+--also adds the cases of another sweep (e.g. one tau run on its own): the
+boundary and the fit are then computed from all tables together.
 
 (a) Fig. 2E-H (fig2eh_m_of_r.png, fig2eh.json): the top view and m(r)
     against m_bar(r) of the defect-free case of smallest Bo and the
@@ -37,17 +41,20 @@ import wrinkle  # noqa: E402
 from wrinkle import analysis, plot, scales, sweep, tft  # noqa: E402
 
 
-def read_table(sweep):
+def read_table(sweep, fields):
     with open(os.path.join(sweep, "results.csv")) as f:
         rows = list(csv.DictReader(f))
     for w in rows:
         for k in ("tau", "bo", "eps", "L_measured", "L_fit", "energy"):
             w[k] = float(w[k])
         w["id"] = int(w["id"])
+        w["fields"] = fields
+        w["sweep"] = sweep
     return rows
 
 
 def case_params(w, fields):
+    fields = w.get("fields", fields)
     sj = json.load(open(os.path.join(fields, "case-%d" % w["id"],
                                      "sheet.json")))
     p = wrinkle.Params(tau=sj["tau"], bo=sj["Bo"], eps=sj["eps"],
@@ -56,7 +63,7 @@ def case_params(w, fields):
 
 
 def measure(w, fields):
-    d = os.path.join(fields, "case-%d" % w["id"])
+    d = os.path.join(w.get("fields", fields), "case-%d" % w["id"])
     z = np.load(os.path.join(d, "zeta.npy"))
     r = np.load(os.path.join(d, "radii.npy")).reshape(-1)
     p = case_params(w, fields)
@@ -128,7 +135,9 @@ def fig_i(rows, sweepdir, figdir, datadir):
     """The boundary and fit from the table itself (wr_phase_boundary,
     wr_phase_fit_power_law, converged cases only), as phase.json has them
     at the end of a sweep."""
-    trows = sweep.read_table(os.path.join(sweepdir, "results.csv"))
+    trows = []
+    for d in sweepdir:
+        trows += sweep.read_table(os.path.join(d, "results.csv"))
     points = sweep.phase_boundary(trows)
     try:
         pf = sweep.fit_power_law(points)
@@ -176,8 +185,8 @@ def fig_i(rows, sweepdir, figdir, datadir):
                   abs(f3[1] + 4) / f3[2]))
     plot.save(fig, os.path.join(figdir, "fig2i_phase.png"))
     json.dump(dict(points=pts, fit=fit, cases=[
-        dict(id=w["id"], tau=w["tau"], bo=w["bo"], cls=w["class"],
-             steps=int(w["steps"])) for w in conv]),
+        dict(id=w["id"], sweep=w["sweep"], tau=w["tau"], bo=w["bo"],
+             cls=w["class"], steps=int(w["steps"])) for w in conv]),
         open(os.path.join(datadir, "fig2i_phase.json"), "w"), indent=1)
     return pts, fit
 
@@ -248,15 +257,19 @@ def main():
     ap.add_argument("--figures", default="docs/figures")
     ap.add_argument("--data", default="docs/data")
     ap.add_argument("--tau-eh", type=float, default=None)
+    ap.add_argument("--also", nargs=2, action="append", default=[],
+                    metavar=("SWEEP", "FIELDS"))
     a = ap.parse_args()
-    rows = read_table(a.sweep)
+    rows = read_table(a.sweep, a.fields)
+    for sw, fl in a.also:
+        rows += read_table(sw, fl)
     os.makedirs(a.figures, exist_ok=True)
     os.makedirs(a.data, exist_ok=True)
     taus = sorted({w["tau"] for w in rows})
     tau = a.tau_eh if a.tau_eh is not None else max(
         taus, key=lambda t: sum(w["tau"] == t for w in rows))
     fig_eh(rows, a.fields, tau, a.figures, a.data)
-    fig_i(rows, a.sweep, a.figures, a.data)
+    fig_i(rows, [a.sweep] + [sw for sw, _ in a.also], a.figures, a.data)
     fig_4e(rows, a.fields, a.figures, a.data)
     return 0
 
