@@ -38,6 +38,8 @@ static inline wr_status bench_gl_problem(size_t nr, size_t nt,
     wr_params_default(&p);
     wr_gl_options o;
     wr_gl_options_default(&o);
+    wr_gl_options_published(&o); /* the problem of earlier results, and the
+                                    NumPy reference's functional */
     o.carrier = 104;
     *g = NULL;
     *gl = NULL;

@@ -12,7 +12,8 @@
  * ring Nyquist modes (see wr_gl_priv_drop_nyquist), written to
  * build/bench/out/gl_min_psi0_<nr>x<nt>.npy for the SciPy runs.  A tight
  * reference run of each method (ftol_rel = 1e-15, xtol_rel = 0, restarted
- * from its result until a restart gains less than 1e-13 relative) gives
+ * from its result until a restart gains less than 1e-13 relative; the
+ * preconditioned one at most 3 runs of 3000 evaluations) gives
  * its final energy E*_m; the two can end in different local minima (the
  * preconditioned run ends lower), so the common target is the higher one,
  * E_t = max(E*_none, E*_linear) + 1e-6 |E*|, which every method reaches
@@ -111,9 +112,13 @@ int main(void)
             mo.precond = m;
             mo.ftol_rel = 1e-15;
             mo.xtol_rel = 0.0;
-            mo.maxeval = 200000;
+            /* the preconditioned run creeps on towards a lower minimum long
+             * after it is within 1e-8 |E*| of it (~600 evaluations at
+             * 64x256): its reference is bounded to 3 runs of 3000 */
+            mo.maxeval = m == WR_GL_PRECOND_LINEAR ? 3000 : 200000;
+            const int restarts = m == WR_GL_PRECOND_LINEAR ? 3 : 20;
             memcpy(P.psi, P.psi0, P.n * sizeof *P.psi);
-            for (int k = 0; k < 20; k++) { /* any stop: best energy */
+            for (int k = 0; k < restarts; k++) { /* any stop: best energy */
                 wr_gl_minimize(P.gl, P.psi, &mo, &ref);
                 refevals += ref.evaluations;
                 double gain = estar_m[m] - ref.energy.total;
