@@ -31,7 +31,7 @@ import scipy
 
 sys.path.insert(0, str(Path(__file__).resolve().parent / "reference"))
 import wrinkle  # noqa: E402
-from bench_numpy import OUT, QUICK, make, scipy_run, stat  # noqa: E402
+from bench_numpy import OUT, QUICK, make, scipy_case  # noqa: E402
 
 
 class CFunctional:
@@ -67,17 +67,7 @@ def main():
     for c in cmin["sizes"]:
         nr, nt = c["nr"], c["ntheta"]
         g, gl = make(nr, nt)
-        psi0 = np.load(c["start_npy"])
-        ref = CFunctional(gl)
-        xs = gl.psi_scale
-        es = ref.energy(np.zeros_like(psi0), gradient=False)[0][2]
-        es = es if es > 0 else 1.0
-        res = [scipy_run(ref, psi0, xs, es, c["E_target"], 20000)
-               for _ in range(runs)]
-        t = stat([r[0] for r in res])
-        tc = stat([r[4] for r in res])
-        ev = stat([r[1] for r in res])
-        reached = all(r[3] for r in res)
+        t, tc, ev, reached, best = scipy_case(CFunctional(gl), gl, c, runs)
         ratio = t["median"] / c["seconds"]["median"]
         cratio = tc["median"] / c["cpu_seconds"]["median"] \
             if "cpu_seconds" in c else float("nan")
@@ -89,7 +79,7 @@ def main():
         rows.append(dict(nr=nr, ntheta=nt, E_target=c["E_target"],
                          scipy_seconds=t, scipy_cpu_seconds=tc,
                          scipy_evaluations=ev, reached=reached,
-                         scipy_best_energy=min(r[2] for r in res),
+                         scipy_best_energy=best,
                          c_seconds=c["seconds"],
                          c_cpu_seconds=c.get("cpu_seconds"),
                          c_evaluations=c["evaluations"],

@@ -39,7 +39,7 @@ def params_of(run):
 
 def measure(run, p):
     z = np.load(os.path.join(run, "zeta.npy"))
-    r = np.load(os.path.join(run, "radii.npy"))
+    r = np.load(os.path.join(run, "radii.npy")).reshape(-1)  # (nr,) or (nr, 1)
     ap = analysis.params_for_sheet(p)
     with analysis.Analysis(r, z.shape[1], **ap) as a:
         ext = a.extent(z)

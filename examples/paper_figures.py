@@ -38,7 +38,10 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 import wrinkle  # noqa: E402
-from wrinkle import analysis, plot, scales, sweep, tft  # noqa: E402
+from wrinkle import plot, sweep, tft  # noqa: E402
+
+sys.path.insert(0, HERE)
+import paper_case  # noqa: E402  (its measure(): the same measurements)
 
 
 def read_table(sweep, fields):
@@ -63,24 +66,13 @@ def case_params(w, fields):
 
 
 def measure(w, fields):
-    d = os.path.join(w.get("fields", fields), "case-%d" % w["id"])
-    z = np.load(os.path.join(d, "zeta.npy"))
-    r = np.load(os.path.join(d, "radii.npy")).reshape(-1)
+    """paper_case.measure on the case's saved fields (zeta.npy, radii.npy,
+    the layout of a relax directory), with the case's parameters."""
     p = case_params(w, fields)
-    ap = analysis.params_for_sheet(p)
-    with analysis.Analysis(r, z.shape[1], **ap) as a:
-        ext = a.extent(z)
-        wn = a.wrinkle_number(z)
-        amp = a.ring_amplitude(z)
-        zones = a.zones(z)
-    L = ext.L_measured
-    inside = amp.wrinkled & (r <= L) if np.isfinite(L) else amp.wrinkled
-    L_tft = tft.extent(p)
-    eq17 = np.full(r.size, np.nan)  # Eq. 17 exists inside the TFT zone
-    zone = r < L_tft
-    eq17[zone] = scales.ell_par_over_lambda(p, r[zone])
-    return dict(p=p, z=z, r=r, L=L, m=wn.m_acf, mbar=scales.m_bar(p, r),
-                inside=inside, width=zones.width_over_lambda, eq17=eq17)
+    m = paper_case.measure(os.path.join(w.get("fields", fields),
+                                        "case-%d" % w["id"]), p)
+    m["p"] = p
+    return m
 
 
 def finite_or_none(x):

@@ -203,7 +203,9 @@ static wr_status map_result(const run *R, nlopt_result r)
     }
 }
 
-static wr_status setup(run *R, size_t n)
+/* NLopt over n variables with the run's tolerances and this run's own
+ * evaluation and time budget. */
+static wr_status setup(run *R, size_t n, long maxeval, double maxtime)
 {
     const wr_gl_min_options *o = R->o;
     R->opt = nlopt_create(NLOPT_LD_LBFGS, (unsigned)n);
@@ -212,8 +214,8 @@ static wr_status setup(run *R, size_t n)
     if (nlopt_set_min_objective(R->opt, objective, R) < 0 ||
         nlopt_set_ftol_rel(R->opt, o->ftol_rel) < 0 ||
         nlopt_set_xtol_rel(R->opt, o->xtol_rel) < 0 ||
-        nlopt_set_maxeval(R->opt, (int)o->maxeval) < 0 ||
-        nlopt_set_maxtime(R->opt, o->maxtime) < 0 ||
+        nlopt_set_maxeval(R->opt, (int)maxeval) < 0 ||
+        nlopt_set_maxtime(R->opt, maxtime) < 0 ||
         nlopt_set_vector_storage(R->opt, (unsigned)o->memory) < 0)
         return wr_fail(WR_EFAILED, "wr_gl_minimize: NLopt rejected an option");
     return WR_OK;
@@ -315,14 +317,7 @@ static nlopt_result one_run(run *R, double complex *psi, size_t n, double *x,
     if (R->opt)
         nlopt_destroy(R->opt);
     R->opt = NULL;
-    wr_gl_min_options o = *R->o;
-    o.maxeval = maxeval;
-    o.maxtime = maxtime;
-    const wr_gl_min_options *keep = R->o;
-    R->o = &o;
-    *s = setup(R, n);
-    R->o = keep;
-    if (*s != WR_OK)
+    if ((*s = setup(R, n, maxeval, maxtime)) != WR_OK)
         return NLOPT_FAILURE;
     double minf;
     nlopt_result nr = nlopt_optimize(R->opt, x, &minf);

@@ -184,25 +184,6 @@ wr_status wr_phase_fit_power_law(const wr_phase_point *pts, size_t n,
     return WR_OK;
 }
 
-/* The boundary point at tau alone (rows of other taus ignored). */
-static wr_status point_at(const wr_sweep_row *rows, size_t n, unsigned flags,
-                          double tau, wr_phase_point *pt, int *found)
-{
-    size_t np = 0;
-    wr_phase_point *p = malloc((n ? n : 1) * sizeof *p);
-    if (!p)
-        return wr_fail(WR_ENOMEM, "wr_phase_refine: out of memory");
-    wr_status s = wr_phase_boundary(rows, n, flags, p, n, &np);
-    *found = 0;
-    for (size_t i = 0; s == WR_OK && i < np; i++)
-        if (p[i].tau == tau) {
-            *pt = p[i];
-            *found = 1;
-        }
-    free(p);
-    return s;
-}
-
 static int has_case(const wr_sweep_row *rows, size_t n, double tau, double bo)
 {
     for (size_t i = 0; i < n; i++)
@@ -237,13 +218,25 @@ wr_status wr_phase_refine(const wr_sweep_row *rows, size_t n, unsigned flags,
     if (sqrt_bo_eps < 0 || eps < 0 || (sqrt_bo_eps > 0) == (eps > 0))
         return wr_fail(WR_EINVAL, "%s: give exactly one of sqrt_bo_eps > 0 "
                        "(got %g) and eps > 0 (got %g)", fn, sqrt_bo_eps, eps);
+    /* the boundary of every tau of the table, once */
+    size_t np = 0;
+    wr_phase_point *pts = malloc((n ? n : 1) * sizeof *pts);
+    if (!pts)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", fn);
+    wr_status st = wr_phase_boundary(rows, n, flags, pts, n, &np);
+    if (st) {
+        free(pts);
+        return st;
+    }
     size_t k = 0;
     for (size_t i = 0; i < ntau; i++) {
-        wr_phase_point pt = {0};
-        int found = 0;
-        WR_TRY(point_at(rows, n, flags, taus[i], &pt, &found));
-        if (!found || pt.n_cases == 0)
+        const wr_phase_point *q = NULL;
+        for (size_t t = 0; t < np && !q; t++)
+            if (pts[t].tau == taus[i])
+                q = &pts[t];
+        if (!q || q->n_cases == 0)
             continue;
+        const wr_phase_point pt = *q;
         double bo;
         if (pt.bracketed) {
             if (!(pt.bo_hi / pt.bo_lo > factor))
@@ -275,6 +268,7 @@ wr_status wr_phase_refine(const wr_sweep_row *rows, size_t n, unsigned flags,
             out[k] = (wr_sweep_case){first_id + j * ntau + i, taus[i], bo, e};
         k++;
     }
+    free(pts);
     *nout = k;
     return WR_OK;
 }

@@ -14,11 +14,7 @@
 #include "testutil.h"
 
 static uint64_t rng = 4242;
-static double urand(void)
-{
-    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng >> 11) * 0x1.0p-53 * 2.0 - 1.0;
-}
+static double urand(void) { return wr_test_urand(&rng); }
 
 typedef struct fixture {
     wr_grid *g;

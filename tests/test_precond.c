@@ -18,11 +18,7 @@
 #include "testutil.h"
 
 static uint64_t rng = 987654321;
-static double urand(void)
-{
-    rng = rng * 6364136223846793005ull + 1442695040888963407ull;
-    return (double)(rng >> 11) * 0x1.0p-53 * 2.0 - 1.0;
-}
+static double urand(void) { return wr_test_urand(&rng); }
 
 /* tau 1.5, R_out 3: the Lamé hoop stress is tensile everywhere (sigma_tt(1)
  * = 0.25), so no clipping is active and P is the exact Hessian. */
@@ -123,8 +119,9 @@ static double mf_integrand(double r, void *u)
     return g * g * r;
 }
 
-/* Bending energy of the manufactured field on a uniform nr-node grid. */
-static double mf_bend(size_t nr)
+/* The small sheet of the bending and same-energy tests: tau 3, Bo 5, eps
+ * 1e-3, Y 100, R_out 3 (nu the default 0.3). */
+static wr_params small_sheet(void)
 {
     wr_params p;
     wr_params_default(&p);
@@ -133,6 +130,13 @@ static double mf_bend(size_t nr)
     p.eps = 1e-3;
     p.stretch = 100.0;
     p.r_out = 3.0;
+    return p;
+}
+
+/* Bending energy of the manufactured field on a uniform nr-node grid. */
+static double mf_bend(size_t nr)
+{
+    wr_params p = small_sheet();
     wr_relax_options o;
     wr_relax_options_default(&o);
     o.nr = nr;
@@ -223,14 +227,7 @@ static wr_relax_result relax_with(const wr_params *p, size_t nr, size_t nt,
 static void test_same_energy(void **state)
 {
     (void)state;
-    wr_params p;
-    wr_params_default(&p);
-    p.tau = 3.0;
-    p.bo = 5.0;
-    p.eps = 1e-3;
-    p.stretch = 100.0;
-    p.r_out = 3.0;
-    p.nu = 0.3;
+    wr_params p = small_sheet();
     wr_relax_result a =
         relax_with(&p, 40, 32, WR_RELAX_PRECOND_NONE, NULL, 1e-10, NULL);
     wr_relax_result b =

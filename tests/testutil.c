@@ -75,3 +75,9 @@ wr_grid *wr_test_grid(const double *r, size_t nr, size_t nt, unsigned k)
     assert_ok(wr_grid_create(&p, &g));
     return g;
 }
+
+double wr_test_urand(uint64_t *state)
+{
+    *state = *state * 6364136223846793005ull + 1442695040888963407ull;
+    return (double)(*state >> 11) * 0x1.0p-53 * 2.0 - 1.0;
+}

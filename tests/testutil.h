@@ -18,6 +18,10 @@
  * success). */
 wr_grid *wr_test_grid(const double *r, size_t nr, size_t nt, unsigned k);
 
+/* Reproducible uniform numbers in [-1, 1) from *state (a 64-bit LCG; each
+ * test keeps its own state and seed). */
+double wr_test_urand(uint64_t *state);
+
 #endif
 
 /* |a - b| <= atol + rtol |b|, else fail with both values printed. */
@@ -47,5 +51,9 @@ double wr_test_gradcheck(wr_test_fn f, void *user, double *x, size_t n,
 /* Polar grid on caller radii r[nr], nt angles, k-fold sector (asserts
  * success). */
 wr_grid *wr_test_grid(const double *r, size_t nr, size_t nt, unsigned k);
+
+/* Reproducible uniform numbers in [-1, 1) from *state (a 64-bit LCG; each
+ * test keeps its own state and seed). */
+double wr_test_urand(uint64_t *state);
 
 #endif

@@ -136,6 +136,23 @@ def scipy_run(ref, psi0, xs, es, etarget, maxfun):
             time.process_time() - c0)
 
 
+def scipy_case(ref, gl, c, runs):
+    """SciPy from the start and to the target of one gl_min.json size c, with
+    the scaling of wr_gl_minimize (x = Psi / psi_scale, f = E / E_0,
+    E_0 = U_nonlin(0)): medians of runs runs as (seconds, cpu seconds,
+    evaluations) stats, whether every run reached the target, and the best
+    energy seen."""
+    psi0 = np.load(c["start_npy"])
+    xs = gl.psi_scale
+    es = ref.energy(np.zeros_like(psi0), gradient=False)[0][2]
+    es = es if es > 0 else 1.0
+    res = [scipy_run(ref, psi0, xs, es, c["E_target"], 20000)
+           for _ in range(runs)]
+    return (stat([r[0] for r in res]), stat([r[4] for r in res]),
+            stat([r[1] for r in res]), all(r[3] for r in res),
+            min(r[2] for r in res))
+
+
 def bench_min(runs):
     path = OUT / "gl_min.json"
     if not path.exists():
@@ -151,25 +168,15 @@ def bench_min(runs):
     for c in cmin["sizes"]:
         nr, nt = c["nr"], c["ntheta"]
         g, gl = make(nr, nt)
-        psi0 = np.load(c["start_npy"])
-        ref = from_binding(gl)
-        xs = gl.psi_scale
-        es = ref.energy(np.zeros_like(psi0), gradient=False)[0][2]
-        es = es if es > 0 else 1.0
-        res = [scipy_run(ref, psi0, xs, es, c["E_target"], 20000)
-               for _ in range(runs)]
-        t = stat([r[0] for r in res])
-        ev = stat([r[1] for r in res])
-        reached = all(r[3] for r in res)
+        t, tcpu, ev, reached, best = scipy_case(from_binding(gl), gl, c, runs)
         ratio = t["median"] / c["seconds"]["median"]
-        tcpu = stat([r[4] for r in res])
         print("%4dx%-5d %10.4g %8d %12.4g %10d %8.1f %10.1f %8s"
               % (nr, nt, t["median"], ev["median"], c["seconds"]["median"],
                  c["evaluations"]["median"], ratio,
                  tcpu["median"] / c["cpu_seconds"]["median"], reached))
         rows.append(dict(nr=nr, ntheta=nt, E_target=c["E_target"],
                          scipy_seconds=t, scipy_evaluations=ev,
-                         scipy_best_energy=min(r[2] for r in res),
+                         scipy_best_energy=best,
                          reached=reached, c_seconds=c["seconds"],
                          c_evaluations=c["evaluations"],
                          speedup_time_to_solution=ratio,
