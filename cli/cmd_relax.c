@@ -14,7 +14,8 @@
 
 static void help(FILE *f)
 {
-    char integ[64], init[64], precond[64];
+    char integ[64], init[64], precond[64], bend[64];
+    CLI_NAMES(bend, relax_bending, wr_relax_bending);
     CLI_NAMES(integ, relax_integrator, wr_relax_integrator);
     CLI_NAMES(init, relax_init, wr_relax_init);
     CLI_NAMES(precond, relax_precond, wr_relax_precond);
@@ -29,8 +30,13 @@ static void help(FILE *f)
 "                     [--damping G] [--r-fine R] [--fine-fraction F]\n"
 "                     [--precond %s] [--precond-every K]\n"
 "                     [--dt-init D] [--multilevel L] [--converge either|both]\n"
+"                     [--bending %s]\n"
 "       wrinkle relax --resume FILE [run options] [--out DIR]\n"
 "       wrinkle relax --start-from FILE [--nr N] [--ntheta M] [options]\n"
+"\n"
+"--bending kirchhoff (the default): (B/2)(lap zeta)^2 - B (1 - nu)\n"
+"det(grad grad zeta), the Kirchhoff plate (its free edge is an ABAQUS\n"
+"shell's); laplacian: (B/2)(lap zeta)^2 alone (bending Poisson ratio 1).\n"
 "\n"
 "Explicit relaxation (--integrator auto, the default: damped velocity\n"
 "Verlet with the preconditioner, FIRE 2.0 with diagonal masses) of\n"
@@ -73,7 +79,8 @@ static void help(FILE *f)
 "flat floor; null: no wrinkles), L_tft, L_residual\n"
 "(wr_tft_extent_residual), class (flat, defect-free, defect-rich), m_of_r\n"
 "([r, dominant mode] of the wrinkled rings r <= L_measured), zeta_max,\n"
-"warnings (plausibility, also on stderr).\n", integ, init, precond);
+"warnings (plausibility, also on stderr), bending.\n", integ, init, precond,
+            bend);
 }
 
 struct opts {
@@ -155,6 +162,8 @@ static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
         *rc = parse_u64(a, v, 1, &o->o.precond_every);
     else if (!strcmp(a, "--precond"))
         *rc = cli_parse_name(a, wr_relax_precond_from_name(v, &o->o.precond));
+    else if (!strcmp(a, "--bending"))
+        *rc = cli_parse_name(a, wr_relax_bending_from_name(v, &o->o.bending));
     else if (!strcmp(a, "--damping"))
         *rc = cli_parse_double(a, v, &o->o.damping);
     else if (!strcmp(a, "--r-fine"))
@@ -579,9 +588,11 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         json_number(f, res->energy_change);
         wr_relax_options ro;
         wr_relax_params(rx, NULL, &ro);
-        fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"precond\": \"%s\", "
+        fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
+                "\"precond\": \"%s\", "
                 "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
                 "\"precond_seconds\": ", nr, nt,
+                wr_relax_bending_name(ro.bending),
                 wr_relax_precond_name(ro.precond),
                 (unsigned long long)ro.precond_every,
                 (unsigned long long)res->precond_refreshes);

@@ -16,7 +16,7 @@ run --max-steps 300 --out "$dir/a" --json > "$dir/a.json" || test $? = 1
 import json, sys
 d = json.load(open(sys.argv[1]))
 keys = ["status", "steps", "seconds", "energy", "force_inf", "energy_change",
-        "nr", "ntheta", "precond", "precond_every", "precond_refreshes",
+        "nr", "ntheta", "bending", "precond", "precond_every", "precond_refreshes",
         "precond_seconds", "L_measured",
         "L_fit", "L_tft", "L_residual", "class", "m_of_r", "zeta_max",
         "warnings"]
@@ -30,6 +30,19 @@ if "$py" -c "import vtk" 2>/dev/null; then
 else
     echo "test_vts: python3-vtk9 missing (make deps-vtk); VTK reader check skipped" >&2
 fi
+
+# --bending: the default is kirchhoff; laplacian is today's other form (a
+# different bending energy of the same run); an unknown form exits 2.
+run --max-steps 20 --bending laplacian --out "$dir/lap" --json > "$dir/lap.json" || test $? = 1
+run --max-steps 20 --out "$dir/kir" --json > "$dir/kir.json" || test $? = 1
+"$py" - "$dir/lap.json" "$dir/kir.json" <<'PY'
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["bending"] == "laplacian" and b["bending"] == "kirchhoff", (a, b)
+assert a["energy"]["bend"] != b["energy"]["bend"]
+PY
+st=0; "$tool" relax --tau 3 --bond 5 --eps 1e-3 --bending plate > "$dir/bad.txt" 2>&1 || st=$?
+test "$st" = 2 && grep -q "kirchhoff" "$dir/bad.txt"
 
 # Bad usage exits 2.
 st=0; "$tool" relax --tau 3 --bond 5 > /dev/null 2>&1 || st=$?

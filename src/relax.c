@@ -32,6 +32,7 @@ wr_status wr_relax_options_default(wr_relax_options *o)
     o->mass_scale[0] = o->mass_scale[1] = o->mass_scale[2] = 1.0;
     o->precond = WR_RELAX_PRECOND_LINEAR;
     o->precond_every = 100;
+    o->bending = WR_RELAX_BENDING_KIRCHHOFF;
     return WR_OK;
 }
 
@@ -153,6 +154,10 @@ wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
         return wr_fail(WR_EINVAL, "%s: unknown precond %d", f, (int)o->precond);
     if (o->precond_every < 1)
         return wr_fail(WR_EINVAL, "%s: precond_every must be >= 1", f);
+    if (o->bending != WR_RELAX_BENDING_KIRCHHOFF &&
+        o->bending != WR_RELAX_BENDING_LAPLACIAN)
+        return wr_fail(WR_EINVAL, "%s: unknown bending %d (kirchhoff or "
+                       "laplacian)", f, (int)o->bending);
     if (!(isfinite(o->damping) && o->damping >= 0.0))
         return wr_fail(WR_EINVAL, "%s: damping = %g must be finite and >= 0", f,
                        o->damping);
@@ -209,6 +214,7 @@ static void grid_tables(wr_relax *rx)
     for (size_t i = 0; i < nr; i++) {
         double hl = i > 0 ? rx->h[i - 1] : 0.0, hh = i + 1 < nr ? rx->h[i] : 0.0;
         double del = 0.5 * (hl + hh), *c = rx->lc + 3 * i;
+        double *crr = rx->lrr + 3 * i;
         rx->wn[i] = rx->r[i] * del;
         if (i > 0 && i + 1 < nr) {
             double la = rx->rm[i] / (hh * rx->r[i] * del);
@@ -216,6 +222,11 @@ static void grid_tables(wr_relax *rx)
             c[0] = lb;
             c[1] = -(la + lb);
             c[2] = la;
+            /* zeta_rr: the three-point second difference; then lc - lrr is
+             * (zeta_i+1 - zeta_i-1) / (2 Delta_i r_i), the central zeta_r / r */
+            crr[0] = 1.0 / (hl * del);
+            crr[1] = -1.0 / (hl * del) - 1.0 / (hh * del);
+            crr[2] = 1.0 / (hh * del);
             continue;
         }
         /* one-sided: nodes e (edge), e +- 1, e +- 2 at distances 0, a, a + b */
@@ -226,8 +237,10 @@ static void grid_tables(wr_relax *rx)
         double zz[3] = {2.0 / (a * (a + b)), -2.0 / (a * b), 2.0 / (b * (a + b))};
         double zr[3] = {-(2.0 * a + b) / (a * (a + b)), (a + b) / (a * b),
                         -a / (b * (a + b))};
-        for (int t = 0; t < 3; t++) /* t: distance order from the edge */
+        for (int t = 0; t < 3; t++) { /* t: distance order from the edge */
             c[lo ? t : 2 - t] = zz[t] + sg * zr[t] * ir;
+            crr[lo ? t : 2 - t] = zz[t];
+        }
     }
 }
 
@@ -252,6 +265,7 @@ static const relax_array relax_arrays[] = {
     RA(d2z, 0, 1, 0, 0, 0),    RA(cc, 0, 8, 0, 0, 0),
     RA(pn, 0, 1, 0, 0, 0),     RA(qz, 0, 1, 0, 0, 0),
     RA(lam, 0, 1, 0, 0, 0),    RA(ring_e, 4, 0, 0, 0, 0),
+    RA(lrr, 3, 0, 0, 0, 0),    RA(lamk, 0, 2, 0, 0, 0),
     RA(spec, 0, 0, 4, 0, 0),   RA(pc_ref, 2, 0, 0, 1, 0),
     RA(pc_fac, 0, 0, 0, 1, 1),
     RA(pc_ring, 0, 0, 6, 1, 0), RA(pc_mode, 0, 0, 6, 1, 0),

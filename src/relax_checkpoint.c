@@ -21,7 +21,8 @@
 #include "relax_internal.h"
 
 #define CK_MAGIC "WRLXCKPT"
-#define CK_VERSION 2u
+#define CK_VERSION 3u /* 3: u32 bending after precond_every; 2 is read
+                         * too (bending laplacian, its only form) */
 #define CK_ENDIAN 0x01020304u
 
 typedef struct ck_out {
@@ -78,6 +79,7 @@ static void write_body(ck_out *o, const wr_relax *rx)
         put_f64(o, op->mass_scale[k]);
     put_u32(o, (uint32_t)op->precond);
     put_u64(o, op->precond_every);
+    put_u32(o, (uint32_t)op->bending);
     put_u64(o, rx->step);
     put_f64(o, rx->dt);
     put_f64(o, rx->alpha);
@@ -179,7 +181,8 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
 #define HDR_BYTES (8 + 4 + 4 + 5 * 8)
 
 /* Check magic, version, tag and the exact size implied by the header. */
-static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
+static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5],
+                              uint32_t *version)
 {
     static const char *f = "wr_relax_checkpoint_read";
     if (in->size < HDR_BYTES + 4)
@@ -190,9 +193,11 @@ static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
                        "checkpoint (bad magic)", f, path);
     in->pos = 8;
     uint32_t ver = get_u32(in), tag = get_u32(in);
-    if (ver != CK_VERSION)
+    if (ver != CK_VERSION && ver != 2u)
         return wr_fail(WR_EFORMAT, "%s: '%s' has checkpoint version %u; this "
-                       "library reads version %u", f, path, ver, CK_VERSION);
+                       "library reads versions 2 and %u", f, path, ver,
+                       CK_VERSION);
+    *version = ver;
     if (tag != CK_ENDIAN)
         return wr_fail(WR_EFORMAT, "%s: '%s' was written on a host of other "
                        "byte order", f, path);
@@ -208,7 +213,7 @@ static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
                        (unsigned long long)nr, (unsigned long long)nt,
                        (unsigned long long)nh);
     const uint64_t scal = 6 * 8 + (8 + 8 + 4 + 8 + 8 + 4 + 8 * 6 + 4 + 8) +
-                          (8 + 8 + 8 + 8 + 8 + 8 + 8);
+                          (ver >= 3u ? 4 : 0) + (8 + 8 + 8 + 8 + 8 + 8 + 8);
     const uint64_t pcb = pc ? 16 + 8 * (2 * nr + 3 * nr * nt) : 0;
     const uint64_t want = HDR_BYTES + scal + pcb +
                           8 * (ew + nr + 6 * nr * nt + WR_RELAX_HCOLS * nh) + 4;
@@ -264,7 +269,7 @@ static wr_status parse_pc(const char *path, ck_in *in, wr_relax *rx)
 }
 
 static wr_status parse(const char *path, ck_in *in, const uint64_t dims[5],
-                       wr_relax *rx)
+                       uint32_t version, wr_relax *rx)
 {
     wr_params *p = &rx->p;
     wr_relax_options *o = &rx->o;
@@ -288,6 +293,8 @@ static wr_status parse(const char *path, ck_in *in, const uint64_t dims[5],
         o->mass_scale[k] = get_f64(in);
     o->precond = (wr_relax_precond)get_u32(in);
     o->precond_every = get_u64(in);
+    o->bending = version >= 3u ? (wr_relax_bending)get_u32(in)
+                               : WR_RELAX_BENDING_LAPLACIAN;
     wr_status s = wr_params_validate(p);
     if (s == WR_OK)
         s = wr_relax_check_options(p, o);
@@ -354,11 +361,12 @@ wr_status wr_relax_checkpoint_read(const char *path, wr_relax **out)
     WR_TRY(read_file(path, &buf, &size));
     ck_in in = {buf, size, 0};
     uint64_t dims[5];
-    wr_status s = check_header(path, &in, dims);
+    uint32_t version = 0;
+    wr_status s = check_header(path, &in, dims, &version);
     wr_relax *rx = NULL;
     if (s == WR_OK) {
         rx = calloc(1, sizeof *rx);
-        s = rx ? parse(path, &in, dims, rx)
+        s = rx ? parse(path, &in, dims, version, rx)
                : wr_fail(WR_ENOMEM, "%s: out of memory", f);
     }
     free(buf);

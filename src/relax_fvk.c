@@ -3,7 +3,8 @@
  * -u_theta/r term; formulas in include/wrinkle/relax.h).
  *
  * Stretching lives on radial cells (midpoint rule, linear interpolation
- * between the two nodes), bending and substrate on nodes.  The strain of a
+ * between the two nodes), bending (Kirchhoff or Laplacian form, relax.h)
+ * and substrate on nodes.  The strain of a
  * cell point is computed once by cell_strain(); the energy and its
  * cotangents (derivatives of the cell energy with respect to the cell
  * quantities) come from the same numbers, and the node gradient is
@@ -77,27 +78,49 @@ static double cell_energy(wr_relax *rx, const double *x, size_t c, int grad)
     return e * w;
 }
 
-/* Bending and substrate energy of ring i; bending cotangent into rx->lam.
+/* Bending and substrate energy of ring i; bending cotangents into rx->lam
+ * (and rx->lamk for the Kirchhoff form).
  * lap zeta at node i is sum_s lc[3i+s] zeta_{base(i)+s} + D2 zeta / r_i^2
  * (relax_internal.h: conservative three-point form inside, one-sided
- * three-point form at the two edge nodes, whose half cells are kept). */
+ * three-point form at the two edge nodes, whose half cells are kept).
+ * Kirchhoff: H_rr = sum_s lrr[3i+s] zeta_{base+s}, H_tt = lap - H_rr,
+ * H_rt = sum_s (lc - lrr)[3i+s] (D zeta)_{base+s} - (D zeta)_i / r_i^2, and
+ * the density (B/2) [lap^2 - 2 (1 - nu) (H_rr H_tt - H_rt^2)]. */
 static void node_energy(wr_relax *rx, const double *x, size_t i, double *eb,
                         double *es)
 {
-    const size_t nt = rx->nt, n = rx->n;
+    const size_t nt = rx->nt, n = rx->n, b0 = wr_relax_lbase(rx, i);
     const double *z = x + 2 * n + i * nt, *d2 = rx->d2z + i * nt;
     const double wd = rx->wn[i] * rx->dth, B = rx->p.eps, K = rx->p.bo;
     const double ri2 = rx->r[i] * rx->r[i], *c = rx->lc + 3 * i;
     double *lam = rx->lam + i * nt;
     double sb = 0.0, ss = 0.0;
     /* stencil rings as pointers (z[j - nt] would wrap the size_t index) */
-    const double *z0 = x + 2 * n + wr_relax_lbase(rx, i) * nt;
+    const double *z0 = x + 2 * n + b0 * nt;
     const double *z1 = z0 + nt, *z2 = z1 + nt;
-    for (size_t j = 0; j < nt; j++) {
-        ss += z[j] * z[j];
-        double lap = c[0] * z0[j] + c[1] * z1[j] + c[2] * z2[j] + d2[j] / ri2;
-        sb += lap * lap;
-        lam[j] = B * wd * lap;
+    if (rx->o.bending == WR_RELAX_BENDING_LAPLACIAN) {
+        for (size_t j = 0; j < nt; j++) {
+            ss += z[j] * z[j];
+            double lap = c[0] * z0[j] + c[1] * z1[j] + c[2] * z2[j] + d2[j] / ri2;
+            sb += lap * lap;
+            lam[j] = B * wd * lap;
+        }
+    } else {
+        const double *a = rx->lrr + 3 * i, om = 1.0 - rx->p.nu;
+        const double g0 = c[0] - a[0], g1 = c[1] - a[1], g2 = c[2] - a[2];
+        const double *t0 = rx->dz + b0 * nt, *t1 = t0 + nt, *t2 = t1 + nt;
+        const double *ti = rx->dz + i * nt;
+        double *la = rx->lamk + i * nt, *lt = rx->lamk + n + i * nt;
+        for (size_t j = 0; j < nt; j++) {
+            ss += z[j] * z[j];
+            double lap = c[0] * z0[j] + c[1] * z1[j] + c[2] * z2[j] + d2[j] / ri2;
+            double hrr = a[0] * z0[j] + a[1] * z1[j] + a[2] * z2[j];
+            double hrt = g0 * t0[j] + g1 * t1[j] + g2 * t2[j] - ti[j] / ri2;
+            sb += lap * lap - 2.0 * om * (hrr * (lap - hrr) - hrt * hrt);
+            lam[j] = B * wd * (lap - om * hrr);
+            la[j] = B * wd * om * (2.0 * hrr - lap);
+            lt[j] = 2.0 * B * wd * om * hrt;
+        }
     }
     *eb = 0.5 * B * wd * sb;
     *es = 0.5 * K * wd * ss;
@@ -128,25 +151,44 @@ static void node_gradient(wr_relax *rx, const double *x, size_t i, double *g)
         p[j] = 0.5 * (CL(G_DUT) + CH(G_DUT));
     }
     wr_fvk_ring_adjoint(rx, i, p, NULL, gut);
-    /* transpose of the Laplacian stencils: the rings i' whose stencil
-     * holds ring i (|i' - i| <= 2), each with its coefficient */
-    const double *lr[5];
-    double lw[5];
+    /* transpose of the radial stencils: the rings i' whose stencil holds
+     * ring i (|i' - i| <= 2), each with its coefficients */
+    const double *lr[5], *ar[5], *tr[5];
+    double lw[5], aw[5];
     int nl = 0;
     for (size_t ip = i >= 2 ? i - 2 : 0; ip <= i + 2 && ip < rx->nr; ip++) {
         size_t b0 = wr_relax_lbase(rx, ip);
         if (i >= b0 && i < b0 + 3) {
             lr[nl] = rx->lam + ip * nt;
+            ar[nl] = rx->lamk + ip * nt;
+            tr[nl] = rx->lamk + n + ip * nt;
+            aw[nl] = rx->lrr[3 * ip + (i - b0)];
             lw[nl++] = rx->lc[3 * ip + (i - b0)];
         }
     }
-    for (size_t j = 0; j < nt; j++) {
-        double b = 0.0;
-        for (int t = 0; t < nl; t++)
-            b += lw[t] * lr[t][j];
-        gz[j] = ihl * CL(G_ZR) - ihh * CH(G_ZR) + b + kw * z[j];
-        p[j] = 0.5 * (CL(G_DZ) + CH(G_DZ));
-        q[j] = lam[j] / ri2;
+    if (rx->o.bending == WR_RELAX_BENDING_LAPLACIAN) {
+        for (size_t j = 0; j < nt; j++) {
+            double b = 0.0;
+            for (int t = 0; t < nl; t++)
+                b += lw[t] * lr[t][j];
+            gz[j] = ihl * CL(G_ZR) - ihh * CH(G_ZR) + b + kw * z[j];
+            p[j] = 0.5 * (CL(G_DZ) + CH(G_DZ));
+            q[j] = lam[j] / ri2;
+        }
+    } else {
+        /* H_rr through lrr; H_rt through (lc - lrr) on D zeta and -D zeta /
+         * r^2: both into the cotangent of D zeta (adjoint -D below) */
+        const double *lti = rx->lamk + n + i * nt;
+        for (size_t j = 0; j < nt; j++) {
+            double b = 0.0, d = 0.0;
+            for (int t = 0; t < nl; t++) {
+                b += lw[t] * lr[t][j] + aw[t] * ar[t][j];
+                d += (lw[t] - aw[t]) * tr[t][j];
+            }
+            gz[j] = ihl * CL(G_ZR) - ihh * CH(G_ZR) + b + kw * z[j];
+            p[j] = 0.5 * (CL(G_DZ) + CH(G_DZ)) + d - lti[j] / ri2;
+            q[j] = lam[j] / ri2;
+        }
     }
 #undef CL
 #undef CH

@@ -35,6 +35,8 @@ struct wr_relax {
     double *wn;  /* [nr] node area / dtheta (trapezoid, half cells at edges) */
     double *lc;  /* [nr][3] radial Laplacian stencil of node i on the nodes
                     wr_relax_lbase(i) + 0, 1, 2 */
+    double *lrr; /* [nr][3] zeta_rr stencil on the same nodes (Kirchhoff:
+                    lc - lrr is the zeta_r / r stencil) */
     double *mass;    /* [3][nr] */
     /* state, velocities, forces: [3][n] = u_r, u_theta, zeta */
     double *x, *v, *f;
@@ -44,7 +46,9 @@ struct wr_relax {
     double *cc;
     /* scratch: node cotangents P (for -D), Q (for D2) */
     double *pn, *qz;
-    double *lam;     /* bending cotangent per node */
+    double *lam;     /* bending cotangent per node (of lap zeta) */
+    double *lamk;    /* [2][n] Kirchhoff cotangents per node: of H_rr, and
+                        of d_r(D zeta) / r (relax_fvk.c) */
     double *ring_e;  /* [nr][4] per-ring energy partials */
     double *spec;    /* [nr][2][nk] complex, interleaved: FFT buffers */
     /* preconditioner (relax_precond.c; allocated only with a precond) */

@@ -11,6 +11,8 @@
  *                    modes (rigid rotation and translation, the Nyquist
  *                    rotation-like ring mode);
  *   zeta block       B Lap_h^T W Lap_h + K W + Grad_h^T W sigma_rr^+ Grad_h
+ *                    (Kirchhoff bending: B [nu Lap_h^T W Lap_h + (1 - nu)
+ *                    (Hrr^T W Hrr + Htt^T W Htt + 2 k^2 Hrt^T W Hrt)])
  *                    + k^2 Avg_h^T W sigma_tt^+ / r^2 Avg_h, with the exact
  *                    stencils, weights and theta symbols of the energy
  *                    (sigma^+ = max(sigma, 0): hoop compression makes the
@@ -120,7 +122,24 @@ static void assemble_zeta(const wr_relax *rx, size_t q, double *A)
         const size_t idx[3] = {b0, b0 + 1, b0 + 2};
         double l[3] = {rx->lc[3 * i], rx->lc[3 * i + 1], rx->lc[3 * i + 2]};
         l[i - b0] -= q2 / ri2;
-        wr_band_add_outer(A, PC_BZ, 3, idx, l, s * B * wd);
+        if (rx->o.bending == WR_RELAX_BENDING_LAPLACIAN) {
+            wr_band_add_outer(A, PC_BZ, 3, idx, l, s * B * wd);
+        } else {
+            /* nu lap^2 + (1 - nu) (H_rr^2 + H_tt^2 + 2 H_rt^2), H_tt =
+             * lap - H_rr, |H_rt| = k |(lc - lrr) - e_i / r^2| (relax_fvk.c) */
+            const double nu = rx->p.nu, *a = rx->lrr + 3 * i;
+            double tt[3], rt[3];
+            for (int t = 0; t < 3; t++) {
+                tt[t] = l[t] - a[t];
+                rt[t] = rx->lc[3 * i + t] - a[t];
+            }
+            rt[i - b0] -= 1.0 / ri2;
+            wr_band_add_outer(A, PC_BZ, 3, idx, l, s * B * wd * nu);
+            wr_band_add_outer(A, PC_BZ, 3, idx, a, s * B * wd * (1.0 - nu));
+            wr_band_add_outer(A, PC_BZ, 3, idx, tt, s * B * wd * (1.0 - nu));
+            wr_band_add_outer(A, PC_BZ, 3, idx, rt,
+                              2.0 * s * B * wd * (1.0 - nu) * k * k);
+        }
         A[i * PC_BZ] += s * K * wd;
     }
     const double *srr = rx->pc_ref, *stt = srr + rx->nr;

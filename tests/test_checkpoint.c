@@ -28,12 +28,15 @@
 static char dir[64];
 static char ck[128];
 
-/* Offsets in a version-2 checkpoint (src/relax_checkpoint.c). */
+/* Offsets in a version-3 checkpoint (src/relax_checkpoint.c); version 2
+ * lacks the u32 bending at OFF_BENDING. */
+#define OFF_VERSION 8
 #define OFF_TAG 12
 #define OFF_NR 16
 #define OFF_INTEGRATOR (104 + 8 + 8 + 4 + 8 + 8)
-#define OFF_DT (204 + 8)
-#define OFF_EWIN 260
+#define OFF_BENDING 204
+#define OFF_DT (204 + 4 + 8)
+#define OFF_EWIN 264
 
 static wr_relax *make_relax(size_t nr, size_t nt)
 {
@@ -285,6 +288,10 @@ static void test_tampered_content(void **state)
     v = NAN;
     memcpy(c + OFF_DT, &v, 8);
     expect_reject(spit("dt.wrc", c, n, 1), WR_EFORMAT, "step size");
+    /* unknown bending form */
+    memcpy(c, b, n);
+    memcpy(c + OFF_BENDING, &bad, 4);
+    expect_reject(spit("bend.wrc", c, n, 1), WR_EFORMAT, "bending");
     /* the untouched file with a recomputed CRC still loads */
     memcpy(c, b, n);
     wr_relax *ok = NULL;
@@ -292,6 +299,61 @@ static void test_tampered_content(void **state)
     wr_relax_destroy(ok);
     free(c);
     free(b);
+}
+
+/* A version-2 file (no bending field: written when the Laplacian form was
+ * the only one) loads as bending = laplacian; the same bytes with
+ * version 3 but without the field are rejected by their size. */
+static void test_version2(void **state)
+{
+    (void)state;
+    wr_relax *rx = make_relax(12, 8);
+    char path[192];
+    snprintf(path, sizeof path, "%s/v3.wrc", dir);
+    assert_ok(wr_relax_checkpoint_write(rx, path));
+    size_t n;
+    unsigned char *b = slurp(path, &n);
+    uint32_t ver, bend;
+    memcpy(&ver, b + OFF_VERSION, 4);
+    memcpy(&bend, b + OFF_BENDING, 4);
+    assert_int_equal(ver, 3);
+    assert_int_equal(bend, WR_RELAX_BENDING_KIRCHHOFF);
+    unsigned char *c = malloc(n - 4);
+    assert_non_null(c);
+    memcpy(c, b, OFF_BENDING);
+    memcpy(c + OFF_BENDING, b + OFF_BENDING + 4, n - OFF_BENDING - 4);
+    expect_reject(spit("v3short.wrc", c, n - 4, 1), WR_EFORMAT, "truncated");
+    ver = 2;
+    memcpy(c + OFF_VERSION, &ver, 4);
+    wr_relax *old = NULL;
+    assert_ok(wr_relax_checkpoint_read(spit("v2.wrc", c, n - 4, 1), &old));
+    wr_params p;
+    wr_relax_options o;
+    assert_ok(wr_relax_params(old, &p, &o));
+    assert_int_equal(o.bending, WR_RELAX_BENDING_LAPLACIAN);
+    /* the same state: the energies differ by the det term only */
+    wr_relax_energy e2, e3;
+    size_t nr, nt;
+    assert_ok(wr_relax_shape(rx, &nr, &nt));
+    double *s = malloc(3 * nr * nt * sizeof *s);
+    assert_non_null(s);
+    assert_ok(wr_relax_get_state(rx, s, s + nr * nt, s + 2 * nr * nt));
+    double *s2 = malloc(3 * nr * nt * sizeof *s2);
+    assert_non_null(s2);
+    assert_ok(wr_relax_get_state(old, s2, s2 + nr * nt, s2 + 2 * nr * nt));
+    assert_memory_equal(s, s2, 3 * nr * nt * sizeof *s);
+    assert_ok(wr_relax_energy_eval(rx, s, s + nr * nt, s + 2 * nr * nt, &e3,
+                                   NULL, NULL, NULL));
+    assert_ok(wr_relax_energy_eval(old, s, s + nr * nt, s + 2 * nr * nt, &e2,
+                                   NULL, NULL, NULL));
+    assert_true(e2.stretch == e3.stretch && e2.substrate == e3.substrate);
+    assert_true(e2.bend != e3.bend);
+    free(s);
+    free(s2);
+    free(c);
+    free(b);
+    wr_relax_destroy(old);
+    wr_relax_destroy(rx);
 }
 
 /* Regression (fuzz_checkpoint, first run): the smallest grid, 8 x 4, read
@@ -343,6 +405,7 @@ int main(void)
         cmocka_unit_test(test_byte_order_and_io),
         cmocka_unit_test(test_tampered_content),
         cmocka_unit_test(test_smallest_grid_roundtrip),
+        cmocka_unit_test(test_version2),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -143,6 +143,7 @@ static double mf_bend(size_t nr)
     o.ntheta = 64;
     o.r_fine = 3.0; /* uniform */
     o.fine_fraction = 1.0;
+    o.bending = WR_RELAX_BENDING_LAPLACIAN; /* the integral below */
     wr_relax *rx = NULL;
     assert_ok(wr_relax_create(&p, &o, &rx));
     const size_t n = rx->n;

@@ -80,13 +80,17 @@ WR_API wr_status wr_pattern_class_from_name(const char *name,
 WR_API wr_status wr_sweep_status_from_name(const char *name, wr_status *out);
 
 /* Relaxer (relax.h): "fire"|"damped"|"auto"; "none"|"linear" (preconditioner);
- * "lame"|"zero"; stop reasons "force"|"energy"|"steps"|"time"|"monitor". */
+ * "kirchhoff"|"laplacian" (bending); "lame"|"zero";
+ * stop reasons "force"|"energy"|"steps"|"time"|"monitor". */
 WR_API const char *wr_relax_integrator_name(wr_relax_integrator v);
 WR_API wr_status wr_relax_integrator_from_name(const char *name,
                                                wr_relax_integrator *out);
 WR_API const char *wr_relax_precond_name(wr_relax_precond v);
 WR_API wr_status wr_relax_precond_from_name(const char *name,
                                             wr_relax_precond *out);
+WR_API const char *wr_relax_bending_name(wr_relax_bending v);
+WR_API wr_status wr_relax_bending_from_name(const char *name,
+                                            wr_relax_bending *out);
 WR_API const char *wr_relax_init_name(wr_relax_init v);
 WR_API wr_status wr_relax_init_from_name(const char *name, wr_relax_init *out);
 WR_API const char *wr_relax_stop_name(wr_relax_stop v);

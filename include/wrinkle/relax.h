@@ -20,10 +20,21 @@
  *     e_rt = (1/2)(D u_r/m + (u_t,i+1 - u_t,i)/h - u_t/m + z_r D zeta/m)
  *     (u_r, u_t, D u_r, ... at the midpoint are averages of the two nodes;
  *     e_rt includes -u_theta/r: docs/theory.md Sec. 3, inconsistency 4)
- *   E_bend    = sum_{interior nodes} (B/2) (lap zeta)^2 r_i Delta_i dtheta,
+ *   E_bend    = sum_{nodes} (B/2) [(lap zeta)^2 - 2 (1 - nu) det H]
+ *               r_i Delta_i dtheta  (Kirchhoff, the default; the term
+ *               det H is dropped with bending = laplacian),
  *     lap zeta = [m_+ (zeta_i+1 - zeta_i)/h_i - m_- (zeta_i - zeta_i-1)/h_i-1]
  *                / (r_i Delta_i) + D2 zeta / r_i^2,  Delta_i = (h_i-1 + h_i)/2
- *     (the full polar Laplacian in conservative form; free edges)
+ *     (the full polar Laplacian in conservative form; at the two edge
+ *     nodes the one-sided quadratic through three nodes, half cells kept),
+ *     H = grad grad zeta with H_rr = zeta_rr (three-point second
+ *     difference; the edge quadratic at the edges), H_tt = lap zeta - H_rr
+ *     (= zeta_r / r + D2 zeta / r^2 with the central zeta_r), H_rt =
+ *     d_r(D zeta) / r - D zeta / r^2 (the same zeta_r stencil applied to
+ *     D zeta): det H = H_rr H_tt - H_rt^2.  Pointwise, the density is
+ *     (B/2) [H_rr^2 + H_tt^2 + 2 nu H_rr H_tt + 2 (1 - nu) H_rt^2] >= 0.
+ *     The det term integrates to edge terms only; on fields that vanish
+ *     near both edges the two forms differ by O(h^2).
  *   E_subst   = sum_{nodes} (K/2) zeta^2 r_i Delta_i dtheta (trapezoid, half
  *     cells at the two edges)
  *   E_bdry    = dtheta [ sum_j u_r(1, theta_j) - (R_out/tau) sum_j u_r(R_out,
@@ -85,6 +96,16 @@ typedef enum wr_relax_precond {
                                    axisymmetric reference state (default)    */
 } wr_relax_precond;
 
+/* Bending energy of the sheet (docs/theory.md Sec. 6; physics.md 8.3). */
+typedef enum wr_relax_bending {
+    WR_RELAX_BENDING_KIRCHHOFF = 0, /* (B/2) (lap zeta)^2 - B (1 - nu)
+                                       det(grad grad zeta): the Kirchhoff
+                                       plate, bending Poisson ratio nu, as in
+                                       ABAQUS shells (default)             */
+    WR_RELAX_BENDING_LAPLACIAN = 1  /* (B/2) (lap zeta)^2 alone: a free edge
+                                       with bending Poisson ratio 1        */
+} wr_relax_bending;
+
 typedef enum wr_relax_init {
     WR_RELAX_INIT_LAME = 0, /* exact axisymmetric Lamé displacement (default) */
     WR_RELAX_INIT_ZERO = 1  /* undeformed sheet */
@@ -112,6 +133,7 @@ typedef struct wr_relax_options {
     wr_relax_precond precond; /* metric of the dynamics                       */
     uint64_t precond_every;   /* refresh P from the current state every k
                                  steps, >= 1                                   */
+    wr_relax_bending bending; /* bending energy (default Kirchhoff)            */
 } wr_relax_options;
 
 /* Automatic steps with the preconditioner (P-time): the stiffest mode P
@@ -126,7 +148,7 @@ typedef struct wr_relax_options {
  * the preconditioner, FIRE without), dt_init = dt_max = 0 (automatic: 0.1
  * and 0.5 with diagonal masses; WR_RELAX_PC_DT_INIT and WR_RELAX_PC_DT_MAX
  * with the preconditioner), damping = 0.2, mass_scale = {1, 1, 1},
- * precond = linear, precond_every = 100.
+ * precond = linear, precond_every = 100, bending = Kirchhoff.
  *
  * With precond = linear the dynamics is M dv/dt = F with M = P, the
  * Hessian of the discrete energy about an axisymmetric state carrying the
@@ -211,8 +233,8 @@ WR_API wr_status wr_relax_create(const wr_params *p, const wr_relax_options *o,
                                  wr_relax **out);
 WR_API void wr_relax_destroy(wr_relax *rx);
 
-/* Bytes a relaxer with options o allocates: the handle's arrays (13 nr +
- * 24 nr ntheta doubles) and FFT buffers, plus the 6 (FIRE) or 9 (damped)
+/* Bytes a relaxer with options o allocates: the handle's arrays (16 nr +
+ * 26 nr ntheta doubles) and FFT buffers, plus the 6 (FIRE) or 9 (damped)
  * nr ntheta doubles a run keeps to undo an unstable step; the history grows
  * by 64 bytes per recorded row on top.  wr_relax_create,
  * wr_relax_checkpoint_read and wr_relax_run refuse with WR_ENOMEM when

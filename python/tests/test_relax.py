@@ -195,6 +195,28 @@ def test_precond_options_by_name(cli, tmp_path):
         relax.Relaxer(P, precond_every=0)
 
 
+def test_bending_by_name(cli, tmp_path):
+    """bending takes the library's names ("kirchhoff", the default, and
+    "laplacian"), as `wrinkle relax --bending`: the same run bit for bit;
+    the two forms give different bending energies of one state."""
+    assert list(relax.BENDINGS) == ["kirchhoff", "laplacian"]
+    assert relax.default_options()["bending"] == "kirchhoff"
+    ref = cli("relax", "--tau", 6, "--bond", 30, "--eps", 3e-5, "--stretch",
+              1e3, "--rout", 12, "--nr", 24, "--ntheta", 64, "--max-steps",
+              30, "--bending", "laplacian", "--out", tmp_path / "o")
+    assert ref["bending"] == "laplacian"
+    with relax.Relaxer(P, bending="Laplacian", **SMALL) as lap, \
+            relax.Relaxer(P, **SMALL) as kir:
+        assert lap.options["bending"] == "laplacian"
+        assert kir.options["bending"] == "kirchhoff"
+        res = lap.run(max_steps=30)
+        assert res.energy._asdict() == ref["energy"]
+        s = lap.state()
+        assert lap.energy(s).bend != kir.energy(s).bend
+    with pytest.raises(ValueError, match="bending must be one of kirchhoff"):
+        relax.Relaxer(P, bending="plate")
+
+
 def test_refined_is_the_cli_multilevel(cli, tmp_path):
     """Relaxer.refined (wr_relax_create_from) from the coarse level of
     resolution_level (wr_relax_resolution_level) is `wrinkle relax

@@ -192,7 +192,8 @@ def declare(name, argtypes, restype=c_int, status=True, errmsg=None,
 # maps each name of wr_gl_shear_name() to its value.
 ENUMS = ("status", "zone", "dtype", "gl_um_form", "gl_msq", "gl_hoop",
          "gl_hoop_strain", "gl_shear", "gl_bc", "gl_term", "gl_um_prefactor",
-         "gl_psi_prefactor", "gl_precond", "relax_integrator", "relax_precond", "relax_init",
+         "gl_psi_prefactor", "gl_precond", "relax_integrator", "relax_precond",
+         "relax_bending", "relax_init",
          "relax_stop", "pattern_class")
 
 

@@ -36,6 +36,7 @@ _AVAILABLE = _lib.has("wr_relax_create")
 INTEGRATORS = _lib.NAMES["relax_integrator"]
 INITS = _lib.NAMES["relax_init"]
 PRECONDS = _lib.NAMES["relax_precond"]
+BENDINGS = _lib.NAMES["relax_bending"]
 STOPS = {v: k for k, v in _lib.NAMES["relax_stop"].items()}
 
 RelaxEnergy = namedtuple("RelaxEnergy",
@@ -61,7 +62,7 @@ if _AVAILABLE:
                     ("zeta_noise", _d), ("integrator", _i),
                     ("dt_init", _d), ("dt_max", _d), ("damping", _d),
                     ("mass_scale", _d * 3), ("precond", _i),
-                    ("precond_every", _u64)]
+                    ("precond_every", _u64), ("bending", _i)]
 
     class CEnergy(ctypes.Structure):
         _fields_ = [(k, _d) for k in RelaxEnergy._fields]
@@ -171,6 +172,7 @@ def _options_dict(c):
     d["init"] = _lib.enum_name("relax_init", c.init)
     d["integrator"] = _lib.enum_name("relax_integrator", c.integrator)
     d["precond"] = _lib.enum_name("relax_precond", c.precond)
+    d["bending"] = _lib.enum_name("relax_bending", c.bending)
     return d
 
 
@@ -248,7 +250,8 @@ class Relaxer(Handle):
     automatic grid of resolution(), as `wrinkle relax`), r_fine,
     fine_fraction, init (INITS), seed, zeta_noise, integrator
     (INTEGRATORS), precond (PRECONDS; default linear),
-    precond_every, dt_init, dt_max (0: automatic), damping, mass_scale."""
+    precond_every, dt_init, dt_max (0: automatic), damping, mass_scale,
+    bending (BENDINGS: "kirchhoff", the default, or "laplacian")."""
 
     _destroy_fn = staticmethod(lambda h: _destroy(h))
 
@@ -265,6 +268,8 @@ class Relaxer(Handle):
                 c.init = _lib.enum_value("relax_init", v, k)
             elif k == "precond":
                 c.precond = _lib.enum_value("relax_precond", v, k)
+            elif k == "bending":
+                c.bending = _lib.enum_value("relax_bending", v, k)
             elif k == "mass_scale":
                 c.mass_scale = (_d * 3)(*map(float, v))
             elif k == "precond_every":
