@@ -218,7 +218,8 @@ static wr_status make_gl(const struct fopts *o, const struct fstate *st,
         return wr_gl_create_lame(st->g, &st->p, go, gl);
     size_t k = st->nr;
     wr_gl_background bg = {st->p.eps, st->p.bo, st->p.stretch, st->bg,
-                           st->bg + k, st->bg + 2 * k, st->bg + 3 * k, NULL};
+                           st->bg + k, st->bg + 2 * k, st->bg + 3 * k, NULL,
+                           st->p.nu, st->p.r_out};
     return wr_gl_create(st->g, &bg, go, gl);
 }
 

@@ -56,7 +56,7 @@ static wr_status validate_options(const wr_gl_options *o)
                        "be an integer >= 1", o->carrier);
     WR_TRY(check_enum((int)o->um_form, 1, "um_form"));
     WR_TRY(check_enum((int)o->msq, 1, "msq"));
-    WR_TRY(check_enum((int)o->hoop, 1, "hoop"));
+    WR_TRY(check_enum((int)o->hoop, 2, "hoop"));
     WR_TRY(check_enum((int)o->hoop_strain, 1, "hoop_strain"));
     WR_TRY(check_enum((int)o->shear, 2, "shear"));
     WR_TRY(check_enum((int)o->bc_inner, 1, "bc_inner"));
@@ -120,6 +120,7 @@ void wr_gl_destroy(wr_gl *gl)
             fftw_destroy_plan(pcp[k]);
     wr_grid_priv_free(gl->dpsi);
     wr_grid_priv_free(gl->tacc);
+    wr_gl_nonlocal_free(gl);
     free(gl);
 }
 
@@ -184,8 +185,10 @@ static void precompute(wr_gl *gl)
         gl->c_m[i] = fm * 0.5 * gl->B * w * q * M * M / (r * r * r);
         gl->q_m[i] = gl->mbar[i] - ma;
         gl->c_th[i] = fth * 0.5 * w * q * 4.0 * gl->stt[i] / r;
+        /* nonlocal: the ring value stands for it in the minimiser's
+         * preconditioner (gl_precond.c) */
         gl->c_hoop[i] = 0.5 * gl->Y * w * r *
-                        (o->hoop == WR_GL_HOOP_RING ? 2.0 * M_PI : q);
+                        (o->hoop != WR_GL_HOOP_POINTWISE ? 2.0 * M_PI : q);
         gl->kap[i] = 1.0 / (4.0 * r * r);
         gl->c_sh[i] = fsh * 0.5 * gl->Y * w * q * r * ma * ma /
                       (4.0 * r * r * r * r);
@@ -249,6 +252,13 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     for (size_t i = 0; i < g->nr; i++)
         gl->dlogphi[i] = bg->dlogphi ? bg->dlogphi[i] : NAN;
     precompute(gl);
+    if (o->hoop == WR_GL_HOOP_NONLOCAL) {
+        s = wr_gl_nonlocal_setup(gl, bg->nu, bg->r_out);
+        if (s != WR_OK) {
+            wr_gl_destroy(gl);
+            return s;
+        }
+    }
     *out = gl;
     return WR_OK;
 }
@@ -283,7 +293,7 @@ wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
             dl[i] = phi2[i] > 0 ? dphi2[i] / (2.0 * phi2[i]) : NAN;
         }
         wr_gl_background bg = {p->eps, p->bo, p->stretch, srr, phi2, stt,
-                               mb, dl};
+                               mb, dl, p->nu, p->r_out};
         s = wr_gl_create(g, &bg, o, out);
     }
     free(buf);

@@ -138,6 +138,7 @@ static void ring_dtheta(const wr_gl *gl, double complex *row)
 typedef struct ring_ctx {
     const double complex *p, *d, *up, *dn; /* up/dn = p where absent    */
     double complex *P, *t;
+    const double *hw; /* nonlocal hoop: per-point factor of grad S, or NULL */
     size_t nt;
     double w0, w1, w2, ma, eta2, cm, qm, cth, kap, phi2, ch, csh, cup, cdn;
     double H, fring;
@@ -199,7 +200,7 @@ ring_points(const ring_ctx *c, const int do_m, const int exact_m,
         }
         if (do_nl) {
             double h = c->H;
-            if (!ring_avg) {
+            if (!ring_avg && !c->hw) {
                 h = kap * hoop_s(exact_h, ma, pj, dj) - c->phi2;
                 r.hoop += h * h;
             }
@@ -207,8 +208,10 @@ ring_points(const ring_ctx *c, const int do_m, const int exact_m,
             r.shear += J * J;
             if (grad) {
                 /* ring: d/dS_ij of ch H^2 = 2 ch H kap / nt;
-                 * pointwise: d/dS_ij of ch h^2 = 2 ch h kap. */
-                hoop_grad(exact_h, ma, gh * h, pj, dj, &Pj, &Tj);
+                 * pointwise: d/dS_ij of ch h^2 = 2 ch h kap;
+                 * nonlocal: w2 kap dE/dW_ij (gl_nonlocal.c). */
+                hoop_grad(exact_h, ma, c->hw ? c->hw[j] : gh * h, pj, dj, &Pj,
+                          &Tj);
                 double a = gsh * J;
                 Pj -= a * mul_i(dj);
                 Tj += a * mul_i(pj);
@@ -301,6 +304,7 @@ static void ring_kernel(const wr_gl *gl, size_t i, const double complex *psi,
     c.dn = i > 0 ? psi + (i - 1) * nt : p;
     c.P = grad ? grad + i * nt : NULL;
     c.t = t;
+    c.hw = (do_nl && gl->nl) ? gl->nl_node + i * nt : NULL;
     c.nt = nt;
     c.w0 = w[0];
     c.w1 = w[1];
@@ -363,6 +367,25 @@ static void ring_kernel(const wr_gl *gl, size_t i, const double complex *psi,
 }
 
 
+/* Node values W_ij = kap_i S_ij - Phi_i^2 of ring i into gl->nl_node, the
+ * input of the nonlocal hoop term (D Psi into the ring's scratch row for
+ * the exact hoop strain; ring_kernel computes it again). */
+static void nonlocal_nodes(wr_gl *gl, size_t i, const double complex *psi)
+{
+    const size_t nt = gl->g->ntheta;
+    const double complex *p = psi + i * nt;
+    const int exact_h = gl->o.hoop_strain == WR_GL_HOOP_EXACT;
+    const double ma = (double)gl->o.carrier, kap = gl->kap[i], ph = gl->phi2[i];
+    double complex *d = gl->dpsi + i * gl->ld;
+    if (exact_h) {
+        memcpy(d, p, nt * sizeof *d);
+        ring_dtheta(gl, d);
+    }
+    double *o = gl->nl_node + i * nt;
+    for (size_t j = 0; j < nt; j++)
+        o[j] = kap * hoop_s(exact_h, ma, p[j], exact_h ? d[j] : 0.0) - ph;
+}
+
 /* Shared driver: terms selected by mask (bit t), weights w[t].  One fused
  * pass over the rings (OpenMP over rings above WR_GL_OMP_MIN points); the
  * per-ring energies are summed afterwards in ring order. */
@@ -375,6 +398,13 @@ static wr_status eval_terms(wr_gl *gl, const char *fn,
     WR_TRY(wr_check_ptr(psi, fn, "psi"));
     const wr_grid *g = gl->g;
     size_t n = g->nr * g->ntheta, nr = g->nr;
+    double e_hoop = 0.0;
+    if ((mask & 4u) && gl->nl) {
+#pragma omp parallel for schedule(static) if (n >= WR_GL_OMP_MIN)
+        for (long il = 0; il < (long)nr; il++)
+            nonlocal_nodes(gl, (size_t)il, psi);
+        e_hoop = wr_gl_nonlocal_eval(gl, w[2], grad != NULL);
+    }
 #pragma omp parallel for schedule(static) if (n >= WR_GL_OMP_MIN)
     for (long il = 0; il < (long)nr; il++)
         ring_kernel(gl, (size_t)il, psi, mask, w, grad);
@@ -385,7 +415,7 @@ static wr_status eval_terms(wr_gl *gl, const char *fn,
         for (size_t i = 0; i < nr; i++) /* continue the sum in ring order */
             val[1] += gl->e_th[i];
     }
-    val[2] = (mask & 4u) ? ring_sum(gl->e_nl, nr) : 0.0;
+    val[2] = (mask & 4u) ? ring_sum(gl->e_nl, nr) + e_hoop : 0.0;
     if (!isfinite(val[0]) || !isfinite(val[1]) || !isfinite(val[2]))
         return wr_fail(WR_ENUMERIC, "%s: energy is not finite (U_m = %g, "
                        "U_psi = %g, U_nonlin = %g); is psi finite?", fn,

@@ -178,7 +178,9 @@ static void assemble(const wr_gl *gl, const wr_gl_pc *pc, size_t q,
     const double k = gl->g->kn[q], k2 = k * k;
     const double wm = gl->o.weight_m, wp = gl->o.weight_psi,
                  wn = gl->o.weight_nonlin, ma = (double)gl->o.carrier;
-    const int ring = gl->o.hoop == WR_GL_HOOP_RING;
+    /* the non-local term's quadratic part is not assembled: its mode-0
+     * (ring) part stands for it */
+    const int ring = gl->o.hoop != WR_GL_HOOP_POINTWISE;
     memset(A, 0, 2 * nf * PC_BW * sizeof *A);
     for (size_t f = 0; f < nf; f++) {
         const size_t i = i0 + f;

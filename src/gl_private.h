@@ -41,7 +41,21 @@ struct wr_gl {
      * interleaved field, FFTW_UNALIGNED (new-array execute) */
     size_t pc_i0, pc_nf;
     fftw_plan pc_fa, pc_fb, pc_ba, pc_bb;
+    /* WR_GL_HOOP_NONLOCAL (gl_nonlocal.c): the in-plane response of the
+     * sheet, whose cell nl_off + c is the grid's cell c; cell hoop
+     * eigenstrain and its gradient ([nl_nc][ntheta]), node coefficients
+     * of the gradient ([nr][ntheta]) */
+    struct wr_inplane *nl;
+    size_t nl_off, nl_nc;
+    double *nl_w, *nl_gw, *nl_node;
 };
+/* The non-local hoop term (gl_nonlocal.c): set up at create time (grid
+ * radii inside [1, r_out]); evaluation from the node values W_ij in
+ * gl->nl_node: the energy, and with grad the per-node coefficients
+ * weight * kap_i * dE/dW_ij in their place (the factor of grad S_ij). */
+wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out);
+void wr_gl_nonlocal_free(wr_gl *gl);
+double wr_gl_nonlocal_eval(wr_gl *gl, double weight, int grad);
 
 /* Remove the Nyquist mode (-1)^j of each of nrings rings of nt angles (even
  * nt; no-op for odd nt): the projection wr_gl_minimize applies to its start

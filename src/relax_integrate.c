@@ -547,3 +547,50 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     }
     return s;
 }
+
+/* Exact elimination of the in-plane field (relax.h): Newton steps with the
+ * in-plane block of P (the exact stretching Hessian up to the zero-mode
+ * shift, so each step contracts the error by the shift's factor; two or
+ * three steps reach round-off). */
+wr_status wr_relax_eliminate_inplane(wr_relax *rx, double *residual)
+{
+    static const char *f = "wr_relax_eliminate_inplane";
+    WR_TRY(wr_check_ptr(rx, f, "rx"));
+    if (!rx->pm)
+        return wr_fail(WR_EINVAL, "%s: needs the preconditioner (precond "
+                       "linear): its in-plane block is the elimination", f);
+    if (!rx->pc_ready)
+        WR_TRY(wr_relax_pc_refresh(rx));
+    const size_t n2 = 2 * rx->n;
+    double res = INFINITY, prev = INFINITY;
+    for (int it = 0; it < 8; it++) {
+        eval_force(rx);
+        res = 0.0;
+        for (size_t i = 0; i < rx->nr; i++)
+            for (size_t k = 0; k < 2; k++) {
+                const double *a = rx->f + k * rx->n + i * rx->nt;
+                for (size_t j = 0; j < rx->nt; j++)
+                    res = fmax(res, fabs(a[j]) / (rx->wn[i] * rx->dth));
+            }
+        if (!isfinite(res))
+            return wr_fail(WR_ENUMERIC, "%s: in-plane force is not finite", f);
+        if (res == 0.0 || res >= prev)
+            break;
+        prev = res;
+        wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_INPLANE);
+        for (size_t k = 0; k < n2; k++)
+            rx->x[k] += rx->g[k];
+    }
+    eval_force(rx);
+    res = 0.0;
+    for (size_t i = 0; i < rx->nr; i++)
+        for (size_t k = 0; k < 2; k++) {
+            const double *a = rx->f + k * rx->n + i * rx->nt;
+            for (size_t j = 0; j < rx->nt; j++)
+                res = fmax(res, fabs(a[j]) / (rx->wn[i] * rx->dth));
+        }
+    wr_relax_reset_integrator(rx);
+    if (residual)
+        *residual = res;
+    return WR_OK;
+}

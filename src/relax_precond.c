@@ -42,9 +42,10 @@
 #include <string.h>
 
 #include "band.h"
+#include "inplane.h"
 #include "relax_internal.h"
 
-#define PC_BU 4 /* band columns (half bandwidth + 1), in-plane */
+#define PC_BU WR_INPLANE_BW /* band columns (half bandwidth + 1), in-plane */
 #define PC_BZ 3 /* band columns, zeta */
 /* Zero-mode shift, relative to C per unit area: the softest physical
  * in-plane mode costs about C / R_out^2 per unit area. */
@@ -71,37 +72,15 @@ static double k_odd(const wr_relax *rx, size_t q)
     return (rx->nt % 2 == 0 && q == rx->nt / 2) ? 0.0 : (double)q;
 }
 
-/* In-plane block of mode q: the stretching energy of each cell written as
- * (1 - nu)(e_rr^2 + e_tt^2) + nu (e_rr + e_tt)^2 + 2 (1 - nu) e_rt^2
- * (times C/2), each strain a real functional of (a, b). */
+/* In-plane block of mode q: the stretching Hessian of inplane.c with the
+ * mass factors, plus the zero-mode shift. */
 static void assemble_inplane(const wr_relax *rx, size_t q, double *A)
 {
     const double nu = rx->p.nu, C = rx->p.stretch / (1.0 - nu * nu);
-    const double k = k_odd(rx, q);
     const double s0 = rx->o.mass_scale[0], s1 = rx->o.mass_scale[1];
     const double sc[4] = {sqrt(s0), sqrt(s1), sqrt(s0), sqrt(s1)};
-    memset(A, 0, 2 * rx->nr * PC_BU * sizeof *A);
-    for (size_t c = 0; c + 1 < rx->nr; c++) {
-        const double h = rx->h[c], m = rx->rm[c];
-        const double w = C * m * h * rx->dth;
-        /* unknowns a_c, b_c, a_c+1, b_c+1 */
-        const size_t idx[4] = {2 * c, 2 * c + 1, 2 * c + 2, 2 * c + 3};
-        double err[4] = {-1.0 / h, 0.0, 1.0 / h, 0.0};
-        double ett[4] = {0.5 / m, 0.5 * k / m, 0.5 / m, 0.5 * k / m};
-        double ert[4] = {0.25 * k / m, 0.5 * (1.0 / h + 0.5 / m), 0.25 * k / m,
-                         0.5 * (-1.0 / h + 0.5 / m)};
-        double sum[4];
-        for (int t = 0; t < 4; t++) {
-            err[t] *= sc[t];
-            ett[t] *= sc[t];
-            ert[t] *= sc[t];
-            sum[t] = err[t] + ett[t];
-        }
-        wr_band_add_outer(A, PC_BU, 4, idx, err, w * (1.0 - nu));
-        wr_band_add_outer(A, PC_BU, 4, idx, ett, w * (1.0 - nu));
-        wr_band_add_outer(A, PC_BU, 4, idx, sum, w * nu);
-        wr_band_add_outer(A, PC_BU, 4, idx, ert, 2.0 * w * (1.0 - nu));
-    }
+    wr_inplane_assemble(rx->nr, rx->h, rx->rm, rx->dth, C, nu, k_odd(rx, q), sc,
+                        A);
     for (size_t i = 0; i < rx->nr; i++) {
         const double d = PC_SHIFT * C * rx->wn[i] * rx->dth;
         A[2 * i * PC_BU] += d * s0;

@@ -61,7 +61,25 @@
  *        zero-mean azimuthal variation of the wasted length);
  *      WR_GL_HOOP_POINTWISE: (Y/2) sum w_i q r_i [ S_ij/(4 r_i^2) -
  *                 Phi_i^2 ]^2  (Eq. 15 literally; charges every amplitude
- *                 modulation at the stiff scale Y).
+ *                 modulation at the stiff scale Y);
+ *      WR_GL_HOOP_NONLOCAL: E_in(W), the elastic energy of the in-plane
+ *                 field that the hoop eigenstrain W = S/(4 r^2) - Phi^2
+ *                 forces on the whole sheet [1, r_out] once relaxed
+ *                 (src/inplane.h: u_r, u_theta minimise the plane-stress
+ *                 energy with e_tt = (d_theta u_theta + u_r)/r + W, free
+ *                 edges; per azimuthal mode, banded in r).  W lives on the
+ *                 cells of the grid (the mean of its two nodes); the sheet
+ *                 is the grid's radii, uniform cells of the first spacing
+ *                 from 1 to r_0, and cells growing by 1.15 from the last
+ *                 spacing out to r_out (W = 0 outside the grid).  The
+ *                 axisymmetric part is relieved by u_r, the azimuthal
+ *                 modulations of the wasted length by u_r and u_theta
+ *                 together: the physics neither the ring (all relieved)
+ *                 nor the pointwise form (none relieved) has.  Exact
+ *                 gradient (the relaxed hoop stress).  The shear term
+ *                 (below) is a pointwise price of the same strain's J part:
+ *                 use WR_GL_SHEAR_NONE with the exact hoop strain to avoid
+ *                 counting it twice.
  *    shear term: f (Y/2) sum w_i q r_i (m_a^2/(4 r_i^4)) J^2, with
  *      f = 1 (WR_GL_SHEAR_EQ15, prefactor 1/8 of Eq. 15) or f = 1/2
  *      (WR_GL_SHEAR_SI, default, the 1/16 of the SI's coarse-grained strain
@@ -156,8 +174,10 @@ typedef enum wr_gl_msq {
 } wr_gl_msq;
 
 typedef enum wr_gl_hoop {
-    WR_GL_HOOP_RING = 0,     /* ring-averaged constraint, default */
-    WR_GL_HOOP_POINTWISE = 1 /* pointwise in theta (Eq. 15)       */
+    WR_GL_HOOP_RING = 0,      /* ring-averaged constraint, default     */
+    WR_GL_HOOP_POINTWISE = 1, /* pointwise in theta (Eq. 15)           */
+    WR_GL_HOOP_NONLOCAL = 2   /* the relaxed in-plane response of the
+                                 whole sheet (needs background nu, r_out) */
 } wr_gl_hoop;
 
 typedef enum wr_gl_hoop_strain {
@@ -228,6 +248,10 @@ typedef struct wr_gl_background {
     const double *sigma_tt_abs;
     const double *m_bar;
     const double *dlogphi;
+    double nu;               /* Poisson ratio, and outer radius of the sheet
+                                (R_in = 1): used by WR_GL_HOOP_NONLOCAL only
+                                (r_out finite, >= the last grid radius) */
+    double r_out;
 } wr_gl_background;
 
 /* Energy breakdown (unweighted terms) and weighted total. */

@@ -282,6 +282,17 @@ WR_API wr_status wr_relax_energy_eval(wr_relax *rx, const double *u_r,
                                       double *g_ur, double *g_ut,
                                       double *g_zeta);
 
+/* Replace the in-plane field u_r, u_theta by the exact minimiser of the
+ * energy at the current zeta (the energy is quadratic in u for fixed zeta,
+ * with the Hessian that is the preconditioner's in-plane block): Newton
+ * steps until the in-plane force stops falling (at most 8; two or three
+ * reach round-off).  residual (may be NULL) receives the final max-norm
+ * in-plane force (units of force_inf).  Needs precond = linear
+ * (WR_EINVAL otherwise); resets velocities and integrator as
+ * wr_relax_set_state does.  The tool of the quadratic-response test
+ * (docs/gl.md): perturb zeta, eliminate, read the energy. */
+WR_API wr_status wr_relax_eliminate_inplane(wr_relax *rx, double *residual);
+
 /* Ring-averaged (axisymmetric) stresses at the nr-1 midpoints
  * rm[i] = (r_i + r_{i+1})/2 of the current state, from the discrete
  * strains: sigma_rr = C (e_rr + nu e_tt), sigma_tt = C (e_tt + nu e_rr). */

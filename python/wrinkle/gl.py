@@ -90,7 +90,8 @@ if _AVAILABLE:
         _fields_ = [("B", _c_double), ("K", _c_double), ("Y", _c_double),
                     ("sigma_rr", _P(_c_double)), ("phi2", _P(_c_double)),
                     ("sigma_tt_abs", _P(_c_double)),
-                    ("m_bar", _P(_c_double)), ("dlogphi", _P(_c_double))]
+                    ("m_bar", _P(_c_double)), ("dlogphi", _P(_c_double)),
+                    ("nu", _c_double), ("r_out", _c_double)]
 
     class CEnergy(ctypes.Structure):
         _fields_ = [("u_m", _c_double), ("u_psi", _c_double),
@@ -496,6 +497,8 @@ class GL(Handle):
             (lambda k, d=None: getattr(bg, k, d))
         keep = {}
         c = CBackground(float(get("B")), float(get("K")), float(get("Y")))
+        c.nu = float(get("nu", 0.3))
+        c.r_out = float(get("r_out", float("inf")))
         for k in ("sigma_rr", "phi2", "sigma_tt_abs", "m_bar", "dlogphi"):
             v = get(k, None)
             if v is None:
@@ -516,7 +519,8 @@ class GL(Handle):
     def from_background(cls, grid, background, carrier, **options):
         """GL functional with caller-supplied background arrays: a dict or
         object with B, K, Y, sigma_rr, phi2, sigma_tt_abs, m_bar and
-        optionally dlogphi (arrays of nr values, or scalars)."""
+        optionally dlogphi (arrays of nr values, or scalars), nu (0.3) and
+        r_out (the sheet's outer radius, needed by hoop="nonlocal")."""
         return cls(grid, None, carrier, background=background, **options)
 
     def errmsg(self):
