@@ -74,7 +74,7 @@ WR_NAME_TABLE(relax_integrator, wr_relax_integrator, "fire", "damped", "auto")
 WR_NAME_TABLE(relax_precond, wr_relax_precond, "none", "linear")
 WR_NAME_TABLE(relax_init, wr_relax_init, "lame", "zero")
 WR_NAME_TABLE(relax_stop, wr_relax_stop, "force", "energy", "steps", "time",
-              "monitor")
+              "monitor", "force_and_energy")
 
 /* The sweeps' spelling of a case's status (results.csv, sweep.h). */
 WR_NAMES_FROM(sweep_status, wr_status, "converged", "invalid", "domain",

@@ -42,9 +42,10 @@ wr_status wr_relax_run_options_default(wr_relax_run_options *o)
     o->max_steps = 200000;
     o->max_seconds = 0.0;
     o->ftol = 1e-4;
-    o->etol = 1e-9;
+    o->etol = 1e-6;
     o->etol_window = 1000;
     o->history_every = 100;
+    o->require_both = 1;
     return WR_OK;
 }
 

@@ -333,6 +333,12 @@ static double energy_change(const wr_relax *rx, uint64_t w)
     return fabs(a - b) / fmax(fabs(a), 1e-300);
 }
 
+int wr_relax_stop_converged(wr_relax_stop stop)
+{
+    return stop == WR_RELAX_STOP_FORCE || stop == WR_RELAX_STOP_ENERGY ||
+           stop == WR_RELAX_STOP_BOTH;
+}
+
 static wr_status check_run_options(const wr_relax_run_options *ro)
 {
     static const char *f = "wr_relax_run";
@@ -350,8 +356,6 @@ static wr_status check_run_options(const wr_relax_run_options *ro)
                        (unsigned long long)ro->etol_window, WR_RELAX_EWIN);
     if (ro->history_every < 1)
         return wr_fail(WR_EINVAL, "%s: history_every must be >= 1", f);
-    if (ro->require_both && !(ro->etol > 0.0))
-        return wr_fail(WR_EINVAL, "%s: require_both needs etol > 0", f);
     if (ro->checkpoint_every > 0 && !ro->checkpoint_path)
         return wr_fail(WR_EINVAL, "%s: checkpoint_every > 0 needs a "
                        "checkpoint_path", f);
@@ -498,21 +502,22 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
             stop = WR_RELAX_STOP_STEPS;
             break;
         }
-        const int fok = rx->force_inf <= ro->ftol;
-        const int eok = ro->etol > 0.0 && energy_change(rx, w) <= ro->etol;
-        if (ro->require_both ? fok && eok : fok) {
-            stop = WR_RELAX_STOP_FORCE;
-            break;
-        }
-        if (!ro->require_both && eok) {
-            stop = WR_RELAX_STOP_ENERGY;
+        /* etol = 0: no energy criterion, the force alone decides */
+        const int fok = rx->force_inf <= ro->ftol, eon = ro->etol > 0.0;
+        const int eok = eon && energy_change(rx, w) <= ro->etol;
+        if (ro->require_both && eon ? fok && eok : fok || eok) {
+            stop = fok && eok ? WR_RELAX_STOP_BOTH
+                              : fok ? WR_RELAX_STOP_FORCE : WR_RELAX_STOP_ENERGY;
             break;
         }
         if (rx->step >= ro->max_steps) {
             stop = WR_RELAX_STOP_STEPS;
             s = wr_fail(WR_EMAXITER, "%s: %llu steps without convergence "
-                        "(force_inf = %.3g > ftol = %.3g)", f,
-                        (unsigned long long)rx->step, rx->force_inf, ro->ftol);
+                        "(force_inf = %.3g, ftol = %.3g; energy change %.3g, "
+                        "etol = %.3g; %s)", f, (unsigned long long)rx->step,
+                        rx->force_inf, ro->ftol, energy_change(rx, w),
+                        ro->etol, !eon ? "the force alone decides"
+                        : ro->require_both ? "both needed" : "either suffices");
             break;
         }
         double el = wr_seconds() - t0;

@@ -74,8 +74,17 @@ static void test_tables_match_the_enums(void **state)
     assert_string_equal(wr_relax_integrator_name(WR_RELAX_AUTO), "auto");
     assert_int_equal(count_relax_init(), 2);
     assert_string_equal(wr_relax_init_name(WR_RELAX_INIT_ZERO), "zero");
-    assert_int_equal(count_relax_stop(), 5);
+    assert_int_equal(count_relax_stop(), 6);
     assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_MONITOR), "monitor");
+    assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_FORCE), "force");
+    assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_ENERGY), "energy");
+    assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_BOTH),
+                        "force_and_energy");
+    /* the stops of a converged run, and only they */
+    for (int k = 0; wr_relax_stop_name((wr_relax_stop)k); k++)
+        assert_int_equal(wr_relax_stop_converged((wr_relax_stop)k) != 0,
+                         k == WR_RELAX_STOP_FORCE || k == WR_RELAX_STOP_ENERGY ||
+                             k == WR_RELAX_STOP_BOTH);
     /* the older analysis.h function keeps "unknown" past the table */
     assert_string_equal(wr_pattern_class_name(WR_PATTERN_DEFECT_RICH), "defect-rich");
     assert_string_equal(wr_pattern_class_name(WR_PATTERN_FLAT), "flat");

@@ -556,6 +556,85 @@ static void test_wrinkles_reduced(void **state)
     wr_relax_destroy(rx);
 }
 
+/* The stopping rule.  Default (require_both, etol 1e-6 over 1000 steps):
+ * a small wrinkling case whose force falls below ftol after a few hundred
+ * steps runs on until the energy criterion holds too (never before the
+ * window is full) and names both; `either` stops at the force; etol = 0
+ * leaves the force alone; ftol = 0 with `either` stops on the energy; and
+ * with both a step budget below the window cannot converge. */
+static void test_stopping_rule(void **state)
+{
+    (void)state;
+    wr_relax_run_options def;
+    assert_ok(wr_relax_run_options_default(&def));
+    assert_int_equal(def.require_both, 1);
+    assert_close(def.etol, 1e-6, 0, 0);
+    assert_int_equal(def.etol_window, 1000);
+    assert_close(def.ftol, 1e-4, 0, 0);
+    wr_relax_result both, either, eoff, energy, short_run;
+    wr_relax *rx = wrinkly(WR_RELAX_AUTO, 24, 32);
+    assert_ok(wr_relax_run(rx, &def, &both));
+    wr_relax_destroy(rx);
+    wr_relax_run_options ro = def;
+    ro.require_both = 0;
+    rx = wrinkly(WR_RELAX_AUTO, 24, 32);
+    assert_ok(wr_relax_run(rx, &ro, &either));
+    wr_relax_destroy(rx);
+    ro = def;
+    ro.etol = 0.0;
+    rx = wrinkly(WR_RELAX_AUTO, 24, 32);
+    assert_ok(wr_relax_run(rx, &ro, &eoff));
+    wr_relax_destroy(rx);
+    ro = def;
+    ro.require_both = 0;
+    ro.ftol = 0.0;
+    rx = wrinkly(WR_RELAX_AUTO, 24, 32);
+    assert_ok(wr_relax_run(rx, &ro, &energy));
+    wr_relax_destroy(rx);
+    ro = def;
+    ro.max_steps = 900;
+    rx = wrinkly(WR_RELAX_AUTO, 24, 32);
+    assert_status(wr_relax_run(rx, &ro, &short_run), WR_EMAXITER);
+    assert_non_null(strstr(wr_last_error(), "both needed"));
+    wr_relax_destroy(rx);
+    printf("stopping rule: both %llu steps (%s, force_inf %.3g, dE/E %.3g), "
+           "either %llu (%s, dE/E %g), etol 0 %llu (%s), energy only %llu "
+           "(%s), both within 900 steps: %s at force_inf %.3g\n",
+           (unsigned long long)both.steps, wr_relax_stop_name(both.stop),
+           both.force_inf, both.energy_change,
+           (unsigned long long)either.steps, wr_relax_stop_name(either.stop),
+           either.energy_change, (unsigned long long)eoff.steps,
+           wr_relax_stop_name(eoff.stop), (unsigned long long)energy.steps,
+           wr_relax_stop_name(energy.stop), wr_relax_stop_name(short_run.stop),
+           short_run.force_inf);
+    /* either: the force criterion is met first, inside the window */
+    assert_int_equal(either.stop, WR_RELAX_STOP_FORCE);
+    assert_true(either.steps < def.etol_window);
+    assert_true(either.force_inf <= def.ftol);
+    assert_true(isinf(either.energy_change));
+    /* both: it keeps running past that and stops with both holding */
+    assert_int_equal(both.stop, WR_RELAX_STOP_BOTH);
+    assert_true(wr_relax_stop_converged(both.stop));
+    assert_true(both.steps >= def.etol_window);
+    assert_true(both.steps > either.steps);
+    assert_true(both.force_inf <= def.ftol);
+    assert_true(both.energy_change <= def.etol);
+    assert_true(both.energy.total <= either.energy.total);
+    /* etol = 0: no energy criterion, the same stop as either */
+    assert_int_equal(eoff.stop, WR_RELAX_STOP_FORCE);
+    assert_int_equal(eoff.steps, either.steps);
+    /* ftol = 0, either: the energy criterion alone */
+    assert_int_equal(energy.stop, WR_RELAX_STOP_ENERGY);
+    assert_true(energy.steps >= def.etol_window);
+    assert_true(energy.energy_change <= def.etol);
+    /* both, 900 steps: the force held, the energy window was never full */
+    assert_int_equal(short_run.stop, WR_RELAX_STOP_STEPS);
+    assert_false(wr_relax_stop_converged(short_run.stop));
+    assert_int_equal(short_run.steps, 900);
+    assert_true(short_run.force_inf <= def.ftol);
+    assert_true(isinf(short_run.energy_change));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -566,6 +645,7 @@ int main(void)
         cmocka_unit_test(test_checkpoint_reject),
         cmocka_unit_test(test_threads),
         cmocka_unit_test(test_rejections),
+        cmocka_unit_test(test_stopping_rule),
         cmocka_unit_test(test_wrinkles_reduced),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -80,7 +80,8 @@ WR_API wr_status wr_pattern_class_from_name(const char *name,
 WR_API wr_status wr_sweep_status_from_name(const char *name, wr_status *out);
 
 /* Relaxer (relax.h): "fire"|"damped"|"auto"; "none"|"linear" (preconditioner);
- * "lame"|"zero"; stop reasons "force"|"energy"|"steps"|"time"|"monitor". */
+ * "lame"|"zero"; stop reasons "force"|"energy"|"steps"|"time"|"monitor"|
+ * "force_and_energy" (the criteria that held: relax.h, wr_relax_stop). */
 WR_API const char *wr_relax_integrator_name(wr_relax_integrator v);
 WR_API wr_status wr_relax_integrator_from_name(const char *name,
                                                wr_relax_integrator *out);

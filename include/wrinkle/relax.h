@@ -40,11 +40,16 @@
  * by 1.1 up to dt_max after 20 steps of falling mechanical energy and halved
  * after a rise).
  *
- * Stopping: force_inf <= ftol (force_inf = max over nodes and fields of
- * |dE/dx| / (r_i Delta_i dtheta), the functional derivative, in units of
- * gamma_in / R_in), or relative energy change |E_n - E_{n-w}| / |E_n| <= etol
- * over a window of w steps; max_steps (total, counted across resumes);
- * max_seconds (wall clock of this run call).
+ * Stopping: by default when both the force criterion force_inf <= ftol
+ * (force_inf = max over nodes and fields of |dE/dx| / (r_i Delta_i
+ * dtheta), the functional derivative, in units of gamma_in / R_in) and the
+ * energy criterion, relative energy change |E_n - E_{n-w}| / |E_n| <= etol
+ * over a window of the last w steps, hold (require_both; with
+ * require_both = 0, when either does); max_steps (total, counted across
+ * resumes); max_seconds (wall clock of this run call).  The energy change
+ * is INFINITY until the handle has w steps since its start (or since
+ * wr_relax_set_state), so a run that must meet the energy criterion takes
+ * at least w steps; the window is part of a checkpoint.
  *
  * Determinism and threads: the energy and forces are computed with OpenMP
  * over rings; every ring's FFTs are executed inside that loop (FFTW
@@ -173,22 +178,40 @@ typedef struct wr_relax_run_options {
     const char *checkpoint_path; /* required if checkpoint_every > 0         */
     wr_relax_monitor monitor;    /* may be NULL */
     void *user;
-    int require_both;       /* nonzero: stop only when both the force and the
-                               energy criterion hold (etol > 0 needed)        */
+    int require_both;       /* nonzero (default): stop only when both the
+                               force and the energy criterion hold; 0: when
+                               either does.  etol = 0 switches the energy
+                               criterion off (then the force alone stops) */
 } wr_relax_run_options;
 
 /* Defaults: max_steps = 200000, max_seconds = 0, ftol = 1e-4,
- * etol = 1e-9, etol_window = 1000, history_every = 100, no checkpoints. */
+ * etol = 1e-6, etol_window = 1000, require_both = 1 (converged means
+ * force_inf <= 1e-4 and a relative energy change <= 1e-6 over the last
+ * 1000 steps), history_every = 100, no checkpoints.  (Versions 0.1.x
+ * defaulted to etol = 1e-9 and require_both = 0, which in practice stopped
+ * on the force alone, before the pattern had stopped rearranging.) */
 WR_API wr_status wr_relax_run_options_default(wr_relax_run_options *o);
 
-/* Stop reason and final measures of a run. */
+/* Stop reason and final measures of a run.  A converged run (WR_OK)
+ * names the criteria that held at its last step: FORCE or ENERGY alone,
+ * or BOTH (always BOTH with require_both and etol > 0; with require_both
+ * = 0, BOTH when the two held at the same step).  Names (names.h,
+ * wr_relax_stop_name): "force", "energy", "steps", "time", "monitor",
+ * "force_and_energy". */
 typedef enum wr_relax_stop {
-    WR_RELAX_STOP_FORCE = 0,   /* force_inf <= ftol            */
-    WR_RELAX_STOP_ENERGY = 1,  /* energy change <= etol        */
-    WR_RELAX_STOP_STEPS = 2,   /* max_steps reached            */
-    WR_RELAX_STOP_TIME = 3,    /* max_seconds reached          */
-    WR_RELAX_STOP_MONITOR = 4  /* monitor returned nonzero     */
+    WR_RELAX_STOP_FORCE = 0,   /* force_inf <= ftol (alone)     */
+    WR_RELAX_STOP_ENERGY = 1,  /* energy change <= etol (alone) */
+    WR_RELAX_STOP_STEPS = 2,   /* max_steps reached (also the
+                                  value of a WR_ENUMERIC stop)  */
+    WR_RELAX_STOP_TIME = 3,    /* max_seconds reached           */
+    WR_RELAX_STOP_MONITOR = 4, /* monitor returned nonzero      */
+    WR_RELAX_STOP_BOTH = 5     /* force_inf <= ftol and energy
+                                  change <= etol                */
 } wr_relax_stop;
+
+/* Nonzero if stop is a convergence (FORCE, ENERGY or BOTH): the stop of a
+ * run that returned WR_OK. */
+WR_API int wr_relax_stop_converged(wr_relax_stop stop);
 
 typedef struct wr_relax_result {
     wr_relax_stop stop;
@@ -220,7 +243,9 @@ WR_API void wr_relax_destroy(wr_relax *rx);
 WR_API wr_status wr_relax_memory_bytes(const wr_relax_options *o,
                                        size_t *bytes);
 
-/* Relax from the current state.  Returns WR_OK if a tolerance was met,
+/* Relax from the current state.  Returns WR_OK if the stopping rule was
+ * met (both criteria, or either with require_both = 0; res->stop says
+ * which held),
  * WR_EMAXITER, WR_EMAXTIME, WR_ESTOPPED (monitor), WR_ENUMERIC (NaN/Inf
  * or runaway); res (may be NULL) is filled in every case but argument
  * errors. */

@@ -98,6 +98,7 @@ if _AVAILABLE:
     _destroy = D("wr_relax_destroy", [_V], None, status=False)
     _run = D("wr_relax_run", [_V, _P(CRunOptions), _P(CResult)],
              status=False)
+    _stop_converged = D("wr_relax_stop_converged", [_i], _i, status=False)
     _shape = D("wr_relax_shape", [_V, _P(_sz), _P(_sz)])
     _radii = D("wr_relax_radii", [_V, F64o])
     _params = D("wr_relax_params", [_V, _lib.PP, _P(COptions)])
@@ -184,20 +185,37 @@ def radii_default(r_out, r_fine, fine_fraction, nr):
     return out
 
 
+# `wrinkle relax --json`'s "status" of a wr_status (the CLI's names).
+RUN_STATUS = {errors.OK: "converged", errors.EMAXITER: "max_steps",
+              errors.EMAXTIME: "max_seconds", errors.ESTOPPED: "interrupted"}
+
+
 class RelaxResult:
-    """Outcome of Relaxer.run: status (int) / status_name, converged,
-    stop (a name of wr_relax_stop_name: "force", "energy", ...), steps (total),
-    steps_run, seconds, energy (RelaxEnergy), force_inf, energy_change,
-    dt, precond_refreshes, precond_seconds (the preconditioner's builds and
+    """Outcome of Relaxer.run: status (int wr_status) / status_name
+    ("WR_OK", ...), converged (True iff the stopping rule was met, status
+    WR_OK), run_status (the CLI JSON's "status": "converged", "max_steps",
+    "max_seconds", "interrupted", "failed"), stop (a name of
+    wr_relax_stop_name, STOPS: for a converged run the criteria that
+    held, force, energy or force_and_energy; else the limit that ended
+    it: steps, time or monitor), criteria (the set of criteria that held
+    at the last step: {"force"}, {"energy"}, {"force", "energy"}, or
+    empty if the run did not converge), steps (total), steps_run,
+    seconds, energy (RelaxEnergy), force_inf, energy_change, dt,
+    precond_refreshes, precond_seconds (the preconditioner's builds and
     their time), infos (recorded monitor infos, if asked)."""
 
     def __init__(self, status, c, infos, detail):
         self.status = status
         self.status_name = errors.STATUS_NAMES.get(status, str(status))
+        self.run_status = RUN_STATUS.get(status, "failed")
         self.reason = _lib.strerror(status)
         self.detail = detail
         self.converged = status == errors.OK
         self.stop = STOPS.get(c.stop, c.stop)
+        # "force_and_energy" names both criteria
+        self.criteria = (frozenset(str(self.stop).split("_and_"))
+                         if self.converged and _stop_converged(c.stop)
+                         else frozenset())
         self.steps = c.steps
         self.steps_run = c.steps_run
         self.seconds = c.seconds
@@ -219,7 +237,7 @@ class RelaxResult:
     def __repr__(self):
         return ("RelaxResult(status=%s, stop=%s, steps=%d, seconds=%.3g, "
                 "energy=%.10g, force_inf=%.3g)"
-                % (self.status_name, self.stop, self.steps, self.seconds,
+                % (self.run_status, self.stop, self.steps, self.seconds,
                    self.energy.total, self.force_inf))
 
 
@@ -455,14 +473,19 @@ class Relaxer(Handle):
     def run(self, max_steps=None, max_seconds=None, ftol=None, etol=None,
             etol_window=None, history_every=None, checkpoint_every=0,
             checkpoint_path=None, callback=None, progress=False,
-            record_every=0, require_both=False):
+            record_every=0, require_both=True, converge=None):
         """Relax from the current state.  ``callback(info)`` (an Info) runs
         after every step; a true return stops (status WR_ESTOPPED, stop
         "monitor"); an exception stops and is re-raised here.
         progress=True prints one line a second on stderr (or pass a
         file).  record_every=k keeps every k-th Info in result.infos.
-        require_both=True stops only when the force and the energy
-        criteria both hold (`--converge both`; etol > 0 needed).
+        By default (require_both=True, `--converge both`, the library's
+        default) the run converges when force_inf <= ftol (1e-4) and the
+        relative energy change over the last etol_window (1000) steps is
+        <= etol (1e-6), so never before etol_window steps; etol=0 leaves
+        the force alone.  require_both=False (or converge="either") stops
+        when either criterion holds, the old default.  converge="both" /
+        "either", if given, overrides require_both.
         Limits, stops and numerical faults (WR_ENUMERIC) are reported in
         the result (result.converged, result.status_name, and
         result.raise_for_status()); argument and I/O errors raise.
@@ -480,6 +503,11 @@ class Relaxer(Handle):
             if v is not None:
                 setattr(o, k, float(v))
         o.checkpoint_every = int(checkpoint_every)
+        if converge is not None:
+            if converge not in ("both", "either"):
+                raise ValueError("Relaxer.run: converge must be 'both' or "
+                                 "'either', not %r" % (converge,))
+            require_both = converge == "both"
         o.require_both = 1 if require_both else 0
         ck = None if checkpoint_path is None else _lib.fspath(checkpoint_path)
         o.checkpoint_path = ck
