@@ -40,9 +40,12 @@ static void help(FILE *f)
 "Defaults: those of the library (wr_params_default, as for wrinkle tft and\n"
 "wrinkle gl): --stretch 1e4, --poisson 0.3; the relaxer needs a finite\n"
 "sheet: --rout 10 (tft and gl: inf); --seed 1, --noise 1e-4,\n"
-"--init lame, --max-steps 200000, --ftol 1e-4, --etol 1e-9 (over 1000\n"
-"steps; --converge both: stop only when force and energy criteria both\n"
-"hold), --damping 0.2, --out relax-out, --precond linear (the\n"
+"--init lame, --max-steps 200000, --ftol 1e-4, --etol 1e-6 (relative\n"
+"energy change over the last 1000 steps; 0: no energy criterion),\n"
+"--converge both (converged when force_inf <= ftol and the energy change\n"
+"<= etol, so never before 1000 steps; either: when one of them holds, the\n"
+"old default, which stops on the force while the pattern still moves),\n"
+"--damping 0.2, --out relax-out, --precond linear (the\n"
 "linearised discrete operator as the mass matrix, refreshed from the\n"
 "current state every --precond-every 100 steps; none: diagonal masses),\n"
 "--dt-init/--dt-max automatic (0.25/0.25 in P-time with the preconditioner,\n"
@@ -66,8 +69,11 @@ static void help(FILE *f)
 "refused, and so is a directory holding a run's outputs unless --force\n"
 "(or unless --resume continues DIR/checkpoint.wrc in place).\n"
 "Exit status 0 if converged, 1 otherwise (outputs are still written).\n"
-"JSON keys: status (converged_force, converged_energy, max_steps,\n"
-"max_seconds, interrupted), steps, seconds, energy, force_inf,\n"
+"JSON keys: status (converged, max_steps, max_seconds, interrupted;\n"
+"earlier versions wrote converged_force or converged_energy), stop (the\n"
+"criteria that held: force, energy, force_and_energy; else steps, time,\n"
+"monitor),\n"
+"steps, seconds, energy, force_inf,\n"
 "energy_change, nr, ntheta, precond, precond_every, precond_refreshes,\n"
 "precond_seconds, L_measured, L_fit (wr_analysis_extent with the sheet's\n"
 "flat floor; null: no wrinkles), L_tft, L_residual\n"
@@ -398,11 +404,11 @@ static int write_outputs(wr_relax *rx, const char *dir)
     return rc;
 }
 
-static const char *status_name(wr_status s, const wr_relax_result *res)
+/* The run's status; which criteria held is the separate stop name. */
+static const char *status_name(wr_status s)
 {
     if (s == WR_OK)
-        return res->stop == WR_RELAX_STOP_FORCE ? "converged_force"
-                                                : "converged_energy";
+        return "converged";
     if (s == WR_EMAXITER)
         return "max_steps";
     if (s == WR_EMAXTIME)
@@ -563,7 +569,9 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
     FILE *f = stdout;
     if (json) {
         fputs("{\"status\": ", f);
-        json_string(f, status_name(s, res));
+        json_string(f, status_name(s));
+        fputs(", \"stop\": ", f);
+        json_string(f, wr_relax_stop_name(res->stop));
         fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
         json_number(f, res->seconds);
         const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
@@ -612,8 +620,9 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         json_warnings(f, warn);
         fputs("}\n", f);
     } else {
-        printf("relax: %s after %llu steps (%llu this run) in %.2f s, grid %zu x %zu\n",
-               status_name(s, res), (unsigned long long)res->steps,
+        printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
+               "%.2f s, grid %zu x %zu\n", status_name(s),
+               wr_relax_stop_name(res->stop), (unsigned long long)res->steps,
                (unsigned long long)res->steps_run, res->seconds, nr, nt);
         printf("energy: total %.12g = stretch %.12g + bend %.12g + substrate %.12g "
                "+ boundary %.12g\n", e->total, e->stretch, e->bend, e->substrate,
@@ -673,6 +682,12 @@ int cmd_relax(int argc, char **argv)
     memset(&o, 0, sizeof o);
     if (parse(argc, argv, &o) != 0 || check_out(&o) != 0)
         return CLI_EXIT_USAGE;
+    if (o.ro.require_both && o.ro.etol > 0 && o.ro.max_steps < o.ro.etol_window)
+        cli_error("relax: note: --converge both needs %llu steps for the energy "
+                  "criterion; --max-steps %llu cannot converge (--converge "
+                  "either stops on the force alone)",
+                  (unsigned long long)o.ro.etol_window,
+                  (unsigned long long)o.ro.max_steps);
     wr_relax *rx = NULL;
     wr_status s;
     if (o.resume) {

@@ -15,16 +15,38 @@ run --max-steps 300 --out "$dir/a" --json > "$dir/a.json" || test $? = 1
 "$py" - "$dir/a.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
-keys = ["status", "steps", "seconds", "energy", "force_inf", "energy_change",
+keys = ["status", "stop", "steps", "seconds", "energy", "force_inf",
+        "energy_change",
         "nr", "ntheta", "precond", "precond_every", "precond_refreshes",
         "precond_seconds", "L_measured",
         "L_fit", "L_tft", "L_residual", "class", "m_of_r", "zeta_max",
         "warnings"]
 assert list(d) == keys, list(d)
 assert set(d["energy"]) == {"stretch", "bend", "substrate", "boundary", "total"}
-assert d["steps"] == 300 and d["status"] in ("max_steps", "converged_force",
-                                             "converged_energy"), d
+# 300 steps are below the energy window of the default --converge both
+assert d["steps"] == 300 and d["status"] == "max_steps", d
+assert d["stop"] == "steps", d
 PY
+
+# The stopping rule through the tool: the default (both) runs on past the
+# force stop of --converge either and names both criteria; either names the
+# force; status is "converged" in both cases.
+run --out "$dir/both" --json > "$dir/both.json"
+run --out "$dir/either" --converge either --json > "$dir/either.json"
+"$py" - "$dir/both.json" "$dir/either.json" <<'PY'
+import json, sys
+b, e = (json.load(open(f)) for f in sys.argv[1:3])
+assert b["status"] == "converged" and b["stop"] == "force_and_energy", b
+assert b["steps"] >= 1000 and b["force_inf"] <= 1e-4, b
+assert b["energy_change"] <= 1e-6, b
+assert e["status"] == "converged" and e["stop"] == "force", e
+assert e["steps"] < 1000 < b["steps"], (e["steps"], b["steps"])
+assert e["energy_change"] is None or e["energy_change"] > 1e-6, e
+PY
+st=0; run --out "$dir/bad" --converge neither > /dev/null 2>&1 || st=$?
+test "$st" = 2
+run --out "$dir/short" --max-steps 10 > /dev/null 2> "$dir/short.err" || test $? = 1
+grep -q "cannot converge" "$dir/short.err"
 if "$py" -c "import vtk" 2>/dev/null; then
     "$py" tests/test_vts.py "$dir/a" 24 32
 else
@@ -77,4 +99,4 @@ run --max-steps 0 --out "$dir/a" --force > /dev/null 2>&1 || test $? = 1
 cmp -s "$dir/a/zeta.npy" "$dir/a.zeta" &&
     { echo "test_vts: --force did not overwrite the run"; exit 1; }
 
-echo "test_vts: relax outputs, JSON keys, usage, resume, SIGINT, --out checks, rejection: ok"
+echo "test_vts: relax outputs, JSON keys, stopping rule, usage, resume, SIGINT, --out checks, rejection: ok"

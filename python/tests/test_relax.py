@@ -265,3 +265,46 @@ def test_precond_option_and_plain_path():
     assert abs(e["none"] - e["linear"]) <= 1e-8 * abs(e["none"])
     with pytest.raises(ValueError):
         relax.Relaxer(p, nr=24, ntheta=16, precond="cholesky")
+
+
+SMALL_CASE = wrinkle.Params(tau=3, bo=5, eps=1e-3, r_out=3)
+
+
+def test_convergence_needs_force_and_energy(cli, tmp_path):
+    """The default rule (the library's, `--converge both`): a small case
+    whose force falls below 1e-4 after a few hundred steps runs on until
+    the energy change over the last 1000 steps is <= 1e-6 too, and its
+    result names both; converge="either" stops at the force.  Both equal
+    the CLI bit for bit, status and stop included."""
+    args = ("relax", "--tau", 3, "--bond", 5, "--eps", 1e-3, "--rout", 3,
+            "--nr", 24, "--ntheta", 32, "--noise", 1e-3)
+    ref_b = cli(*args, "--out", tmp_path / "b")
+    ref_e = cli(*args, "--converge", "either", "--out", tmp_path / "e")
+    opts = dict(nr=24, ntheta=32, zeta_noise=1e-3)
+    with relax.Relaxer(SMALL_CASE, **opts) as rx:
+        b = rx.run()
+    with relax.Relaxer(SMALL_CASE, **opts) as rx:
+        e = rx.run(converge="either")
+    with relax.Relaxer(SMALL_CASE, **opts) as rx:
+        e2 = rx.run(require_both=False)
+    assert b.converged and b.status_name == "WR_OK"
+    assert b.run_status == "converged" and b.stop == "force_and_energy"
+    assert b.criteria == {"force", "energy"}
+    assert b.steps >= 1000 and b.force_inf <= 1e-4
+    assert b.energy_change <= 1e-6
+    assert e.converged and e.stop == "force" and e.criteria == {"force"}
+    assert e.steps < 1000 < b.steps and math.isinf(e.energy_change)
+    assert (e2.steps, e2.stop) == (e.steps, e.stop)
+    for res, ref in ((b, ref_b), (e, ref_e)):
+        assert (res.run_status, res.stop) == (ref["status"], ref["stop"])
+        assert res.steps == ref["steps"]
+        assert res.energy._asdict() == ref["energy"]
+    # below the window the default cannot converge, though the force holds
+    with relax.Relaxer(SMALL_CASE, **opts) as rx:
+        s = rx.run(max_steps=900)
+    assert not s.converged and s.run_status == "max_steps"
+    assert s.stop == "steps" and s.criteria == frozenset()
+    assert s.force_inf <= 1e-4
+    with relax.Relaxer(SMALL_CASE, **opts) as rx:
+        with pytest.raises(ValueError, match="converge"):
+            rx.run(converge="neither")
