@@ -30,6 +30,7 @@ void sweep_case_defaults(sweep_case_opts *o)
     o->max_steps = 200000;
     o->ftol = 1e-4;
     o->etol = -1; /* the library's default */
+    o->require_both = 1; /* the library's default: force and energy */
     o->noise = 1e-4;
     o->seed = 1;
 }
@@ -39,8 +40,12 @@ void sweep_case_help(FILE *f)
     fputs(
 "relax options (as for wrinkle relax): --rout R (10) --stretch Y (1e4)\n"
 "  --poisson NU (0.3) --nr N --ntheta M (default: from L and lambda_bar)\n"
-"  --max-steps K (200000) --ftol F (1e-4) --etol F (1e-9 over 1000 steps)\n"
-"  --converge either|both (either) --max-seconds S per case (none)\n"
+"  --max-steps K (200000) --ftol F (1e-4) --etol F (1e-6 relative over the\n"
+"  last 1000 steps) --converge both|either (both: a case converges when the\n"
+"  force and the energy criterion hold, which takes at least 1000 steps;\n"
+"  either: when one does, the old default)\n"
+"  --max-seconds S per case (none); column stop of the table: the criteria\n"
+"  that held (force, energy, force_and_energy) or steps, time, none\n"
 "  --seed S (1) --noise A (1e-4); --save-fields D: keep D/case-ID/zeta.npy\n"
 "  and radii.npy of every case (D must exist)\n", f);
 }
@@ -196,6 +201,11 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
     wr_relax_result res;
     memset(&res, 0, sizeof res);
     wr_status st = wr_relax_run(rx, &run, &res);
+    /* a fault (WR_ENUMERIC, ...) has no stop of its own to record */
+    w->stop = st == WR_OK || st == WR_EMAXITER || st == WR_EMAXTIME ||
+                      st == WR_ESTOPPED
+                  ? (int)res.stop
+                  : WR_SWEEP_NONE;
     w->steps = res.steps;
     w->energy = res.energy.total;
     w->force_inf = res.force_inf;

@@ -10,7 +10,7 @@ typedef struct sweep_case_opts {
     double r_out, stretch, nu;
     long nr, ntheta, max_steps;
     double ftol, etol, noise, max_seconds;
-    int require_both;  /* --converge both */
+    int require_both;  /* --converge both (default) | either */
     unsigned long long seed;
     const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
 } sweep_case_opts;

@@ -203,6 +203,7 @@ static void run_case(const sweep_opts *o, const wr_sweep_case *c,
     w->bo = c->bo;
     w->eps = c->eps;
     w->pattern = WR_SWEEP_NONE;
+    w->stop = WR_SWEEP_NONE; /* no run (yet) */
     w->defects_per_wrinkle = w->m_inner = w->m_outer = w->m_mean = NAN;
     w->L_measured = w->L_fit = w->energy = w->force_inf = NAN;
     if (o->synthetic)

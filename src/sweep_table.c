@@ -67,6 +67,13 @@ static const char *class_name(int pattern)
                                     : wr_pattern_class_name((wr_pattern_class)pattern);
 }
 
+/* Relax stop names of names.c; "none" for WR_SWEEP_NONE (NULL: neither). */
+static const char *stop_name(int stop)
+{
+    return stop == WR_SWEEP_NONE ? "none"
+                                 : wr_relax_stop_name((wr_relax_stop)stop);
+}
+
 wr_status wr_sweep_row_format(const wr_sweep_row *w, char *buf, size_t cap)
 {
     const char *fn = "wr_sweep_row_format";
@@ -75,16 +82,19 @@ wr_status wr_sweep_row_format(const wr_sweep_row *w, char *buf, size_t cap)
     if (w->status < 0 || w->status > WR_EINTERRUPT) /* not a wr_status */
         return wr_fail(WR_EINVAL, "%s: status %d is not a wr_status", fn,
                        w->status);
+    if (!stop_name(w->stop))
+        return wr_fail(WR_EINVAL, "%s: stop %d is not a wr_relax_stop or "
+                       "WR_SWEEP_NONE", fn, w->stop);
     int n = snprintf(buf, cap,
                      "%zu,%.17g,%.17g,%.17g,%s,%s,%" PRIu64 ",%s,%zu,%ld,%ld,"
-                     "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g",
+                     "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s",
                      w->id, w->tau, w->bo, w->eps,
                      wr_sweep_status_name(w->status),
                      w->status == WR_OK ? "yes" : "no", w->steps,
                      class_name(w->pattern), w->n_defects, w->net_charge,
                      w->dm, w->defects_per_wrinkle, w->m_inner, w->m_outer,
                      w->m_mean, w->L_measured, w->L_fit, w->energy,
-                     w->force_inf);
+                     w->force_inf, stop_name(w->stop));
     if (n < 0 || (size_t)n >= cap)
         return wr_fail(WR_EINVAL, "%s: buffer of %zu bytes is too small", fn, cap);
     return WR_OK;
@@ -117,26 +127,38 @@ static int p_long(const char *s, long *v)
     return e != s && *e == '\0' && errno == 0;
 }
 
-#define NFIELDS 19
+#define NFIELDS 20
 
+/* A line of nfields (NFIELDS, or NFIELDS - 1 in a table of
+ * WR_SWEEP_CSV_HEADER_V1). */
 static wr_status parse_line(char *line, size_t lineno, const char *path,
-                            wr_sweep_row *w)
+                            size_t nfields, wr_sweep_row *w)
 {
     char *f[NFIELDS];
     size_t k = 0;
     for (char *p = line;; p++) {
-        if (k == NFIELDS)
+        if (k == nfields)
             return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: more "
-                           "than %d fields", path, lineno, NFIELDS);
+                           "than %zu fields", path, lineno, nfields);
         f[k++] = p;
         p = strchr(p, ',');
         if (!p)
             break;
         *p = '\0';
     }
-    if (k != NFIELDS)
+    if (k != nfields)
         return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: %zu "
-                       "fields, expected %d", path, lineno, k, NFIELDS);
+                       "fields, expected %zu", path, lineno, k, nfields);
+    w->stop = WR_SWEEP_NONE;
+    if (nfields == NFIELDS && strcmp(f[19], "none")) {
+        wr_relax_stop rs;
+        if (wr_relax_stop_from_name(f[19], &rs) != WR_OK ||
+            strcmp(f[19], wr_relax_stop_name(rs))) /* the exact spelling */
+            return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: "
+                           "stop '%s' is not a relax stop name or none", path,
+                           lineno, f[19]);
+        w->stop = (int)rs;
+    }
     unsigned long long id, steps, nd;
     int ok = p_ull(f[0], &id) && p_double(f[1], &w->tau) &&
              p_double(f[2], &w->bo) && p_double(f[3], &w->eps) &&
@@ -182,7 +204,7 @@ static wr_status read_rows(FILE *fp, const char *path, wr_sweep_row *rows,
                            size_t cap, size_t *n)
 {
     char line[1024];
-    size_t lineno = 0, count = 0, last_id = 0;
+    size_t lineno = 0, count = 0, last_id = 0, nfields = NFIELDS;
     while (fgets(line, sizeof line, fp)) {
         lineno++;
         size_t len = strlen(line);
@@ -194,14 +216,16 @@ static wr_status read_rows(FILE *fp, const char *path, wr_sweep_row *rows,
                            "not terminated (truncated file)", path, lineno);
         line[len - 1] = '\0';
         if (lineno == 1) {
-            if (strcmp(line, WR_SWEEP_CSV_HEADER))
+            if (!strcmp(line, WR_SWEEP_CSV_HEADER_V1))
+                nfields = NFIELDS - 1;
+            else if (strcmp(line, WR_SWEEP_CSV_HEADER))
                 return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' has header "
                                "'%.60s', expected '" WR_SWEEP_CSV_HEADER "'",
                                path, line);
             continue;
         }
         wr_sweep_row w;
-        WR_TRY(parse_line(line, lineno, path, &w));
+        WR_TRY(parse_line(line, lineno, path, nfields, &w));
         if (count > 0 && w.id <= last_id)
             return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: id "
                            "%zu after %zu (ids must increase)", path, lineno,

@@ -96,6 +96,9 @@ static void test_table(void **st)
     w[2].status = WR_EMAXITER;
     w[2].energy = NAN;
     w[2].force_inf = INFINITY;
+    w[0].stop = WR_RELAX_STOP_BOTH;
+    w[1].stop = WR_SWEEP_NONE;
+    w[2].stop = WR_RELAX_STOP_STEPS;
     for (int k = 0; k < 3; k++)
         assert_ok(wr_sweep_table_add(path, &w[k]));
     assert_status(wr_sweep_table_add(path, &w[1]), WR_EINVAL);
@@ -117,6 +120,9 @@ static void test_table(void **st)
     assert_true(isnan(back[1].energy) && isinf(back[1].force_inf));
     assert_int_equal(back[2].dm, -2);
     assert_true(back[2].L_fit == 2.5123);
+    assert_int_equal(back[2].stop, WR_RELAX_STOP_BOTH);
+    assert_int_equal(back[0].stop, WR_SWEEP_NONE);
+    assert_int_equal(back[1].stop, WR_RELAX_STOP_STEPS);
     /* status names, not numbers; NaN written as nan */
     {
         FILE *tf = fopen(path, "r");
@@ -126,7 +132,9 @@ static void test_table(void **st)
         fclose(tf);
         assert_non_null(strstr(text, "\n5,5,10,1.0000000000000001e-05,max_steps,no,"
                                      "12345678901,none,"));
-        assert_non_null(strstr(text, ",nan,inf\n"));
+        assert_non_null(strstr(text, ",nan,inf,steps\n"));
+        assert_non_null(strstr(text, ",force_and_energy\n"));
+        assert_non_null(strstr(text, ",none\n"));
         assert_non_null(strstr(text, "\n7,3,0.10000000000000001,0.001,converged,yes,"));
     }
     assert_string_equal(wr_sweep_status_name(WR_OK), "converged");
@@ -185,30 +193,70 @@ static void expect_bad_table(const char *text, const char *needle)
 }
 
 #define H WR_SWEEP_CSV_HEADER "\n"
-#define GOOD "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n"
+#define GOOD "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n"
+
+/* A table written before the stop column reads with stop none, and the
+ * next wr_sweep_table_add rewrites it with the column. */
+static void test_table_v1(void **st)
+{
+    (void)st;
+    FILE *f = fopen(path, "w");
+    fputs(WR_SWEEP_CSV_HEADER_V1 "\n"
+          "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,"
+          "1,1e-5\n", f);
+    fclose(f);
+    wr_sweep_row r[3];
+    size_t n = 0;
+    assert_ok(wr_sweep_table_read(path, r, 3, &n));
+    assert_int_equal(n, 1);
+    assert_int_equal(r[0].status, WR_OK);
+    assert_int_equal(r[0].stop, WR_SWEEP_NONE);
+    wr_sweep_row w = row(4, 3, 0.2, WR_PATTERN_DEFECT_RICH);
+    w.stop = WR_RELAX_STOP_BOTH;
+    assert_ok(wr_sweep_table_add(path, &w));
+    assert_ok(wr_sweep_table_read(path, r, 3, &n));
+    assert_int_equal(n, 2);
+    assert_int_equal(r[0].stop, WR_SWEEP_NONE);
+    assert_int_equal(r[1].stop, WR_RELAX_STOP_BOTH);
+    f = fopen(path, "r");
+    char text[2048];
+    size_t len = fread(text, 1, sizeof text - 1, f);
+    text[len] = '\0';
+    fclose(f);
+    assert_true(strncmp(text, WR_SWEEP_CSV_HEADER "\n",
+                        strlen(WR_SWEEP_CSV_HEADER) + 1) == 0);
+    assert_non_null(strstr(text, ",none\n4,"));
+    unlink(path);
+}
 
 static void test_table_malformed(void **st)
 {
     (void)st;
     expect_bad_table("", "is empty");
     expect_bad_table("id,tau\n", "has header");
-    expect_bad_table(H "3,3,0.1\n", "line 2: 3 fields, expected 19");
-    expect_bad_table(H GOOD "4,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,7\n",
-                     "line 3: more than 19 fields");
-    expect_bad_table(H "x,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1\n", "line 2: 3 fields, expected 20");
+    expect_bad_table(H GOOD "4,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force,7\n",
+                     "line 3: more than 20 fields");
+    expect_bad_table(H "x,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "line 2: a field is not a valid number");
-    expect_bad_table(H "3,3,0.1x,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1x,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "not a valid number");
-    expect_bad_table(H "3,3,0.1,0.001,converged,yes,-1,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,-1,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "not a valid number");
-    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,smectic,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,smectic,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "class 'smectic'");
-    expect_bad_table(H "3,3,0.1,0.001,0,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,0,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "status '0' is not a status name");
-    expect_bad_table(H "3,3,0.1,0.001,max_steps,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,max_steps,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "contradicts status");
     expect_bad_table(H GOOD GOOD, "line 3: id 3 after 3");
-    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5",
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,converged_force\n",
+                     "stop 'converged_force' is not a relax stop name");
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,Force\n",
+                     "stop 'Force'");
+    /* a table of the old header (no stop column) is one row short of it */
+    expect_bad_table(WR_SWEEP_CSV_HEADER_V1 "\n" GOOD, "line 2: more than 19 fields");
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force",
                      "not terminated");
     size_t n;
     assert_status(wr_sweep_table_read(NULL, NULL, 0, &n), WR_EINVAL);
@@ -493,6 +541,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_grid),
         cmocka_unit_test(test_table),
+        cmocka_unit_test(test_table_v1),
         cmocka_unit_test(test_table_malformed),
         cmocka_unit_test(test_phase_exact),
         cmocka_unit_test(test_phase_noisy),

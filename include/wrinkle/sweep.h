@@ -30,6 +30,14 @@
  *                              resolved defects, change of m
  *   L_measured, L_fit          wr_analysis_extent (analysis.h)
  *   energy, force_inf          relax measures
+ *   stop                       the relax run's stop (wr_relax_stop_name):
+ *                              for a converged case the criteria that held
+ *                              (force, energy, force_and_energy), else
+ *                              steps, time, monitor; none if not recorded
+ *                              (the case failed before or without a run,
+ *                              or the row comes from a table written before
+ *                              this column: such tables, 19 columns, are
+ *                              still read, and rewritten with it)
  * A number without a value is written "nan" (never 0).
  * Wall-clock times are deliberately not in the table (they would make two
  * runs of the same sweep differ).
@@ -67,6 +75,13 @@ extern "C" {
 #define WR_SWEEP_CSV_HEADER                                                  \
     "id,tau,bo,eps,status,converged,steps,class,n_defects,net_charge,dm,"    \
     "defects_per_wrinkle,m_inner,m_outer,m_mean,L_measured,L_fit,energy,"    \
+    "force_inf,stop"
+
+/* The header of tables written before the stop column (19 columns, read
+ * with stop = WR_SWEEP_NONE; wr_sweep_table_add rewrites them with it). */
+#define WR_SWEEP_CSV_HEADER_V1                                               \
+    "id,tau,bo,eps,status,converged,steps,class,n_defects,net_charge,dm,"    \
+    "defects_per_wrinkle,m_inner,m_outer,m_mean,L_measured,L_fit,energy,"    \
     "force_inf"
 
 /* The paper's measured exponent and its error (Eq. 3), and the theory's. */
@@ -101,6 +116,7 @@ typedef struct wr_sweep_row {
     long net_charge, dm;
     double defects_per_wrinkle, m_inner, m_outer, m_mean;
     double L_measured, L_fit, energy, force_inf;
+    int stop;            /* wr_relax_stop of the run, or WR_SWEEP_NONE */
 } wr_sweep_row;
 
 /* Name of a case status in the table: "converged" (WR_OK), "invalid",
@@ -111,7 +127,8 @@ typedef struct wr_sweep_row {
 WR_API const char *wr_sweep_status_name(int status);
 
 /* One CSV line for row (no newline) into buf[cap]; WR_EINVAL if too small
- * (256 bytes always suffice). */
+ * (320 bytes always suffice), or if status or stop is not a value of its
+ * enum (stop: or WR_SWEEP_NONE). */
 WR_API wr_status wr_sweep_row_format(const wr_sweep_row *row, char *buf,
                                      size_t cap);
 

@@ -57,3 +57,32 @@ def test_status_names_and_unconverged(tmp_path):
     assert (pt.n_cases, pt.n_unconverged, pt.bracketed) == (3, 0, 1)
     (pt,) = sweep.phase_boundary(rows[1:2])
     assert not pt.bracketed and math.isnan(pt.bo_c) and math.isnan(pt.bo_hi)
+
+
+def test_stop_column(tmp_path):
+    """Each row records its relax stop (column stop, wr_relax_stop_name);
+    Rows built without it record none, and a table of the old 19-column
+    header still reads (stop none)."""
+    p = tmp_path / "results.csv"
+    nan = float("nan")
+    stops = {v: k for k, v in sweep._lib.NAMES["relax_stop"].items()}
+    both = sweep._lib.NAMES["relax_stop"]["force_and_energy"]
+    sweep.add_row(p, sweep.Row(0, 3.0, 1.0, 1e-4, 0, 1200, 0, 0, 0, 0, 0.0,
+                               30.0, 30.0, 30.0, 2.0, nan, -1.0, 1e-5, both))
+    sweep.add_row(p, sweep.Row(1, 3.0, 2.0, 5e-5, 8, 300, 1, 0, 0, 0, 0.0,
+                               30.0, 30.0, 30.0, 2.0, nan, -1.0, 1e-5))
+    text = p.read_text()
+    assert text.splitlines()[0].endswith(",force_inf,stop")
+    assert ",converged,yes," in text and text.splitlines()[1].endswith(
+        ",force_and_energy")
+    assert text.splitlines()[2].endswith(",none")
+    rows = sweep.read_table(p)
+    assert [sweep.stop_name(r.stop) for r in rows] == ["force_and_energy",
+                                                       "none"]
+    assert stops[rows[0].stop] == "force_and_energy"
+    old = tmp_path / "old.csv"
+    old.write_text("\n".join(text.splitlines()[:2]).replace(
+        ",force_inf,stop", ",force_inf").replace(",force_and_energy", "")
+        + "\n")
+    (r,) = sweep.read_table(old)
+    assert r.status == 0 and r.stop == sweep.NONE

@@ -36,7 +36,8 @@ class _CRow(ctypes.Structure):
                 ("defects_per_wrinkle", c_double), ("m_inner", c_double),
                 ("m_outer", c_double), ("m_mean", c_double),
                 ("L_measured", c_double), ("L_fit", c_double),
-                ("energy", c_double), ("force_inf", c_double)]
+                ("energy", c_double), ("force_inf", c_double),
+                ("stop", c_int)]
 
 
 class _CPoint(ctypes.Structure):
@@ -77,7 +78,9 @@ _lib.declare("wr_phase_write_json", [ctypes.c_char_p, P(_CPoint), c_size_t,
                                      P(_CFit)])
 
 Case = namedtuple("Case", [k for k, _ in _CCase._fields_])
-Row = namedtuple("Row", [k for k, _ in _CRow._fields_])
+# stop defaults to NONE ("not recorded"), so Rows built without it (code
+# written before the column) still work
+Row = namedtuple("Row", [k for k, _ in _CRow._fields_], defaults=(NONE,))
 PhasePoint = namedtuple("PhasePoint", [k for k, _ in _CPoint._fields_])
 PhaseFit = namedtuple("PhaseFit", [k for k, _ in _CFit._fields_])
 
@@ -132,6 +135,17 @@ def status_name(status):
     """Name of a case status as the table writes it ("converged",
     "max_steps", ...; wr_sweep_status_name)."""
     return _lib.lib.wr_sweep_status_name(int(status)).decode()
+
+
+def stop_name(stop):
+    """Name of a row's relax stop as the table writes it (column stop):
+    the library's wr_relax_stop_name (for a converged case the criteria
+    that held, e.g. force_and_energy; else the limit, e.g. steps); "none"
+    if not recorded (NONE: a failed case, or a table from before the
+    column)."""
+    if int(stop) == NONE:
+        return "none"
+    return _lib.enum_name("relax_stop", int(stop))
 
 
 def status_value(name):
