@@ -7,9 +7,11 @@
 2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
    (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
    nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes) with
-   the preconditioned relaxer to convergence (force_inf <= 1e-4; capped at
-   --steps and 175 s, --seconds; the energy panel says whether it
-   converged), then the paper's
+   the preconditioned relaxer to convergence (the library's default rule:
+   force_inf <= 1e-4 and a relative energy change <= 1e-6 over the last
+   1000 steps; capped at --steps and 175 s, --seconds; the energy panel's
+   title and summary.json's "converged" say whether it converged, exactly
+   when the run returned WR_OK), then the paper's
    pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
    comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
@@ -21,7 +23,9 @@ Writes to --out (default out/demo):
                       Eq. 17, |Psi| with defects, energy convergence, stresses
   relax/              zeta.npy u_r.npy u_theta.npy radii.npy psi.npy
                       sheet.vts energy.csv checkpoint.wrc
-  summary.json        every number printed
+  summary.json        every number printed; "converged" (true/false; null
+                      without the relaxer) and relax.stop (the criteria
+                      that held, or the limit that ended the run)
 """
 import argparse
 import json
@@ -112,11 +116,25 @@ def _stats(x):
                 max=float(x.max()))
 
 
+def convergence_title(res):
+    """The energy panel's title of a RelaxResult: "converged" exactly when
+    the run met its stopping rule (res.converged, status WR_OK), with the
+    criteria that held; else "NOT converged" and what ended the run."""
+    if res.converged:
+        what = "converged (%s)" % res.stop.replace("_", " ")
+    else:
+        what = "NOT converged (%s)" % res.run_status
+    return "%s after %d steps (force_inf %.2g, dE/E %.2g)" % (
+        what, res.steps, res.force_inf, res.energy_change)
+
+
 def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
                steps=10 ** 7):
     """Relax case (Params keywords; default RELAX_CASE) for at most `steps`
-    steps and `seconds` seconds (or to ftol = 1e-4), analyse, compare with
-    the predictions, print, draw out/demo.png."""
+    steps and `seconds` seconds (or to convergence: force_inf <= 1e-4 and
+    relative energy change <= 1e-6 over 1000 steps), analyse, compare with
+    the predictions, print, draw out/demo.png; fills summary["converged"]
+    and summary["relax"]; returns the figure."""
     from wrinkle import analysis, relax
     q = wrinkle.Params(**(case or RELAX_CASE))
     L = tft.extent(q)
@@ -131,7 +149,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
                                              "%.3g" % rf if rf > 0 else
                                              "auto", steps, seconds))
         res = rx.run(max_steps=steps, max_seconds=seconds, ftol=1e-4,
-                     progress=True)
+                     etol=1e-6, converge="both", progress=True)
         rdir = rx.save(os.path.join(out, "relax"))
         r, zeta = rx.radii, rx.zeta
         meas = rx.measure()          # zeta_max
@@ -140,10 +158,10 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
         hist = rx.history()
         st = rx.stresses()
     e = res.energy
-    print("  %d steps in %.1f s, stop: %s (force_inf = %.3g, ftol 1e-4; "
-          "relative energy change %.2g)" % (res.steps, res.seconds, res.stop,
-                                            res.force_inf,
-                                            res.energy_change))
+    print("  %d steps in %.1f s, %s, stop: %s (force_inf = %.3g, ftol 1e-4; "
+          "relative energy change over 1000 steps %.2g, etol 1e-6)"
+          % (res.steps, res.seconds, res.run_status, res.stop, res.force_inf,
+             res.energy_change))
     print("  energy %.8g = stretch %.6g + bend %.4g + substrate %.4g + "
           "boundary %.6g" % (e.total, e.stretch, e.bend, e.substrate,
                              e.boundary))
@@ -226,14 +244,11 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     keep = rw <= L_an
     plot.amplitude(psi[keep], rw[keep], defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
+    energy_title = convergence_title(res)
     plot.energy_convergence(np.append(hist.step, res.steps),
                             np.append(hist.total, e.total),
                             np.append(hist.force_inf, res.force_inf),
-                            ax=axs[1, 1], xlabel="step",
-                            title="%s after %d steps (%s, force_inf %.2g)" % (
-                                "converged" if res.status_name.startswith(
-                                    "converged") else "NOT converged",
-                                res.steps, res.status_name, res.force_inf))
+                            ax=axs[1, 1], xlabel="step", title=energy_title)
     a = axs[1, 2]
     a.plot(st.r, st.sigma_rr, "C0.", ms=3, label=r"$\sigma_{rr}$ relaxed")
     a.plot(st.r, st.sigma_tt, "C1.", ms=3,
@@ -251,10 +266,13 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     png = plot.save(fig, os.path.join(out, summary.get("figure_name",
                                                       "demo.png")))
     print("  figure                  %s" % png)
+    summary["converged"] = bool(res.converged)
     summary["relax"] = dict(
         params=q.as_dict(), nr=int(r.size), ntheta=int(zeta.shape[1]),
-        steps=int(res.steps), seconds=res.seconds, stop=res.stop,
-        status=res.status_name, force_inf=res.force_inf,
+        steps=int(res.steps), seconds=res.seconds, converged=res.converged,
+        status=res.run_status, stop=res.stop, status_code=res.status_name,
+        force_inf=res.force_inf, energy_change=res.energy_change,
+        energy_title=energy_title,
         energy=e._asdict(), L_measured=ext.L_measured, L_fit=ext.L_fit,
         L_tft=L, L_residual=L_res,
         L_analysis=L_an,
@@ -264,6 +282,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
         ell_par_over_lambda_measured=qm, ell_par_over_lambda_eq17=qe,
         hoop_stress_median=hoop, hoop_stress_eq9=hoop9,
         vts_points=npts, figure=png)
+    return fig
 
 
 def main(argv=None):
@@ -279,7 +298,8 @@ def main(argv=None):
     ap.add_argument("--steps", type=int,
                     default=int(env("WRINKLE_DEMO_STEPS", 200000)),
                     help="relaxation step cap (the run stops at "
-                    "convergence, force_inf <= 1e-4)")
+                    "convergence: force_inf <= 1e-4 and relative energy "
+                    "change <= 1e-6 over the last 1000 steps)")
     ap.add_argument("--seconds", type=float,
                     default=float(env("WRINKLE_DEMO_SECONDS", 175)),
                     help="wall-clock cap of the relaxation")
@@ -291,7 +311,7 @@ def main(argv=None):
     t0 = time.time()
     p = wrinkle.Params(tau=a.tau, bo=a.bond, eps=a.eps, r_out=a.rout)
     ok = tft_part(p, a.out)
-    summary = {"tft": tft.report(p)}
+    summary = {"tft": tft.report(p), "converged": None}
     if wrinkle.relax.available() and not a.no_relax:
         if a.quick:
             a.seconds, a.nr, a.ntheta = min(a.seconds, 3.0), 24, 128

@@ -54,6 +54,55 @@ def test_demo_script_writes_figure_and_profiles(tmp_path):
     assert png_size(tmp_path / "tft_fields.png") == (1000, 700)
     import numpy as np
     assert np.load(tmp_path / "tft_profiles.npy").shape == (6, 1101)
+    import json
+    summ = json.loads((tmp_path / "summary.json").read_text())
+    if wrinkle.relax.available():
+        rel = summ["relax"]
+        assert summ["converged"] is (rel["status"] == "converged")
+        assert rel["energy_title"].startswith(
+            "converged" if summ["converged"] else "NOT converged")
+
+
+def _demo_module():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "wrinkle_demo", str(ROOT / "examples" / "demo.py"))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.mark.skipif(not wrinkle.relax.available(),
+                    reason="library built without the relaxer")
+@pytest.mark.parametrize("steps, converged", [(20000, True), (300, False)])
+def test_demo_says_converged_exactly_when_it_did(tmp_path, steps, converged):
+    """examples/demo.py's relaxation part on a tiny case (24 x 32, about
+    1200 steps to converge): the energy panel's title and summary's
+    "converged" follow the run's status (WR_OK), not a name test; at 300
+    steps the force is already below 1e-4 but the energy window is not
+    full, and the demo says NOT converged."""
+    import matplotlib
+    matplotlib.use("Agg")
+    demo = _demo_module()
+    case = dict(tau=3.0, bo=5.0, eps=1e-3, r_out=3.0, nu=0.3)
+    summ = {}
+    fig = demo.relax_part(str(tmp_path), 60, 24, 32, summ, case=case,
+                          steps=steps)
+    rel = summ["relax"]
+    assert summ["converged"] is converged
+    assert rel["converged"] is converged
+    assert rel["status"] == ("converged" if converged else "max_steps")
+    assert rel["stop"] == ("force_and_energy" if converged else "steps")
+    titles = [a.get_title() for a in fig.axes]
+    want = [t for t in titles if "after %d steps" % rel["steps"] in t]
+    assert len(want) == 1, titles
+    assert want[0] == rel["energy_title"]
+    if converged:
+        assert want[0].startswith("converged (force and energy)")
+    else:
+        assert want[0].startswith("NOT converged (max_steps)")
+        assert rel["force_inf"] <= 1e-4   # the old rule would have stopped
+    assert (tmp_path / "demo.png").stat().st_size > 5000
 
 
 def test_installed_package_imports(tmp_path):
