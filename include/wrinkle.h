@@ -7,6 +7,7 @@
 #include "wrinkle/common.h"
 #include "wrinkle/params.h"
 #include "wrinkle/tft.h"
+#include "wrinkle/residual.h"
 #include "wrinkle/scales.h"
 #include "wrinkle/npy.h"
 #include "wrinkle/grid.h"

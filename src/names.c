@@ -57,6 +57,8 @@ WR_NAME_TABLE(status, wr_status, "WR_OK", "WR_EINVAL", "WR_EDOMAIN",
               "WR_ESTOPPED", "WR_EMAXITER", "WR_EMAXTIME", "WR_EROUNDOFF",
               "WR_EFAILED", "WR_EINTERRUPT")
 WR_NAME_TABLE(zone, wr_zone, "flat", "wrinkled")
+WR_NAME_TABLE(residual_m_kind, wr_residual_m_kind, "mbar", "constant",
+              "function", "table", "hoop")
 WR_NAME_TABLE(dtype, wr_dtype, "float64", "complex128")
 WR_NAME_TABLE(gl_um_form, wr_gl_um_form, "covariant", "exact")
 WR_NAME_TABLE(gl_msq, wr_gl_msq, "mbar", "carrier")

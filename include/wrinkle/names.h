@@ -19,6 +19,7 @@
 
 #include "common.h"
 #include "tft.h"
+#include "residual.h"
 #include "npy.h"
 #include "gl.h"
 #include "analysis.h"
@@ -35,6 +36,12 @@ WR_API wr_status wr_status_from_name(const char *name, wr_status *out);
 /* "flat", "wrinkled". */
 WR_API const char *wr_zone_name(wr_zone v);
 WR_API wr_status wr_zone_from_name(const char *name, wr_zone *out);
+
+/* Wrinkle-number kinds of the residual state (residual.h): "mbar",
+ * "constant", "function", "table", "hoop". */
+WR_API const char *wr_residual_m_kind_name(wr_residual_m_kind v);
+WR_API wr_status wr_residual_m_kind_from_name(const char *name,
+                                              wr_residual_m_kind *out);
 
 /* "float64", "complex128" (numpy's names of '<f8' and '<c16'). */
 WR_API const char *wr_dtype_name(wr_dtype v);
