@@ -12,7 +12,7 @@ static void help(FILE *f)
 "usage: wrinkle tft (--tau T | --wrinkle-length LW) --bond BO\n"
 "                   (--eps E | --sqrt-bo-eps S)\n"
 "                   [--rout R] [--stretch Y] [--poisson NU] [--r R1,R2,...]\n"
-"                   [--json]\n"
+"                   [--residual-m M] [--json]\n"
 "       wrinkle tft --thickness M --young PA --gamma-out N/M --rho-g N/M3\n"
 "                   --rin M [--rout-m M] [--poisson NU]\n"
 "                   (--tau T | --gamma-in N/M | --wrinkle-length LW) [--r ...]\n"
@@ -25,10 +25,17 @@ static void help(FILE *f)
 "wrinkle length --wrinkle-length are in units of R_in; the latter infers\n"
 "tau from the measured extent of the wrinkles.  Dimensional input is in SI\n"
 "units.  Output: lengths in units of R_in, stresses in units of gamma_in,\n"
-"energies in units of gamma_in R_in^2.  L_residual (JSON) is the extent with\n"
-"the residual hoop compression s = 2 sqrt(Bo eps) in the wrinkled zone\n"
-"(wr_tft_extent_residual, docs/theory.md Sec. 8.1); null if there is\n"
-"none.\n", f);
+"energies in units of gamma_in R_in^2.\n"
+"\n"
+"Residual tension-field state (wr_residual_eval, include/wrinkle/residual.h,\n"
+"docs/theory.md Sec. 8.1): hoop stress -s(r) = -(eps m^2/r^2 + Bo r^2/m^2)\n"
+"in the wrinkled zone for m = m_bar(r) (s = 2 sqrt(Bo eps)) or, with\n"
+"--residual-m M, a constant M wrinkles (a defect-free state).  JSON:\n"
+"L_residual (its extent), E_residual = U_stretch - W + int s Phi^2 dA (the\n"
+"FvK relaxer's energy convention), its parts E_residual_stretch,\n"
+"E_residual_boundary (-W), E_residual_slaved, and residual_m (null: m_bar);\n"
+"null where there is no such state (and the energies for R_out = inf).\n"
+"s_residual is 2 sqrt(Bo eps).\n", f);
 }
 
 struct opts {
@@ -39,6 +46,7 @@ struct opts {
     double sqrt_bo_eps;
     int have_sbe;
     double lw; /* wrinkle length, 0 if not given */
+    double residual_m; /* --residual-m, NAN: m_bar(r) */
     wr_dimensional d;
     double *r;
     size_t nr;
@@ -80,6 +88,12 @@ static int value(const char *a, const char *v, void *user)
         free(o->r);
         o->r = NULL;
         rc = cli_parse_list(a, v, &o->r, &o->nr);
+    } else if (!strcmp(a, "--residual-m")) {
+        rc = cli_parse_double(a, v, &o->residual_m);
+        if (rc == 0 && !(o->residual_m > 0)) {
+            cli_error("tft: --residual-m %s must be > 0", v);
+            rc = -1;
+        }
     } else if (!strcmp(a, "--wrinkle-length")) {
         rc = cli_parse_double(a, v, &o->lw);
     } else if (!strcmp(a, "--thickness")) {
@@ -114,6 +128,7 @@ static int parse(int argc, char **argv, struct opts *o)
     static const cli_command cmd = {"tft", help, NULL, value, 0};
     wr_params_default(&o->p);
     o->p.r_out = INFINITY;
+    o->residual_m = NAN;
     memset(&o->d, 0, sizeof o->d);
     o->d.poisson = 0.3;
     o->d.r_out = INFINITY;
@@ -247,9 +262,10 @@ static int compute_row(const struct opts *o, double r, double L, int wrinkled,
     return 0;
 }
 
-static void print_json(const struct opts *o, double L, double L_res,
-                       double tau_w, double lb, const wr_tft_energies *e,
-                       int have_e, double eq6, const struct row *rows)
+static void print_json(const struct opts *o, double L,
+                       const wr_residual_state *res, double tau_w, double lb,
+                       const wr_tft_energies *e, int have_e, double eq6,
+                       const struct row *rows)
 {
     FILE *f = stdout;
     fputc('{', f);
@@ -261,9 +277,19 @@ static void print_json(const struct opts *o, double L, double L_res,
     fputs(", \"L\": ", f);
     json_number(f, L);
     fputs(", \"L_residual\": ", f);
-    json_number(f, L_res);
+    json_number(f, res->L);
     fputs(", \"s_residual\": ", f);
     json_number(f, 2.0 * sqrt(o->p.bo * o->p.eps));
+    fputs(", \"residual_m\": ", f);
+    json_number(f, o->residual_m);
+    const char *rk[] = {"E_residual", "E_residual_stretch",
+                        "E_residual_boundary", "E_residual_slaved"};
+    double rv[] = {res->energy, res->u_stretch, res->e_boundary,
+                   res->e_slaved};
+    for (int j = 0; j < 4; j++) {
+        fprintf(f, ", \"%s\": ", rk[j]);
+        json_number(f, rv[j]);
+    }
     fputs(", \"tau_threshold\": ", f);
     json_number(f, tau_w);
     fputs(", \"lambda_bar\": ", f);
@@ -310,8 +336,9 @@ static void print_json(const struct opts *o, double L, double L_res,
 }
 
 static void print_table(const struct opts *o, double L, int wrinkled,
-                        double L_res, double tau_w, double lb, const wr_tft_energies *e,
-                        int have_e, double eq6, const struct row *rows)
+                        const wr_residual_state *res, double tau_w, double lb,
+                        const wr_tft_energies *e, int have_e, double eq6,
+                        const struct row *rows)
 {
     printf("Lame set-up: tau = %.6g, Bo = %.6g, eps = %.6g (1/eps = %.4g), "
            "Y/gamma_in = %.4g, R_out/R_in = %.6g, nu = %.3g\n",
@@ -321,13 +348,23 @@ static void print_table(const struct opts *o, double L, int wrinkled,
         printf("wrinkled zone    1 < r < L = %.6f\n", L);
     else
         printf("wrinkled zone    none (tau below onset)\n");
-    if (isfinite(L_res))
-        printf("residual extent  L_res = %.6f (hoop stress -s = -2 sqrt(Bo eps) "
-               "= %.4g in the zone, docs/theory.md Sec. 8.1)\n", L_res,
-               -2.0 * sqrt(o->p.bo * o->p.eps));
+    char mdesc[64];
+    if (isnan(o->residual_m))
+        snprintf(mdesc, sizeof mdesc, "m = m_bar(r), s = 2 sqrt(Bo eps) = %.4g",
+                 2.0 * sqrt(o->p.bo * o->p.eps));
+    else
+        snprintf(mdesc, sizeof mdesc, "m = %.6g", o->residual_m);
+    if (isfinite(res->L))
+        printf("residual extent  L_res = %.6f (hoop stress -s(r) in the zone, "
+               "%s; docs/theory.md Sec. 8.1)\n", res->L, mdesc);
     else
         printf("residual extent  none (no wrinkled zone with hoop stress "
-               "-2 sqrt(Bo eps) = %.4g)\n", -2.0 * sqrt(o->p.bo * o->p.eps));
+               "-s(r), %s)\n", mdesc);
+    if (isfinite(res->energy))
+        printf("residual energy  E_res = %.10g = stretch %.8g + boundary "
+               "%.8g + slaved wrinkles %.6g; E_res - U_dom_exact = %.6g\n",
+               res->energy, res->u_stretch, res->e_boundary, res->e_slaved,
+               have_e ? res->energy - e->u_dom_exact : NAN);
     printf("threshold        tau_w = 2 + 4 sqrt(Bo eps) = %.6f%s\n", tau_w,
            o->p.tau > tau_w ? "" : "  (tau below threshold!)");
     printf("wavelength       lambda_bar = %.6g, sqrt(Bo eps) = %.4g\n", lb,
@@ -370,9 +407,13 @@ int cmd_tft(int argc, char **argv)
     int wrinkled = wr_tft_extent(&o.p, &L) == WR_OK;
     if (!wrinkled)
         L = NAN;
-    double L_res = NAN;
-    if (wr_tft_extent_residual(&o.p, -1.0, &L_res) != WR_OK)
-        L_res = NAN;
+    wr_residual_state res;
+    wr_residual_m rm = {.kind = WR_RESIDUAL_M_BAR};
+    if (!isnan(o.residual_m)) {
+        rm.kind = WR_RESIDUAL_M_CONST;
+        rm.m = o.residual_m;
+    }
+    wr_residual_eval(&o.p, &rm, &res); /* all NaN (JSON null) if none */
     wr_tft_threshold(&o.p, &tau_w);
     wr_lambda_bar(&o.p, &lb);
     int have_e = wr_tft_energies_eval(&o.p, &e) == WR_OK;
@@ -390,9 +431,9 @@ int cmd_tft(int argc, char **argv)
         if ((rc = compute_row(&o, o.r[i], L, wrinkled, &rows[i])) != 0)
             goto done;
     if (o.json)
-        print_json(&o, L, L_res, tau_w, lb, &e, have_e, eq6, rows);
+        print_json(&o, L, &res, tau_w, lb, &e, have_e, eq6, rows);
     else
-        print_table(&o, L, wrinkled, L_res, tau_w, lb, &e, have_e, eq6, rows);
+        print_table(&o, L, wrinkled, &res, tau_w, lb, &e, have_e, eq6, rows);
     rc = fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
     free(rows);

@@ -30,8 +30,15 @@ pycheck "abs(j['points'][1]['Bo_a'] - 27*2.4**3) < 1e-9"
 pycheck "abs(j['points'][1]['ell_par_over_lambda'] - 2*math.sqrt(27*2.4**3)/(3 + 1/math.log(j['L']/2.4))) < 1e-11"
 pycheck "'ell_par' not in j['points'][2] and 'sigma_rr' in j['points'][2]"
 pycheck "abs(j['points'][3]['sigma_rr'] - 1/6) < 1e-13"
+pycheck "j['residual_m'] is None and abs(j['E_residual'] + j['E_residual_stretch']) < 1e-15 and j['E_residual_slaved'] > 0"
+pycheck "abs(j['E_residual'] - (j['E_residual_stretch'] + j['E_residual_boundary'] + j['E_residual_slaved'])) < 1e-15"
+# Residual state of a defect-free sheet (physics.md 9.2, set A: m = 27).
+expect 0 tft --tau 5 --bond 12 --sqrt-bo-eps 0.03 --rout 12 --stretch 1e3 --residual-m 27 --json
+pycheck "j['residual_m'] == 27 and abs(j['L_residual'] - 2.008869) < 1e-6 and abs(j['E_residual'] - j['U_dom_exact'] - 1.985e-4) < 5e-8"
+expect 2 tft --tau 5 --bond 12 --sqrt-bo-eps 0.03 --residual-m 0
+expect 2 tft --tau 5 --bond 12 --sqrt-bo-eps 0.03 --residual-m x
 expect 0 tft --tau 1.5 --bond 27 --eps 1e-4 --rout 12 --json --r 2
-pycheck "j['L'] is None and j['L_residual'] is None"
+pycheck "j['L'] is None and j['L_residual'] is None and j['E_residual'] is None"
 # Unbounded sheet: closed-form energies are null, Eq. 6 given.
 expect 0 tft --tau 6 --bond 27 --eps 1e-5 --json
 pycheck "j['L'] == 3 and j['U_dom'] is None and j['U_dom_eq6'] is not None and j['r_out'] is None"
