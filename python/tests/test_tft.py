@@ -19,6 +19,8 @@ CASES = [
     (4.0, 1.0, 1e-4, 8.0, ("--stretch", 1000, "--poisson", 0.25)),
     (3.0, 0.5, 2e-5, 5.0, ("--r", "1,1.2,1.4,2,4.5")),
     (1.5, 10.0, 1e-4, 4.0, ()),  # below onset: no wrinkled zone
+    # residual state of a defect-free sheet (set A of docs/gl.md)
+    (5.0, 12.0, 7.5e-5, 12.0, ("--stretch", 1000, "--residual-m", 27)),
 ]
 
 
@@ -41,6 +43,14 @@ def _radii(extra):
     return None
 
 
+def _residual_m(extra):
+    it = iter(extra)
+    for k, v in zip(it, it):
+        if k == "--residual-m":
+            return float(v)
+    return None
+
+
 @pytest.mark.parametrize("case", CASES)
 def test_report_equals_cli_json(cli, case):
     tau, bo, eps, r_out, extra = case
@@ -48,7 +58,7 @@ def test_report_equals_cli_json(cli, case):
             "--rout", "inf" if math.isinf(r_out) else repr(r_out), *extra]
     ref = cli("tft", *args)
     p = _params(*case)
-    got = wrinkle.tft.report(p, _radii(extra))
+    got = wrinkle.tft.report(p, _radii(extra), _residual_m(extra))
     for k, v in ref.items():
         if k == "points":
             continue

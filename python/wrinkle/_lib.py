@@ -190,7 +190,7 @@ def declare(name, argtypes, restype=c_int, status=True, errmsg=None,
 # --- name tables of the C enums (names.h) --------------------------------
 # The binding's keyword strings are the library's own tables: NAMES["gl_shear"]
 # maps each name of wr_gl_shear_name() to its value.
-ENUMS = ("status", "zone", "dtype", "gl_um_form", "gl_msq", "gl_hoop",
+ENUMS = ("status", "zone", "residual_m_kind", "dtype", "gl_um_form", "gl_msq", "gl_hoop",
          "gl_hoop_strain", "gl_shear", "gl_bc", "gl_term", "gl_um_prefactor",
          "gl_psi_prefactor", "gl_precond", "relax_integrator", "relax_precond", "relax_init",
          "relax_stop", "pattern_class")
@@ -307,6 +307,21 @@ class CPureState(ctypes.Structure):
                 ("sigma_tt_abs", c_double)]
 
 
+RESIDUAL_M_FN = ctypes.CFUNCTYPE(c_int, c_double, P(c_double), c_void_p)
+
+
+class CResidualM(ctypes.Structure):
+    _fields_ = [("kind", c_int), ("m", c_double), ("s", c_double),
+                ("fn", RESIDUAL_M_FN), ("user", c_void_p), ("n", c_size_t),
+                ("r", P(c_double)), ("m_of_r", P(c_double))]
+
+
+class CResidualState(ctypes.Structure):
+    _fields_ = [(k, c_double) for k in (
+        "L", "s_in", "s_L", "sigma_rr_L", "A", "C", "u_stretch",
+        "u_stretch_zone", "e_boundary", "e_slaved", "energy", "phi2_max")]
+
+
 PP = P(CParams)
 PD = P(c_double)
 
@@ -355,6 +370,14 @@ wr_lame_eval_array = declare("wr_lame_eval_array",
 wr_tft_energies_eval = declare("wr_tft_energies_eval",
                                [PP, P(CTftEnergies)])
 wr_tft_energy_eq6 = declare("wr_tft_energy_eq6", [PP, PD])
+
+# --- residual.h -------------------------------------------------------------
+wr_residual_eval = declare("wr_residual_eval",
+                           [PP, P(CResidualM), P(CResidualState)])
+wr_residual_eval_array = declare(
+    "wr_residual_eval_array",
+    [PP, P(CResidualM), c_size_t, F64, P(CResidualState), I32_OUT_OPT,
+     F64_OUT_OPT, F64_OUT_OPT, F64_OUT_OPT, F64_OUT_OPT, F64_OUT_OPT])
 
 # --- scales.h -------------------------------------------------------------
 wr_lambda_bar = declare("wr_lambda_bar", [PP, PD])

@@ -8,6 +8,8 @@ include/wrinkle/tft.h).
     >>> wrinkle.tft.extent(p)              # L = 3.2153903...
     >>> wrinkle.tft.extent_residual(p)     # L = 2.890684 (s = 2 sqrt(Bo eps))
     >>> wrinkle.tft.energies(p).u_dom
+    >>> st = wrinkle.tft.residual(p, m=27)  # residual state, 27 wrinkles
+    >>> st.L, st.energy, st.sigma_rr        # (include/wrinkle/residual.h)
 """
 import ctypes
 import math
@@ -36,6 +38,20 @@ closed forms u_lame, u_dom; exact finite-annulus values by quadrature;
 u_dom_eq6 the R_out-independent part (Eq. 6)."""
 
 
+ResidualState = namedtuple(
+    "ResidualState",
+    "r zone sigma_rr sigma_tt u_r phi2 s L energy u_stretch u_stretch_zone "
+    "e_boundary e_slaved s_in s_L sigma_rr_L A C phi2_max kind")
+ResidualState.__doc__ = """The residual tension-field state
+(wr_residual_eval_array, include/wrinkle/residual.h): arrays on the radii r
+(zone int32, 1 = wrinkled; s NaN in the flat zone, phi2 0 there); L its
+extent; energy = E_res = u_stretch + e_boundary + e_slaved (units
+gamma_in R_in^2, relaxer convention; NaN for R_out = inf); u_stretch_zone
+the part of u_stretch in 1 < r < L; s_in, s_L = s(1), s(L); sigma_rr_L;
+A, C the Lame constants outside; phi2_max; kind the wrinkle-number kind
+("mbar", "constant", "function", "table", "hoop")."""
+
+
 def _d(fn, *args):
     v = ctypes.c_double()
     fn(*args, ctypes.byref(v))
@@ -56,6 +72,95 @@ def extent_residual(params, s=None):
     p = as_params(params)
     return _d(_lib.wr_tft_extent_residual, p._ref,
               -1.0 if s is None else float(s))
+
+
+def _residual_m(m, s):
+    """(CResidualM, objects to keep alive, callback holder) for residual()."""
+    c = _lib.CResidualM()
+    keep = []
+    holder = {}
+    kinds = _lib.NAMES["residual_m_kind"]
+    if s is not None:
+        if m is not None:
+            raise ValueError("residual: give m or s, not both")
+        c.kind, c.s = kinds["hoop"], float(s)
+    elif m is None:
+        c.kind = kinds["mbar"]
+    elif callable(m):
+        def call(r, out, user):
+            try:
+                out[0] = float(m(r))
+                return 0
+            except BaseException as e:  # noqa: B902 - re-raised below
+                holder.setdefault("error", e)
+                return 1
+        c.kind = kinds["function"]
+        c.fn = _lib.RESIDUAL_M_FN(call)
+        keep.append(c.fn)
+    elif isinstance(m, tuple) and len(m) == 2:
+        rt = np.ascontiguousarray(m[0], dtype=np.float64).ravel()
+        mt = np.ascontiguousarray(m[1], dtype=np.float64).ravel()
+        if rt.size != mt.size:
+            raise ValueError("residual: table radii (%d) and m (%d) differ "
+                             "in length" % (rt.size, mt.size))
+        keep += [rt, mt]
+        c.kind, c.n = kinds["table"], rt.size
+        c.r = rt.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+        c.m_of_r = mt.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    else:
+        c.kind, c.m = kinds["constant"], float(m)
+    return c, keep, holder
+
+
+def residual(params, m=None, r=None, s=None):
+    """The residual tension-field state (include/wrinkle/residual.h): hoop
+    stress -s(r) = -(eps m^2/r^2 + Bo r^2/m^2) in the wrinkled zone, Lame
+    outside, and its energy E_res = U_stretch - W + int s Phi^2 dA.
+
+    m: None (m_bar(r), s = 2 sqrt(Bo eps)), a number (defect-free, constant
+    m), a callable m(r), or a table (radii, m values; piecewise linear).
+    s: a constant hoop compression instead of m (s = 0: the TFT state).
+    r: radii in [1, R_out]; default 201 in [1, L] and 200 in (L, R_out]
+    (up to 3 L for R_out = inf).  Returns a ResidualState; ValueError
+    (wrinkle.errors) if there is no such state."""
+    p = as_params(params)
+    c, keep, holder = _residual_m(m, s)
+    st = _lib.CResidualState()
+
+    def run(fn, *args):
+        try:
+            fn(*args)
+        except Exception:
+            if "error" in holder:
+                raise holder["error"]
+            raise
+
+    run(_lib.wr_residual_eval, p._ref, ctypes.byref(c), ctypes.byref(st))
+    if r is None:
+        end = p.r_out if math.isfinite(p.r_out) else 3 * st.L
+        rr = np.linspace(1.0, st.L, 201)
+        if end > st.L:
+            rr = np.concatenate([rr, np.linspace(st.L, end, 201)[1:]])
+        shape, scalar = rr.shape, False
+        flat = rr
+    else:
+        flat, shape, scalar = radii(r)
+    n = flat.size
+    zone = np.empty(n, dtype=np.int32)
+    outs = [np.empty(n) for _ in range(5)]
+    run(_lib.wr_residual_eval_array, p._ref, ctypes.byref(c), n, flat,
+        ctypes.byref(st), zone, *outs)
+    del keep
+    sc = {k: getattr(st, k) for k, _ in _lib.CResidualState._fields_}
+    return ResidualState(
+        shaped(flat.copy(), shape, scalar), shaped(zone, shape, scalar),
+        *(shaped(o, shape, scalar) for o in outs),
+        L=sc["L"], energy=sc["energy"], u_stretch=sc["u_stretch"],
+        u_stretch_zone=sc["u_stretch_zone"], e_boundary=sc["e_boundary"],
+        e_slaved=sc["e_slaved"], s_in=sc["s_in"], s_L=sc["s_L"],
+        sigma_rr_L=sc["sigma_rr_L"], A=sc["A"], C=sc["C"],
+        phi2_max=sc["phi2_max"],
+        kind=_lib.enum_name("residual_m_kind", c.kind))
 
 
 def tau_from_extent(L, r_out=math.inf):
@@ -143,9 +248,11 @@ def default_radii(params):
     return np.array(r)
 
 
-def report(params, r=None):
-    """Everything `wrinkle tft --json` prints, as a dict with the same keys
-    (numbers as floats; NaN where undefined; ``points`` a list of dicts)."""
+def report(params, r=None, residual_m=None):
+    """Everything `wrinkle tft --json [--residual-m M]` prints, as a dict
+    with the same keys (numbers as floats; NaN where undefined; ``points`` a
+    list of dicts).  residual_m: the constant wrinkle number of the residual
+    state (None: m_bar(r))."""
     from . import scales
     p = as_params(params)
     try:
@@ -158,13 +265,20 @@ def report(params, r=None):
     except ValueError:
         en = TFTEnergies(*([math.nan] * 5))
     eq6 = energy_eq6(p) if p.tau >= 2 else math.nan
+    c, keep, _ = _residual_m(residual_m, None)
+    rs = _lib.CResidualState()
     try:
-        L_res = extent_residual(p)
+        _lib.wr_residual_eval(p._ref, ctypes.byref(c), ctypes.byref(rs))
     except ValueError:
-        L_res = math.nan
+        pass  # all NaN
     out = {"tau": p.tau, "Bo": p.bo, "eps": p.eps, "stretch": p.stretch,
-           "r_out": p.r_out, "nu": p.nu, "L": L, "L_residual": L_res,
+           "r_out": p.r_out, "nu": p.nu, "L": L, "L_residual": rs.L,
            "s_residual": 2 * math.sqrt(p.bo * p.eps),
+           "residual_m": (math.nan if residual_m is None
+                          else float(residual_m)),
+           "E_residual": rs.energy, "E_residual_stretch": rs.u_stretch,
+           "E_residual_boundary": rs.e_boundary,
+           "E_residual_slaved": rs.e_slaved,
            "tau_threshold": threshold(p), "lambda_bar": scales.lambda_bar(p),
            "U_dom": en.u_dom, "U_lame": en.u_lame,
            "U_dom_exact": en.u_dom_exact, "U_lame_exact": en.u_lame_exact,
