@@ -83,8 +83,11 @@ static wr_status s_at(const struct prof *pr, double r, double *s)
             return wr_fail(WR_EINVAL, "%s: the m(r) callback gave m = %g at "
                            "r = %g; it must be finite and > 0", fname, m, r);
     }
-    double q = m / r;
-    *s = pr->p->eps * q * q + pr->p->bo / (q * q);
+    double q = m / r, v = pr->p->eps * q * q + pr->p->bo / (q * q);
+    if (!isfinite(v))
+        return wr_fail(WR_ENUMERIC, "%s: s = eps m^2/r^2 + Bo r^2/m^2 "
+                       "overflows at r = %g, m = %g", fname, r, m);
+    *s = v;
     return WR_OK;
 }
 

@@ -386,6 +386,8 @@ static void test_rejections(void **state)
     assert_status(wr_residual_eval(&p, &m, &st), WR_EINVAL);
     m.m = 0;
     assert_status(wr_residual_eval(&p, &m, &st), WR_EINVAL);
+    m.m = 1e300; /* s overflows: a status, not GSL's error handler */
+    assert_status(wr_residual_eval(&p, &m, &st), WR_ENUMERIC);
     m.kind = WR_RESIDUAL_S_CONST;
     m.s = -1e-3;
     assert_status(wr_residual_eval(&p, &m, &st), WR_EINVAL);

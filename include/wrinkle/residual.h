@@ -112,7 +112,8 @@ typedef struct wr_residual_state {
  * function A + C/R_out^2 - 1/tau is <= 0 at L = 1, i.e. the Lamé state
  * is not compressed beyond -s(1) at r = 1), no root below the TFT extent,
  * sigma_rr(L) <= 0 (s too large), or Phi^2 < 0 somewhere in the zone.
- * WR_ESTOPPED: the callback returned nonzero.  WR_EFAILED: the root
+ * WR_ESTOPPED: the callback returned nonzero.  WR_ENUMERIC: s(r)
+ * overflows (an absurd m).  WR_EFAILED: the root
  * finder did not converge.  On failure *out is all NaN. */
 WR_API wr_status wr_residual_eval(const wr_params *p, const wr_residual_m *m,
                                   wr_residual_state *out);
