@@ -35,6 +35,7 @@ ROUND_TRIP(gl_um_prefactor, wr_gl_um_prefactor)
 ROUND_TRIP(gl_psi_prefactor, wr_gl_psi_prefactor)
 ROUND_TRIP(relax_integrator, wr_relax_integrator)
 ROUND_TRIP(relax_precond, wr_relax_precond)
+ROUND_TRIP(relax_bending, wr_relax_bending)
 ROUND_TRIP(relax_init, wr_relax_init)
 ROUND_TRIP(relax_stop, wr_relax_stop)
 
@@ -51,8 +52,9 @@ static void test_tables_match_the_enums(void **state)
     assert_string_equal(wr_gl_um_form_name(WR_GL_UM_EXACT), "exact");
     assert_int_equal(count_gl_msq(), 2);
     assert_string_equal(wr_gl_msq_name(WR_GL_MSQ_CARRIER), "carrier");
-    assert_int_equal(count_gl_hoop(), 2);
+    assert_int_equal(count_gl_hoop(), 3);
     assert_string_equal(wr_gl_hoop_name(WR_GL_HOOP_POINTWISE), "pointwise");
+    assert_string_equal(wr_gl_hoop_name(WR_GL_HOOP_NONLOCAL), "nonlocal");
     assert_int_equal(count_gl_hoop_strain(), 2);
     assert_string_equal(wr_gl_hoop_strain_name(WR_GL_HOOP_EXACT), "exact");
     assert_int_equal(count_gl_shear(), 3);
@@ -72,6 +74,9 @@ static void test_tables_match_the_enums(void **state)
     assert_int_equal(count_relax_integrator(), 3);
     assert_string_equal(wr_relax_integrator_name(WR_RELAX_DAMPED), "damped");
     assert_string_equal(wr_relax_integrator_name(WR_RELAX_AUTO), "auto");
+    assert_int_equal(count_relax_bending(), 2);
+    assert_string_equal(wr_relax_bending_name(WR_RELAX_BENDING_KIRCHHOFF), "kirchhoff");
+    assert_string_equal(wr_relax_bending_name(WR_RELAX_BENDING_LAPLACIAN), "laplacian");
     assert_int_equal(count_relax_init(), 2);
     assert_string_equal(wr_relax_init_name(WR_RELAX_INIT_ZERO), "zero");
     assert_int_equal(count_relax_stop(), 6);

@@ -217,6 +217,28 @@ def test_bending_by_name(cli, tmp_path):
         relax.Relaxer(P, bending="plate")
 
 
+def test_eliminate_inplane_minimises_over_u():
+    """After eliminate_inplane the in-plane gradient vanishes and the energy
+    is the minimum over u: any in-plane change raises it."""
+    with relax.Relaxer(P, **SMALL) as rx:
+        rx.run(max_steps=40)
+        s = rx.state()
+        rng = np.random.default_rng(3)
+        rx.set_state(s.u_r + 1e-4 * rng.standard_normal(rx.shape), s.u_theta,
+                     1.5 * s.zeta)
+        res = rx.eliminate_inplane()
+        assert res < 1e-9
+        e, g = rx.energy(gradient=True)
+        assert np.abs(g.u_r).max() < 1e-9 and np.abs(g.u_theta).max() < 1e-9
+        t = rx.state()
+        for d in (1e-4, -1e-4):
+            bumped = t._replace(u_r=t.u_r + d * np.cos(np.arange(rx.ntheta)))
+            assert rx.energy(bumped).total > e.total
+    with relax.Relaxer(P, precond="none", **SMALL) as rx:
+        with pytest.raises(ValueError, match="preconditioner"):
+            rx.eliminate_inplane()
+
+
 def test_refined_is_the_cli_multilevel(cli, tmp_path):
     """Relaxer.refined (wr_relax_create_from) from the coarse level of
     resolution_level (wr_relax_resolution_level) is `wrinkle relax

@@ -108,6 +108,7 @@ if _AVAILABLE:
     _energy_eval = D("wr_relax_energy_eval",
                      [_V, F64, F64, F64, _P(CEnergy), F64oo, F64oo, F64oo])
     _stresses = D("wr_relax_stresses", [_V, F64o, F64o, F64o])
+    _eliminate = D("wr_relax_eliminate_inplane", [_V, _P(_d)])
     _history = D("wr_relax_history", [_V, _P(_sz), F64oo, _sz])
     _history_csv = D("wr_relax_history_write_csv", [_V, ctypes.c_char_p])
     _measure = D("wr_relax_measure", [_V, _d, _P(_d), _P(_d), F64oo, F64oo])
@@ -405,6 +406,17 @@ class Relaxer(Handle):
         _energy_eval(self._ptr(), *a, ctypes.byref(e), *g)
         en = RelaxEnergy(e.stretch, e.bend, e.substrate, e.boundary, e.total)
         return (en, State(*g)) if gradient else en
+
+    def eliminate_inplane(self):
+        """Replace u_r, u_theta by the exact minimiser of the energy at the
+        current zeta (wr_relax_eliminate_inplane: Newton steps with the
+        preconditioner's in-plane block; needs precond="linear"); returns
+        the final max-norm in-plane force.  Resets velocities and the
+        integrator.  The tool of the quadratic-response test: perturb zeta
+        (set_state), eliminate, read energy()."""
+        r = _d()
+        _eliminate(self._ptr(), ctypes.byref(r))
+        return r.value
 
     def stresses(self):
         """Ring-averaged sigma_rr, sigma_tt at the nr-1 cell midpoints."""
