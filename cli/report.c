@@ -1,7 +1,10 @@
 /* Shared report of the analysis subcommands (see report.h): m(r) by the
  * paper's autocorrelation method and by the dominant mode, the two-peak
- * Fourier estimate, ell_par/lambda from the envelope, defects and the
- * defect-free / defect-rich class (analysis.h; docs/theory.md Sec. 7). */
+ * Fourier estimate, ell_par/lambda as the spacing of the envelope's
+ * buffers (SI: "the size of a smectic region corresponds to a
+ * half-wavelength of the modulation envelope"), the zone and half-height
+ * widths, the buffer count per ring, defects and the defect-free /
+ * defect-rich class (analysis.h; docs/theory.md Sec. 7, docs/analysis.md). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,8 +54,8 @@ int report_parse_value(const char *a, const char *v, wr_analysis_params *p)
 }
 
 struct results {
-    double *macf, *mdom, *mc, *ell, *per, *amp;
-    size_t *ns;
+    double *macf, *mdom, *mc, *amp;
+    wr_ring_zones *z;
     unsigned char *wr;
     wr_fourier_peaks *fp;
     wr_defect *d;
@@ -66,10 +69,8 @@ static void free_results(struct results *x)
     free(x->macf);
     free(x->mdom);
     free(x->mc);
-    free(x->ell);
-    free(x->per);
     free(x->amp);
-    free(x->ns);
+    free(x->z);
     free(x->wr);
     free(x->fp);
     free(x->d);
@@ -82,21 +83,19 @@ static int run(const char *cmd, wr_analysis *a, const double *f, size_t nr,
     x->macf = malloc(nr * sizeof *x->macf);
     x->mdom = malloc(nr * sizeof *x->mdom);
     x->mc = malloc(nr * sizeof *x->mc);
-    x->ell = malloc(nr * sizeof *x->ell);
-    x->per = malloc(nr * sizeof *x->per);
     x->amp = malloc(nr * sizeof *x->amp);
-    x->ns = malloc(nr * sizeof *x->ns);
+    x->z = malloc(nr * sizeof *x->z);
     x->wr = malloc(nr);
     x->fp = malloc(nr * sizeof *x->fp);
-    if (!x->macf || !x->mdom || !x->mc || !x->ell || !x->per || !x->amp ||
-        !x->ns || !x->wr || !x->fp) {
+    if (!x->macf || !x->mdom || !x->mc || !x->amp || !x->z || !x->wr ||
+        !x->fp) {
         cli_error("%s: out of memory", cmd);
         return CLI_EXIT_FAIL;
     }
     if ((s = wr_analysis_wrinkle_number(a, f, x->macf, x->mdom, x->mc)) ||
         (s = wr_analysis_ring_amplitude(a, f, x->amp, x->wr)) ||
         (s = wr_analysis_fourier_peaks(a, f, x->fp)) ||
-        (s = wr_analysis_zones(a, f, x->ell, x->per, x->ns)) ||
+        (s = wr_analysis_zones(a, f, x->z)) ||
         (s = wr_analysis_summarize(a, f, &x->s)) ||
         (s = wr_analysis_defects(a, f, NULL, 0, &x->nd)) ||
         (s = wr_analysis_extent(a, f, &x->ext)))
@@ -121,9 +120,10 @@ static void print_pair(FILE *o, double a, double b)
     fputc(']', o);
 }
 
-/* [r, v[i]] for the wrinkled rings. */
-static void print_pairs(FILE *o, const char *key, const double *r, size_t nr,
-                        const struct results *x, const double *v)
+/* [r, v[i]] for the wrinkled rings (v strided by `stride` bytes). */
+static void print_pairs_s(FILE *o, const char *key, const double *r, size_t nr,
+                          const struct results *x, const void *v,
+                          size_t stride)
 {
     fprintf(o, ", \"%s\": [", key);
     int first = 1;
@@ -131,7 +131,38 @@ static void print_pairs(FILE *o, const char *key, const double *r, size_t nr,
         if (!x->wr[i])
             continue;
         fputs(first ? "" : ", ", o);
-        print_pair(o, r[i], v[i]);
+        print_pair(o, r[i], *(const double *)((const char *)v + i * stride));
+        first = 0;
+    }
+    fputc(']', o);
+}
+
+static void print_pairs(FILE *o, const char *key, const double *r, size_t nr,
+                        const struct results *x, const double *v)
+{
+    print_pairs_s(o, key, r, nr, x, v, sizeof *v);
+}
+
+/* Buffers and zones: ell_par (buffer spacing), zone and half-height widths
+ * as [r, value], n_buffers as [r, N], for the wrinkled rings. */
+static void print_zones(FILE *o, const double *r, size_t nr,
+                        const struct results *x)
+{
+    const size_t st = sizeof *x->z;
+    print_pairs_s(o, "ell_par_over_lambda", r, nr, x,
+                  &x->z[0].ell_par_over_lambda, st);
+    print_pairs_s(o, "zone_width_over_lambda", r, nr, x,
+                  &x->z[0].zone_width_over_lambda, st);
+    print_pairs_s(o, "halfheight_width_over_lambda", r, nr, x,
+                  &x->z[0].halfheight_width_over_lambda, st);
+    fputs(", \"n_buffers\": [", o);
+    int first = 1;
+    for (size_t i = 0; i < nr; i++) {
+        if (!x->wr[i])
+            continue;
+        fputs(first ? "[" : ", [", o);
+        json_number(o, r[i]);
+        fprintf(o, ", %zu]", x->z[i].n_buffers);
         first = 0;
     }
     fputc(']', o);
@@ -146,8 +177,8 @@ static void print_json(FILE *o, const double *r, size_t nr,
     print_pairs(o, "m_of_r", r, nr, x, x->macf);
     print_pairs(o, "m_carrier", r, nr, x, x->mc);
     fprintf(o, ", \"defects\": %zu, \"net_charge\": %ld, \"open_regions\": %zu, "
-            "\"defect_positions\": [", x->nd, x->s.net_charge,
-            x->s.n_open_regions);
+            "\"buffer_defects\": %zu, \"defect_positions\": [", x->nd,
+            x->s.net_charge, x->s.n_open_regions, x->s.n_buffer_defects);
     for (size_t k = 0; k < x->nd; k++) {
         fputs(k ? ", [" : "[", o);
         json_number(o, x->d[k].r);
@@ -165,8 +196,7 @@ static void print_json(FILE *o, const double *r, size_t nr,
         fputs(", \"dm\": null", o);
     fputs(", \"defects_per_wrinkle\": ", o);
     json_number(o, x->s.defects_per_wrinkle);
-    print_pairs(o, "ell_par_over_lambda", r, nr, x, x->ell);
-    print_pairs(o, "sector_period_over_lambda", r, nr, x, x->per);
+    print_zones(o, r, nr, x);
     fputs(", \"L_measured\": ", o);
     json_number(o, x->ext.L_measured);
     fputs(", \"L_fit\": ", o);
@@ -204,19 +234,22 @@ static void print_csv(FILE *o, const double *r, size_t nr,
                       const struct results *x)
 {
     fputs("r,wrinkled,amplitude,m_acf,m_dom,m_carrier,k1,k2,ell_fft,"
-          "ell_par_over_lambda,sector_period_over_lambda,n_sectors\n", o);
+          "ell_par_over_lambda,zone_width_over_lambda,"
+          "halfheight_width_over_lambda,n_buffers\n", o);
     for (size_t i = 0; i < nr; i++) {
+        const wr_ring_zones *z = &x->z[i];
         const double v[] = {x->amp[i], x->macf[i], x->mdom[i], x->mc[i],
                             x->fp[i].k1, x->fp[i].k2,
-                            x->fp[i].ell_par_over_lambda, x->ell[i],
-                            x->per[i]};
+                            x->fp[i].ell_par_over_lambda,
+                            z->ell_par_over_lambda, z->zone_width_over_lambda,
+                            z->halfheight_width_over_lambda};
         csv_number(o, r[i]);
         fprintf(o, ",%d", x->wr[i] ? 1 : 0);
         for (size_t k = 0; k < sizeof v / sizeof v[0]; k++) {
             fputc(',', o);
             csv_number(o, v[k]);
         }
-        fprintf(o, ",%zu\n", x->ns[i]);
+        fprintf(o, ",%zu\n", z->n_buffers);
     }
 }
 
@@ -234,8 +267,9 @@ static void print_table(FILE *o, const double *r, size_t nr, size_t nt,
 {
     fprintf(o, "# %zu rings x %zu angles, %zu wrinkled\n", nr, nt,
             x->s.n_wrinkled);
-    fprintf(o, "# %12s %10s %6s %5s %5s %12s %10s %10s\n", "r", "m_acf",
-            "m_dom", "k1", "k2", "ell/lam_fft", "zone/lam", "period/lam");
+    fprintf(o, "# %12s %10s %6s %5s %5s %12s %11s %10s %10s %4s\n", "r",
+            "m_acf", "m_dom", "k1", "k2", "ell/lam_fft", "ell_par/lam",
+            "zone/lam", "fwhm/lam", "N");
     for (size_t i = 0; i < nr; i++) {
         if (!x->wr[i]) {
             fprintf(o, "  %12.6g %10s\n", r[i], wr_zone_name(WR_ZONE_FLAT));
@@ -248,12 +282,14 @@ static void print_table(FILE *o, const double *r, size_t nr, size_t nt,
         tab_number(o, 5, 0, q->k1);
         tab_number(o, 5, 0, q->k2);
         tab_number(o, 12, 4, q->ell_par_over_lambda);
-        tab_number(o, 10, 4, x->ell[i]);
-        tab_number(o, 10, 4, x->per[i]);
-        fputc('\n', o);
+        tab_number(o, 11, 4, x->z[i].ell_par_over_lambda);
+        tab_number(o, 10, 4, x->z[i].zone_width_over_lambda);
+        tab_number(o, 10, 4, x->z[i].halfheight_width_over_lambda);
+        fprintf(o, " %4zu\n", x->z[i].n_buffers);
     }
     fprintf(o, "resolved defects: %zu (net charge %ld), %zu open unresolved "
-            "region(s)\n", x->nd, x->s.net_charge, x->s.n_open_regions);
+            "region(s), %zu defect(s) found inside them\n", x->nd,
+            x->s.net_charge, x->s.n_open_regions, x->s.n_buffer_defects);
     for (size_t k = 0; k < x->nd; k++)
         fprintf(o, "  r = %.6g  theta = %.6f  sign = %+d\n", x->d[k].r,
                 x->d[k].theta, x->d[k].sign);

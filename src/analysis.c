@@ -133,7 +133,7 @@ wr_status wr_analysis_create(size_t nr, size_t ntheta, const double *r,
     a->nk = ntheta / 2 + 1;
     a->p = *p;
     a->r = malloc(nr * sizeof *a->r);
-    a->rms = malloc(6 * nr * sizeof(double));
+    a->rms = malloc(8 * nr * sizeof(double));
     a->flat = malloc(nr);
     a->pw = malloc(a->nk * sizeof *a->pw);
     a->env = malloc(ntheta * sizeof *a->env);
@@ -153,6 +153,8 @@ wr_status wr_analysis_create(size_t nr, size_t ntheta, const double *r,
     a->macf = a->rms + 3 * nr;
     a->noise = a->rms + 4 * nr;
     a->sigpsi = a->rms + 5 * nr;
+    a->bw = a->rms + 6 * nr;
+    a->swin = a->rms + 7 * nr;
     int n = (int)ntheta;
     a->r2c = fftw_plan_dft_r2c_1d(n, a->rbuf, a->kbuf, FFTW_ESTIMATE);
     a->c2r = fftw_plan_dft_c2r_1d(n, a->kbuf, a->rbuf, FFTW_ESTIMATE);
@@ -218,16 +220,29 @@ static size_t argmax_range(const double *pw, size_t lo, size_t hi)
     return best;
 }
 
-/* Power-weighted mean k in |k - c| <= band_frac c (two fixed-point steps). */
-static double band_carrier(const wr_analysis *a, double c)
+/* Half-width of the carrier band about c: band_frac c, and at least bmin
+ * (which holds both families of a two-peak ring). */
+static double band_half_width(const wr_analysis *a, double c, double bmin)
+{
+    return fmax(a->p.band_frac * c, bmin);
+}
+
+/* Power-weighted mean k over the band |k - c| <= b = band_half_width(c,
+ * bmin), two fixed-point steps from c.  The weight falls linearly from 1
+ * to 0 over |k - c| in [b - 1/2, b + 1/2], so that the mean is continuous
+ * in c: with a hard edge a strong sideband on it (72 -+ 36 for six sharp
+ * sectors on m = 72) is in on one side and out on the other as soon as c
+ * moves off m, which biased the carrier by 0.2%. */
+static double band_carrier(const wr_analysis *a, double c, double bmin)
 {
     for (int it = 0; it < 2; it++) {
-        double b = a->p.band_frac * c, sw = 0, skw = 0;
+        double b = band_half_width(a, c, bmin), sw = 0, skw = 0;
         for (size_t k = a->p.highpass_kmin; k < a->nk; k++) {
-            if (fabs((double)k - c) > b)
+            double w = fmin(1.0, b + 0.5 - fabs((double)k - c));
+            if (w <= 0)
                 continue;
-            sw += a->pw[k];
-            skw += a->pw[k] * (double)k;
+            sw += w * a->pw[k];
+            skw += w * a->pw[k] * (double)k;
         }
         if (sw > 0)
             c = skw / sw;
@@ -278,12 +293,12 @@ static int cmp_double(const void *x, const void *y)
     return (a > b) - (a < b);
 }
 
-/* Noise power per mode of the ring in a->pw (band about c): the median of
+/* Noise power per mode of the ring in a->pw (band c +- b): the median of
  * the out-of-band modes over ln 2, or ntheta noise_rms^2 if given; number
  * of in-band modes in *nband. */
-static double ring_noise(wr_analysis *a, double c, size_t *nband)
+static double ring_noise(wr_analysis *a, double c, double b, size_t *nband)
 {
-    double b = a->p.band_frac * c, *v = a->env;
+    double *v = a->env;
     size_t n = 0, nb = 0;
     for (size_t k = a->p.highpass_kmin; k < a->nk; k++) {
         if (fabs((double)k - c) <= b)
@@ -299,6 +314,32 @@ static double ring_noise(wr_analysis *a, double c, size_t *nband)
     qsort(v, n, sizeof *v, cmp_double);
     double med = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     return med / M_LN2;
+}
+
+static wr_fourier_peaks two_peaks(const wr_analysis *a, size_t kd);
+
+/* Where the carrier iteration starts and the least band half-width.  A
+ * ring with two dominant peaks k1 < k2 < 2 k1 (two wrinkle families, whose
+ * beats are the modulation envelope; SI Sec. 7D) of which the band about
+ * k_dom, |k - k_dom| <= band_frac k_dom, misses one, starts from their
+ * mean (k1 + k2) / 2, the paper's m, with a band of half-width at least
+ * 0.75 (k2 - k1), which holds both; every other ring from k_dom with no
+ * floor (a sideband inside the band is the centroid's business).  Starting
+ * from k_dom = 55 locked the paper's 55 / 92 on one family: no envelope. */
+static void carrier_start(const wr_analysis *a, size_t kd,
+                          const wr_fourier_peaks *tpp, double *start,
+                          double *bmin)
+{
+    wr_fourier_peaks tp = *tpp;
+    *start = (double)kd;
+    *bmin = 0.0;
+    if (!isfinite(tp.ell_par_over_lambda) || !(tp.k2 < 2 * tp.k1))
+        return;
+    double other = tp.k1 == (double)kd ? tp.k2 : tp.k1;
+    if (fabs(other - (double)kd) + 0.5 > a->p.band_frac * (double)kd) {
+        *start = 0.5 * (tp.k1 + tp.k2);
+        *bmin = 0.75 * (tp.k2 - tp.k1);
+    }
 }
 
 wr_status wr_an_rings(wr_analysis *a, const double *f, const char *func)
@@ -317,7 +358,7 @@ wr_status wr_an_rings(wr_analysis *a, const double *f, const char *func)
     }
     for (size_t i = 0; i < a->nr; i++) {
         a->kdom[i] = a->kc[i] = a->macf[i] = NAN;
-        a->noise[i] = a->sigpsi[i] = NAN;
+        a->noise[i] = a->sigpsi[i] = a->bw[i] = a->swin[i] = NAN;
         a->flat[i] = !(a->rms[i] > a->p.ring_amp_frac * rmax) ||
                      !(a->rms[i] > a->p.amp_floor);
         if (a->flat[i])
@@ -325,17 +366,26 @@ wr_status wr_an_rings(wr_analysis *a, const double *f, const char *func)
         wr_an_ring_spectrum(a, f, i);
         size_t kd = argmax_range(a->pw, a->p.highpass_kmin, a->nk - 1);
         size_t nb;
-        double pn = ring_noise(a, (double)kd, &nb);
+        double pn = ring_noise(a, (double)kd, a->p.band_frac * (double)kd, &nb);
         if (!(a->pw[kd] >= a->p.peak_snr * pn) || !(a->pw[kd] > 0)) {
             a->flat[i] = 1; /* no spectral peak: noise, not wrinkles */
             continue;
         }
         a->kdom[i] = (double)kd;
-        a->kc[i] = band_carrier(a, (double)kd);
+        double start, bmin;
+        wr_fourier_peaks tp = two_peaks(a, kd);
+        carrier_start(a, kd, &tp, &start, &bmin);
+        a->kc[i] = band_carrier(a, start, bmin);
+        a->bw[i] = band_half_width(a, a->kc[i], bmin);
+        /* envelope smoothing: one local wavelength, at most a quarter of
+         * the two-peak node spacing (which is in wavelengths) */
+        a->swin[i] = (double)a->nt / a->kc[i] *
+                     (isfinite(tp.ell_par_over_lambda)
+                          ? fmin(1.0, 0.25 * tp.ell_par_over_lambda) : 1.0);
         double m = acf_wrinkle_number(a);
         a->macf[i] = m > 0 ? m : NAN;
         wr_an_ring_spectrum(a, f, i); /* acf overwrote kbuf */
-        a->noise[i] = ring_noise(a, a->kc[i], &nb);
+        a->noise[i] = ring_noise(a, a->kc[i], a->bw[i], &nb);
         a->sigpsi[i] = sqrt(4.0 * (double)nb * a->noise[i]) / (double)a->nt;
     }
     return WR_OK;

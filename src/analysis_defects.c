@@ -3,10 +3,11 @@
  * amplitude Psi (band-limited analytic signal along theta times
  * exp(-i m_a theta)), wrinkle dislocations as plaquettes with net phase
  * winding +-2 pi counted only where the amplitude is resolved (docs/theory.md
- * Sec. 8.4: resolved plaquettes and the loops around unresolved regions),
- * zone widths (ell_par, FWHM of the envelope's sectors; Sec. 8.5) and
- * sector periods, and the flat / defect-free / defect-rich classification
- * from the change of wrinkle number and the resolved defects. */
+ * Sec. 8.4: resolved plaquettes and the loops around closed unresolved
+ * regions; open regions, buffers crossing the zone, in analysis_buffers.c),
+ * and the flat / defect-free / defect-rich classification from the change
+ * of wrinkle number and the resolved defects.  The envelope and zones are
+ * in analysis_zones.c. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,7 +18,7 @@
 void wr_an_ring_analytic(wr_analysis *a, size_t i)
 {
     double complex *z = (double complex *)a->cbuf;
-    double kc = a->kc[i], b = a->p.band_frac * kc;
+    double kc = a->kc[i], b = a->bw[i];
     for (size_t k = 0; k < a->nt; k++)
         z[k] = 0;
     for (size_t k = a->p.highpass_kmin; k < a->nk; k++) {
@@ -109,43 +110,8 @@ static int winding(const double complex *lo, const double complex *hi,
     return (int)lround(s / (2 * M_PI));
 }
 
-/* Circular moving average of x[n] over w samples (odd) into y. */
-static void smooth_circular(const double *x, double *y, size_t n, size_t w)
-{
-    size_t h = w / 2;
-    if (2 * h + 1 > n)
-        h = (n - 1) / 2;
-    double s = 0;
-    for (size_t k = 0; k < 2 * h + 1; k++)
-        s += x[(n - h + k) % n];
-    for (size_t j = 0; j < n; j++) {
-        y[j] = s / (double)(2 * h + 1);
-        s += x[(j + h + 1) % n] - x[(j + n - h) % n];
-    }
-}
-
-/* Smoothed envelope of the band-limited analytic signal in a->cbuf (ring
- * i) into y[nt]; returns its maximum. */
-static double ring_envelope(wr_analysis *a, size_t i, double *y)
-{
-    const double complex *z = (const double complex *)a->cbuf;
-    for (size_t j = 0; j < a->nt; j++)
-        a->env[j] = cabs(z[j]);
-    size_t w = (size_t)lround((double)a->nt / a->kc[i]) | 1u;
-    smooth_circular(a->env, y, a->nt, w);
-    double m = 0;
-    for (size_t j = 0; j < a->nt; j++)
-        m = fmax(m, y[j]);
-    return m;
-}
-
-typedef struct defect_list {
-    wr_defect *d;
-    size_t n, cap;
-} defect_list;
-
-static int push_defect(defect_list *L, double r, double th, int sign,
-                       size_t ir, size_t jt)
+int wr_an_push_defect(wr_an_defects *L, double r, double th, int sign,
+                      size_t ir, size_t jt)
 {
     if (L->n == L->cap) {
         size_t nc = L->cap ? 2 * L->cap : 64;
@@ -176,138 +142,194 @@ static int cmp_defect(const void *x, const void *y)
 
 #define NO_REGION ((size_t)-1)
 
-/* Resolved defects (see analysis.h) into *L (sorted); net charge and the
- * number of open regions.  Rings already prepared. */
-static wr_status find_defects(wr_analysis *a, const double *f, defect_list *L,
-                              size_t *n_open)
+typedef struct region {
+    long q;        /* summed winding of the plaquettes touching it */
+    size_t qmin;   /* its node of least |Psi|                       */
+    double amin;
+} region;
+
+/* Scratch of the defect search. */
+typedef struct search {
+    double complex *psi;   /* nr * nt                                  */
+    size_t *lab, *stack;   /* labels (0 resolved), flood-fill stack     */
+    region *reg;
+    unsigned char *open;   /* per region                                */
+    size_t nreg;
+} search;
+
+static void search_free(search *S)
 {
-    const size_t nr = a->nr, nt = a->nt, n = nr * nt;
-    long ma = auto_carrier(a, f);
-    double complex *psi = malloc(n * sizeof *psi);
-    size_t *lab = malloc(n * sizeof *lab), *stack = malloc(n * sizeof *stack);
-    double *emax = malloc(nr * sizeof *emax);
-    wr_status st = WR_OK;
-    size_t nreg = 0;
-    struct region {
-        long q;
-        int open;
-        size_t jmin;
-        double amin;
-    } *reg = NULL;
-    *n_open = 0;
-    if (!psi || !lab || !stack || !emax) {
-        st = wr_fail(WR_ENOMEM, "wr_analysis_defects: out of memory for %zu x "
-                     "%zu nodes", nr, nt);
-        goto done;
-    }
-    /* Psi, envelope maxima and resolved nodes (lab = 0 resolved, else
-     * NO_REGION until labelled). */
-    for (size_t i = 0; i < nr; i++) {
-        ring_psi(a, f, i, ma, psi + i * nt);
-        emax[i] = 0;
+    free(S->psi);
+    free(S->lab);
+    free(S->stack);
+    free(S->reg);
+    free(S->open);
+}
+
+/* Psi of every ring and the resolved nodes (lab = 0 resolved, else
+ * NO_REGION until labelled). */
+static void resolve_nodes(wr_analysis *a, const double *f, long ma, search *S)
+{
+    const size_t nt = a->nt;
+    for (size_t i = 0; i < a->nr; i++) {
+        double complex *p = S->psi + i * nt;
+        size_t *lab = S->lab + i * nt;
+        ring_psi(a, f, i, ma, p);
         if (a->flat[i]) {
             for (size_t j = 0; j < nt; j++)
-                lab[i * nt + j] = NO_REGION;
+                lab[j] = NO_REGION;
             continue;
         }
         /* ring_psi left the ring's analytic signal in a->cbuf */
-        emax[i] = ring_envelope(a, i, a->rbuf);
-        double t = fmax(a->p.resolve_frac * emax[i],
+        double emax = wr_an_ring_envelope(a, i, a->rbuf);
+        double t = fmax(a->p.resolve_frac * emax,
                         a->p.resolve_snr * a->sigpsi[i]);
         for (size_t j = 0; j < nt; j++)
-            lab[i * nt + j] = cabs(psi[i * nt + j]) >= t && t > 0 ? 0 : NO_REGION;
+            lab[j] = cabs(p[j]) >= t && t > 0 ? 0 : NO_REGION;
     }
-    /* Label unresolved regions (8-connected, periodic in theta); labels
-     * 1..nreg. */
-    for (size_t q0 = 0; q0 < n; q0++) {
-        if (lab[q0] != NO_REGION)
-            continue;
-        if (nreg % 64 == 0) {
-            struct region *nrg = realloc(reg, (nreg + 64) * sizeof *reg);
-            if (!nrg) {
-                st = wr_fail(WR_ENOMEM, "wr_analysis_defects: out of memory");
-                goto done;
-            }
-            reg = nrg;
+}
+
+/* Flood-fill the unresolved region of node q0 (8-connected, periodic in
+ * theta) with label l = S->nreg. */
+static void fill_region(const wr_analysis *a, search *S, size_t q0, size_t l)
+{
+    const size_t nr = a->nr, nt = a->nt;
+    region *R = &S->reg[l - 1];
+    size_t sp = 0;
+    R->q = 0;
+    R->qmin = q0;
+    R->amin = INFINITY;
+    S->open[l - 1] = 0;
+    S->stack[sp++] = q0;
+    S->lab[q0] = l;
+    while (sp) {
+        size_t q = S->stack[--sp], i = q / nt, j = q % nt;
+        double am = cabs(S->psi[q]);
+        if (am < R->amin) {
+            R->amin = am;
+            R->qmin = q;
         }
-        struct region *R = &reg[nreg++];
-        R->q = 0;
-        R->open = 0;
-        R->jmin = q0;
-        R->amin = INFINITY;
-        size_t sp = 0;
-        stack[sp++] = q0;
-        lab[q0] = nreg;
-        while (sp) {
-            size_t q = stack[--sp], i = q / nt, j = q % nt;
-            double am = cabs(psi[q]);
-            if (am < R->amin) {
-                R->amin = am;
-                R->jmin = q;
-            }
-            if (i == 0 || i + 1 == nr || a->flat[i])
-                R->open = 1;
-            for (int di = -1; di <= 1; di++) {
-                if ((di < 0 && i == 0) || (di > 0 && i + 1 == nr))
-                    continue;
-                for (int dj = -1; dj <= 1; dj++) {
-                    size_t ii = (size_t)((long)i + di);
-                    size_t jj = (j + nt + (size_t)(dj + 1) - 1) % nt;
-                    size_t qq = ii * nt + jj;
-                    if (lab[qq] == NO_REGION) {
-                        lab[qq] = nreg;
-                        stack[sp++] = qq;
-                    }
+        if (i == 0 || i + 1 == nr || a->flat[i])
+            S->open[l - 1] = 1;
+        for (int di = -1; di <= 1; di++) {
+            if ((di < 0 && i == 0) || (di > 0 && i + 1 == nr))
+                continue;
+            for (int dj = -1; dj <= 1; dj++) {
+                size_t qq = (size_t)((long)i + di) * nt +
+                            (j + nt + (size_t)(dj + 1) - 1) % nt;
+                if (S->lab[qq] == NO_REGION) {
+                    S->lab[qq] = l;
+                    S->stack[sp++] = qq;
                 }
             }
         }
     }
-    /* Plaquettes: resolved ones give defects, others add to their region. */
+}
+
+/* Label the unresolved regions 1..nreg; -1 if out of memory. */
+static int label_regions(const wr_analysis *a, search *S)
+{
+    size_t n = a->nr * a->nt;
+    for (size_t q0 = 0; q0 < n; q0++) {
+        if (S->lab[q0] != NO_REGION)
+            continue;
+        if (S->nreg % 64 == 0) {
+            region *nrg = realloc(S->reg, (S->nreg + 64) * sizeof *nrg);
+            unsigned char *no = realloc(S->open, S->nreg + 64);
+            if (nrg)
+                S->reg = nrg;
+            if (no)
+                S->open = no;
+            if (!nrg || !no)
+                return -1;
+        }
+        S->nreg++;
+        fill_region(a, S, q0, S->nreg);
+    }
+    return 0;
+}
+
+/* Plaquettes: resolved ones give defects, the others add their winding to
+ * the region they touch; -1 if out of memory. */
+static int plaquettes(const wr_analysis *a, search *S, wr_an_defects *L)
+{
+    const size_t nr = a->nr, nt = a->nt;
     for (size_t i = 0; i + 1 < nr; i++) {
-        const double complex *lo = psi + i * nt, *hi = psi + (i + 1) * nt;
+        const double complex *lo = S->psi + i * nt, *hi = lo + nt;
         for (size_t j = 0; j < nt; j++) {
             size_t jn = (j + 1) % nt;
             size_t c[4] = {i * nt + j, (i + 1) * nt + j, (i + 1) * nt + jn,
                            i * nt + jn};
             size_t rg = 0;
             for (int k = 0; k < 4; k++)
-                if (lab[c[k]])
-                    rg = lab[c[k]];
+                if (S->lab[c[k]])
+                    rg = S->lab[c[k]];
             int w = (a->flat[i] || a->flat[i + 1]) ? 0 : winding(lo, hi, j, nt);
             if (rg) {
-                reg[rg - 1].q += w;
+                S->reg[rg - 1].q += w;
                 continue;
             }
             for (int k = 0; k < abs(w); k++)
-                if (push_defect(L, 0.5 * (a->r[i] + a->r[i + 1]),
-                                2 * M_PI * ((double)j + 0.5) / (double)nt,
-                                w > 0 ? 1 : -1, i, j)) {
-                    st = wr_fail(WR_ENOMEM, "wr_analysis_defects: out of memory");
-                    goto done;
-                }
+                if (wr_an_push_defect(L, 0.5 * (a->r[i] + a->r[i + 1]),
+                                      2 * M_PI * ((double)j + 0.5) / (double)nt,
+                                      w > 0 ? 1 : -1, i, j))
+                    return -1;
         }
     }
-    for (size_t k = 0; k < nreg; k++) {
-        if (reg[k].open) {
+    return 0;
+}
+
+/* Closed regions hold |q| defects of sign q at their node of least |Psi|;
+ * open ones are counted in *n_open.  -1 if out of memory. */
+static int region_defects(const wr_analysis *a, const search *S,
+                          wr_an_defects *L, size_t *n_open)
+{
+    const size_t nt = a->nt;
+    for (size_t k = 0; k < S->nreg; k++) {
+        if (S->open[k]) {
             (*n_open)++;
             continue;
         }
-        size_t i = reg[k].jmin / nt, j = reg[k].jmin % nt;
-        for (long c = 0; c < labs(reg[k].q); c++)
-            if (push_defect(L, a->r[i], 2 * M_PI * (double)j / (double)nt,
-                            reg[k].q > 0 ? 1 : -1, i, j)) {
-                st = wr_fail(WR_ENOMEM, "wr_analysis_defects: out of memory");
-                goto done;
-            }
+        size_t i = S->reg[k].qmin / nt, j = S->reg[k].qmin % nt;
+        for (long c = 0; c < labs(S->reg[k].q); c++)
+            if (wr_an_push_defect(L, a->r[i], 2 * M_PI * (double)j / (double)nt,
+                                  S->reg[k].q > 0 ? 1 : -1, i, j))
+                return -1;
     }
-    if (L->n > 1)
+    return 0;
+}
+
+/* Resolved defects (see analysis.h) into *L (sorted); the number of open
+ * regions and of the defects found inside them (by the phase slip across
+ * buffers, analysis_buffers.c).  Rings already prepared. */
+static wr_status find_defects(wr_analysis *a, const double *f,
+                              wr_an_defects *L, size_t *n_open,
+                              size_t *n_buffer)
+{
+    const size_t nr = a->nr, nt = a->nt, n = nr * nt;
+    const char *fn = "wr_analysis_defects";
+    long ma = auto_carrier(a, f);
+    search S = {malloc(n * sizeof *S.psi), malloc(n * sizeof *S.lab),
+                malloc(n * sizeof *S.stack), NULL, NULL, 0};
+    wr_status st = WR_OK;
+    *n_open = *n_buffer = 0;
+    if (!S.psi || !S.lab || !S.stack) {
+        st = wr_fail(WR_ENOMEM, "%s: out of memory for %zu x %zu nodes", fn,
+                     nr, nt);
+        goto done;
+    }
+    resolve_nodes(a, f, ma, &S);
+    if (label_regions(a, &S) || plaquettes(a, &S, L) ||
+        region_defects(a, &S, L, n_open)) {
+        st = wr_fail(WR_ENOMEM, "%s: out of memory", fn);
+        goto done;
+    }
+    wr_an_regions rg = {S.lab, S.open};
+    st = wr_an_buffer_defects(a, S.psi, ma, &rg, L, n_buffer);
+    if (!st && L->n > 1)
         qsort(L->d, L->n, sizeof *L->d, cmp_defect);
 done:
-    free(psi);
-    free(lab);
-    free(stack);
-    free(emax);
-    free(reg);
+    search_free(&S);
     return st;
 }
 
@@ -319,9 +341,9 @@ wr_status wr_analysis_defects(wr_analysis *a, const double *f, wr_defect *out,
     if (wr_check_ptr(count, fn, "count") || (cap > 0 && wr_check_ptr(out, fn, "out")))
         return wr_an_fail(a, WR_EINVAL);
     WR_TRY(prepare(a, f, fn));
-    defect_list L = {NULL, 0, 0};
-    size_t nopen;
-    wr_status s = find_defects(a, f, &L, &nopen);
+    wr_an_defects L = {NULL, 0, 0};
+    size_t nopen, nbuf;
+    wr_status s = find_defects(a, f, &L, &nopen, &nbuf);
     if (s) {
         free(L.d);
         return wr_an_fail(a, s);
@@ -331,130 +353,6 @@ wr_status wr_analysis_defects(wr_analysis *a, const double *f, wr_defect *out,
         memcpy(out, L.d, (L.n < cap ? L.n : cap) * sizeof *out);
     free(L.d);
     return WR_OK;
-}
-
-/* Zones of the envelope e[n] (hysteresis sectors, FWHM widths).  Returns
- * the number of sectors; *mean_width receives the mean width in samples. */
-static size_t ring_zones(const double *e, size_t n, double lo, double hi,
-                         double *mean_width)
-{
-    size_t jmax = 0;
-    for (size_t j = 1; j < n; j++)
-        if (e[j] > e[jmax])
-            jmax = j;
-    double tl = lo * e[jmax], th = hi * e[jmax];
-    /* Walk once round from jmax (a sector); record buffer minima. */
-    int high = 1;
-    size_t nb = 0, bmin = 0;
-    double bv = INFINITY;
-    size_t *mins = malloc((n / 2 + 2) * sizeof *mins);
-    if (!mins)
-        return (size_t)-1;
-    for (size_t k = 1; k <= n; k++) {
-        size_t j = (jmax + k) % n;
-        double v = e[j];
-        if (high && v < tl) {
-            high = 0;
-            bv = v;
-            bmin = j;
-        } else if (!high) {
-            if (v < bv) {
-                bv = v;
-                bmin = j;
-            }
-            if (v > th) {
-                high = 1;
-                mins[nb++] = bmin;
-            }
-        }
-    }
-    if (!high) /* the walk ends at jmax, which is high: cannot happen */
-        mins[nb++] = bmin;
-    *mean_width = NAN;
-    if (nb == 0) {
-        free(mins);
-        return 0;
-    }
-    /* Zone k lies between buffer minima mins[k-1] and mins[k] (cyclic);
-     * offsets are measured from mins[k-1]. */
-    double wsum = 0;
-    for (size_t k = 0; k < nb; k++) {
-        size_t a0 = mins[(k + nb - 1) % nb], b0 = mins[k];
-        size_t span = (b0 + n - a0) % n;
-        if (span == 0)
-            span = n;
-        size_t pk = 0;
-        for (size_t t = 0; t <= span; t++)
-            if (e[(a0 + t) % n] > e[(a0 + pk) % n])
-                pk = t;
-        double half = 0.5 * e[(a0 + pk) % n];
-        size_t u = pk;
-        while (u < span && e[(a0 + u + 1) % n] >= half)
-            u++;
-        double right = (double)u;
-        if (u < span) {
-            double y0 = e[(a0 + u) % n], y1 = e[(a0 + u + 1) % n];
-            right += (y0 - half) / (y0 - y1);
-        }
-        size_t l = pk;
-        while (l > 0 && e[(a0 + l - 1) % n] >= half)
-            l--;
-        double left = (double)l;
-        if (l > 0) {
-            double y0 = e[(a0 + l) % n], y1 = e[(a0 + l - 1) % n];
-            left -= (y0 - half) / (y0 - y1);
-        }
-        wsum += right - left;
-    }
-    free(mins);
-    *mean_width = wsum / (double)nb;
-    return nb;
-}
-
-wr_status wr_analysis_zones(wr_analysis *a, const double *f,
-                            double *width_over_lambda,
-                            double *period_over_lambda, size_t *n_sectors)
-{
-    const char *fn = "wr_analysis_zones";
-    WR_TRY(prepare(a, f, fn));
-    for (size_t i = 0; i < a->nr; i++) {
-        size_t ns = 0;
-        double w = NAN, per = NAN;
-        if (!a->flat[i]) {
-            wr_an_ring_spectrum(a, f, i);
-            wr_an_ring_analytic(a, i);
-            ring_envelope(a, i, a->rbuf);
-            double ws;
-            ns = ring_zones(a->rbuf, a->nt, a->p.envelope_lo,
-                            a->p.envelope_hi, &ws);
-            if (ns == (size_t)-1) {
-                wr_fail(WR_ENOMEM, "%s: out of memory", fn);
-                return wr_an_fail(a, WR_ENOMEM);
-            }
-            if (ns > 0) {
-                /* samples -> wavelengths: lambda = nt / k_c samples */
-                w = ws * a->kc[i] / (double)a->nt;
-                per = a->kc[i] / (double)ns;
-            }
-        }
-        if (width_over_lambda)
-            width_over_lambda[i] = w;
-        if (period_over_lambda)
-            period_over_lambda[i] = per;
-        if (n_sectors)
-            n_sectors[i] = ns;
-    }
-    return WR_OK;
-}
-
-wr_status wr_analysis_ell_par(wr_analysis *a, const double *f,
-                              double *ell_over_lambda, size_t *n_sectors)
-{
-    const char *fn = "wr_analysis_ell_par";
-    WR_TRY(wr_check_ptr(a, fn, "a"));
-    if (wr_check_ptr(ell_over_lambda, fn, "ell_over_lambda"))
-        return wr_an_fail(a, WR_EINVAL);
-    return wr_analysis_zones(a, f, ell_over_lambda, NULL, n_sectors);
 }
 
 wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
@@ -481,8 +379,9 @@ wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
         s->pattern = WR_PATTERN_FLAT;
         return WR_OK;
     }
-    defect_list L = {NULL, 0, 0};
-    wr_status st = find_defects(a, f, &L, &s->n_open_regions);
+    wr_an_defects L = {NULL, 0, 0};
+    wr_status st = find_defects(a, f, &L, &s->n_open_regions,
+                                &s->n_buffer_defects);
     if (st) {
         free(L.d);
         return wr_an_fail(a, st);
@@ -493,7 +392,7 @@ wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
     free(L.d);
     s->m_mean = msum / (double)s->n_wrinkled;
     s->defects_per_wrinkle = (double)s->n_defects / s->m_mean;
-    s->dm = lround(s->m_outer) - lround(s->m_inner);
+    s->dm = lround(s->m_outer - s->m_inner);
     double t = a->p.defect_rich_threshold;
     int rich = (double)labs(s->dm) >= fmax(1.0, t * s->m_inner) ||
                (double)s->n_defects >= fmax(1.0, t * s->m_mean);

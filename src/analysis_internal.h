@@ -1,7 +1,9 @@
 /* Private part of the pattern-analysis module (analysis.h): the object and
  * the per-ring spectral quantities shared by analysis.c (spectra, wrinkle
- * numbers, two-peak estimate) and analysis_defects.c (demodulation, defects,
- * envelope, classification).  Not installed. */
+ * numbers, two-peak estimate), analysis_defects.c (demodulation, defects,
+ * classification), analysis_zones.c (envelope, buffers, ell_par, zone
+ * widths) and analysis_buffers.c (defects inside buffers that cross the
+ * zone, from the phase slip across them).  Not installed. */
 #ifndef WRINKLE_ANALYSIS_INTERNAL_H
 #define WRINKLE_ANALYSIS_INTERNAL_H
 
@@ -23,6 +25,8 @@ struct wr_analysis {
     double *rms, *kdom, *kc, *macf; /* per ring, nr each (NaN if flat)    */
     double *noise;            /* per ring: noise power per mode            */
     double *sigpsi;           /* per ring: noise rms of Psi                */
+    double *bw;               /* per ring: carrier band half-width         */
+    double *swin;             /* per ring: envelope smoothing, samples     */
     unsigned char *flat;      /* per ring                                 */
     fftw_plan r2c, c2r, c2b;
     char msg[256];
@@ -45,5 +49,34 @@ void wr_an_ring_spectrum(wr_analysis *a, const double *f, size_t i);
 /* Band-limited analytic signal of ring i (spectrum already in a->kbuf,
  * carrier a->kc[i]) into a->cbuf. */
 void wr_an_ring_analytic(wr_analysis *a, size_t i);
+
+/* Smoothed envelope (over a->swin[i] samples) of the band-limited analytic
+ * signal in a->cbuf (ring i) into y[nt]; returns its maximum. */
+double wr_an_ring_envelope(wr_analysis *a, size_t i, double *y);
+
+/* A growing list of defects. */
+typedef struct wr_an_defects {
+    wr_defect *d;
+    size_t n, cap;
+} wr_an_defects;
+
+/* Append one defect; -1 if out of memory. */
+int wr_an_push_defect(wr_an_defects *L, double r, double th, int sign,
+                      size_t ir, size_t jt);
+
+/* Node labels of the defect search: lab[q] = 0 for a resolved node, else
+ * the unresolved region 1..nreg it belongs to; reg_open[k] != 0 if region
+ * k + 1 is open (touches the first / last ring or a flat ring). */
+typedef struct wr_an_regions {
+    const size_t *lab;
+    const unsigned char *reg_open;
+} wr_an_regions;
+
+/* Defects inside the open unresolved regions (buffers crossing the zone),
+ * from the phase slip across them ring by ring (analysis_buffers.c; Psi of
+ * carrier ma, psi[nr * nt]); appended to L, their number in *found. */
+wr_status wr_an_buffer_defects(wr_analysis *a, const _Complex double *psi,
+                               long ma, const wr_an_regions *rg,
+                               wr_an_defects *L, size_t *found);
 
 #endif

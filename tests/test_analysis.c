@@ -9,7 +9,7 @@
  *  - the same with white Gaussian noise at signal-to-noise power ratio 10
  *    (noise sigma = signal rms / sqrt(10)), from a fixed seed;
  *  - classification thresholds, and every argument rejection;
- *  - issue 12's fields: amplitude lobes and sectors of duty 0.4, 0.6, 0.9
+ *  - issue 12's fields: amplitude lobes and sectors of duty 0.4, 0.5, 0.6, 0.9
  *    on m = 72 (no defects, defect-free, zone widths), a ring of four
  *    dislocations in an amplitude-suppressed buffer (count, sign, radius),
  *    flat sheets (noise only), NaN for every missing value, and the extent
@@ -140,6 +140,7 @@ static void check_modulated(int m, int n, double snr)
     const size_t nr = 5;
     double r[5], *f = malloc(nr * NT * sizeof *f), ell[5];
     size_t ns[5];
+    wr_ring_zones z[5];
     wr_fourier_peaks fp[5];
     radii(r, nr, 1.0, 1.5);
     modulated(f, nr, m, n);
@@ -149,19 +150,25 @@ static void check_modulated(int m, int n, double snr)
     assert_ok(wr_analysis_create(nr, NT, r, NULL, &a));
     assert_ok(wr_analysis_fourier_peaks(a, f, fp));
     assert_ok(wr_analysis_ell_par(a, f, ell, ns));
-    double per[5], ell2[5];
-    assert_ok(wr_analysis_zones(a, f, ell2, per, NULL));
+    assert_ok(wr_analysis_zones(a, f, z));
     double want = (double)m / (2.0 * n);
     for (size_t i = 0; i < nr; i++) {
         assert_close(fp[i].k1, m - n, 0, 0);
         assert_close(fp[i].k2, m + n, 0, 0);
         assert_close(fp[i].ell_par_over_lambda, want, 1e-14, 0);
         assert_int_equal(ns[i], 2 * n);
-        /* sector period = node spacing m/(2n); zone width (FWHM of |cos|)
-         * 2/3 of it (the envelope smoothing and sampling cost < 1%) */
-        assert_close(per[i], want, snr > 0 ? 0.02 : 1e-12, 0);
-        assert_close(ell[i], 2.0 / 3.0 * want, snr > 0 ? 0.05 : 0.01, 0);
-        assert_true(ell2[i] == ell[i]);
+        assert_int_equal(z[i].n_buffers, 2 * n);
+        assert_int_equal(z[i].spacing_ok, 1);
+        /* ell_par = node spacing m/(2n) = the two-peak value; the zone
+         * width (|cos| >= 1/2, every lobe has the ring's peak) and the
+         * half-height width are 2/3 of it (the envelope smoothing and
+         * sampling cost < 1%) */
+        assert_close(ell[i], want, snr > 0 ? 0.02 : 1e-12, 0);
+        assert_true(z[i].ell_par_over_lambda == ell[i]);
+        assert_close(z[i].halfheight_width_over_lambda, 2.0 / 3.0 * want,
+                     snr > 0 ? 0.05 : 0.01, 0);
+        assert_close(z[i].zone_width_over_lambda, 2.0 / 3.0 * want,
+                     snr > 0 ? 0.05 : 0.01, 0);
     }
     wr_analysis_summary sm;
     assert_ok(wr_analysis_summarize(a, f, &sm));
@@ -431,6 +438,9 @@ static void test_rejections(void **st)
     assert_status(wr_analysis_defects(a, f, NULL, 0, NULL), WR_EINVAL);
     assert_status(wr_analysis_defects(a, f, NULL, 3, &nd), WR_EINVAL);
     assert_status(wr_analysis_ell_par(a, f, NULL, NULL), WR_EINVAL);
+    assert_status(wr_analysis_zones(a, f, NULL), WR_EINVAL);
+    assert_status(wr_analysis_zones(NULL, f, (wr_ring_zones *)f), WR_EINVAL);
+    assert_status(wr_analysis_zones(a, NULL, (wr_ring_zones *)f), WR_EINVAL);
     assert_status(wr_analysis_summarize(a, f, NULL), WR_EINVAL);
     assert_status(wr_analysis_summarize(a, NULL, &sm), WR_EINVAL);
     double v;
@@ -473,19 +483,20 @@ static void lobes_or_sectors(double *f, const double *r, int kind, double d)
         }
 }
 
-/* Zero defects, defect-free, zone widths and periods within 10% of the
- * known answers: sectors 12 d wide (half-height width of A), period 12;
- * lobes: period 12 (node spacing, = the two-peak estimate 144 / 12), width
- * (2/3) 12 = 8 (|cos| >= 1/2 over 2/3 of a lobe).  With and without 5%
- * noise. */
+/* Zero defects, defect-free, six buffers, ell_par (the buffer spacing)
+ * 12 = 72 / 6 to 2% (1e-9 without noise), zone and half-height widths
+ * within 10% (4% without noise) of the known answers: sectors 12 d wide
+ * (A crosses 1/2 at the duty's edges; duty 0.5: 6), lobes (2/3) 12 = 8
+ * (|cos| >= 1/2 over 2/3 of a lobe; the spacing 12 is the two-peak
+ * estimate 144 / 12).  With and without 5% noise. */
 static void test_lobes_and_sectors(void **st)
 {
     (void)st;
-    double r[NR], *f = malloc(NR * NT * sizeof *f), w[NR], per[NR];
-    size_t ns[NR];
+    double r[NR], *f = malloc(NR * NT * sizeof *f);
+    wr_ring_zones z[NR];
     radii(r, NR, 1.0, 2.0);
-    const double duty[] = {0, 0.4, 0.6, 0.9};
-    for (int c = 0; c < 4; c++)
+    const double duty[] = {0, 0.4, 0.5, 0.6, 0.9};
+    for (int c = 0; c < 5; c++)
         for (int noisy = 0; noisy < 2; noisy++) {
             lobes_or_sectors(f, r, c == 0 ? 0 : 1, duty[c]);
             if (noisy)
@@ -502,14 +513,21 @@ static void test_lobes_and_sectors(void **st)
             assert_int_equal(sm.dm, 0);
             assert_int_equal(sm.n_wrinkled, NR);
             assert_int_equal(sm.pattern, WR_PATTERN_DEFECT_FREE);
-            assert_ok(wr_analysis_zones(a, f, w, per, ns));
+            assert_ok(wr_analysis_zones(a, f, z));
             double want_w = c == 0 ? 8.0 : 12.0 * duty[c];
             for (size_t i = 0; i < NR; i++) {
-                assert_int_equal(ns[i], 6);
-                assert_close(w[i], want_w, 0.10, 0);
-                assert_close(per[i], 12.0, 0.10, 0);
-                if (!noisy) /* tighter without noise */
-                    assert_close(w[i], want_w, 0.04, 0);
+                assert_int_equal(z[i].n_buffers, 6);
+                assert_int_equal(z[i].spacing_ok, 1);
+                /* ell_par = buffer spacing 72 / 6 = 12 (k_c / N; the
+                 * carrier, a band centroid, is off by < 0.1% from the
+                 * aliased images of the sharp sector edges) */
+                assert_close(z[i].ell_par_over_lambda, 12.0, noisy ? 0.02 : 0.002, 0);
+                assert_close(z[i].zone_width_over_lambda, want_w, 0.10, 0);
+                assert_close(z[i].halfheight_width_over_lambda, want_w, 0.10, 0);
+                if (!noisy) { /* tighter without noise */
+                    assert_close(z[i].zone_width_over_lambda, want_w, 0.04, 0);
+                    assert_close(z[i].halfheight_width_over_lambda, want_w, 0.04, 0);
+                }
             }
             wr_analysis_destroy(a);
         }
@@ -640,9 +658,9 @@ static void test_no_value_is_nan(void **st)
 {
     (void)st;
     const size_t nr = 6;
-    double r[6], f[6 * NT], ma[6], md[6], mc[6], w[6], per[6], amp[6];
+    double r[6], f[6 * NT], ma[6], md[6], mc[6], amp[6];
     unsigned char wr[6];
-    size_t ns[6];
+    wr_ring_zones z[6];
     wr_fourier_peaks fp[6];
     radii(r, nr, 1.0, 2.0);
     for (size_t i = 0; i < nr; i++)
@@ -652,10 +670,13 @@ static void test_no_value_is_nan(void **st)
     assert_ok(wr_analysis_create(nr, NT, r, NULL, &a));
     assert_ok(wr_analysis_wrinkle_number(a, f, ma, md, mc));
     assert_ok(wr_analysis_fourier_peaks(a, f, fp));
-    assert_ok(wr_analysis_zones(a, f, w, per, ns));
+    assert_ok(wr_analysis_zones(a, f, z));
     assert_ok(wr_analysis_ring_amplitude(a, f, amp, wr));
     for (size_t i = 0; i < nr; i++) {
-        assert_true(isnan(w[i]) && isnan(per[i]) && ns[i] == 0);
+        assert_true(isnan(z[i].ell_par_over_lambda) &&
+                    isnan(z[i].zone_width_over_lambda) &&
+                    isnan(z[i].halfheight_width_over_lambda) &&
+                    z[i].n_buffers == 0 && z[i].spacing_ok == 0);
         assert_true(isnan(fp[i].k1) && isnan(fp[i].k2) &&
                     isnan(fp[i].ell_par_over_lambda));
         assert_int_equal(wr[i], i < 3);

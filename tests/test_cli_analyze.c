@@ -84,11 +84,14 @@ static void test_analyze_dir(void **st)
                                 "\"m_of_r\": [[1, 30.0"));
     /* the core: node of least |Psi| of its unresolved region */
     assert_non_null(strstr(out, "\"defects\": 1, \"net_charge\": 1, \"open_regions\": 0, "
+                                "\"buffer_defects\": 0, "
                                 "\"defect_positions\": [[1.5249999999999999, 1.006"));
     assert_non_null(strstr(out, "\"dm\": 1, "));
-    /* unmodulated rings have no zone: null, never m */
+    /* unmodulated rings have no buffer: null, never m; 0 buffers */
     assert_non_null(strstr(out, "\"ell_par_over_lambda\": [[1, null], "));
-    assert_non_null(strstr(out, "\"sector_period_over_lambda\": [[1, null], "));
+    assert_non_null(strstr(out, "\"zone_width_over_lambda\": [[1, null], "));
+    assert_non_null(strstr(out, "\"halfheight_width_over_lambda\": [[1, null], "));
+    assert_non_null(strstr(out, "\"n_buffers\": [[1, 0], "));
     assert_non_null(strstr(out, "\"L_measured\": 2, \"L_fit\": null"));
     assert_non_null(strstr(out, "\"fourier\": [{\"r\": 1, \"k1\": null, "
                                 "\"k2\": null, \"ell_par_over_lambda\": null}"));
@@ -164,7 +167,9 @@ static void test_no_value_formats(void **st)
                                 "\"m_of_r\": [], "));
     assert_non_null(strstr(out, "\"m_inner\": null, \"m_outer\": null, \"dm\": null, "
                                 "\"defects_per_wrinkle\": null, \"ell_par_over_lambda\": [], "
-                                "\"sector_period_over_lambda\": [], \"L_measured\": null, "
+                                "\"zone_width_over_lambda\": [], "
+                                "\"halfheight_width_over_lambda\": [], \"n_buffers\": [], "
+                                "\"L_measured\": null, "
                                 "\"L_fit\": null, \"fourier\": []}"));
     snprintf(a, sizeof a, "analyze %s --rmin 1 --rmax 2", p);
     assert_int_equal(run(a), 0);
@@ -173,16 +178,16 @@ static void test_no_value_formats(void **st)
     snprintf(a, sizeof a, "analyze %s --rmin 1 --rmax 2 --csv", p);
     assert_int_equal(run(a), 0);
     assert_non_null(strstr(out, "r,wrinkled,amplitude,m_acf,m_dom,m_carrier,k1,k2,"
-                                "ell_fft,ell_par_over_lambda,sector_period_over_lambda,"
-                                "n_sectors\n1,0,"));
-    assert_non_null(strstr(out, ",nan,nan,nan,nan,nan,nan,nan,nan,0\n"));
+                                "ell_fft,ell_par_over_lambda,zone_width_over_lambda,"
+                                "halfheight_width_over_lambda,n_buffers\n1,0,"));
+    assert_non_null(strstr(out, ",nan,nan,nan,nan,nan,nan,nan,nan,nan,0\n"));
     assert_null(strstr(out, ",0,0,"));
     snprintf(a, sizeof a, "analyze %s --csv", dir);
     assert_int_equal(run(a), 0);
     /* wrinkled ring, no second peak, no zone: m given, the rest nan */
     assert_non_null(strstr(out, "\n1,1,"));
     assert_non_null(strstr(out, ",30,30.0000"));
-    assert_non_null(strstr(out, ",nan,nan,nan,nan,nan,0\n"));
+    assert_non_null(strstr(out, ",nan,nan,nan,nan,nan,nan,0\n"));
     snprintf(a, sizeof a, "analyze %s --csv --json", dir);
     assert_int_equal(run(a), 2);
     snprintf(a, sizeof a, "analyze %s --sheet 30,3e-5,1000 --json", p);

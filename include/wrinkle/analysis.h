@@ -2,8 +2,10 @@
  * 7, 8; paper SI Sec. 7B, 7D; main text Fig. 2, Eqs. 5, 12): wrinkle
  * number m(r), the two-peak Fourier estimate of ell_par / lambda,
  * demodulation to a complex amplitude Psi, wrinkle dislocations counted
- * where the amplitude is resolved, ell_par(r) as the width of the
- * defect-free zones (and the sector period), the extent of the wrinkled
+ * where the amplitude is resolved (and inside buffers that cross the zone,
+ * from the phase slip across them), ell_par(r) as the spacing of the
+ * buffers (the paper's definition) and the widths of the smectic zones
+ * between them, the extent of the wrinkled
  * zone (L_measured, and L_fit from the slaved amplitude of Eq. 5), and the
  * flat / defect-free / defect-rich classification.  "No value" is NaN.
  *
@@ -19,8 +21,12 @@
  * part).  Derived per ring:
  *   - k_dom: the dominant mode, argmax P_k (an integer);
  *   - k_c:   the carrier, the power-weighted mean k in the band
- *            |k - k_c| <= band_frac * k_c (two fixed-point steps from k_dom);
- *            for cos(m theta) cos(n theta) it is exactly m;
+ *            |k - k_c| <= b (fixed-point steps), b = band_frac * k_c; a
+ *            ring with two dominant peaks k1 < k2 < 2 k1 (two families,
+ *            below) starts from (k1 + k2) / 2 with b >= 0.75 (k2 - k1),
+ *            so that the band holds both and their beats are the envelope
+ *            (otherwise from k_dom); for cos(m theta) cos(n theta) and for
+ *            cos k1 theta + cos k2 theta it is exactly m = (k1 + k2) / 2;
  *   - m_acf: the paper's estimate: circular autocorrelation of the high-passed
  *            ring (inverse FFT of P_k), first maximum after the first
  *            negative lag, located to sub-sample precision by fitting a
@@ -55,8 +61,10 @@
  * then Psi = z exp(-i m_a theta) with an integer carrier m_a.
  *
  * Envelope: |Psi| on a ring smoothed by a circular moving average one local
- * wavelength (ntheta / k_c samples) wide; E_max is its largest value on
- * the ring.
+ * wavelength (ntheta / k_c samples) wide, or a quarter of the two-peak
+ * spacing (below) where that is shorter (so that the nodes of two families
+ * two wavelengths apart, the paper's 55 / 92, are kept); E_max is its
+ * largest value on the ring.
  *
  * Defects (docs/theory.md Sec. 8.4: a winding means something only where the
  * amplitude is resolved).  A grid node (ring i, angle j) is resolved if
@@ -80,27 +88,54 @@
  *   So spurious +-1 pairs from noise where |Psi| ~ 0 (amplitude-suppressed
  *   buffers, sign changes of a modulated real amplitude, whose phase jumps
  *   by pi) cancel in the region's loop, and true defects are counted once.
+ *   - Inside an open region (a buffer crossing the zone, the paper's
+ *     defect-rich zones) the phase slip across it is followed ring by ring:
+ *     on each ring, the gap between the resolved nodes L and R that bound
+ *     it has slip s = wrap(arg Psi(R) - arg Psi(L) - (k_c - m_a) dtheta)
+ *     (measured phase difference against the carrier phase advance over
+ *     the gap's width dtheta); along the gap the unwrapped slip S changes
+ *     by -2 pi at each +1 dislocation inside it (+2 pi at a -1), which is
+ *     placed between the two rings where S crossed an odd multiple of pi,
+ *     at the middle of the gap.  A change counts once S is pi / 2 past that
+ *     multiple (noise about a slip of pi, a sign change of the amplitude,
+ *     does not count); gaps wider than WR_SLIP_MAX_GAP local wavelengths
+ *     are not bridged, and a gap that splits or merges ends its track.
+ *     These defects are in the count too (n_buffer_defects of them).
  * Sign convention: a +1 defect is one where the wrinkle number increases by
  * one going outward (an extra wrinkle is born); the net charge between two
  * resolved rings is m(outer) - m(inner).
  *
- * Zones and ell_par (SI Sec. 7; docs/theory.md Sec. 8.5: a zone width, not the
- * sector period).  The envelope of a ring is split into high-amplitude
- * sectors by hysteresis: a buffer starts where it falls below
- * envelope_lo * E_max and a sector where it rises again above
- * envelope_hi * E_max.  The width of each zone is its full width at half
- * maximum: the arc, around the sector's largest envelope value E_z, where
- * the envelope is >= E_z / 2 (crossings interpolated linearly, bounded by
- * the buffer minima on either side).  ell_par / lambda at that radius is
- * the mean zone width over the ring in units of the local wavelength
- * lambda = 2 pi r / k_c.  With N sectors the sector period (centre of one
- * buffer to the next) is k_c / N wavelengths, reported separately.  A ring
- * without a buffer (an unmodulated ring) has no zones: both are NaN.
+ * Buffers, ell_par and zones (SI Sec. 7 and the pure state after S24:
+ * zeta ~ cos(m theta) cos(n theta) with n = pi r / ell_par, "the size of a
+ * smectic region corresponds to a half-wavelength of the modulation
+ * envelope"; docs/theory.md Sec. 8.5).  The envelope of a ring is split by
+ * hysteresis: a buffer (an envelope node) starts where it falls below
+ * envelope_lo * E_max and a smectic zone where it rises again above
+ * envelope_hi * E_max; the buffer's centre is its envelope minimum.  With
+ * N buffers on the ring:
+ *   - ell_par / lambda = the mean distance between consecutive buffer
+ *     centres in local wavelengths lambda = 2 pi r / k_c; round the ring the
+ *     N distances sum to 2 pi, so it is k_c / N.  Rings with fewer than
+ *     WR_MIN_BUFFERS buffers give unreliable spacings: NaN there
+ *     (spacing_ok = 0; n_buffers still reported).  This is the quantity of
+ *     Eq. 17 (whose Psi ~ cos(pi r_a theta / ell_par) has nodes ell_par
+ *     apart) and for two families k1 < k2 it equals the two-peak value
+ *     (k1 + k2) / (2 (k2 - k1)).
+ *   - zone width / lambda = the mean edge-to-edge width of the smectic
+ *     part of each zone: from the first to the last crossing, between the
+ *     two buffer centres, of WR_ZONE_EDGE_FRAC (0.5) times the median of
+ *     the zones' peak envelopes (one level per ring; the median, not
+ *     E_max, so that noise does not lift it).
+ *   - half-height width / lambda = the mean full width at half maximum of
+ *     each zone about its own peak E_z (crossings interpolated linearly);
+ *     the measure called ell_par here before (2/3 of the spacing for
+ *     |cos n theta|; numbers from it are marked as such in the docs).
+ * Zone widths need one buffer (N >= 1) and are NaN on a ring without any
+ * (an unmodulated ring).
  * Known answers (tests/test_analysis.c): six sectors of duty d on m = 72
- * give 12 d for the width and 12 for the period; cos(m theta) cos(n theta)
- * gives the period m / (2 n) (the two-peak Fourier estimate, the node
- * spacing) and the width (2/3) m / (2 n) (|cos| is above half its maximum
- * over 2/3 of each lobe).
+ * give spacing 12, widths 12 d; cos(m theta) cos(n theta) gives spacing
+ * m / (2 n), half-height width (2/3) m / (2 n); cos k1 theta + cos k2 theta
+ * gives spacing (k1 + k2) / (2 (k2 - k1)).
  *
  * Two-peak Fourier estimate (SI Sec. 7D): with fourier_split > 0, the
  * paper's rule: k1 = argmax P_k for k < split, k2 = argmax P_k for k > split
@@ -114,7 +149,9 @@
  *
  * Classification (docs/theory.md Secs. 7, 8): m_inner and m_outer are the
  * carriers k_c of the innermost and outermost wrinkled rings, dm = round
- * (m_outer) - round(m_inner) the change of wrinkle number across the zone.
+ * (m_outer - m_inner) the change of wrinkle number across the zone (a
+ * two-family ring has a half-integer carrier: rounding each end alone
+ * would turn 73.49 -> 73.51 into dm = 1).
  * "flat" if no ring is wrinkled; otherwise "defect-rich" if
  * |dm| >= max(1, defect_rich_threshold * m_inner) (m follows m_bar ~ r
  * rather than staying constant) or if the resolved defects number at least
@@ -197,12 +234,17 @@ typedef struct wr_fourier_peaks {
     double ell_par_over_lambda;  /* (k1 + k2) / (2 (k2 - k1)), or NaN       */
 } wr_fourier_peaks;
 
-/* ell_par / lambda = (k1 + k2) / (2 (k2 - k1)) (SI Sec. 7D), 0 < k1 < k2.
+/* ell_par / lambda = (k1 + k2) / (2 (k2 - k1)) (SI Sec. 7D), 0 < k1 < k2:
+ * "the size of a smectic region corresponds to a half-wavelength of the
+ * modulation envelope", and the envelope of two families k1, k2 has
+ * k2 - k1 nodes round the ring, m = (k1 + k2) / 2 wrinkles.
  * The paper's example k1 = 55, k2 = 92 gives 147/74 = 1.986... */
 WR_API wr_status wr_fourier_ell_par_over_lambda(double k1, double k2,
                                                 double *out);
 
-/* Two-peak estimate on every ring; out[nr] (NaN where there is none). */
+/* Two-peak estimate on every ring; out[nr].  NaN (the flag) where the
+ * spectrum has no two dominant peaks (the weaker below two_peak_min_ratio
+ * of the stronger, or no second peak). */
 WR_API wr_status wr_analysis_fourier_peaks(wr_analysis *a, const double *f,
                                            wr_fourier_peaks *out);
 
@@ -228,20 +270,35 @@ WR_API wr_status wr_analysis_defects(wr_analysis *a, const double *f,
                                      wr_defect *out, size_t cap,
                                      size_t *count);
 
-/* Zones per ring (each array [nr], any may be NULL): width_over_lambda, the
- * mean zone width (ell_par / lambda, SI Sec. 7); period_over_lambda, the
- * sector period k_c / N; n_sectors, N.  NaN (and N = 0) where there is no
- * measurement (flat ring, no buffer). */
-WR_API wr_status wr_analysis_zones(wr_analysis *a, const double *f,
-                                   double *width_over_lambda,
-                                   double *period_over_lambda,
-                                   size_t *n_sectors);
+#define WR_MIN_BUFFERS 6        /* buffers a ring needs for ell_par       */
+#define WR_ZONE_EDGE_FRAC 0.5   /* zone edge / median zone peak           */
+#define WR_SLIP_MAX_GAP 4.0     /* widest bridged gap, local wavelengths  */
 
-/* ell_par / lambda per ring: the zone width of wr_analysis_zones (NaN where
- * there is none); n_sectors[nr] may be NULL. */
+/* Buffers and zones of one ring (see "Buffers, ell_par and zones" above). */
+typedef struct wr_ring_zones {
+    double ell_par_over_lambda;          /* buffer spacing k_c / N, NaN
+                                            unless spacing_ok               */
+    double zone_width_over_lambda;       /* edge-to-edge smectic width (NaN:
+                                            no buffer)                      */
+    double halfheight_width_over_lambda; /* FWHM about each zone's peak (NaN:
+                                            no buffer)                      */
+    size_t n_buffers;                    /* N (0 on flat / unmodulated rings) */
+    int spacing_ok;                      /* N >= WR_MIN_BUFFERS             */
+} wr_ring_zones;
+
+/* Buffers and zones of every ring: out[nr].  SI Sec. 7: "the size of a
+ * smectic region corresponds to a half-wavelength of the modulation
+ * envelope" (n = pi r / ell_par). */
+WR_API wr_status wr_analysis_zones(wr_analysis *a, const double *f,
+                                   wr_ring_zones *out);
+
+/* ell_par / lambda per ring, the buffer spacing of wr_analysis_zones (NaN
+ * where the ring has fewer than WR_MIN_BUFFERS buffers); n_buffers[nr]
+ * (may be NULL) receives N.  SI: "the size of a smectic region corresponds
+ * to a half-wavelength of the modulation envelope". */
 WR_API wr_status wr_analysis_ell_par(wr_analysis *a, const double *f,
                                      double *ell_over_lambda,
-                                     size_t *n_sectors);
+                                     size_t *n_buffers);
 
 typedef enum wr_pattern_class {
     WR_PATTERN_DEFECT_FREE = 0,
@@ -258,10 +315,12 @@ typedef struct wr_analysis_summary {
     double m_mean;              /* mean carrier k_c over wrinkled rings      */
     double m_inner, m_outer;    /* k_c of the innermost / outermost
                                    wrinkled ring (NaN if none)               */
-    long dm;                    /* round(m_outer) - round(m_inner) (0 if
+    long dm;                    /* round(m_outer - m_inner) (0 if
                                    none)                                     */
     double defects_per_wrinkle; /* n_defects / m_mean (NaN if no wrinkles)   */
     wr_pattern_class pattern;   /* see the classification rule above         */
+    size_t n_buffer_defects;    /* of n_defects, those found inside open
+                                   regions from the phase slip across them  */
 } wr_analysis_summary;
 
 /* Classification and the numbers it rests on. */
