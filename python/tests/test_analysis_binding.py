@@ -1,7 +1,9 @@
 """wrinkle.analysis and wrinkle.image against synthetic fields with known
 answers (analysis.h): cos(m theta) cos(n theta) gives carrier m and
-ell_par/lambda = m/(2n); a jump of m by one between two radii gives one +1
-defect there; the paper's peaks 55, 92 give 147/74; images round-trip."""
+ell_par/lambda = m/(2n) (the buffer spacing); beats cos k1 t + cos k2 t give
+(k1 + k2)/(2 (k2 - k1)); a jump of m by one between two radii gives one +1
+defect there; dislocations inside buffers that cross the zone are found
+with their sign; the paper's peaks 55, 92 give 147/74; images round-trip."""
 import math
 
 import numpy as np
@@ -44,13 +46,17 @@ def test_modulated_field_known_answers():
         np.testing.assert_allclose(fp.ell_par_over_lambda, 3.0,
                                    rtol=1e-15)
         ep = a.ell_par(f)
-        # zone width: FWHM of |cos(10 t)| = 2/3 of the node spacing 60/20
-        np.testing.assert_allclose(ep.ell_par_over_lambda, 2 / 3 * 60 / 20,
-                                   rtol=0.01)
+        # ell_par: the node spacing 60/20 (20 buffers)
+        np.testing.assert_allclose(ep.ell_par_over_lambda, 60 / 20,
+                                   rtol=1e-12)
         z = a.zones(f)
-        np.testing.assert_allclose(z.period_over_lambda, 60 / 20, rtol=1e-12)
-        assert np.array_equal(z.width_over_lambda, ep.ell_par_over_lambda)
-        assert set(ep.n_sectors) == {20}
+        assert np.array_equal(z.ell_par_over_lambda, ep.ell_par_over_lambda)
+        # zone and half-height widths: |cos(10 t)| >= 1/2 over 2/3 of a lobe
+        np.testing.assert_allclose(z.halfheight_width_over_lambda,
+                                   2 / 3 * 60 / 20, rtol=0.01)
+        np.testing.assert_allclose(z.zone_width_over_lambda,
+                                   2 / 3 * 60 / 20, rtol=0.01)
+        assert set(ep.n_buffers) == {20} and z.spacing_ok.all()
         s = a.summarize(f)
         assert s.pattern == "defect-free" and s.n_defects == 0
         assert s.n_wrinkled == R.size
@@ -184,19 +190,25 @@ def _issue12_field(kind, duty=0.5, noise=0.0, seed=0):
 @pytest.mark.parametrize("noise", [0.0, 0.05])
 @pytest.mark.parametrize("kind,duty,width", [("lobes", 0, 8.0),
                                               ("sectors", 0.4, 4.8),
+                                              ("sectors", 0.5, 6.0),
                                               ("sectors", 0.6, 7.2),
                                               ("sectors", 0.9, 10.8)])
 def test_issue12_defect_free_patterns(kind, duty, width, noise):
     """0 defects, class defect-free, zone widths (12 d for sectors, 8 = the
-    half-height width of the |cos| lobes) and periods (12) within 10%."""
+    half-height width of the |cos| lobes) within 10%, ell_par = the buffer
+    spacing 72/6 = 12 within 2%."""
     f = _issue12_field(kind, duty, noise, seed=int(100 * duty) + 1)
     res = analysis.analyze(f, R)
     assert res.defects.size == 0
     assert res.summary.pattern == "defect-free"
     assert res.summary.n_defects == 0 and res.summary.dm == 0
-    np.testing.assert_allclose(res.zones.width_over_lambda, width, rtol=0.10)
-    np.testing.assert_allclose(res.zones.period_over_lambda, 12, rtol=0.10)
-    assert set(res.zones.n_sectors) == {6}
+    np.testing.assert_allclose(res.zones.zone_width_over_lambda, width,
+                               rtol=0.10)
+    np.testing.assert_allclose(res.zones.halfheight_width_over_lambda, width,
+                               rtol=0.10)
+    np.testing.assert_allclose(res.zones.ell_par_over_lambda, 12, rtol=0.02)
+    np.testing.assert_allclose(res.ell_par.ell_par_over_lambda, 12, rtol=0.02)
+    assert set(res.zones.n_buffers) == {6}
 
 
 @pytest.mark.parametrize("noise", [0.0, 0.05])
@@ -226,20 +238,75 @@ def test_issue12_flat_sheet_and_nan():
               res.extent.L_fit):
         assert math.isnan(v)
     for arr in (res.wrinkle_number.m_acf, res.wrinkle_number.m_dom,
-                res.fourier.k1, res.zones.width_over_lambda,
-                res.zones.period_over_lambda, res.ell_par.ell_par_over_lambda):
+                res.fourier.k1, res.zones.zone_width_over_lambda,
+                res.zones.halfheight_width_over_lambda,
+                res.zones.ell_par_over_lambda, res.ell_par.ell_par_over_lambda):
         assert np.all(np.isnan(arr))
     # an unmodulated wrinkled ring: no zone (NaN), never m
     g = np.ascontiguousarray(np.cos(40 * TH)[None, :] * np.ones((R.size, 1)))
     z = analysis.Analysis(R, NT).zones(g)
-    assert np.all(np.isnan(z.width_over_lambda)) and set(z.n_sectors) == {0}
+    assert np.all(np.isnan(z.zone_width_over_lambda))
+    assert np.all(np.isnan(z.ell_par_over_lambda)) and set(z.n_buffers) == {0}
+    assert not z.spacing_ok.any()
     # not plotted
     from wrinkle import plot
-    fig = plot.modulation_length(R, z.width_over_lambda)
+    fig = plot.modulation_length(R, z.ell_par_over_lambda)
     line = fig.axes[0].lines[0]
     assert len(line.get_xdata()) == 0
     fig2 = plot.modulation_length(R[:3], np.array([1.0, np.nan, 2.0]))
     assert list(fig2.axes[0].lines[0].get_ydata()) == [1.0, 2.0]
+
+
+@pytest.mark.parametrize("k1,k2", [(55, 92), (40, 50), (60, 72), (35, 60),
+                                   (100, 130)])
+def test_beats_two_families(k1, k2):
+    """cos k1 t + cos k2 t with noise 0.03: ell_par/lambda within 6% of
+    (k1 + k2)/(2 (k2 - k1)) (independently: the envelope |2 cos((k2 - k1)
+    t/2)| has k2 - k1 nodes, the carrier is (k1 + k2)/2); before, 55/92
+    gave NaN (the band locked on 55)."""
+    rng = np.random.default_rng(k1)
+    f = (np.cos(k1 * TH) + np.cos(k2 * TH))[None, :] * np.ones((R.size, 1))
+    f = np.ascontiguousarray(f + 0.03 * rng.standard_normal(f.shape))
+    want = (k1 + k2) / (2 * (k2 - k1))
+    with analysis.Analysis(R, NT) as a:
+        ep = a.ell_par(f)
+        np.testing.assert_allclose(ep.ell_par_over_lambda, want, rtol=0.06)
+        assert set(ep.n_buffers) == {k2 - k1}
+        np.testing.assert_allclose(a.fourier_peaks(f).ell_par_over_lambda,
+                                   want, rtol=1e-15)
+
+
+@pytest.mark.parametrize("s", [1, -1])
+def test_dislocations_in_buffers(s):
+    """Six dislocations at r = 1.5, one in each of six radial buffers of
+    amplitude 0.1 crossing the zone, noise 0.02: six found within one ring
+    spacing of 1.5, sign s, net charge = dm = 6 s (m 60 -> 66 for s = +1)."""
+    r = np.linspace(0.9, 2.1, 49)
+    Rr, T = np.meshgrid(r, TH, indexing="ij")
+    z = Rr * np.exp(1j * T)
+    tk = 0.3 + np.arange(6) * np.pi / 3
+    lam = 2 * np.pi / 60
+    A = np.ones_like(Rr)
+    ph = np.zeros_like(Rr)
+    core = np.ones_like(Rr)
+    for t in tk:
+        d = np.abs(np.angle(np.exp(1j * (T - t))))
+        A -= 0.9 * 0.5 * (1 + np.tanh((0.1 - d) / (lam / 4)))
+        zk = 1.5 * np.exp(1j * t)
+        ph += np.angle(z - zk)
+        core *= np.tanh(np.abs(z - zk) / 0.03)
+    phase = 60 * T + ph if s > 0 else 66 * T - ph
+    f = A * core * np.cos(phase)
+    f = np.ascontiguousarray(
+        f + 0.02 * np.random.default_rng(5).standard_normal(f.shape))
+    res = analysis.analyze(f, r)
+    d = res.defects
+    assert d.size == 6 and set(d.sign) == {s}
+    assert np.all(abs(d.r - 1.5) <= r[1] - r[0])
+    off = np.angle(np.exp(1j * (np.sort(d.theta)[:, None] - tk[None, :])))
+    assert np.all(np.min(abs(off), axis=1) < 0.1)
+    sm = res.summary
+    assert sm.n_buffer_defects == 6 and sm.net_charge == sm.dm == 6 * s
 
 
 def test_extent_one_definition_and_fit():

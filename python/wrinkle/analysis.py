@@ -1,9 +1,12 @@
 """Pattern analysis of a real field on a polar grid (docs/theory.md Sec. 7;
 paper SI Sec. 7B, 7D; include/wrinkle/analysis.h): wrinkle number m(r),
 the two-peak Fourier estimate of ell_par/lambda, demodulation to a complex
-amplitude Psi, resolved defects, zone widths ell_par(r) and sector periods,
-the extent of the wrinkled zone (L_measured, L_fit), and the flat /
-defect-free / defect-rich classification.  "No value" is NaN.
+amplitude Psi, resolved defects (also inside buffers that cross the zone),
+ell_par(r) as the spacing of the envelope's buffers (SI: "the size of a
+smectic region corresponds to a half-wavelength of the modulation
+envelope"), the zone and half-height widths, the extent of the wrinkled
+zone (L_measured, L_fit), and the flat / defect-free / defect-rich
+classification.  "No value" is NaN.
 
     >>> with wrinkle.analysis.Analysis(r, ntheta) as a:
     ...     m = a.wrinkle_number(zeta).m_acf
@@ -62,7 +65,8 @@ if _AVAILABLE:
                     ("m_outer", ctypes.c_double),
                     ("dm", ctypes.c_long),
                     ("defects_per_wrinkle", ctypes.c_double),
-                    ("pattern", ctypes.c_int)]
+                    ("pattern", ctypes.c_int),
+                    ("n_buffer_defects", ctypes.c_size_t)]
 
     class CExtent(ctypes.Structure):
         _fields_ = [("L_measured", ctypes.c_double),
@@ -79,6 +83,13 @@ if _AVAILABLE:
                              ("jt", np.uintp)], align=True)
     FOURIER_DTYPE = np.dtype([("k1", np.float64), ("k2", np.float64),
                               ("ell_par_over_lambda", np.float64)])
+    # wr_ring_zones {double ell_par, zone width, half-height width;
+    # size_t n_buffers; int spacing_ok;} with C alignment
+    ZONES_DTYPE = np.dtype([("ell_par_over_lambda", np.float64),
+                            ("zone_width_over_lambda", np.float64),
+                            ("halfheight_width_over_lambda", np.float64),
+                            ("n_buffers", np.uintp),
+                            ("spacing_ok", np.intc)], align=True)
 
     _P = ctypes.POINTER
     _A = ctypes.c_void_p
@@ -115,8 +126,7 @@ if _AVAILABLE:
     _summarize = _m("wr_analysis_summarize",
                     [_lib.F64, _P(CSummary)])
     _zones = _m("wr_analysis_zones",
-                [_lib.F64, _lib.F64_OUT_OPT, _lib.F64_OUT_OPT,
-                 _lib.ndptr(np.uintp, writeable=True, nullable=True)])
+                [_lib.F64, _lib.ndptr(ZONES_DTYPE, writeable=True)])
     _ring_amp = _m("wr_analysis_ring_amplitude",
                    [_lib.F64, _lib.F64_OUT_OPT,
                     _lib.ndptr(np.uint8, writeable=True, nullable=True)])
@@ -145,13 +155,20 @@ centroid); NaN on flat rings."""
 FourierPeaks = namedtuple("FourierPeaks", "k1 k2 ell_par_over_lambda")
 FourierPeaks.__doc__ = """Two-peak estimate per ring (arrays of nr values;
 NaN where a ring has no second peak)."""
-EllPar = namedtuple("EllPar", "ell_par_over_lambda n_sectors")
-EllPar.__doc__ = """Zone width ell_par/lambda per ring (SI Sec. 7: the mean
-width of the defect-free zones, NaN where there is none) and the number of
-sectors."""
-Zones = namedtuple("Zones", "width_over_lambda period_over_lambda n_sectors")
-Zones.__doc__ = """Per ring: zone width (= ell_par/lambda), sector period
-k_c/N, sector count N; NaN (N = 0) where there is no measurement."""
+EllPar = namedtuple("EllPar", "ell_par_over_lambda n_buffers")
+EllPar.__doc__ = """ell_par/lambda per ring, the mean distance between
+consecutive buffer centres in local wavelengths, k_c/N (SI: "the size of a
+smectic region corresponds to a half-wavelength of the modulation
+envelope"; NaN on rings with fewer than 6 buffers), and the buffer count
+N per ring."""
+Zones = namedtuple("Zones", "ell_par_over_lambda zone_width_over_lambda "
+                   "halfheight_width_over_lambda n_buffers spacing_ok")
+Zones.__doc__ = """Per ring (wr_analysis_zones): ell_par/lambda (the buffer
+spacing k_c/N, NaN unless spacing_ok, i.e. N >= 6), the edge-to-edge zone
+width (envelope >= 0.5 of the median zone peak) and the half-height width
+of the zones (the measure called ell_par before; 2/3 of the spacing for
+|cos n theta|), the buffer count N, spacing_ok (booleans).  Widths are NaN
+on a ring without a buffer."""
 RingAmplitude = namedtuple("RingAmplitude", "amp wrinkled")
 Extent = namedtuple("Extent", "L_measured L_fit fit_slope fit_rings amp_max "
                     "threshold")
@@ -160,7 +177,7 @@ L_measured (threshold), L_fit (slaved-shape fit, threshold-free), NaN where
 there is none."""
 Summary = namedtuple("Summary", "n_wrinkled n_defects net_charge "
                      "n_open_regions m_mean m_inner m_outer dm "
-                     "defects_per_wrinkle pattern")
+                     "defects_per_wrinkle pattern n_buffer_defects")
 Result = namedtuple("Result", "r wrinkle_number fourier psi m_carrier "
                     "defects ell_par zones extent summary")
 Result.__doc__ = """Everything analyze() measures: wrinkle_number
@@ -196,7 +213,9 @@ def default_params():
 
 def fourier_ell_par_over_lambda(k1, k2):
     """(k1 + k2) / (2 (k2 - k1)) for two dominant peaks 0 < k1 < k2
-    (SI Sec. 7D); the paper's k1 = 55, k2 = 92 gives 1.986."""
+    (SI Sec. 7D: "the size of a smectic region corresponds to a
+    half-wavelength of the modulation envelope"); the paper's k1 = 55,
+    k2 = 92 gives 1.986."""
     _need()
     v = ctypes.c_double()
     _fourier_one(float(k1), float(k2), ctypes.byref(v))
@@ -313,7 +332,9 @@ class Analysis(Handle):
 
     def fourier_peaks(self, f):
         """Two-peak estimate per ring (FourierPeaks of arrays k1, k2,
-        ell_par_over_lambda; 0 where a ring has none)."""
+        ell_par_over_lambda = (k1 + k2) / (2 (k2 - k1)); SI: "the size of a
+        smectic region corresponds to a half-wavelength of the modulation
+        envelope"; NaN where the spectrum has no two dominant peaks)."""
         a = self._field(f)
         out = np.zeros(self.nr, dtype=FOURIER_DTYPE)
         _fourier_peaks(self._ptr(), a, out)
@@ -341,14 +362,18 @@ class Analysis(Handle):
         return out[:count.value].view(np.recarray)
 
     def zones(self, f):
-        """Zone width (ell_par/lambda), sector period and sector count per
-        ring (Zones; NaN where there is no measurement)."""
+        """Buffers and zones per ring (Zones): ell_par/lambda as the buffer
+        spacing (SI: "the size of a smectic region corresponds to a
+        half-wavelength of the modulation envelope"; NaN where the ring has
+        fewer than 6 buffers), zone and half-height widths, buffer count,
+        spacing_ok."""
         a = self._field(f)
-        w = np.empty(self.nr)
-        per = np.empty(self.nr)
-        ns = np.empty(self.nr, dtype=np.uintp)
-        _zones(self._ptr(), a, w, per, ns)
-        return Zones(w, per, ns)
+        out = np.zeros(self.nr, dtype=ZONES_DTYPE)
+        _zones(self._ptr(), a, out)
+        return Zones(out["ell_par_over_lambda"].copy(),
+                     out["zone_width_over_lambda"].copy(),
+                     out["halfheight_width_over_lambda"].copy(),
+                     out["n_buffers"].copy(), out["spacing_ok"] != 0)
 
     def ring_amplitude(self, f):
         """High-passed rms per ring and the wrinkled flags (booleans)."""
@@ -367,8 +392,11 @@ class Analysis(Handle):
                       e.amp_max, e.threshold)
 
     def ell_par(self, f):
-        """ell_par/lambda per ring: the mean zone width (NaN where there is
-        no zone), and the number of high-amplitude sectors per ring."""
+        """ell_par/lambda per ring: the mean distance between consecutive
+        buffer centres in local wavelengths (SI: "the size of a smectic
+        region corresponds to a half-wavelength of the modulation
+        envelope"; NaN on rings with fewer than 6 buffers), and the number
+        of buffers per ring (EllPar)."""
         a = self._field(f)
         out = np.empty(self.nr)
         ns = np.empty(self.nr, dtype=np.uintp)
@@ -385,7 +413,8 @@ class Analysis(Handle):
         return Summary(s.n_wrinkled, s.n_defects, s.net_charge,
                        s.n_open_regions, s.m_mean, s.m_inner, s.m_outer,
                        s.dm if s.n_wrinkled else None,
-                       s.defects_per_wrinkle, pattern_class_name(s.pattern))
+                       s.defects_per_wrinkle, pattern_class_name(s.pattern),
+                       s.n_buffer_defects)
 
     def analyze(self, f, m_carrier=0):
         """Every measurement of this object on one field (Result)."""
