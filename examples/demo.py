@@ -184,15 +184,21 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     print("  defects                 %d (net charge %+d), %.3f per wrinkle: "
           "%s" % (sm.n_defects, sm.net_charge, sm.defects_per_wrinkle,
                   sm.pattern))
-    # rings with a zone width (NaN where a ring has no buffer)
+    # the buffer spacing (SI: "the size of a smectic region corresponds to
+    # a half-wavelength of the modulation envelope"), on rings with >= 6
+    # buffers (NaN on the others), against Eq. 17 as published (TFT L)
+    # and with the residual-state extent L_residual
     inner = (rw > 1.0) & (rw < 0.9 * L) & np.isfinite(ep.ell_par_over_lambda)
-    eq17 = np.full(rw.size, np.nan)
-    eq17[inner] = scales.ell_par_over_lambda(q, rw[inner])
+    eq17 = np.where(inner, scales.ell_par_over_lambda_eq17(q, rw), np.nan)
+    eq17r = np.where(inner, scales.ell_par_over_lambda_eq17(q, rw, L_res),
+                     np.nan)
     qm, qe = _stats(ep.ell_par_over_lambda[inner]), _stats(eq17[inner])
-    print("  ell_par/lambda          measured mean %.3g (range %.3g-%.3g) vs "
-          "Eq. 17 mean %.3g (range %.3g-%.3g)" % (qm["mean"], qm["min"],
-                                                  qm["max"], qe["mean"],
-                                                  qe["min"], qe["max"]))
+    qr = _stats(eq17r[inner])
+    print("  ell_par/lambda          buffer spacing mean %.3g (range "
+          "%.3g-%.3g, %d rings) vs ell_par_eq17 mean %.3g (range %.3g-%.3g),"
+          " with L_residual %.3g (range %.3g-%.3g)"
+          % (qm["mean"], qm["min"], qm["max"], qm["n"], qe["mean"],
+             qe["min"], qe["max"], qr["mean"], qr["min"], qr["max"]))
     wz = (st.r > 1.1) & (st.r < 0.8 * ext.L_measured)
     lm = tft.lame(q, st.r)
     hoop = float(np.median(st.sigma_tt[wz])) if wz.any() else math.nan
@@ -222,7 +228,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     plot.wrinkle_number(rw[wn.m_acf > 0], wn.m_acf[wn.m_acf > 0], q,
                         ax=axs[0, 1], label="m(r), autocorrelation")
     plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
-                           ax=axs[0, 2], label="zone width (FWHM)")
+                           ax=axs[0, 2], label="buffer spacing (>= 6 buffers)")
     keep = rw <= L_an
     plot.amplitude(psi[keep], rw[keep], defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
@@ -262,6 +268,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
         net_charge=int(sm.net_charge), pattern=sm.pattern,
         defects_per_wrinkle=sm.defects_per_wrinkle,
         ell_par_over_lambda_measured=qm, ell_par_over_lambda_eq17=qe,
+        ell_par_over_lambda_eq17_residual=qr,
         hoop_stress_median=hoop, hoop_stress_eq9=hoop9,
         vts_points=npts, figure=png)
 

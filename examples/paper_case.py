@@ -12,8 +12,11 @@ Run (from the repository root; each relax writes its JSON to stdout):
 
 For each run it prints grid, steps, seconds, energy, L (measured, fit)
 against the residual-compression extent (docs/theory.md Sec. 8.1) and the
-TFT extent, m(r)/m_bar(r), resolved defects and the class, and
-ell_par/lambda (zone widths) against Eq. 17; then the changes between the
+TFT extent, m(r)/m_bar(r), resolved defects and the class, and the
+measured ell_par/lambda (the buffer spacing, SI: "the size of a smectic
+region corresponds to a half-wavelength of the modulation envelope";
+rings with at least 6 buffers) against Eq. 17 as published (TFT L) and
+with the residual-state extent L_residual; then the changes between the
 two grids.  The figure has zeta(theta) at r = 2.4 (Fig. 4C), m(r) against
 m_bar(r), and ell_par/lambda against r with Eq. 17 (Fig. 4D).
 """
@@ -53,12 +56,16 @@ def measure(run, p):
     with analysis.Analysis(r[:n], z.shape[1], **ap) as a:
         sm = a.summarize(z[:n])
     mbar = scales.m_bar(p, r)
-    L_tft = tft.extent(p)
-    eq17 = np.full(r.size, np.nan)  # Eq. 17 exists inside the TFT zone only
-    zone = r < L_tft
-    eq17[zone] = scales.ell_par_over_lambda(p, r[zone])
+    # Eq. 17 exists inside the zone only (NaN beyond): as published (TFT L)
+    # and with the residual-state extent
+    eq17 = scales.ell_par_over_lambda_eq17(p, r)
+    eq17_res = scales.ell_par_over_lambda_eq17(p, r, tft.extent_residual(p))
     return dict(z=z, r=r, L=L, L_fit=ext.L_fit, m=wn.m_acf, mbar=mbar,
-                inside=inside, width=zones.width_over_lambda, eq17=eq17, summary=sm)
+                inside=inside, ell_par=zones.ell_par_over_lambda,
+                zone_width=zones.zone_width_over_lambda,
+                halfheight_width=zones.halfheight_width_over_lambda,
+                n_buffers=zones.n_buffers, ell_par_eq17=eq17,
+                ell_par_eq17_residual=eq17_res, summary=sm)
 
 
 def ring_near(r, r0):
@@ -67,9 +74,10 @@ def ring_near(r, r0):
 
 def report(name, d, m, L_res, L_tft):
     ratio = m["m"][m["inside"]] / m["mbar"][m["inside"]]
-    w = m["width"][m["inside"]]
-    e = m["eq17"][m["inside"]]
-    ok = np.isfinite(w)
+    w = m["ell_par"][m["inside"]]
+    e = m["ell_par_eq17"][m["inside"]]
+    er = m["ell_par_eq17_residual"][m["inside"]]
+    ok = np.isfinite(w) & np.isfinite(e) & np.isfinite(er)
     print("%s: grid %d x %d, %d steps, %.1f s, status %s, energy %.10g, "
           "force_inf %.3g, energy change %s" % (
               name, d["nr"], d["ntheta"], d["steps"], d["seconds"],
@@ -86,12 +94,15 @@ def report(name, d, m, L_res, L_tft):
                                    m["summary"].n_defects,
                                    m["summary"].net_charge))
     if ok.any():
-        print("  ell_par/lambda (zone width) median %.3f over %d rings; "
-              "Eq. 17 median %.3f; measured/Eq. 17 median %.3f" % (
+        print("  ell_par/lambda (buffer spacing) median %.3f over %d rings "
+              "with >= 6 buffers; ell_par_eq17 (TFT L) median %.3f, "
+              "measured/ell_par_eq17 median %.3f; with L_residual median "
+              "%.3f, measured/that %.3f" % (
                   np.median(w[ok]), ok.sum(), np.median(e[ok]),
-                  np.median(w[ok] / e[ok])))
+                  np.median(w[ok] / e[ok]), np.median(er[ok]),
+                  np.median(w[ok] / er[ok])))
     else:
-        print("  ell_par/lambda: no zone measured (null)")
+        print("  ell_par/lambda: no ring with >= 6 buffers (null)")
 
 
 def main():
@@ -128,14 +139,17 @@ def main():
             ax[0].plot(th, m["z"][i], lw=0.7, label=lab)
             ins = m["inside"]
             ax[1].plot(m["r"][ins], m["m"][ins], ".", ms=3, label=lab)
-            w = np.where(ins, m["width"], np.nan)
+            w = np.where(ins, m["ell_par"], np.nan)
             ax[2].plot(m["r"], w, ".", ms=3, label=lab)
         m = res[-1][3]
         ax[1].plot(m["r"], m["mbar"], "k-", lw=1, label=r"$\bar m(r)$")
         xmax = 1.1 * np.nanmax([x[3]["L"] for x in res])
         ax[1].set_xlim(1, xmax)
         ax[1].set_ylim(0, 1.2 * np.interp(xmax, m["r"], m["mbar"]))
-        ax[2].plot(m["r"], m["eq17"], "k-", lw=1, label="Eq. 17")
+        ax[2].plot(m["r"], m["ell_par_eq17"], "k-", lw=1,
+                   label="Eq. 17 (TFT L)")
+        ax[2].plot(m["r"], m["ell_par_eq17_residual"], "k--", lw=1,
+                   label=r"Eq. 17 with $L_{residual}$")
         ax[2].set_xlim(1, 1.1 * np.nanmax([x[3]["L"] for x in res]))
         ax[0].set_xlabel(r"$\theta$")
         ax[0].set_ylabel(r"$\zeta(r = 2.4, \theta)$ / $R_{in}$")
@@ -144,8 +158,8 @@ def main():
         ax[1].set_ylabel("wrinkle number m(r)")
         ax[1].set_title(r"m(r) against $\bar m(r)$")
         ax[2].set_xlabel("r / R_in")
-        ax[2].set_ylabel(r"$\ell_\parallel/\lambda$ (zone width)")
-        ax[2].set_title("Fig. 4D: zone width against Eq. 17")
+        ax[2].set_ylabel(r"$\ell_\parallel/\lambda$ (buffer spacing)")
+        ax[2].set_title("Fig. 4D: buffer spacing against Eq. 17")
         for x in ax:
             x.legend(fontsize=8)
         fig.tight_layout()

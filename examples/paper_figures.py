@@ -19,11 +19,14 @@ boundary and the fit are then computed from all tables together.
     (wr_phase_fit_power_law) against the paper's -3.4 +- 0.3 and the
     theory's -4.
 (c) Fig. 4E (fig4e_ell_par.png, fig4e_ell_par.json): for every converged
-    defect-rich case, the zone width ell_par/lambda (SI Sec. 7,
-    wr_analysis_zones) against Eq. 17 at up to five radii evenly spread
-    over the wrinkled rings that have a zone (rings without one have no
-    value; their number is printed, and a case with fewer than two such
-    rings is left out).
+    defect-rich case, the measured ell_par/lambda, the spacing of the
+    buffers (SI: "the size of a smectic region corresponds to a
+    half-wavelength of the modulation envelope"; wr_analysis_zones), against
+    Eq. 17 as published (ell_par_eq17, TFT L) and beside it with the
+    residual-state extent (ell_par_eq17_residual), at up to five radii
+    evenly spread over the wrinkled rings with at least 6 buffers (rings
+    with fewer have no value; their number is printed, and a case with
+    fewer than two such rings is left out).
 Every number printed is computed here from the files; nothing is typed in.
 """
 import argparse
@@ -187,56 +190,65 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
     rich = [w for w in rows if w["converged"] == "yes" and
             w["class"] == "defect-rich"]
     fig, ax = plot.new_figure(figsize=(6.0, 5.5))
-    out, allm, alle = [], [], []
+    out, allm, alle, aller = [], [], [], []
     for w in rich:
         m = measure(w, fields)
         ins = np.flatnonzero(m["inside"])
-        okr = ins[np.isfinite(m["width"][ins]) & np.isfinite(m["eq17"][ins])]
+        okr = ins[np.isfinite(m["ell_par"][ins]) &
+                  np.isfinite(m["ell_par_eq17"][ins]) &
+                  np.isfinite(m["ell_par_eq17_residual"][ins])]
         if okr.size < 2:
-            print("(c) case %d tau %g Bo %.5g: %d of %d wrinkled rings have a "
-                  "zone: left out" % (w["id"], w["tau"], w["bo"], okr.size,
-                                      ins.size))
+            print("(c) case %d tau %g Bo %.5g: %d of %d wrinkled rings have "
+                  ">= 6 buffers: left out" % (w["id"], w["tau"], w["bo"],
+                                              okr.size, ins.size))
             continue
         k = min(nradii, okr.size)
         pick = okr[np.linspace(0, okr.size - 1, k).round().astype(int)]
-        meas = m["width"][pick]
-        e17 = m["eq17"][pick]
+        meas = m["ell_par"][pick]
+        e17 = m["ell_par_eq17"][pick]
+        e17r = m["ell_par_eq17_residual"][pick]
         ok = np.isfinite(meas) & np.isfinite(e17)
         allm += list(meas[ok])
         alle += list(e17[ok])
+        aller += list(e17r[ok])
         ax.plot(e17[ok], meas[ok], "o", ms=4,
                 label="tau %g, Bo %.3g" % (w["tau"], w["bo"]))
         out.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"],
                         r=[float(x) for x in m["r"][pick]],
-                        measured=[finite_or_none(x) for x in meas],
-                        eq17=[finite_or_none(x) for x in e17]))
-        print("(c) case %d tau %g Bo %.5g (%d of %d wrinkled rings with a "
-              "zone): measured/Eq. 17 at r = %s: %s" % (
+                        ell_par=[finite_or_none(x) for x in meas],
+                        ell_par_eq17=[finite_or_none(x) for x in e17],
+                        ell_par_eq17_residual=[finite_or_none(x)
+                                               for x in e17r]))
+        print("(c) case %d tau %g Bo %.5g (%d of %d wrinkled rings with >= 6 "
+              "buffers): measured/ell_par_eq17 at r = %s: %s" % (
             w["id"], w["tau"], w["bo"], okr.size, ins.size,
             " ".join("%.3f" % x for x in m["r"][pick]),
             " ".join("%.3f" % (a / b) if math.isfinite(a / b) else "nan"
                      for a, b in zip(meas, e17))))
-    allm, alle = np.array(allm), np.array(alle)
+    allm, alle, aller = np.array(allm), np.array(alle), np.array(aller)
     if allm.size:
         lim = [0.5 * min(allm.min(), alle.min()),
                2.0 * max(allm.max(), alle.max())]
         ax.plot(lim, lim, "k--", lw=1, label="measured = Eq. 17")
-        ax.plot(lim, [0.5 * x for x in lim], "k:", lw=1,
-                label="measured = Eq. 17 / 2")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        q = allm / alle
-        print("(c) %d cases, %d points: measured/Eq. 17 median %.3f, "
-              "quartiles %.3f..%.3f" % (len(out), allm.size, np.median(q),
-                                        np.percentile(q, 25),
-                                        np.percentile(q, 75)))
-    ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$")
-    ax.set_ylabel(r"measured zone width $\ell_\parallel/\lambda$")
+        for name, e in (("ell_par_eq17 (TFT L)", alle),
+                        ("ell_par_eq17_residual (L_residual)", aller)):
+            q = allm / e
+            print("(c) %d cases, %d points: measured/%s median %.3f, "
+                  "quartiles %.3f..%.3f" % (len(out), allm.size, name,
+                                            np.median(q),
+                                            np.percentile(q, 25),
+                                            np.percentile(q, 75)))
+    ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
+    ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
     ax.set_title("Fig. 4E: defect-rich cases, up to 5 radii each")
     ax.legend(fontsize="x-small", ncol=2)
     plot.save(fig, os.path.join(figdir, "fig4e_ell_par.png"))
     json.dump(dict(cases=out, median_ratio=finite_or_none(
         np.median(allm / alle)) if allm.size else None,
+        median_ratio_residual=finite_or_none(
+            np.median(allm / aller)) if allm.size else None,
         points=int(allm.size)),
         open(os.path.join(datadir, "fig4e_ell_par.json"), "w"), indent=1)
     return out

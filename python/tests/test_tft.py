@@ -240,3 +240,18 @@ def test_extent_residual_against_scipy_root():
     with pytest.raises(ValueError):
         tft.extent_residual(wrinkle.Params(tau=1.5, bo=30, eps=1e-5,
                                            r_out=12))
+
+
+def test_ell_par_eq17_with_an_extent():
+    """scales.ell_par_over_lambda_eq17: with the TFT extent it is Eq. 17 as
+    published; with the residual-state extent it is the closed form
+    2 sqrt(Bo r^3) / (3 + 1/ln(L_res/r)) computed here; NaN beyond L."""
+    p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+    r = np.array([1.0, 1.5, 2.4])
+    np.testing.assert_allclose(scales.ell_par_over_lambda_eq17(p, r),
+                               scales.ell_par_over_lambda(p, r), rtol=1e-13)
+    L_res = tft.extent_residual(p)
+    want = 2 * np.sqrt(27 * r ** 3) / (3 + 1 / np.log(L_res / r))
+    np.testing.assert_allclose(scales.ell_par_over_lambda_eq17(p, r, L_res),
+                               want, rtol=1e-13)
+    assert np.isnan(scales.ell_par_over_lambda_eq17(p, 3.0, L_res))

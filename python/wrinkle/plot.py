@@ -172,10 +172,14 @@ def wrinkle_number(r, m, params=None, ax=None, label="measured m(r)",
 
 def modulation_length(r, ratio, params=None, ax=None, label="measured",
                       title=None, figsize=DEFAULT_FIGSIZE):
-    """ell_par/lambda against r (markers; may be None) with the Eq. 17
-    curve 2 sqrt(Bo_a)/(3 + 1/ln(L/r)) over the wrinkled zone (Fig. 4B, D).
-    Radii without a measurement (NaN) are left out, never drawn as 0."""
-    from . import scales
+    """ell_par/lambda against r (markers; may be None: the measured buffer
+    spacing, SI: "the size of a smectic region corresponds to a
+    half-wavelength of the modulation envelope") with the Eq. 17 curve
+    2 sqrt(Bo_a)/(3 + 1/ln(L/r)) over the wrinkled zone as published (TFT
+    L, solid) and with the residual-state extent L_residual (dashed)
+    (Fig. 4B, D).  Radii without a measurement (NaN) are left out, never
+    drawn as 0."""
+    from . import scales, tft
     fig, ax = _fig_ax(ax, figsize)
     if r is not None and ratio is not None:
         rr, q = np.asarray(r, float), np.asarray(ratio, float)
@@ -187,10 +191,17 @@ def modulation_length(r, ratio, params=None, ax=None, label="measured",
         if L is not None:
             rr = np.linspace(1.0, L, 400)[:-1]
             ax.plot(rr, scales.ell_par_over_lambda(p, rr), "-", color="C3",
-                    label="Eq. 17")
+                    label="Eq. 17 (TFT L)")
+            try:
+                L_res = tft.extent_residual(p)
+            except Exception:  # no residual-state zone: the TFT curve only
+                L_res = None
+            if L_res is not None:
+                ax.plot(rr, scales.ell_par_over_lambda_eq17(p, rr, L_res),
+                        "--", color="C3", label="Eq. 17 with L_residual")
     ax.set_xlabel("r / R_in")
     ax.set_ylabel(r"$\ell_\parallel / \lambda$")
-    ax.set_title(title or "defect-free zone size")
+    ax.set_title(title or "buffer spacing (smectic region size)")
     ax.legend(loc="best", fontsize="small")
     return fig
 

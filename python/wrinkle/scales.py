@@ -95,6 +95,28 @@ def ell_par_covariant(B, K, sigma, curvature, dlogphi_perp):
     return out[()] if out.ndim == 0 else out
 
 
+def ell_par_over_lambda_eq17(params, r, L=None):
+    """Eq. 17 over lambda_bar with the extent L in Phi'/Phi =
+    -(1 + 1/ln(L/r)) / (2 r) of the Lame fields (sigma_rr = 1/r, curvature
+    1/r; through the covariant Eq. 18, wr_ell_par_covariant):
+    2 sqrt(Bo_a) / (3 + 1/ln(L/r)).  L = None is the TFT extent, i.e. Eq. 17
+    as published (ell_par_over_lambda); L = tft.extent_residual(p) is the
+    same with the residual-state extent (docs/theory.md Sec. 8.1), the
+    comparison printed beside it.  NaN at r >= L."""
+    p = as_params(params)
+    if L is None:
+        from .tft import extent
+        L = extent(p)
+    r = np.asarray(r, float)
+    ok = (r >= 1.0) & (r < L)
+    rr = np.where(ok, r, 1.0)
+    dl = -(1 + 1 / np.log(np.where(ok, L / rr, math.e))) / (2 * rr)
+    lam = 2 * math.pi * (p.eps / p.bo) ** 0.25
+    out = ell_par_covariant(p.eps, p.bo, 1 / rr, 1 / rr, dl) / lam
+    out = np.where(ok, out, np.nan)
+    return out[()] if out.ndim == 0 else out
+
+
 KEff = namedtuple("KEff", "k_eff lambda_eff")
 
 
