@@ -47,6 +47,8 @@ static void help(FILE *f)
 "                  [--progress] [--progress-every N] [--out psi.npy] [--json]\n"
 "       wrinkle gl --from RELAX_DIR [...]   (GL energy of a relaxed sheet;\n"
 "                  see wrinkle gl --from X --help)\n"
+"       wrinkle gl --response RELAX_DIR [--modes 1,2,3,6] [...]\n"
+"                  (the quadratic-response test; see --from X --help)\n"
 "\n"
 "Minimises the coarse-grained energy of Psi(r, theta), zeta = Re[Psi\n"
 "e^{i m_a theta}], on [R0, R1] x [0, 2 pi/K) (nr uniform radii, ntheta\n"
@@ -656,7 +658,7 @@ static int run(struct opts *o, struct state *st, struct report *R)
 int cmd_gl(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--from"))
+        if (!strcmp(argv[i], "--from") || !strcmp(argv[i], "--response"))
             return cmd_gl_from(argc, argv);
     struct opts o;
     struct state st;

@@ -13,7 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "gl_from.h"
 
 static void help(FILE *f)
 {
@@ -37,16 +37,20 @@ static void help(FILE *f)
 "FvK energy (stretch, bend, substrate, boundary, total), U_dom and the\n"
 "exact finite-annulus U_dom, and \"variants\": the three terms for all\n"
 "eight prefactor combinations.  --out writes Psi (and FILE_r.npy).\n"
+"\n"
+"       wrinkle gl --response RELAX_DIR [--modes 1,2,3,6] [--amplitude A]\n"
+"                  [--rband R0,R1] [the options above] [--json]\n"
+"The quadratic-response test (docs/gl.md): zeta -> zeta (1 + a w(r) cos n\n"
+"theta) / sqrt(1 + a^2 w^2 / 2) with a = +-A (default 0.02) and +-2A,\n"
+"w = 1 (default) or sin^2 over the band [R0, R1]; the in-plane field is\n"
+"re-eliminated exactly (wr_relax_eliminate_inplane) and c_fvk(n) = (E(a) +\n"
+"E(-a) - 2 E(0)) / (2 a^2); Psi of the demodulated sheet, perturbed the same\n"
+"way, gives c_gl(n) for the chosen options and for every hoop form (ring,\n"
+"pointwise, nonlocal) x U_m form x prefactor pair.  Background: relax\n"
+"(default here).  JSON: response: [{n, c_fvk, c_fvk_2a, c_gl, parts,\n"
+"variants: [{hoop, um_form, um, psi, c_gl, ratio}]}].\n"
 "Exit status 0 on success, 1 on failure, 2 on bad usage.\n", f);
 }
-
-struct fopts {
-    const char *dir, *out;
-    double rmin, rmax, eta;
-    long nt, carrier, band;
-    int relax_bg, json;
-    wr_gl_options gl;
-};
 
 static int parse_choice(const char *a, const char *v, struct fopts *o)
 {
@@ -58,6 +62,7 @@ static int parse_choice(const char *a, const char *v, struct fopts *o)
         return 1;
     rc = cli_gl_pick(a, v, bg, 2, &k);
     o->relax_bg = k;
+    o->bg_given = 1;
     return rc ? -1 : 0;
 }
 
@@ -66,6 +71,43 @@ static int value(const char *a, const char *v, void *user)
     struct fopts *o = user;
     if (!strcmp(a, "--from"))
         o->dir = v;
+    else if (!strcmp(a, "--response")) {
+        o->dir = v;
+        o->response = 1;
+    } else if (!strcmp(a, "--modes")) {
+        free(o->modes);
+        o->modes = NULL;
+        if (cli_parse_list(a, v, &o->modes, &o->nmodes) != 0)
+            return -1;
+        for (size_t k = 0; k < o->nmodes; k++)
+            if (!(o->modes[k] >= 1 && o->modes[k] == floor(o->modes[k]))) {
+                cli_error("gl: --modes takes integers >= 1, not %g",
+                          o->modes[k]);
+                return -1;
+            }
+    } else if (!strcmp(a, "--amplitude")) {
+        if (cli_parse_double(a, v, &o->amp) != 0)
+            return -1;
+        if (!(o->amp > 0 && o->amp <= 0.2)) {
+            cli_error("gl: --amplitude %g must be in (0, 0.2]", o->amp);
+            return -1;
+        }
+    } else if (!strcmp(a, "--rband")) {
+        double *b = NULL;
+        size_t nb = 0;
+        if (cli_parse_list(a, v, &b, &nb) != 0)
+            return -1;
+        int ok = nb == 2 && b[0] < b[1];
+        if (ok) {
+            o->rb0 = b[0];
+            o->rb1 = b[1];
+        }
+        free(b);
+        if (!ok) {
+            cli_error("gl: --rband takes R0,R1 with R0 < R1");
+            return -1;
+        }
+    }
     else if (!strcmp(a, "--out"))
         o->out = v;
     else if (!strcmp(a, "--rmin"))
@@ -96,11 +138,30 @@ static int parse(int argc, char **argv, struct fopts *o)
     wr_gl_options_default(&o->gl);
     o->rmin = -INFINITY;
     o->rmax = INFINITY;
+    o->amp = 0.02;
+    o->rb0 = o->rb1 = NAN;
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
     if (!o->dir || !*o->dir) {
-        cli_error("gl: --from needs a directory");
+        cli_error("gl: %s needs a directory", o->response ? "--response"
+                                                          : "--from");
         return -1;
+    }
+    if (!o->response && (o->modes || isfinite(o->rb0))) {
+        cli_error("gl: --modes and --rband belong to --response");
+        return -1;
+    }
+    if (o->response && !o->bg_given)
+        o->relax_bg = 1; /* the response test's background: the sheet's */
+    if (o->response && !o->modes) {
+        static const double dm[4] = {1, 2, 3, 6};
+        o->modes = malloc(sizeof dm);
+        if (!o->modes) {
+            cli_error("gl: out of memory");
+            return -1;
+        }
+        memcpy(o->modes, dm, sizeof dm);
+        o->nmodes = 4;
     }
     if (!(o->rmin < o->rmax)) {
         cli_error("gl: --rmin %g must be below --rmax %g", o->rmin, o->rmax);
@@ -110,20 +171,7 @@ static int parse(int argc, char **argv, struct fopts *o)
     return 0;
 }
 
-struct fstate {
-    wr_relax *rx;
-    wr_params p;
-    size_t nr_in, nt_in, nr, i0;
-    double *r_in, *ur, *ut, *z, *bg;
-    wr_grid *g;
-    double complex *psi;
-    wr_gl_demod_info info;
-    wr_relax_energy fvk;
-    wr_tft_energies tft;
-    int have_tft;
-};
-
-static void fstate_free(struct fstate *st)
+void gl_from_free(struct fstate *st)
 {
     wr_relax_destroy(st->rx);
     wr_grid_destroy(st->g);
@@ -135,7 +183,7 @@ static void fstate_free(struct fstate *st)
     free(st->psi);
 }
 
-static int load(const struct fopts *o, struct fstate *st)
+int gl_from_load(const struct fopts *o, struct fstate *st)
 {
     size_t n = strlen(o->dir) + 32;
     char *path = malloc(n);
@@ -211,8 +259,8 @@ static int load(const struct fopts *o, struct fstate *st)
     return 0;
 }
 
-static wr_status make_gl(const struct fopts *o, const struct fstate *st,
-                         const wr_gl_options *go, wr_gl **gl)
+wr_status gl_from_make(const struct fopts *o, const struct fstate *st,
+                       const wr_gl_options *go, wr_gl **gl)
 {
     if (!o->relax_bg)
         return wr_gl_create_lame(st->g, &st->p, go, gl);
@@ -253,7 +301,7 @@ static int report(const struct fopts *o, struct fstate *st)
     wr_gl *gl = NULL;
     wr_gl_options go = o->gl;
     go.carrier = st->info.carrier;
-    wr_status s = make_gl(o, st, &go, &gl);
+    wr_status s = gl_from_make(o, st, &go, &gl);
     if (s != WR_OK)
         return cli_lib_error("gl: functional", s);
     wr_gl_energy e;
@@ -270,7 +318,7 @@ static int report(const struct fopts *o, struct fstate *st)
         vo.um_prefactor = (wr_gl_um_prefactor)(v & 1);
         vo.psi_prefactor = (wr_gl_psi_prefactor)((v >> 1) & 1);
         vo.shear = (wr_gl_shear)((v >> 2) & 1);
-        if ((s = make_gl(o, st, &vo, &gl)) != WR_OK ||
+        if ((s = gl_from_make(o, st, &vo, &gl)) != WR_OK ||
             (s = wr_gl_eval(gl, st->psi, &var[v], NULL)) != WR_OK) {
             wr_gl_destroy(gl);
             return cli_lib_error("gl: variant energy", s);
@@ -369,9 +417,10 @@ int cmd_gl_from(int argc, char **argv)
     memset(&st, 0, sizeof st);
     if (parse(argc, argv, &o) != 0)
         return CLI_EXIT_USAGE;
-    int rc = load(&o, &st);
+    int rc = gl_from_load(&o, &st);
     if (rc == 0)
-        rc = report(&o, &st);
-    fstate_free(&st);
+        rc = o.response ? gl_response_report(&o, &st) : report(&o, &st);
+    gl_from_free(&st);
+    free(o.modes);
     return rc;
 }

@@ -6,7 +6,11 @@
  *
  * The sheet's radii: uniform cells of the grid's first spacing from 1 to
  * r_0 (if r_0 > 1), the grid's radii, then cells growing by 1.15 from the
- * last spacing out to r_out (the last one absorbs the remainder).  W is set
+ * last spacing out to r_out (the last one absorbs the remainder); an
+ * unbounded sheet (r_out = inf) is cut at 1000 times the last grid radius,
+ * where the in-plane field of the zone has decayed (the axisymmetric part
+ * as 1/r: a relative change of the energy of order (r_{nr-1}/R)^2 =
+ * 1e-6).  W is set
  * on the grid's cells as the mean of the two node values and is 0 on the
  * other cells; dE/dW_node is half the gradient of each adjacent grid cell
  * (the exact transpose).  gl_energy.c computes the node values W_ij and
@@ -18,6 +22,7 @@
 #include "inplane.h"
 
 #define NL_GROWTH 1.15
+#define NL_FAR 1000.0 /* r_out = inf: the sheet ends at NL_FAR r_{nr-1} */
 
 void wr_gl_nonlocal_free(wr_gl *gl)
 {
@@ -35,10 +40,12 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
     const wr_grid *g = gl->g;
     const size_t nr = g->nr, nt = g->ntheta;
     const double r0 = g->r[0], r1 = g->r[nr - 1];
-    if (!(isfinite(r_out) && r_out >= r1 * (1.0 - 1e-12)))
-        return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal needs the sheet's outer "
-                       "radius: background r_out = %g must be finite and >= "
-                       "the last grid radius %g (give --rout)", f, r_out, r1);
+    if (!(r_out >= r1 * (1.0 - 1e-12)))
+        return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal: the sheet's outer "
+                       "radius r_out = %g must be >= the last grid radius %g",
+                       f, r_out, r1);
+    if (isinf(r_out)) /* an unbounded sheet, cut far out (gl.h) */
+        r_out = NL_FAR * r1;
     if (!(isfinite(nu) && nu > -1.0 && nu < 0.5))
         return wr_fail(WR_EINVAL, "%s: hoop nonlocal: background nu = %g must "
                        "be in (-1, 0.5)", f, nu);

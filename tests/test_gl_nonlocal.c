@@ -10,7 +10,7 @@
  *     a^2/2): the a^2 coefficient of the term falls with n and stays below
  *     the pointwise form's (printed per n), and the ring mean is exactly
  *     neutral (mode 0 unchanged);
- *   - bad input: no finite r_out. */
+ *   - an unbounded sheet, and a grid beyond r_out. */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -220,25 +220,51 @@ static void test_modulation_response(void **state)
     wr_grid_destroy(g);
 }
 
-static void test_rejects(void **state)
+/* An unbounded sheet (r_out = inf) is cut at 1000 r_{nr-1}: the same
+ * energy as a sheet of that radius, and within 1e-4 of one of 100 r_{nr-1};
+ * a grid reaching beyond r_out is refused. */
+static void test_unbounded_and_rejects(void **state)
 {
     (void)state;
-    wr_grid *g = grid(10, 16, 1.0, 2.0, 1);
-    wr_params p = sheet(INFINITY);
+    wr_grid *g = grid(12, 16, 1.0, 3.0, 1);
+    double u[3];
+    const double ro[3] = {INFINITY, 3000.0, 300.0};
+    double complex *psi = malloc(12 * 16 * sizeof *psi);
+    double bgv[4][12];
+    assert_non_null(psi);
+    wr_gl *g0 = make(g, INFINITY, WR_GL_HOOP_EXPANDED, WR_GL_SHEAR_NONE, 50);
+    assert_ok(wr_gl_init_slaved(g0, psi));
+    assert_ok(wr_gl_init_random(g, 0.3 * wr_gl_psi_scale(g0), 9, 1, psi));
+    assert_ok(wr_gl_get_background(g0, bgv[0], bgv[1], bgv[2], bgv[3], NULL));
     wr_gl_options o;
+    assert_ok(wr_gl_get_options(g0, &o));
+    wr_gl_destroy(g0);
+    for (int k = 0; k < 3; k++) { /* one background, three outer radii */
+        wr_gl_background bg = {3.7037037037037037e-06, 27.0, 1e3, bgv[0],
+                               bgv[1], bgv[2], bgv[3], NULL, 0.3, ro[k]};
+        wr_gl *gl = NULL;
+        assert_ok(wr_gl_create(g, &bg, &o, &gl));
+        assert_ok(wr_gl_eval_term(gl, WR_GL_TERM_NONLIN, psi, &u[k], NULL));
+        wr_gl_destroy(gl);
+    }
+    printf("r_out inf %.12g, 3000 %.12g, 300 %.12g\n", u[0], u[1], u[2]);
+    assert_close(u[0], u[1], 1e-12, 0.0);
+    assert_close(u[0], u[2], 1e-4, 0.0);
+    wr_params p = sheet(2.5);
+    p.tau = 2.0;
     wr_gl_options_default(&o);
     o.carrier = 50;
     o.hoop = WR_GL_HOOP_NONLOCAL;
     wr_gl *gl = (wr_gl *)&gl;
     assert_status(wr_gl_create_lame(g, &p, &o, &gl), WR_EDOMAIN);
     assert_null(gl);
-    assert_non_null(strstr(wr_last_error(), "r_out"));
     o.hoop = (wr_gl_hoop)3;
-    p.r_out = 12.0;
+    p = sheet(12.0);
     assert_status(wr_gl_create_lame(g, &p, &o, &gl), WR_EINVAL);
     wr_gl_hoop h;
     assert_ok(wr_gl_hoop_from_name("nonlocal", &h));
     assert_int_equal(h, WR_GL_HOOP_NONLOCAL);
+    free(psi);
     wr_grid_destroy(g);
 }
 
@@ -249,7 +275,7 @@ int main(void)
         cmocka_unit_test(test_mapping),
         cmocka_unit_test(test_gauge),
         cmocka_unit_test(test_modulation_response),
-        cmocka_unit_test(test_rejects),
+        cmocka_unit_test(test_unbounded_and_rejects),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

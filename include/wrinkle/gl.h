@@ -71,7 +71,9 @@
  *                 cells of the grid (the mean of its two nodes); the sheet
  *                 is the grid's radii, uniform cells of the first spacing
  *                 from 1 to r_0, and cells growing by 1.15 from the last
- *                 spacing out to r_out (W = 0 outside the grid).  The
+ *                 spacing out to r_out (W = 0 outside the grid; r_out =
+ *                 inf: the sheet is cut at 1000 times the last grid
+ *                 radius, a relative error of order 1e-6).  The
  *                 axisymmetric part is relieved by u_r, the azimuthal
  *                 modulations of the wasted length by u_r and u_theta
  *                 together: the physics neither the ring (all relieved)
@@ -177,7 +179,7 @@ typedef enum wr_gl_hoop {
     WR_GL_HOOP_RING = 0,      /* ring-averaged constraint, default     */
     WR_GL_HOOP_POINTWISE = 1, /* pointwise in theta (Eq. 15)           */
     WR_GL_HOOP_NONLOCAL = 2   /* the relaxed in-plane response of the
-                                 whole sheet (needs background nu, r_out) */
+                                 whole sheet (background nu, r_out)    */
 } wr_gl_hoop;
 
 typedef enum wr_gl_hoop_strain {
@@ -249,8 +251,9 @@ typedef struct wr_gl_background {
     const double *m_bar;
     const double *dlogphi;
     double nu;               /* Poisson ratio, and outer radius of the sheet
-                                (R_in = 1): used by WR_GL_HOOP_NONLOCAL only
-                                (r_out finite, >= the last grid radius) */
+                                (R_in = 1, r_out >= the last grid radius,
+                                may be inf): used by WR_GL_HOOP_NONLOCAL
+                                only (nu in (-1, 0.5)) */
     double r_out;
 } wr_gl_background;
 
