@@ -11,11 +11,12 @@ wr_status wr_gl_options_default(wr_gl_options *o)
 {
     WR_TRY(wr_check_ptr(o, "wr_gl_options_default", "o"));
     memset(o, 0, sizeof *o);
-    o->um_form = WR_GL_UM_COVARIANT;
+    /* the forms the quadratic-response test selects (docs/gl.md) */
+    o->um_form = WR_GL_UM_EXACT;
     o->msq = WR_GL_MSQ_MBAR;
-    o->hoop = WR_GL_HOOP_RING;
-    o->hoop_strain = WR_GL_HOOP_EXPANDED;
-    o->shear = WR_GL_SHEAR_SI;
+    o->hoop = WR_GL_HOOP_NONLOCAL;
+    o->hoop_strain = WR_GL_HOOP_EXACT;
+    o->shear = WR_GL_SHEAR_NONE;
     o->weight_m = o->weight_psi = o->weight_nonlin = 1.0;
     o->bc_inner = o->bc_outer = WR_GL_BC_NATURAL;
     o->um_prefactor = WR_GL_UM_PREF_SI;
@@ -26,6 +27,9 @@ wr_status wr_gl_options_default(wr_gl_options *o)
 wr_status wr_gl_options_published(wr_gl_options *o)
 {
     WR_TRY(wr_check_ptr(o, "wr_gl_options_published", "o"));
+    o->um_form = WR_GL_UM_COVARIANT;
+    o->hoop = WR_GL_HOOP_RING;
+    o->hoop_strain = WR_GL_HOOP_EXPANDED;
     o->um_prefactor = WR_GL_UM_PREF_EQ10;
     o->psi_prefactor = WR_GL_PSI_PREF_EQ16;
     o->shear = WR_GL_SHEAR_EQ15;
@@ -221,6 +225,19 @@ wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes)
     return WR_OK;
 }
 
+wr_status wr_gl_memory_bytes_for(const wr_grid *g, const wr_gl_options *o,
+                                 double r_out, size_t *bytes)
+{
+    static const char *f = "wr_gl_memory_bytes_for";
+    WR_TRY(wr_check_ptr(g, f, "grid"));
+    WR_TRY(wr_check_ptr(o, f, "options"));
+    WR_TRY(wr_check_ptr(bytes, f, "bytes"));
+    *bytes = gl_bytes(g);
+    if (o->hoop == WR_GL_HOOP_NONLOCAL)
+        *bytes = wr_bytes_add(*bytes, wr_gl_nonlocal_bytes(g, r_out));
+    return WR_OK;
+}
+
 wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
                        const wr_gl_options *o, wr_gl **out)
 {
@@ -230,7 +247,10 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     WR_TRY(wr_check_ptr(g, f, "grid"));
     WR_TRY(validate_options(o));
     WR_TRY(validate_background(bg, g->nr));
-    WR_TRY(wr_check_memory(f, "the GL functional", gl_bytes(g)));
+    size_t need = gl_bytes(g);
+    if (o->hoop == WR_GL_HOOP_NONLOCAL)
+        need = wr_bytes_add(need, wr_gl_nonlocal_bytes(g, bg->r_out));
+    WR_TRY(wr_check_memory(f, "the GL functional", need));
     wr_gl *gl = calloc(1, sizeof *gl);
     if (!gl)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);

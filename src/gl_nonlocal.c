@@ -34,11 +34,40 @@ void wr_gl_nonlocal_free(wr_gl *gl)
     gl->nl_w = gl->nl_gw = gl->nl_node = NULL;
 }
 
+/* Cells added inside (from 1 to r_0) and outside (to r_out, finite) the
+ * grid's radii. */
+static void extension(const wr_grid *g, double r_out, size_t *nin, size_t *nout)
+{
+    const size_t nr = g->nr;
+    const double r0 = g->r[0], r1 = g->r[nr - 1], h0 = g->h[0];
+    *nin = r0 > 1.0 + 1e-9 * h0 ? (size_t)ceil((r0 - 1.0) / h0 - 1e-9) : 0;
+    *nout = 0;
+    for (double r = r1, h = g->h[nr - 2]; r_out - r > 1e-9 * h; (*nout)++) {
+        h *= NL_GROWTH;
+        r = (r_out - (r + h) < 0.5 * h) ? r_out : r + h;
+    }
+}
+
+size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out)
+{
+    if (g->nr < 2 || !(r_out >= g->r[g->nr - 1]))
+        return 0;
+    if (isinf(r_out))
+        r_out = NL_FAR * g->r[g->nr - 1];
+    size_t nin, nout;
+    extension(g, r_out, &nin, &nout);
+    const size_t nn = nin + g->nr + nout, nt = g->ntheta;
+    size_t d = wr_bytes_add(wr_bytes(2 * (nn - 1), nt), wr_bytes(g->nr, nt));
+    return wr_bytes_add(wr_inplane_bytes(nn, nt), wr_bytes(d, sizeof(double)));
+}
+
 wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
 {
     static const char *f = "wr_gl_create";
     const wr_grid *g = gl->g;
     const size_t nr = g->nr, nt = g->ntheta;
+    if (nr < 2)
+        return wr_fail(WR_EINVAL, "%s: hoop nonlocal needs >= 2 radii", f);
     const double r0 = g->r[0], r1 = g->r[nr - 1];
     if (!(r_out >= r1 * (1.0 - 1e-12)))
         return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal: the sheet's outer "
@@ -52,15 +81,8 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
     if (r0 < 1.0 - 1e-12)
         return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal: the grid starts at r = "
                        "%g, inside the hole (R_in = 1)", f, r0);
-    if (nr < 2)
-        return wr_fail(WR_EINVAL, "%s: hoop nonlocal needs >= 2 radii", f);
-    const double h0 = g->h[0], hl = g->h[nr - 2];
-    size_t nin = r0 > 1.0 + 1e-9 * h0 ? (size_t)ceil((r0 - 1.0) / h0 - 1e-9) : 0;
-    size_t nout = 0;
-    for (double r = r1, h = hl; r_out - r > 1e-9 * hl; nout++) {
-        h *= NL_GROWTH;
-        r = (r_out - (r + h) < 0.5 * h) ? r_out : r + h;
-    }
+    size_t nin, nout;
+    extension(g, r_out, &nin, &nout);
     const size_t nn = nin + nr + nout;
     double *rad = malloc(nn * sizeof *rad);
     if (!rad)
@@ -69,7 +91,7 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
         rad[k] = 1.0 + (r0 - 1.0) * (double)k / (double)nin;
     memcpy(rad + nin, g->r, nr * sizeof *rad);
     size_t k = nin + nr;
-    for (double r = r1, h = hl; k < nn; k++) {
+    for (double r = r1, h = g->h[nr - 2]; k < nn; k++) {
         h *= NL_GROWTH;
         r = (r_out - (r + h) < 0.5 * h) ? r_out : r + h;
         rad[k] = r;

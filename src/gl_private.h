@@ -54,6 +54,9 @@ struct wr_gl {
  * gl->nl_node: the energy, and with grad the per-node coefficients
  * weight * kap_i * dE/dW_ij in their place (the factor of grad S_ij). */
 wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out);
+/* Bytes the setup allocates on grid g for a sheet out to r_out (0 if the
+ * grid does not fit). */
+size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out);
 void wr_gl_nonlocal_free(wr_gl *gl);
 double wr_gl_nonlocal_eval(wr_gl *gl, double weight, int grad);
 

@@ -92,6 +92,16 @@ static double mode_weight(const wr_inplane *ip, size_t q)
     return (q == 0 || (ip->nt % 2 == 0 && q == ip->nt / 2)) ? 1.0 : 2.0;
 }
 
+size_t wr_inplane_bytes(size_t nr, size_t nt)
+{
+    const size_t nk = nt / 2 + 1, nc = nr > 0 ? nr - 1 : 0;
+    size_t d = wr_bytes_add(wr_bytes(2, nc), wr_bytes(nk, 2 * nr * WR_INPLANE_BW));
+    d = wr_bytes_add(d, wr_bytes(2 * nc, nk));
+    d = wr_bytes_add(d, wr_bytes(nk, 8 * nr));
+    d = wr_bytes_add(d, nk);
+    return wr_bytes_add(wr_bytes(d, sizeof(double)), sizeof(wr_inplane));
+}
+
 void wr_inplane_destroy(wr_inplane *ip)
 {
     if (!ip)

@@ -56,6 +56,8 @@ wr_status wr_inplane_create(const double *radii, size_t nr, size_t nt,
                             unsigned sector, double Y, double nu,
                             wr_inplane **out);
 void wr_inplane_destroy(wr_inplane *ip);
+/* Bytes wr_inplane_create allocates (FFTW's two plans not included). */
+size_t wr_inplane_bytes(size_t nr, size_t nt);
 
 /* E(W) of a cell field W [nr-1][nt] and, if grad != NULL, dE/dW
  * [nr-1][nt].  Not reentrant on one object (own scratch). */

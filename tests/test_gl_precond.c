@@ -36,6 +36,7 @@ static void make_bc(fixture *F, size_t nr, size_t nt, double wn, int bc)
     wr_gl_options o;
     wr_gl_options_default(&o);
     o.carrier = 60;
+    o.um_form = WR_GL_UM_COVARIANT; /* quadratic: P is its exact Hessian */
     o.weight_nonlin = wn;
     o.bc_inner = o.bc_outer = bc;
     assert_ok(wr_gl_create_lame(F->g, &p, &o, &F->gl));

@@ -80,7 +80,10 @@ static void test_estimates_match_heap(void **state)
     wr_gl_options o;
     wr_gl_options_default(&o);
     o.carrier = 40;
-    assert_ok(wr_gl_memory_bytes(g, &gl_est));
+    assert_ok(wr_gl_memory_bytes_for(g, &o, p.r_out, &gl_est));
+    size_t base;
+    assert_ok(wr_gl_memory_bytes(g, &base));
+    assert_true(o.hoop != WR_GL_HOOP_NONLOCAL || gl_est > base);
     h0 = heap_in_use();
     wr_gl *gl;
     assert_ok(wr_gl_create_lame(g, &p, &o, &gl));

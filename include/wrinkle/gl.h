@@ -280,6 +280,13 @@ WR_API void wr_gl_destroy(wr_gl *gl);
  * wr_gl_create_lame() needs 6 nr doubles more while it runs).  Both create
  * calls refuse with WR_ENOMEM when their need exceeds wr_memory_limit(). */
 WR_API wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes);
+/* The same for options o on a sheet out to r_out (may be inf): adds the
+ * non-local hoop term's in-plane operator (2 N (ntheta/2 + 1) (4 + 4)
+ * doubles and 3 N ntheta more, N the sheet's radii: the grid's plus the
+ * cells added out to r_out; gl.h, WR_GL_HOOP_NONLOCAL). */
+WR_API wr_status wr_gl_memory_bytes_for(const wr_grid *g,
+                                        const wr_gl_options *o, double r_out,
+                                        size_t *bytes);
 
 /* Accessors. */
 WR_API const wr_grid *wr_gl_grid(const wr_gl *gl);

@@ -141,6 +141,8 @@ if _AVAILABLE:
     _grid_integrate = D("wr_grid_integrate", [_V, F64, _P(_c_double)])
     _grid_memory_bytes = D("wr_grid_memory_bytes",
                            [_P(CGridParams), _P(_c_size_t)], optional=True)
+    _gl_memory_bytes_for = D("wr_gl_memory_bytes_for",
+                             [_V, _V, _c_double, _P(_c_size_t)])
     _gl_memory_bytes = D("wr_gl_memory_bytes", [_V, _P(_c_size_t)],
                          optional=True)
     _grid_dtheta = D("wr_grid_dtheta", [_V, C128, C128o])
