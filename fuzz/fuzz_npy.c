@@ -1,8 +1,10 @@
 /* libFuzzer target: the .npy reader (src/npy.c, wr_npy_info/wr_npy_read).
  * The input is written to a scratch file and read back.  Properties checked
  * besides memory safety: every failure has a detail message and one of the
- * documented statuses; info and read agree on dtype and shape; an accepted
- * array written again with wr_npy_write reads back bit-identically. */
+ * documented statuses; a shape info accepts fits in the file (its byte
+ * count neither overflows nor exceeds the input); info and read agree on
+ * dtype and shape; an accepted array written again with wr_npy_write reads
+ * back bit-identically. */
 #include "fuzz_common.h"
 #include "wrinkle.h"
 
@@ -31,11 +33,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     if ((nd != 1 && nd != 2) || (t != WR_DTYPE_FLOAT64 && t != WR_DTYPE_COMPLEX128))
         abort();
-    /* Data cannot exceed the file size; skip absurd shapes before malloc. */
+    /* wr_npy_info refuses a shape whose data the file cannot hold, so the
+     * buffer sized by it is at most the input's size: no guard here. */
     size_t width = t == WR_DTYPE_COMPLEX128 ? 2 : 1;
-    if (sh[1] != 0 && sh[0] > size / 8 / sh[1] + 1)
-        return 0;
+    if (sh[1] != 0 && sh[0] > SIZE_MAX / 16 / sh[1])
+        abort(); /* a byte count that overflows was accepted */
     size_t count = sh[0] * sh[1] * width;
+    if (count > size / sizeof(double))
+        abort(); /* declared more data than the file holds, and accepted */
     double *buf = malloc(count ? count * sizeof *buf : 1);
     if (!buf)
         return 0;

@@ -1,5 +1,8 @@
 /* NumPy .npy reader and writer (format 1.0 written; 1.0-3.0 read).
- * Spec: numpy/lib/format.py.  float64 and complex128, 1-D or 2-D, C order. */
+ * Spec: numpy/lib/format.py.  float64 and complex128, 1-D or 2-D, C order.
+ * The reader refuses (WR_EFORMAT) a header whose shape needs more bytes
+ * than the file has, or more than size_t can count, before any caller
+ * allocates for it: wr_npy_info is what callers size their buffers by. */
 #include <errno.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -72,7 +75,8 @@ wr_status wr_npy_write(const char *path, wr_dtype dtype, int ndim,
 }
 
 /* Parse the header dictionary. */
-static wr_status parse_header(const char *path, const char *h, wr_dtype *dtype,
+static wr_status parse_header(const char *path, const char *h,
+                              unsigned long long file_bytes, wr_dtype *dtype,
                               int *ndim, size_t shape[2])
 {
     const char *d = strstr(h, "'descr'");
@@ -119,7 +123,10 @@ static wr_status parse_header(const char *path, const char *h, wr_dtype *dtype,
         char *end;
         unsigned long long v = strtoull(sh, &end, 10);
         if (errno == ERANGE || v > SIZE_MAX / 16)
-            return wr_fail(WR_EFORMAT, "'%s': dimension too large", path);
+            return wr_fail(WR_EFORMAT, "'%s': shape overflows: dimension "
+                           "%.*s times 16 bytes does not fit in size_t (the "
+                           "file has %llu bytes)", path,
+                           end - sh > 40 ? 40 : (int)(end - sh), sh, file_bytes);
         dims[k++] = (size_t)v;
         sh = end;
         while (*sh == ' ')
@@ -136,7 +143,31 @@ static wr_status parse_header(const char *path, const char *h, wr_dtype *dtype,
     shape[0] = dims[0];
     shape[1] = k == 2 ? dims[1] : 1;
     if (shape[1] != 0 && shape[0] > SIZE_MAX / 16 / shape[1])
-        return wr_fail(WR_EFORMAT, "'%s': shape overflows", path);
+        return wr_fail(WR_EFORMAT, "'%s': shape overflows: %zu x %zu elements "
+                       "do not fit in size_t bytes (the file has %llu bytes)",
+                       path, shape[0], shape[1], (unsigned long long)file_bytes);
+    return WR_OK;
+}
+
+/* The header declares data_offset + shape[0] shape[1] elements of its dtype;
+ * refuse a file that cannot hold them before anyone allocates for them.
+ * parse_header bounds the product by SIZE_MAX / 16, so nothing overflows. */
+static wr_status check_declared(const char *path, wr_dtype t,
+                                const size_t shape[2], size_t data_offset,
+                                unsigned long long file_bytes)
+{
+    size_t data = shape[0] * shape[1] * width_of(t) * sizeof(double);
+    if (data > SIZE_MAX - data_offset)
+        return wr_fail(WR_EFORMAT, "'%s': shape overflows: %zu x %zu %s "
+                       "elements after a %zu-byte header do not fit in size_t "
+                       "bytes (the file has %llu bytes)", path, shape[0],
+                       shape[1], descr_of(t), data_offset, file_bytes);
+    size_t declared = data_offset + data;
+    if ((unsigned long long)declared > file_bytes)
+        return wr_fail(WR_EFORMAT, "'%s': truncated data: the header declares "
+                       "%zu bytes (%zu x %zu %s elements after a %zu-byte "
+                       "header), the file has %llu bytes", path, declared,
+                       shape[0], shape[1], descr_of(t), data_offset, file_bytes);
     return WR_OK;
 }
 
@@ -149,10 +180,18 @@ static wr_status open_npy(const char *path, FILE **fpo, wr_dtype *dtype,
     if (!fp)
         return wr_fail(WR_EIO, "cannot open '%s': %s", path, strerror(errno));
     struct stat st;
-    if (fstat(fileno(fp), &st) == 0 && S_ISDIR(st.st_mode)) {
+    if (fstat(fileno(fp), &st) != 0) {
+        int e = errno;
+        fclose(fp);
+        return wr_fail(WR_EIO, "cannot stat '%s': %s", path, strerror(e));
+    }
+    if (S_ISDIR(st.st_mode)) {
         fclose(fp);
         return wr_fail(WR_EIO, "cannot read '%s': is a directory", path);
     }
+    /* The size check needs a known length: only regular files have one. */
+    int regular = S_ISREG(st.st_mode);
+    unsigned long long file_bytes = st.st_size > 0 ? (unsigned long long)st.st_size : 0;
     if (fread(pre, 1, 8, fp) != 8 || memcmp(pre, "\x93NUMPY", 6) != 0) {
         int err = ferror(fp);
         fclose(fp);
@@ -195,8 +234,11 @@ static wr_status open_npy(const char *path, FILE **fpo, wr_dtype *dtype,
         fclose(fp);
         return wr_fail(WR_EFORMAT, "'%s': NUL byte in header", path);
     }
-    wr_status s = parse_header(path, h, dtype, ndim, shape);
+    wr_status s = parse_header(path, h, file_bytes, dtype, ndim, shape);
     free(h);
+    if (s == WR_OK && regular)
+        s = check_declared(path, *dtype, shape, (pre[6] == 1 ? 10 : 12) + hlen,
+                           file_bytes);
     if (s != WR_OK) {
         fclose(fp);
         return s;

@@ -1,6 +1,10 @@
 /* Tests of npy.c: round trips, the exact header layout numpy writes, and
- * rejection of malformed, truncated and foreign files. */
+ * rejection of malformed, truncated and foreign files, of headers that
+ * declare more data than the file holds and of shapes whose byte count
+ * overflows size_t.  Run from the repository root (the fuzz regression
+ * inputs are read from fuzz/corpus/npy/). */
 #include <complex.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -142,6 +146,98 @@ static void test_rejects(void **state)
     assert_status(wr_npy_info(p, NULL, &nd, sh), WR_EINVAL);
 }
 
+/* A version 1.0 file: header dictionary hdr, then data_bytes zero bytes.
+ * Returns the file's size. */
+static size_t npy_with_header(const char *p, const char *hdr, size_t data_bytes)
+{
+    size_t n = strlen(hdr), total = 10 + n + 1 + data_bytes;
+    unsigned char *raw = calloc(total, 1);
+    assert_non_null(raw);
+    memcpy(raw, "\x93NUMPY\x01\x00", 8);
+    raw[8] = (unsigned char)((n + 1) & 0xff);
+    raw[9] = (unsigned char)((n + 1) >> 8);
+    memcpy(raw + 10, hdr, n);
+    raw[10 + n] = '\n';
+    write_raw(p, raw, total);
+    free(raw);
+    return total;
+}
+
+static void assert_message_has(const char *want)
+{
+    if (!strstr(wr_last_error(), want))
+        fail_msg("message '%s' lacks '%s'", wr_last_error(), want);
+}
+
+/* The fuzz finding: 200 bytes declaring shape (1, 111111111111111111), i.e.
+ * 888888888888888888 bytes of data after a 128-byte header.  wr_npy_info
+ * accepted it and the caller's allocation failed ("out of memory", or an
+ * abort under ASan). */
+static void test_declared_larger_than_file(void **state)
+{
+    (void)state;
+    const char *reg = "fuzz/corpus/npy/declared_too_large.npy";
+    wr_dtype t;
+    int nd;
+    size_t sh[2];
+    double buf[4];
+    assert_status(wr_npy_info(reg, &t, &nd, sh), WR_EFORMAT);
+    assert_message_has("declares 888888888888889016 bytes");
+    assert_message_has("the file has 200 bytes");
+    assert_status(wr_npy_read(reg, WR_DTYPE_FLOAT64, &nd, sh, buf, 4),
+                  WR_EFORMAT);
+    assert_message_has("the file has 200 bytes");
+    /* One element short: 2 x 2 complex is 64 bytes, the file has 48. */
+    char p[128];
+    path(p, "short.npy");
+    const char *hdr = "{'descr': '<c16', 'fortran_order': False, "
+                      "'shape': (2, 2), }";
+    size_t size = npy_with_header(p, hdr, 48);
+    char want[96];
+    snprintf(want, sizeof want, "declares %zu bytes", size + 16);
+    assert_status(wr_npy_info(p, &t, &nd, sh), WR_EFORMAT);
+    assert_message_has(want);
+    snprintf(want, sizeof want, "the file has %zu bytes", size);
+    assert_message_has(want);
+    /* Exactly enough is accepted. */
+    npy_with_header(p, hdr, 64);
+    assert_ok(wr_npy_info(p, &t, &nd, sh));
+    assert_int_equal(sh[0], 2);
+    assert_int_equal(sh[1], 2);
+}
+
+/* Shapes whose byte count does not fit in size_t: the product of the two
+ * dimensions, one dimension alone, and the data plus the header. */
+static void test_shape_overflow(void **state)
+{
+    (void)state;
+    char p[128], hdr[160], want[64];
+    path(p, "ovf.npy");
+    wr_dtype t;
+    int nd;
+    size_t sh[2];
+    snprintf(hdr, sizeof hdr, "{'descr': '<f8', 'fortran_order': False, "
+             "'shape': (%zu, %zu), }", (size_t)1 << 32, (size_t)1 << 32);
+    size_t size = npy_with_header(p, hdr, 0);
+    assert_status(wr_npy_info(p, &t, &nd, sh), WR_EFORMAT);
+    assert_message_has("shape overflows");
+    snprintf(want, sizeof want, "the file has %zu bytes", size);
+    assert_message_has(want);
+    snprintf(hdr, sizeof hdr, "{'descr': '<f8', 'fortran_order': False, "
+             "'shape': (%zu,), }", SIZE_MAX / 8);
+    npy_with_header(p, hdr, 0);
+    assert_status(wr_npy_info(p, &t, &nd, sh), WR_EFORMAT);
+    assert_message_has("shape overflows");
+    /* SIZE_MAX / 16 complex elements: SIZE_MAX - 15 data bytes, which the
+     * header's own length pushes past SIZE_MAX. */
+    snprintf(hdr, sizeof hdr, "{'descr': '<c16', 'fortran_order': False, "
+             "'shape': (%zu,), }", SIZE_MAX / 16);
+    npy_with_header(p, hdr, 0);
+    assert_status(wr_npy_info(p, &t, &nd, sh), WR_EFORMAT);
+    assert_message_has("shape overflows");
+    assert_message_has("header do not fit in size_t");
+}
+
 static void test_existing_file_survives_failed_write(void **state)
 {
     (void)state;
@@ -165,6 +261,8 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_rejects),
         cmocka_unit_test(test_existing_file_survives_failed_write),
+        cmocka_unit_test(test_declared_larger_than_file),
+        cmocka_unit_test(test_shape_overflow),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
