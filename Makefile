@@ -256,7 +256,9 @@ valgrind: $(TEST_BIN) $(TOOL)
 # the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
 # fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
 # fuzz/build/artifacts/); extra libFuzzer flags of a target in
-# fuzz/<name>.options.  Summary: fuzz/build/summary.txt.
+# fuzz/<name>.options.  Summary: fuzz/build/summary.txt.  A target that
+# crashes is reported and the next one still runs; `make fuzz` fails at the
+# end if any did.  `make fuzz-regress` runs each committed input once.
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 30
 FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
@@ -277,22 +279,34 @@ fuzz/build/cli/%.o: cli/%.c
 fuzz/build/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(FUZZ_OBJ)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJ) $(DEP_LIBS)
 
-.PHONY: fuzz fuzz-build
+.PHONY: fuzz fuzz-build fuzz-regress
 .SECONDARY: $(FUZZ_OBJ)
 fuzz-build: $(FUZZ_BIN)
 fuzz: fuzz-build
-	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; set -e; \
+	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; failed=""; \
 	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
 	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
-	    $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    if $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
 	        $$(cat fuzz/$$n.options 2>/dev/null) \
 	        -artifact_prefix=fuzz/build/artifacts/$$n- \
-	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1 || \
-	        { tail -40 fuzz/build/$$n.log; exit 1; }; \
+	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1; \
+	    then res="no crash"; else res="CRASH (fuzz/build/$$n.log)"; \
+	        failed="$$failed $$n"; tail -40 fuzz/build/$$n.log; fi; \
 	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' fuzz/build/$$n.log); \
 	    nc=$$(ls fuzz/build/corpus/$$n | wc -l); \
-	    echo "$$n: $$ex executions in $(FUZZ_SECONDS) s, no crash;" \
-	        "working corpus $$nc inputs" | tee -a fuzz/build/summary.txt; done
+	    echo "$$n: $${ex:-?} executions in $(FUZZ_SECONDS) s, $$res;" \
+	        "working corpus $$nc inputs" | tee -a fuzz/build/summary.txt; done; \
+	if [ -n "$$failed" ]; then echo "make fuzz: crashes in:$$failed" \
+	    | tee -a fuzz/build/summary.txt; exit 1; fi
+
+# Each committed seed and regression input (fuzz/corpus/<name>/) run once.
+fuzz-regress: fuzz-build
+	@failed=""; for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
+	    if $$b $$(cat fuzz/$$n.options 2>/dev/null) fuzz/corpus/$$n/* \
+	        > fuzz/build/$$n.regress.log 2>&1; then \
+	        echo "fuzz-regress $$n: $$(ls fuzz/corpus/$$n | wc -l) inputs, no crash"; \
+	    else echo "fuzz-regress $$n: CRASH (fuzz/build/$$n.regress.log)"; \
+	        failed="$$failed $$n"; fi; done; [ -z "$$failed" ]
 
 # ---- demo and benchmarks ---------------------------------------------------
 demo-run: build
