@@ -1,6 +1,9 @@
 /* Grayscale images (image.h; paper Fig. 2 and SI Sec. 7B; docs/theory.md
  * Sec. 7): strict PGM (P5/P2) decoding and P5 writing, Gaussian background
- * subtraction, and bilinear resampling onto a polar grid about a centre. */
+ * subtraction, and bilinear resampling onto a polar grid about a centre.
+ * The header is checked against the bytes that follow it (width x height
+ * samples must fit) even when only the header is asked for, so a caller
+ * never allocates for an image the file cannot hold. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -97,6 +100,30 @@ static wr_status parse_magic(const pgm_cur *c, int *plain)
                    "(expected 'P5' or 'P2')", fn, c->b[0], c->b[1]);
 }
 
+/* Refuse a header that declares more pixel data than the file holds, before
+ * any caller sizes a buffer by it: binary samples take 1 or 2 bytes, plain
+ * ones at least 2 (a separator and a digit).  w h <= 2^28, so no overflow. */
+static wr_status check_declared(const pgm_cur *c, unsigned long w,
+                                unsigned long h, unsigned long mv, int plain)
+{
+    const char *fn = "wr_pgm_decode";
+    size_t n = (size_t)w * (size_t)h, have = c->len - c->pos;
+    size_t bps = plain ? 2 : mv > 255 ? 2 : 1, need = n * bps;
+    if (have >= need)
+        return WR_OK;
+    if (plain)
+        return wr_fail(WR_EFORMAT, "%s: pixel data truncated: %zu plain "
+                       "samples need at least %zu bytes, found %zu: the header "
+                       "declares at least %zu bytes (%lu x %lu pixels after a "
+                       "%zu-byte header), the file has %zu bytes", fn, n, need,
+                       have, c->pos + need, w, h, c->pos, c->len);
+    return wr_fail(WR_EFORMAT, "%s: pixel data truncated: expected %zu bytes, "
+                   "found %zu: the header declares %zu bytes (%lu x %lu pixels "
+                   "of %zu byte%s after a %zu-byte header), the file has %zu "
+                   "bytes", fn, need, have, c->pos + need, w, h, bps,
+                   bps == 1 ? "" : "s", c->pos, c->len);
+}
+
 static wr_status parse_header(pgm_cur *c, wr_pgm_info *info)
 {
     const char *fn = "wr_pgm_decode";
@@ -109,7 +136,7 @@ static wr_status parse_header(pgm_cur *c, wr_pgm_info *info)
     WR_TRY(read_uint(c, "maxval", 65535, &mv));
     if (w == 0 || h == 0)
         return wr_fail(WR_EFORMAT, "%s: image size %lu x %lu is empty", fn, w, h);
-    if ((size_t)w * (size_t)h > PGM_MAX_PIXELS)
+    if ((size_t)w > PGM_MAX_PIXELS / (size_t)h) /* no product that can wrap */
         return wr_fail(WR_EFORMAT, "%s: image size %lu x %lu exceeds 2^28 pixels",
                        fn, w, h);
     if (mv == 0)
@@ -123,6 +150,7 @@ static wr_status parse_header(pgm_cur *c, wr_pgm_info *info)
                            c->b[c->pos], c->pos);
         c->pos++; /* exactly one separator */
     }
+    WR_TRY(check_declared(c, w, h, mv, plain));
     info->width = w;
     info->height = h;
     info->maxval = (unsigned)mv;

@@ -5,7 +5,10 @@
  * linear images), and the image round trip of the issue: a synthetic
  * dislocation pattern with a lighting gradient rendered to a Cartesian PGM,
  * read back, background-subtracted, resampled about its centre and
- * analysed, recovers m(r) within +-1. */
+ * analysed, recovers m(r) within +-1.  Also: a header that declares more
+ * pixel data than the file holds is refused with both byte counts, even
+ * when only the header is asked for (run from the repository root: the
+ * regression input is fuzz/corpus/pgm/declared_too_large.pgm). */
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
@@ -67,7 +70,8 @@ static void test_malformed(void **st)
     BAD("P5\n1 1 300\n\x01", "truncated: expected 2 bytes, found 1");
     BAD("P5\n1 1 300\n\x01\x2d", "sample 301 at (x = 0, y = 0) exceeds maxval 300");
     BAD("P5\n2 1 100\n\x05\x65", "sample 101 at (x = 1, y = 0)");
-    BAD("P2\n2 2 255\n1 2 3", "truncated: 3 of 4 samples");
+    BAD("P2\n2 2 999\n1 2 333", "truncated: 3 of 4 samples");
+    BAD("P2\n2 2 255\n1 2 3", "4 plain samples need at least 8 bytes, found 6");
     BAD("P2\n2 1 255\n1 x", "sample at byte 13 is not a decimal number");
     BAD("P2\n2 1 9\n1 10", "sample 10 at (x = 1, y = 0) exceeds maxval 9");
     BAD("P2\n2 1 9\n1 2 3", "after the pixel data");
@@ -79,6 +83,51 @@ static void test_malformed(void **st)
     assert_status(wr_pgm_decode("P5\n", 3, NULL, d, 4), WR_EINVAL);
     assert_status(wr_pgm_decode("P5\n2 2 255\nabcd", 15, &in, d, 3), WR_EINVAL);
     assert_status(wr_pgm_decode("P5\n2 2 255\nabcd", 15, &in, NULL, 3), WR_EINVAL);
+}
+
+static void assert_message_has(const char *want)
+{
+    if (!strstr(wr_last_error(), want))
+        fail_msg("message '%s' lacks '%s'", wr_last_error(), want);
+}
+
+/* Header only (data NULL), as callers do before allocating width x height
+ * doubles: 1000 x 1000 pixels declared, 10 bytes present. */
+static void test_declared_larger_than_file(void **st)
+{
+    (void)st;
+    wr_pgm_info in;
+    const char *reg = "fuzz/corpus/pgm/declared_too_large.pgm";
+    assert_status(wr_pgm_read(reg, &in, NULL, 0), WR_EFORMAT);
+    assert_message_has(reg);
+    assert_message_has("the header declares 1000017 bytes");
+    assert_message_has("the file has 27 bytes");
+    /* 16-bit samples: 3 pixels are 6 bytes. */
+    const char p16[] = "P5\n3 1 65535\n\x01\x02\x03\x04\x05";
+    assert_status(wr_pgm_decode(p16, sizeof p16 - 1, &in, NULL, 0), WR_EFORMAT);
+    assert_message_has("declares 19 bytes");
+    assert_message_has("the file has 18 bytes");
+    /* Plain: at least a separator and a digit per sample. */
+    const char p2[] = "P2\n100 100 9\n1 2 3";
+    assert_status(wr_pgm_decode(p2, sizeof p2 - 1, &in, NULL, 0), WR_EFORMAT);
+    assert_message_has("declares at least 20012 bytes");
+    assert_message_has("the file has 18 bytes");
+    /* Exactly enough is accepted. */
+    const char ok16[] = "P5\n3 1 65535\n\x01\x02\x03\x04\x05\x06";
+    assert_ok(wr_pgm_decode(ok16, sizeof ok16 - 1, &in, NULL, 0));
+    assert_int_equal(in.width, 3);
+}
+
+/* Dimensions whose product (pixels, then bytes) would wrap a 32- or 64-bit
+ * size_t: each field is capped at 2^28 as it is parsed and the product is
+ * compared by division, so these are refused rather than wrapped. */
+static void test_size_overflow(void **st)
+{
+    (void)st;
+    BAD("P5\n18446744073709551617 1 255\n", "width at byte 3 exceeds 268435456");
+    BAD("P5\n4294967296 4294967296 255\n", "width at byte 3 exceeds");
+    BAD("P5\n268435456 268435456 255\n", "exceeds 2^28 pixels");
+    BAD("P5\n65536 65536 65535\n", "exceeds 2^28 pixels");
 }
 
 static void test_good(void **st)
@@ -271,6 +320,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_good),
+        cmocka_unit_test(test_declared_larger_than_file),
+        cmocka_unit_test(test_size_overflow),
         cmocka_unit_test(test_file_round_trip),
         cmocka_unit_test(test_background),
         cmocka_unit_test(test_polar),
