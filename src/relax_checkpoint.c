@@ -11,7 +11,9 @@
  *   u32 CRC32 (zlib) of all preceding bytes.
  * pc is 1 for a run with the preconditioner: its P is rebuilt from the
  * stored reference stresses, bit-identical to the one of the writing run.
- * Written with src/fileio.h (temporary file, fsync, rename). */
+ * Written with src/fileio.h (temporary file, fsync, rename).  The reader
+ * checks the sizes in the header against limits and the file's length
+ * before it reads the file whole or allocates a handle. */
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -133,6 +135,11 @@ static uint32_t get_u32(ck_in *in) { uint32_t v; get(in, &v, sizeof v); return v
 static uint64_t get_u64(ck_in *in) { uint64_t v; get(in, &v, sizeof v); return v; }
 static double get_f64(ck_in *in) { double v; get(in, &v, sizeof v); return v; }
 
+#define HDR_BYTES (8 + 4 + 4 + 5 * 8)
+
+static wr_status check_sizes(const char *path, const unsigned char *hdr,
+                             uint64_t file_bytes, uint64_t dims[5]);
+
 static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
 {
     static const char *f = "wr_relax_checkpoint_read";
@@ -151,15 +158,28 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
         fclose(fp);
         return wr_fail(WR_EIO, "%s: cannot read '%s'", f, path);
     }
-    /* A foreign file is refused before its whole content is read. */
-    unsigned char magic[8];
-    if ((size_t)len >= sizeof magic &&
-        (fread(magic, 1, sizeof magic, fp) != sizeof magic ||
-         memcmp(magic, CK_MAGIC, sizeof magic) != 0 ||
-         fseek(fp, 0, SEEK_SET) != 0)) {
+    /* A foreign file, or one whose header declares other sizes than the
+     * file has, is refused before its whole content is read. */
+    unsigned char hdr[HDR_BYTES];
+    if ((size_t)len >= 8 &&
+        (fread(hdr, 1, 8, fp) != 8 || memcmp(hdr, CK_MAGIC, 8) != 0)) {
         fclose(fp);
         return wr_fail(WR_EFORMAT, "%s: '%s' is not a libwrinkle relaxer "
                        "checkpoint (bad magic)", f, path);
+    }
+    if ((size_t)len >= HDR_BYTES + 4) {
+        uint64_t dims[5];
+        wr_status s = fread(hdr + 8, 1, HDR_BYTES - 8, fp) == HDR_BYTES - 8
+                          ? check_sizes(path, hdr, (uint64_t)len, dims)
+                          : wr_fail(WR_EIO, "%s: short read of '%s'", f, path);
+        if (s != WR_OK) {
+            fclose(fp);
+            return s;
+        }
+    }
+    if (fseek(fp, 0, SEEK_SET) != 0) {
+        fclose(fp);
+        return wr_fail(WR_EIO, "%s: cannot read '%s'", f, path);
     }
     *buf = malloc(len > 0 ? (size_t)len : 1);
     if (!*buf) {
@@ -176,20 +196,20 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
     return WR_OK;
 }
 
-#define HDR_BYTES (8 + 4 + 4 + 5 * 8)
-
-/* Check magic, version, tag and the exact size implied by the header. */
-static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
+/* Magic, version, tag and the sizes in the first HDR_BYTES bytes of a file
+ * of file_bytes bytes: the sizes must be within the limits (so that no
+ * product overflows) and the bytes they imply must be exactly the file's.
+ * Called before the file is read whole, and again on the buffer. */
+static wr_status check_sizes(const char *path, const unsigned char *hdr,
+                             uint64_t file_bytes, uint64_t dims[5])
 {
     static const char *f = "wr_relax_checkpoint_read";
-    if (in->size < HDR_BYTES + 4)
-        return wr_fail(WR_EFORMAT, "%s: '%s' is truncated (%zu bytes, not a "
-                       "complete checkpoint header)", f, path, in->size);
-    if (memcmp(in->buf, CK_MAGIC, 8) != 0)
+    ck_in in = {hdr, HDR_BYTES, 0};
+    if (memcmp(hdr, CK_MAGIC, 8) != 0)
         return wr_fail(WR_EFORMAT, "%s: '%s' is not a libwrinkle relaxer "
                        "checkpoint (bad magic)", f, path);
-    in->pos = 8;
-    uint32_t ver = get_u32(in), tag = get_u32(in);
+    in.pos = 8;
+    uint32_t ver = get_u32(&in), tag = get_u32(&in);
     if (ver != CK_VERSION)
         return wr_fail(WR_EFORMAT, "%s: '%s' has checkpoint version %u; this "
                        "library reads version %u", f, path, ver, CK_VERSION);
@@ -197,27 +217,47 @@ static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
         return wr_fail(WR_EFORMAT, "%s: '%s' was written on a host of other "
                        "byte order", f, path);
     for (int k = 0; k < 5; k++)
-        dims[k] = get_u64(in);
+        dims[k] = get_u64(&in);
     const uint64_t nr = dims[0], nt = dims[1], nh = dims[2], ew = dims[3];
     const uint64_t pc = dims[4];
+    /* Each bound is tested before the product that relies on it. */
     if (nr < 8 || nt < 4 || nr > 1000000 || nt > 1000000 ||
         nr * nt > 50000000ull || ew != WR_RELAX_EWIN + 1 || nh > (1ull << 32) ||
         pc > 1)
         return wr_fail(WR_EFORMAT, "%s: '%s' has inconsistent sizes (nr %llu, "
-                       "ntheta %llu, history %llu)", f, path,
-                       (unsigned long long)nr, (unsigned long long)nt,
-                       (unsigned long long)nh);
+                       "ntheta %llu, history %llu; limits 8 <= nr <= 1e6, 4 <= "
+                       "ntheta <= 1e6, nr ntheta <= 5e7, history <= 2^32; the "
+                       "file has %llu bytes)", f, path, (unsigned long long)nr,
+                       (unsigned long long)nt, (unsigned long long)nh,
+                       (unsigned long long)file_bytes);
     const uint64_t scal = 6 * 8 + (8 + 8 + 4 + 8 + 8 + 4 + 8 * 6 + 4 + 8) +
                           (8 + 8 + 8 + 8 + 8 + 8 + 8);
     const uint64_t pcb = pc ? 16 + 8 * (2 * nr + 3 * nr * nt) : 0;
     const uint64_t want = HDR_BYTES + scal + pcb +
                           8 * (ew + nr + 6 * nr * nt + WR_RELAX_HCOLS * nh) + 4;
-    if ((uint64_t)in->size < want)
-        return wr_fail(WR_EFORMAT, "%s: '%s' is truncated (%zu of %llu bytes)", f,
-                       path, in->size, (unsigned long long)want);
-    if ((uint64_t)in->size > want)
-        return wr_fail(WR_EFORMAT, "%s: '%s' has %llu trailing bytes", f, path,
-                       (unsigned long long)(in->size - want));
+    if (file_bytes < want)
+        return wr_fail(WR_EFORMAT, "%s: '%s' is truncated: the header declares "
+                       "%llu bytes (nr %llu x ntheta %llu, history %llu), the "
+                       "file has %llu bytes", f, path, (unsigned long long)want,
+                       (unsigned long long)nr, (unsigned long long)nt,
+                       (unsigned long long)nh, (unsigned long long)file_bytes);
+    if (file_bytes > want)
+        return wr_fail(WR_EFORMAT, "%s: '%s' has %llu trailing bytes: the "
+                       "header declares %llu bytes, the file has %llu", f, path,
+                       (unsigned long long)(file_bytes - want),
+                       (unsigned long long)want, (unsigned long long)file_bytes);
+    return WR_OK;
+}
+
+/* The sizes again on the whole buffer, then the checksum. */
+static wr_status check_header(const char *path, ck_in *in, uint64_t dims[5])
+{
+    static const char *f = "wr_relax_checkpoint_read";
+    if (in->size < HDR_BYTES + 4)
+        return wr_fail(WR_EFORMAT, "%s: '%s' is truncated (%zu bytes, not a "
+                       "complete checkpoint header)", f, path, in->size);
+    WR_TRY(check_sizes(path, in->buf, in->size, dims));
+    in->pos = HDR_BYTES;
     uint32_t crc_file;
     memcpy(&crc_file, in->buf + in->size - 4, 4);
     uint32_t crc = (uint32_t)crc32_z(crc32(0L, Z_NULL, 0), in->buf,

@@ -10,6 +10,8 @@
  *    checks can catch them): non-increasing radii, a NaN in the state, an
  *    unknown integrator, a NaN step size -- WR_EFORMAT, never a crash or a
  *    handle that later produces NaN.
+ *  - a header declaring more bytes than the file has (both numbers in the
+ *    message), and sizes whose products would wrap 64 bits.
  * Truncated, corrupted, foreign, future-version and trailing-garbage files
  * are covered by test_relax.c. */
 #include <dirent.h>
@@ -294,6 +296,48 @@ static void test_tampered_content(void **state)
     free(b);
 }
 
+/* ---- declared sizes against the file ------------------------------------------ */
+
+static void put_dims(unsigned char *b, uint64_t nr, uint64_t nt, uint64_t nh,
+                     uint64_t pc)
+{
+    uint64_t d[5] = {nr, nt, nh, 1000 + 1, pc};
+    memcpy(b + OFF_NR, d, sizeof d);
+}
+
+static void test_declared_sizes(void **state)
+{
+    (void)state;
+    wr_relax *rx = make_relax(8, 8);
+    char good[192], want[128];
+    snprintf(good, sizeof good, "%s/good3.wrc", dir);
+    assert_ok(wr_relax_checkpoint_write(rx, good));
+    wr_relax_destroy(rx);
+    size_t n;
+    unsigned char *b = slurp(good, &n);
+    /* A real file cut short by 100 bytes. */
+    snprintf(want, sizeof want, "the header declares %zu bytes", n);
+    expect_reject(spit("short.wrc", b, n - 100, 0), WR_EFORMAT, want);
+    snprintf(want, sizeof want, "the file has %zu bytes", n - 100);
+    expect_reject(spit("short.wrc", b, n - 100, 0), WR_EFORMAT, want);
+    /* Its first 60 bytes with a 1000 x 1000 grid, no history, no
+     * preconditioner: 260 + 8 (1001 + 1000 + 6e6) + 4 = 48016272 bytes. */
+    put_dims(b, 1000, 1000, 0, 0);
+    expect_reject(spit("big.wrc", b, 60, 0), WR_EFORMAT,
+                  "the header declares 48016272 bytes (nr 1000 x ntheta 1000");
+    expect_reject(spit("big.wrc", b, 60, 0), WR_EFORMAT, "the file has 60 bytes");
+    /* Products that wrap 64 bits: nr ntheta = 2^64, 8 x 8 x history = 2^67;
+     * and one within 64 bits but above the limit (1e12 nodes). */
+    put_dims(b, (uint64_t)1 << 32, (uint64_t)1 << 32, 0, 0);
+    expect_reject(spit("wrap.wrc", b, 60, 0), WR_EFORMAT, "inconsistent sizes");
+    expect_reject(spit("wrap.wrc", b, 60, 0), WR_EFORMAT, "the file has 60 bytes");
+    put_dims(b, 8, 8, (uint64_t)1 << 61, 0);
+    expect_reject(spit("wrap.wrc", b, 60, 0), WR_EFORMAT, "history 2305843009213693952");
+    put_dims(b, 1000000, 1000000, 0, 0);
+    expect_reject(spit("wrap.wrc", b, 60, 0), WR_EFORMAT, "nr ntheta <= 5e7");
+    free(b);
+}
+
 /* Regression (fuzz_checkpoint, first run): the smallest grid, 8 x 4, read
  * from its checkpoint and stepped -- the bending stencil indexed the ring
  * below as z[j - nt] with a size_t j < nt (wrapped index; undefined
@@ -343,6 +387,7 @@ int main(void)
         cmocka_unit_test(test_byte_order_and_io),
         cmocka_unit_test(test_tampered_content),
         cmocka_unit_test(test_smallest_grid_roundtrip),
+        cmocka_unit_test(test_declared_sizes),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
