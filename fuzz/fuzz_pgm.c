@@ -1,8 +1,10 @@
 /* libFuzzer target: the PGM reader (src/image.c, wr_pgm_decode from
  * memory, wr_pgm_read from a file).  Properties checked besides memory
- * safety: failures carry a message and a documented status; decode and
- * read agree; an accepted image lies in [0, 1] and, written again with its
- * maxval by wr_pgm_write, decodes back bit-identically. */
+ * safety: failures carry a message and a documented status; an accepted
+ * header (decoded without data) declares no more pixels than the input has
+ * bytes; decode and read agree; an accepted image lies in [0, 1] and,
+ * written again with its maxval by wr_pgm_write, decodes back
+ * bit-identically. */
 #include <math.h>
 
 #include "fuzz_common.h"
@@ -26,9 +28,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         check_failure(s);
         return 0;
     }
+    /* An accepted header declares no more samples than the input has bytes
+     * (a binary sample is 1 or 2 bytes, a plain one at least 2), so the
+     * buffers sized by it are bounded by the input: no guard here. */
     size_t n = info.width * info.height;
-    if (n > (size_t)1 << 22) /* keep the fuzzer fast; the header was valid */
-        return 0;
+    if (n > size)
+        abort();
     double *img = malloc(n * sizeof *img), *back = malloc(n * sizeof *back);
     if (!img || !back)
         abort();
