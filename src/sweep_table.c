@@ -1,7 +1,10 @@
 /* Phase-diagram sweeps, part 1 (sweep.h; paper Fig. 2I): the (tau, Bo)
  * case grid with sqrt(Bo eps) or eps fixed, the results table (CSV, sorted
  * by case id, rewritten crash-safely after every case), and the resume
- * logic that skips finished cases. */
+ * logic that skips finished cases.  The table declares no sizes: the row
+ * count the reader reports is the number of lines it parsed (so a count
+ * query never exceeds what the file holds), and integer fields beyond
+ * their type are refused. */
 #include <errno.h>
 #include <inttypes.h>
 #include <stdio.h>
@@ -151,6 +154,11 @@ static wr_status parse_line(char *line, size_t lineno, const char *path,
     if (!ok)
         return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: a field "
                        "is not a valid number", path, lineno);
+    if ((unsigned long long)(size_t)id != id ||
+        (unsigned long long)(size_t)nd != nd) /* 32-bit size_t */
+        return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: id %llu "
+                       "or defect count %llu does not fit in size_t", path,
+                       lineno, id, nd);
     wr_status st;
     if (wr_sweep_status_from_name(f[4], &st) != WR_OK ||
         strcmp(f[4], wr_sweep_status_name((int)st))) /* the exact spelling */

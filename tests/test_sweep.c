@@ -138,9 +138,13 @@ static void test_table(void **st)
     bad.status = 99;
     char lb[512];
     assert_status(wr_sweep_row_format(&bad, lb, sizeof lb), WR_EINVAL);
-    /* count query with a small buffer */
+    /* count query with a small buffer: the count is the rows the file
+     * holds, and nothing is written past the buffer */
+    memset(&back[1], 0x5a, sizeof back[1]);
+    wr_sweep_row guard = back[1];
     assert_ok(wr_sweep_table_read(path, back, 1, &n));
     assert_int_equal(n, 3);
+    assert_memory_equal(&back[1], &guard, sizeof guard);
     /* resume: cases of a grid not yet in the table */
     wr_sweep_case c[8];
     for (size_t i = 0; i < 8; i++) {
@@ -210,6 +214,14 @@ static void test_table_malformed(void **st)
     expect_bad_table(H GOOD GOOD, "line 3: id 3 after 3");
     expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5",
                      "not terminated");
+    /* Integer fields past 2^64 - 1 (id, steps, defect count) are refused,
+     * not wrapped. */
+    expect_bad_table(H "18446744073709551616,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+                     "line 2: a field is not a valid number");
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,18446744073709551616,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+                     "line 2: a field is not a valid number");
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,99999999999999999999,0,0,0,30,30,30,2,nan,1,1e-5\n",
+                     "line 2: a field is not a valid number");
     size_t n;
     assert_status(wr_sweep_table_read(NULL, NULL, 0, &n), WR_EINVAL);
     assert_status(wr_sweep_table_read(path, NULL, 0, NULL), WR_EINVAL);
