@@ -212,6 +212,33 @@ static void run_case(const sweep_opts *o, const wr_sweep_case *c,
 }
 
 /* Rank 0: the pending case indices (into cases) of this run. */
+/* The whole results table into *rows (malloc'd, *n rows).  A table that
+ * grew between the count and the read (another writer) is an error, not
+ * rows past the buffer. */
+static int read_table(const char *table, wr_sweep_row **rows, size_t *n)
+{
+    size_t cap = 0;
+    *rows = NULL;
+    wr_status s = wr_sweep_table_read(table, NULL, 0, &cap);
+    if (s)
+        return cli_lib_error("sweep", s);
+    *rows = malloc((cap ? cap : 1) * sizeof **rows);
+    if (!*rows) {
+        cli_error("sweep: out of memory for %zu table rows", cap);
+        return CLI_EXIT_FAIL;
+    }
+    if ((s = wr_sweep_table_read(table, *rows, cap, n)) || *n > cap) {
+        free(*rows);
+        *rows = NULL;
+        if (s)
+            return cli_lib_error("sweep", s);
+        cli_error("sweep: '%s' grew while it was read (%zu rows, then %zu)",
+                  table, cap, *n);
+        return CLI_EXIT_FAIL;
+    }
+    return CLI_EXIT_OK;
+}
+
 static int prepare(const sweep_opts *o, const wr_sweep_case *cases, size_t n,
                    const char *table, size_t *pending, size_t *np)
 {
@@ -220,16 +247,11 @@ static int prepare(const sweep_opts *o, const wr_sweep_case *cases, size_t n,
         return CLI_EXIT_FAIL;
     }
     size_t nd = 0;
-    wr_status s = wr_sweep_table_read(table, NULL, 0, &nd);
-    if (s)
-        return cli_lib_error("sweep", s);
-    wr_sweep_row *done = malloc((nd ? nd : 1) * sizeof *done);
-    if (!done) {
-        cli_error("sweep: out of memory");
-        return CLI_EXIT_FAIL;
-    }
-    if (!(s = wr_sweep_table_read(table, done, nd, &nd)))
-        s = wr_sweep_pending(cases, n, done, nd, pending, np);
+    wr_sweep_row *done;
+    int rc = read_table(table, &done, &nd);
+    if (rc)
+        return rc;
+    wr_status s = wr_sweep_pending(cases, n, done, nd, pending, np);
     free(done);
     if (s)
         return cli_lib_error("sweep", s);
@@ -329,19 +351,19 @@ static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
 static int finish(const sweep_opts *o, const char *table, size_t ncases)
 {
     size_t n = 0, np = 0;
-    wr_status s = wr_sweep_table_read(table, NULL, 0, &n);
-    if (s)
-        return cli_lib_error("sweep", s);
-    wr_sweep_row *rows = malloc((n ? n : 1) * sizeof *rows);
+    wr_sweep_row *rows;
+    int rc = read_table(table, &rows, &n);
+    if (rc)
+        return rc;
+    wr_status s;
     wr_phase_point *p = malloc((n ? n : 1) * sizeof *p);
     char *json = cli_join(o->out, "phase.json");
-    int rc = CLI_EXIT_FAIL;
-    if (!rows || !p || !json) {
+    rc = CLI_EXIT_FAIL;
+    if (!p || !json) {
         cli_error("sweep: out of memory");
         goto out;
     }
-    if ((s = wr_sweep_table_read(table, rows, n, &n)) ||
-        (s = wr_phase_boundary(rows, n,
+    if ((s = wr_phase_boundary(rows, n,
                                o->include_unconverged
                                    ? WR_PHASE_INCLUDE_UNCONVERGED : 0u,
                                p, n, &np))) {
@@ -369,21 +391,14 @@ static int next_round(const sweep_opts *o, const char *table, size_t ngrid,
 {
     size_t n = 0;
     *nc = 0;
-    wr_status s = wr_sweep_table_read(table, NULL, 0, &n);
-    if (s)
-        return cli_lib_error("sweep", s);
-    wr_sweep_row *rows = malloc((n ? n : 1) * sizeof *rows);
-    if (!rows) {
-        cli_error("sweep: out of memory");
-        return CLI_EXIT_FAIL;
-    }
-    if (!(s = wr_sweep_table_read(table, rows, n, &n))) {
-        s = wr_phase_refine(rows, n,
-                            o->include_unconverged ? WR_PHASE_INCLUDE_UNCONVERGED
-                                                   : 0u,
-                            o->taus, o->ntau, o->refine, o->refine_extend,
-                            o->sqrt_bo_eps, o->eps, ngrid, c, o->ntau, nc);
-    }
+    wr_sweep_row *rows;
+    int rc = read_table(table, &rows, &n);
+    if (rc)
+        return rc;
+    wr_status s = wr_phase_refine(
+        rows, n, o->include_unconverged ? WR_PHASE_INCLUDE_UNCONVERGED : 0u,
+        o->taus, o->ntau, o->refine, o->refine_extend, o->sqrt_bo_eps, o->eps,
+        ngrid, c, o->ntau, nc);
     free(rows);
     return s ? cli_lib_error("sweep: refine", s) : CLI_EXIT_OK;
 }
