@@ -256,11 +256,14 @@ valgrind: $(TEST_BIN) $(TOOL)
 # the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
 # fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
 # fuzz/build/artifacts/); extra libFuzzer flags of a target in
-# fuzz/<name>.options.  Summary: fuzz/build/summary.txt.  A target that
+# fuzz/<name>.options; FUZZ_RUNS caps the executions per target instead
+# (-1: none).  Summary: fuzz/build/summary.txt.  A target that
 # crashes is reported and the next one still runs; `make fuzz` fails at the
 # end if any did.  `make fuzz-regress` runs each committed input once.
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 30
+FUZZ_RUNS    ?= -1
+# (a long run: make fuzz FUZZ_SECONDS=0 FUZZ_RUNS=10000000 -- 0 s is no limit)
 FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
 FUZZ_BIN  := $(patsubst fuzz/%.c,fuzz/build/%,$(FUZZ_SRC))
 FUZZ_OBJ  := $(patsubst src/%.c,fuzz/build/lib/%.o,$(LIB_SRC)) \
@@ -286,16 +289,19 @@ fuzz: fuzz-build
 	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; failed=""; \
 	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
 	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
-	    if $$b -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    t0=$$(date +%s); \
+	    if $$b -max_total_time=$(FUZZ_SECONDS) -runs=$(FUZZ_RUNS) -print_final_stats=1 \
 	        $$(cat fuzz/$$n.options 2>/dev/null) \
 	        -artifact_prefix=fuzz/build/artifacts/$$n- \
 	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1; \
 	    then res="no crash"; else res="CRASH (fuzz/build/$$n.log)"; \
 	        failed="$$failed $$n"; tail -40 fuzz/build/$$n.log; fi; \
 	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' fuzz/build/$$n.log); \
+	    rate=$$(sed -n 's/^stat::average_exec_per_sec: *//p' fuzz/build/$$n.log); \
 	    nc=$$(ls fuzz/build/corpus/$$n | wc -l); \
-	    echo "$$n: $${ex:-?} executions in $(FUZZ_SECONDS) s, $$res;" \
-	        "working corpus $$nc inputs" | tee -a fuzz/build/summary.txt; done; \
+	    echo "$$n: $${ex:-?} executions in $$(( $$(date +%s) - t0 )) s" \
+	        "($${rate:-?}/s), $$res; working corpus $$nc inputs" \
+	        | tee -a fuzz/build/summary.txt; done; \
 	if [ -n "$$failed" ]; then echo "make fuzz: crashes in:$$failed" \
 	    | tee -a fuzz/build/summary.txt; exit 1; fi
 
