@@ -7,8 +7,8 @@
  * parameters (default) or from the sheet's ring-averaged stresses
  * (wr_gl_background_relax), and prints U_m, U_psi, U_nonlin, their sum,
  * C_bar, the FvK energy breakdown and U_dom (wr_tft_energies_eval), and the
- * three GL terms for all eight prefactor variants (Eq. 10 / SI U_m,
- * Eq. 16 / SI U_psi, Eq. 15 / SI shear). */
+ * three GL terms for all twelve prefactor variants (Eq. 10 / SI U_m,
+ * Eq. 16 / SI U_psi, Eq. 15 / SI / no shear). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -36,7 +36,7 @@ static void help(FILE *f)
 "si, si).  Output: U_m, U_psi, U_nonlin, total, C_bar, C_bar + total, the\n"
 "FvK energy (stretch, bend, substrate, boundary, total), U_dom and the\n"
 "exact finite-annulus U_dom, and \"variants\": the three terms for all\n"
-"eight prefactor combinations.  --out writes Psi (and FILE_r.npy).\n"
+"twelve prefactor combinations (shear eq15, si, none).  --out writes Psi (and FILE_r.npy).\n"
 "\n"
 "       wrinkle gl --response RELAX_DIR [--modes 1,2,3,6] [--amplitude A]\n"
 "                  [--rband R0,R1] [the options above] [--json]\n"
@@ -312,12 +312,12 @@ static int report(const struct fopts *o, struct fstate *st)
         return cli_lib_error("gl: energy", s);
     }
     wr_gl_destroy(gl);
-    wr_gl_energy var[8];
-    for (int v = 0; v < 8; v++) {
+    wr_gl_energy var[12];
+    for (int v = 0; v < 12; v++) {
         wr_gl_options vo = go;
         vo.um_prefactor = (wr_gl_um_prefactor)(v & 1);
         vo.psi_prefactor = (wr_gl_psi_prefactor)((v >> 1) & 1);
-        vo.shear = (wr_gl_shear)((v >> 2) & 1);
+        vo.shear = (wr_gl_shear)(v >> 2);
         if ((s = gl_from_make(o, st, &vo, &gl)) != WR_OK ||
             (s = wr_gl_eval(gl, st->psi, &var[v], NULL)) != WR_OK) {
             wr_gl_destroy(gl);
@@ -377,13 +377,13 @@ static int report(const struct fopts *o, struct fstate *st)
         json_kv(out, "u_dom_exact", udx, 1);
         json_kv(out, "fvk_minus_u_dom_exact", f->total - udx, 1);
         fputs(", \"variants\": [", out);
-        for (int v = 0; v < 8; v++) {
+        for (int v = 0; v < 12; v++) {
             fputs(v ? ", {\"um\": " : "{\"um\": ", out);
             json_string(out, um_name(v & 1));
             fputs(", \"psi\": ", out);
             json_string(out, psi_name((v >> 1) & 1));
             fputs(", \"shear\": ", out);
-            json_string(out, shear_name((v >> 2) & 1));
+            json_string(out, shear_name(v >> 2));
             fputs(", ", out);
             json_energy(out, &var[v]);
             fputc('}', out);

@@ -264,11 +264,11 @@ static void test_table_malformed(void **st)
                      "not terminated");
     /* Integer fields past 2^64 - 1 (id, steps, defect count) are refused,
      * not wrapped. */
-    expect_bad_table(H "18446744073709551616,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "18446744073709551616,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "line 2: a field is not a valid number");
-    expect_bad_table(H "3,3,0.1,0.001,converged,yes,18446744073709551616,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,18446744073709551616,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "line 2: a field is not a valid number");
-    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,99999999999999999999,0,0,0,30,30,30,2,nan,1,1e-5\n",
+    expect_bad_table(H "3,3,0.1,0.001,converged,yes,10,defect-free,99999999999999999999,0,0,0,30,30,30,2,nan,1,1e-5,force\n",
                      "line 2: a field is not a valid number");
     size_t n;
     assert_status(wr_sweep_table_read(NULL, NULL, 0, &n), WR_EINVAL);

@@ -36,7 +36,7 @@ def test_matches_cli_bit_for_bit(cli, tmp_path):
     out = tmp_path / "psi.npy"
     ref = cli("gl", "--tau", 6, "--bond", 27, "--eps", repr(EPS), "--rmin",
               2.2, "--rmax", 2.6, "--nr", 24, "--ntheta", 256, "--max-evals",
-              300, "--noise", 0.01, "--seed", 3, "--gradcheck", "--out", out)
+              600, "--noise", 0.01, "--seed", 3, "--gradcheck", "--out", out)
     g, f = _setup()
     with g, f:
         assert f.carrier == ref["carrier"]
@@ -45,7 +45,7 @@ def test_matches_cli_bit_for_bit(cli, tmp_path):
         assert _energy_dict(f.energy(psi)) == ref["initial_energy"]
         x = f.init_random(f.psi_scale, seed=3 + 7919, add_to=f.init_slaved())
         assert f.gradcheck(x, 256, seed=3) == ref["gradcheck_max_rel_err"]
-        res = f.minimize(psi, max_evals=300, ftol_rel=1e-12, xtol_rel=1e-10,
+        res = f.minimize(psi, max_evals=600, ftol_rel=1e-12, xtol_rel=1e-10,
                          lbfgs_pairs=10)
         assert res.status_name == "WR_OK" and ref["status"] == "ok"
         assert _energy_dict(res.energy) == ref["energy"]

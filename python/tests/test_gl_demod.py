@@ -72,7 +72,9 @@ def test_prefactor_options():
         assert a.options["um_prefactor"] == "eq10"
         # the SI forms are the defaults (docs/gl.md, the energy test)
         assert b.options["psi_prefactor"] == "si"
-        assert b.options["um_prefactor"] == "si" and b.options["shear"] == "si"
+        # the forms of the quadratic-response test (docs/gl.md)
+        assert b.options["um_prefactor"] == "si" and b.options["shear"] == "none"
+        assert b.options["hoop"] == "nonlocal" and b.options["um_form"] == "exact"
         psi = 0.01 * np.exp(3j * g.theta)[None, :].repeat(12, 0)
         ea, eb = a.energy(psi), b.energy(psi)
         assert abs(eb.u_m - 2 * ea.u_m) < 1e-14 * eb.u_m

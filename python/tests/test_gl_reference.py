@@ -19,7 +19,9 @@ pytestmark = pytest.mark.skipif(not wrinkle.gl.available(),
 
 # the NumPy reference implements the published prefactors (Eq. 10, 16, 15);
 # an option set may override the shear
-PUBLISHED = dict(um_prefactor="eq10", psi_prefactor="eq16", shear="eq15")
+# the reference has the local hoop forms only (not nonlocal)
+PUBLISHED = dict(um_prefactor="eq10", psi_prefactor="eq16", shear="eq15",
+                 hoop="ring", hoop_strain="expanded", um_form="covariant")
 OPTIONS = [
     {},
     dict(um_form="exact", msq="carrier", hoop="pointwise",

@@ -735,14 +735,16 @@ def demodulate(grid, zeta, r_in, carrier=0, band=0):
 def background_from_relax(relaxer, grid):
     """Background of a relaxed sheet (wrinkle.Relaxer) at the grid radii
     from its ring-averaged stresses (wr_gl_background_relax), as a dict
-    for GL.from_background (B, K, Y from the relaxer's parameters)."""
+    for GL.from_background (B, K, Y, nu and r_out from the relaxer's
+    parameters)."""
     _need()
     n = grid.nr
     outs = [np.empty(n) for _ in range(4)]
     _gl_background_relax(relaxer._ptr(), grid._ptr(), *outs)
     p = relaxer.params
     return dict(B=p.eps, K=p.bo, Y=p.stretch, sigma_rr=outs[0],
-                phi2=outs[1], sigma_tt_abs=outs[2], m_bar=outs[3])
+                phi2=outs[1], sigma_tt_abs=outs[2], m_bar=outs[3], nu=p.nu,
+                r_out=p.r_out)
 
 
 def from_relax(relaxer, rmin=-np.inf, rmax=np.inf, ntheta=None, carrier=0,
