@@ -101,6 +101,13 @@ def report(name, d, m, L_res, L_tft):
                   np.median(w[ok]), ok.sum(), np.median(e[ok]),
                   np.median(w[ok] / e[ok]), np.median(er[ok]),
                   np.median(w[ok] / er[ok])))
+        zw = m["zone_width"][m["inside"]]
+        okz = ok & np.isfinite(zw)
+        if okz.any():
+            print("  beside it, the zone width (edge to edge of the smectic "
+                  "part) median %.3f over %d rings, /ell_par_eq17 median %.3f"
+                  % (np.median(zw[okz]), okz.sum(),
+                     np.median(zw[okz] / e[okz])))
     else:
         print("  ell_par/lambda: no ring with >= 6 buffers (null)")
 

@@ -190,7 +190,7 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
     rich = [w for w in rows if w["converged"] == "yes" and
             w["class"] == "defect-rich"]
     fig, ax = plot.new_figure(figsize=(6.0, 5.5))
-    out, allm, alle, aller = [], [], [], []
+    out, allm, alle, aller, allz = [], [], [], [], []
     for w in rich:
         m = measure(w, fields)
         ins = np.flatnonzero(m["inside"])
@@ -207,7 +207,9 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
         meas = m["ell_par"][pick]
         e17 = m["ell_par_eq17"][pick]
         e17r = m["ell_par_eq17_residual"][pick]
+        zw = m["zone_width"][pick]
         ok = np.isfinite(meas) & np.isfinite(e17)
+        allz += list((zw / e17)[ok & np.isfinite(zw)])
         allm += list(meas[ok])
         alle += list(e17[ok])
         aller += list(e17r[ok])
@@ -218,7 +220,8 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
                         ell_par=[finite_or_none(x) for x in meas],
                         ell_par_eq17=[finite_or_none(x) for x in e17],
                         ell_par_eq17_residual=[finite_or_none(x)
-                                               for x in e17r]))
+                                               for x in e17r],
+                        zone_width=[finite_or_none(x) for x in zw]))
         print("(c) case %d tau %g Bo %.5g (%d of %d wrinkled rings with >= 6 "
               "buffers): measured/ell_par_eq17 at r = %s: %s" % (
             w["id"], w["tau"], w["bo"], okr.size, ins.size,
@@ -240,6 +243,13 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
                                             np.median(q),
                                             np.percentile(q, 25),
                                             np.percentile(q, 75)))
+        if allz:
+            q = np.array(allz)
+            print("(c) beside it, the zone width (edge to edge of the smectic "
+                  "part, %d points) / ell_par_eq17 (TFT L): median %.3f, "
+                  "quartiles %.3f..%.3f" % (q.size, np.median(q),
+                                            np.percentile(q, 25),
+                                            np.percentile(q, 75)))
     ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
     ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
     ax.set_title("Fig. 4E: defect-rich cases, up to 5 radii each")
@@ -249,6 +259,8 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
         np.median(allm / alle)) if allm.size else None,
         median_ratio_residual=finite_or_none(
             np.median(allm / aller)) if allm.size else None,
+        median_ratio_zone_width=finite_or_none(
+            np.median(allz)) if allz else None,
         points=int(allm.size)),
         open(os.path.join(datadir, "fig4e_ell_par.json"), "w"), indent=1)
     return out
