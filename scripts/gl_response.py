@@ -41,6 +41,8 @@ SHEETS = [
     ("C", 5.5, 10.0, 0.03, 25, "1,2,3,4,6", None),
     ("D", 4.5, 6.0, 0.03, 19, "1,2,3,4", None),
     ("E", 5.0, 12.0, 0.02, 33, "1,2,3,4,6,8", None),
+    ("G", 4.5, 2.0, 0.01, 19, "1,2,3,4", None),
+    ("H", 5.0, 3.0, 0.01, 23, "1,2,3,4,5", None),
 ]
 FORMS = [("ring", "covariant", "si"), ("pointwise", "covariant", "si"),
          ("nonlocal", "covariant", "si"), ("nonlocal", "exact", "si"),
