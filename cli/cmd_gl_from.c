@@ -39,16 +39,23 @@ static void help(FILE *f)
 "twelve prefactor combinations (shear eq15, si, none).  --out writes Psi (and FILE_r.npy).\n"
 "\n"
 "       wrinkle gl --response RELAX_DIR [--modes 1,2,3,6] [--amplitude A]\n"
-"                  [--rband R0,R1] [the options above] [--json]\n"
+"                  [--rband R0,R1] [--perturb amplitude|phase]\n"
+"                  [the options above] [--json]\n"
 "The quadratic-response test (docs/gl.md): zeta -> zeta (1 + a w(r) cos n\n"
 "theta) / sqrt(1 + a^2 w^2 / 2) with a = +-A (default 0.02) and +-2A,\n"
 "w = 1 (default) or sin^2 over the band [R0, R1]; the in-plane field is\n"
 "re-eliminated exactly (wr_relax_eliminate_inplane) and c_fvk(n) = (E(a) +\n"
 "E(-a) - 2 E(0)) / (2 a^2); Psi of the demodulated sheet, perturbed the same\n"
 "way, gives c_gl(n) for the chosen options and for every hoop form (ring,\n"
-"pointwise, nonlocal) x U_m form x prefactor pair.  Background: relax\n"
-"(default here).  JSON: response: [{n, c_fvk, c_fvk_2a, c_gl, parts,\n"
-"variants: [{hoop, um_form, um, psi, c_gl, ratio}]}].\n"
+"pointwise, nonlocal) x U_m form x prefactor pair.  --perturb phase: Psi ->\n"
+"Psi e^{i a w sin n theta} instead (the local wrinkle number modulated by\n"
+"a w n cos n theta), zeta by the same change of Re[Psi e^{i m_a theta}]\n"
+"(the GL grid must then be the relaxer's: no --rmin, --rmax, --ntheta); it\n"
+"tests U_m, the azimuthal U_psi and the hoop strain's phase part, and the\n"
+"variants then also cover the shear term and both hoop strains.\n"
+"Background: relax (default here).  JSON: response: [{n, c_fvk, c_fvk_2a,\n"
+"c_gl, parts, variants: [{hoop, hoop_strain, shear, um_form, um, psi, c_gl,\n"
+"ratio}]}].\n"
 "Exit status 0 on success, 1 on failure, 2 on bad usage.\n", f);
 }
 
@@ -90,6 +97,15 @@ static int value(const char *a, const char *v, void *user)
             return -1;
         if (!(o->amp > 0 && o->amp <= 0.2)) {
             cli_error("gl: --amplitude %g must be in (0, 0.2]", o->amp);
+            return -1;
+        }
+    } else if (!strcmp(a, "--perturb")) {
+        if (!strcmp(v, "amplitude"))
+            o->phase = 0;
+        else if (!strcmp(v, "phase"))
+            o->phase = 1;
+        else {
+            cli_error("gl: --perturb must be amplitude or phase, not '%s'", v);
             return -1;
         }
     } else if (!strcmp(a, "--rband")) {
@@ -149,6 +165,12 @@ static int parse(int argc, char **argv, struct fopts *o)
     }
     if (!o->response && (o->modes || isfinite(o->rb0))) {
         cli_error("gl: --modes and --rband belong to --response");
+        return -1;
+    }
+    if (o->response && o->phase &&
+        (isfinite(o->rmin) || isfinite(o->rmax) || o->nt > 0)) {
+        cli_error("gl: --perturb phase needs the relaxer's grid (no --rmin, "
+                  "--rmax, --ntheta)");
         return -1;
     }
     if (o->response && !o->bg_given)

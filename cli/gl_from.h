@@ -14,7 +14,7 @@ struct fopts {
     int relax_bg, json, bg_given;
     wr_gl_options gl;
     /* --response: modes, amplitude, optional radial band [rb0, rb1] */
-    int response;
+    int response, phase; /* phase: --perturb phase (else amplitude) */
     double *modes;
     size_t nmodes;
     double amp, rb0, rb1;

@@ -38,11 +38,39 @@ static double window(const struct fopts *o, double r)
     return s * s;
 }
 
-static double factor(const struct fopts *o, double r, double th, int n,
-                     double a)
+/* The perturbation's factor on Psi at (r, theta): the amplitude
+ * modulation (real), or the phase modulation e^{i a w sin n theta}. */
+static double complex factor(const struct fopts *o, double r, double th,
+                             int n, double a)
 {
     double w = window(o, r);
+    if (o->phase)
+        return cexp(I * a * w * sin(n * th));
     return (1.0 + a * w * cos(n * th)) / sqrt(1.0 + 0.5 * a * a * w * w);
+}
+
+/* The perturbed zeta: zeta times the amplitude factor, or zeta plus
+ * Re[Psi (f - 1) e^{i m_a theta}] for the phase modulation (Psi the
+ * demodulated field, on the relaxer's grid). */
+static void perturb_zeta(const struct fopts *o, const struct fstate *st,
+                         int n, double a, double *z)
+{
+    const size_t nr = st->nr_in, nt = st->nt_in;
+    const double ma = (double)st->info.carrier;
+    for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < nt; j++) {
+            const double th = 2.0 * M_PI * (double)j / (double)nt;
+            const double complex f = factor(o, st->r_in[i], th, n, a);
+            const size_t k = i * nt + j;
+            if (!o->phase) {
+                z[k] = st->z[k] * creal(f);
+                continue;
+            }
+            const double complex ps = (i >= st->i0 && i < st->i0 + st->nr)
+                                          ? st->psi[(i - st->i0) * nt + j]
+                                          : 0.0;
+            z[k] = st->z[k] + creal(ps * (f - 1.0) * cexp(I * ma * th));
+        }
 }
 
 /* The sheet at zeta (u from the baseline), in-plane field eliminated. */
@@ -83,11 +111,7 @@ static wr_status fvk_response(const struct fopts *o, struct fstate *st,
         double e[4];
         const double as[4] = {o->amp, -o->amp, 2 * o->amp, -2 * o->amp};
         for (int t = 0; t < 4; t++) {
-            for (size_t i = 0; i < nr; i++)
-                for (size_t j = 0; j < nt; j++)
-                    z[i * nt + j] = st->z[i * nt + j] *
-                                    factor(o, st->r_in[i], 2.0 * M_PI *
-                                           (double)j / (double)nt, n, as[t]);
+            perturb_zeta(o, st, n, as[t], z);
             if ((s = fvk_energy(st, u0, u0 + m, z, buf, &e[t], &res)) != WR_OK)
                 goto done;
             *res_max = fmax(*res_max, res);
@@ -143,7 +167,9 @@ static wr_status gl_response(const struct fopts *o, const struct fstate *st,
     return s;
 }
 
-#define NVAR 24 /* hoop (3) x U_m form (2) x U_m prefactor (2) x U_psi (2) */
+/* hoop (3) x U_m form (2) x U_m prefactor (2) x U_psi (2) x hoop strain
+ * (2: expanded, exact) x shear (2: none, SI) */
+#define NVAR 96
 
 static void variant(const wr_gl_options *go, int v, wr_gl_options *vo)
 {
@@ -152,6 +178,17 @@ static void variant(const wr_gl_options *go, int v, wr_gl_options *vo)
     vo->um_form = (wr_gl_um_form)((v / 3) % 2);
     vo->um_prefactor = (wr_gl_um_prefactor)((v / 6) % 2);
     vo->psi_prefactor = (wr_gl_psi_prefactor)((v / 12) % 2);
+    vo->hoop_strain = (wr_gl_hoop_strain)((v / 24) % 2);
+    vo->shear = (v / 48) % 2 ? WR_GL_SHEAR_SI : WR_GL_SHEAR_NONE;
+}
+
+/* The variant index of options o (its hoop, U_m and strain choices; shear
+ * other than none counts as SI). */
+static int variant_of(const wr_gl_options *o)
+{
+    return (int)o->hoop + 3 * (int)o->um_form + 6 * (int)o->um_prefactor +
+           12 * (int)o->psi_prefactor + 24 * (int)o->hoop_strain +
+           48 * (o->shear != WR_GL_SHEAR_NONE);
 }
 
 int gl_response_report(const struct fopts *o, struct fstate *st)
@@ -194,6 +231,8 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
                 "\"carrier\": %d, \"amplitude\": ", st->nr_in, st->nt_in, st->nr,
                 wr_grid_ntheta(st->g), st->info.carrier);
         json_number(out, o->amp);
+        fputs(", \"perturb\": ", out);
+        json_string(out, o->phase ? "phase" : "amplitude");
         fputs(", \"rband\": ", out);
         if (isfinite(o->rb0)) {
             fputc('[', out);
@@ -243,6 +282,10 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
                 variant(&go, v, &vo);
                 fputs(v ? ", {\"hoop\": " : "{\"hoop\": ", out);
                 json_string(out, wr_gl_hoop_name(vo.hoop));
+                fputs(", \"hoop_strain\": ", out);
+                json_string(out, wr_gl_hoop_strain_name(vo.hoop_strain));
+                fputs(", \"shear\": ", out);
+                json_string(out, wr_gl_shear_name(vo.shear));
                 fputs(", \"um_form\": ", out);
                 json_string(out, wr_gl_um_form_name(vo.um_form));
                 fputs(", \"um\": ", out);
@@ -263,7 +306,8 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
                "carrier %d, a = %g, %s, background %s, in-plane residual "
                "%.2g\n", o->dir, st->nr, wr_grid_ntheta(st->g), r[0],
                r[st->nr - 1], st->info.carrier, o->amp,
-               isfinite(o->rb0) ? "band" : "whole sheet",
+               isfinite(o->rb0) ? (o->phase ? "phase, band" : "band")
+                                : (o->phase ? "phase, whole sheet" : "whole sheet"),
                o->relax_bg ? "relax" : "tft", res);
         printf("c_gl/c_fvk with U_m %s, prefactors %s/%s:\n",
                wr_gl_um_form_name(go.um_form),
@@ -275,9 +319,8 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
             double rv[3];
             for (int h = 0; h < 3; h++) {
                 wr_gl_options vo = go;
-                int v = h + 3 * (int)go.um_form + 6 * (int)go.um_prefactor +
-                        12 * (int)go.psi_prefactor;
-                variant(&go, v, &vo);
+                vo.hoop = (wr_gl_hoop)h;
+                int v = variant_of(&vo);
                 rv[h] = cv[(size_t)v * nm + k] / cf[k];
             }
             printf("%3d  %10.4e  %10.4e  %10.4e  %6.3f  %6.3f  %9.3f  %8.3f\n",

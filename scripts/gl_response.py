@@ -17,6 +17,11 @@ pointwise, nonlocal with the U_m forms covariant and exact (SI
 prefactors), plus the nonlocal form with the published U_psi prefactor.
 
     /usr/bin/python3 scripts/gl_response.py [--work DIR] [--json FILE]
+        [--perturb amplitude|phase]
+
+--perturb phase: Psi -> Psi e^{i a sin n theta} instead (the local wrinkle
+number modulated; tests U_m, the azimuthal U_psi and the phase part of the
+hoop strain).
 """
 import argparse
 import json
@@ -44,9 +49,12 @@ SHEETS = [
     ("G", 4.5, 2.0, 0.01, 19, "1,2,3,4", None),
     ("H", 5.0, 3.0, 0.01, 23, "1,2,3,4,5", None),
 ]
-FORMS = [("ring", "covariant", "si"), ("pointwise", "covariant", "si"),
-         ("nonlocal", "covariant", "si"), ("nonlocal", "exact", "si"),
-         ("nonlocal", "covariant", "eq16")]
+# (hoop, U_m form, U_m prefactor, U_psi prefactor); hoop strain exact, no
+# shear term (the defaults)
+FORMS = [("ring", "covariant", "si", "si"), ("pointwise", "covariant", "si", "si"),
+         ("nonlocal", "covariant", "si", "si"), ("nonlocal", "exact", "si", "si"),
+         ("nonlocal", "covariant", "si", "eq16"),
+         ("nonlocal", "exact", "eq10", "si")]
 
 
 def relaxed(tau, bo, sbe, m_imp, path):
@@ -74,18 +82,22 @@ def main():
     ap.add_argument("--work", default="gl-response-runs")
     ap.add_argument("--json", default="")
     ap.add_argument("--tool", default=os.path.join(ROOT, "bin", "wrinkle"))
+    ap.add_argument("--perturb", default="amplitude",
+                    choices=("amplitude", "phase"))
     a = ap.parse_args()
     out = []
-    print("c_gl/c_fvk per mode; forms hoop/U_m/U_psi prefactor (U_m SI); "
-          "a = 0.02; background: the relaxed sheet")
+    print("c_gl/c_fvk per mode (%s perturbation); forms hoop/U_m form/U_m "
+          "prefactor/U_psi prefactor (exact hoop strain, no shear term); "
+          "a = 0.02; background: the relaxed sheet" % a.perturb)
     print("%-7s %3s %10s %10s | %s" % ("sheet", "n", "c_fvk", "c_fvk(2a)",
-                                       " ".join("%17s" % "/".join(f)
+                                       " ".join("%22s" % "/".join(f)
                                                 for f in FORMS)))
     for name, tau, bo, sbe, m, modes, band in SHEETS:
         path = os.path.join(a.work, name.split("_")[0])
         t0 = time.time()
         info = relaxed(tau, bo, sbe, m, path)
-        cmd = [a.tool, "gl", "--response", path, "--modes", modes, "--json"]
+        cmd = [a.tool, "gl", "--response", path, "--modes", modes,
+               "--perturb", a.perturb, "--json"]
         if band:
             cmd += ["--rband", "%g,%g" % band]
         d = json.loads(subprocess.run(cmd, check=True, capture_output=True,
@@ -96,13 +108,13 @@ def main():
         for r in d["response"]:
             ratios = []
             for f in FORMS:
-                v = [x for x in r["variants"] if (x["hoop"], x["um_form"],
-                                                  x["psi"]) == f and
-                     x["um"] == "si"]
+                v = [x for x in r["variants"]
+                     if (x["hoop"], x["um_form"], x["um"], x["psi"]) == f and
+                     x["hoop_strain"] == "exact" and x["shear"] == "none"]
                 ratios.append(v[0]["ratio"])
             print("%-7s %3d %10.4e %10.4e | %s" % (
                 name, r["n"], r["c_fvk"], r["c_fvk_2a"],
-                " ".join("%17.3f" % x for x in ratios)))
+                " ".join("%22.3f" % x for x in ratios)))
         print("  %s: tau %g, Bo %g, sqrt(Bo eps) %g, carrier %d, GL grid %s, "
               "band %s, in-plane residual %.1e" % (
                   name, tau, bo, sbe, d["carrier"], d["gl_grid"],
