@@ -55,6 +55,28 @@ expect 1 gl --from "$tmp/r1" --rmin 3.99 --rmax 3.995
 expect 2 gl --from "$tmp/r1" --carrier 40
 expect 1 gl --from "$tmp/r1" --carrier 12 --band 30
 
+# the quadratic-response test (wrinkle gl --response): the FvK coefficient
+# from symmetric differences is in its quadratic regime (a and 2a agree),
+# the default GL coefficient is the default variant's, every variant has a
+# ratio; the phase perturbation; usage errors
+expect 0 gl --response "$tmp/r1" --modes 1,2 --json
+pycheck "[r['n'] for r in j['response']] == [1, 2] and all(r['c_fvk'] > 0 and abs(r['c_fvk_2a'] / r['c_fvk'] - 1) < 0.05 for r in j['response'])"
+pycheck "j['options']['hoop'] == 'nonlocal' and j['background'] == 'relax' and j['perturb'] == 'amplitude' and j['inplane_residual'] < 1e-8"
+pycheck "all(len(r['variants']) == 96 and any(v['c_gl'] == r['c_gl'] for v in r['variants'] if (v['hoop'], v['hoop_strain'], v['shear'], v['um_form'], v['um'], v['psi']) == ('nonlocal', 'exact', 'none', 'exact', 'si', 'si')) for r in j['response'])"
+pycheck "all(abs(r['parts']['U_m'] + r['parts']['U_psi'] + r['parts']['U_nonlin'] - r['c_gl']) <= 1e-9 * abs(r['c_gl']) for r in j['response'])"
+expect 0 gl --response "$tmp/r1" --modes 3 --perturb phase --amplitude 0.01 --json
+pycheck "j['perturb'] == 'phase' and j['amplitude'] == 0.01 and j['response'][0]['c_fvk'] > 0"
+expect 0 gl --response "$tmp/r1" --modes 2 --rband 1.2,2.5 --json
+pycheck "j['rband'] == [1.2, 2.5]"
+expect 2 gl --response "$tmp/r1" --modes 0
+expect 2 gl --response "$tmp/r1" --modes 1.5
+expect 2 gl --response "$tmp/r1" --amplitude 0.5
+expect 2 gl --response "$tmp/r1" --rband 2,1
+expect 2 gl --response "$tmp/r1" --perturb twist
+expect 2 gl --response "$tmp/r1" --perturb phase --rmin 1.5
+expect 2 gl --from "$tmp/r1" --modes 1
+expect 1 gl --response "$tmp/nonexistent"
+
 # the energy-test driver
 if ! "$py" "$here/gl_energy_test.py" --wrinkle "$tool" "$tmp/r1" "$tmp/r2" >"$tmp/drv" 2>&1; then
     echo "FAIL: gl_energy_test.py"; cat "$tmp/drv"; fails=$((fails + 1))
