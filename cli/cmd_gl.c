@@ -59,16 +59,18 @@ static void help(FILE *f)
 "of each ring set to round(m_bar)); --in reads Psi from a complex128 (nr, ntheta)\n"
 ".npy file instead.  --noise A adds seeded complex Gaussian noise of\n"
 "amplitude A times the slaved scale (default 0; 1 for --init random).\n"
-"Energy options (see include/wrinkle/gl.h): hoop constraint ring-averaged\n"
-"(default) or pointwise, hoop strain expanded (Eq. 15) or exact, U_m\n"
-"covariant (default) or exact with regulariser --eta, m^2 prefactor\n"
-"m_bar^2 (default) or m_a^2, shear prefactor Eq. 15 (1/8), SI (1/16,\n"
-"default) or\n"
-"none (omitted; it is the square of the exact hoop strain's cross term),\n"
-"U_m prefactor B/2 (Eq. 10) or B (SI, default), U_psi prefactors of\n"
-"Eq. 16 or the SI's 1/4 and 1/2 (default; docs/theory.md Sec. 8; the SI\n"
-"forms are the defaults since the energy test of docs/gl.md);\n"
-"--prefactors published sets all three to the published forms,\n"
+"Energy options (see include/wrinkle/gl.h; the defaults are the forms of\n"
+"the quadratic-response test of docs/gl.md): hoop term nonlocal (default:\n"
+"the relaxed in-plane energy of the whole sheet out to --rout, inf by\n"
+"default), ring-averaged or pointwise; hoop strain exact (default) or\n"
+"expanded (Eq. 15); U_m exact (default, regulariser --eta) or covariant;\n"
+"m^2 prefactor m_bar^2 (default) or m_a^2; shear term none (default: the\n"
+"exact hoop strain holds it), Eq. 15 (1/8) or SI (1/16); U_m prefactor\n"
+"B (SI, default) or B/2 (Eq. 10); U_psi prefactors the SI's 1/4 and 1/2\n"
+"(default) or Eq. 16's; --prefactors published selects the published\n"
+"prefactors with the former local forms (ring hoop, expanded strain,\n"
+"covariant U_m: wr_gl_options_published), --prefactors si the SI U_m and\n"
+"U_psi prefactors; options after it override it;\n"
 "radial ends natural (default) or Dirichlet (held at the slaved amplitude,\n"
 "or at the --in field).\n"
 "--max-evals K bounds L-BFGS evaluations (default 2000; 0: no\n"
@@ -155,9 +157,10 @@ int cli_gl_energy_option(const char *a, const char *v, wr_gl_options *o)
         int k = 0;
         if (cli_gl_pick(a, v, pf, 2, &k))
             return -1;
-        o->um_prefactor = (wr_gl_um_prefactor)k;
-        o->psi_prefactor = (wr_gl_psi_prefactor)k;
-        o->shear = (wr_gl_shear)k;
+        if (k == 0) /* the published forms: wr_gl_options_published */
+            return wr_gl_options_published(o) == WR_OK ? 0 : -1;
+        o->um_prefactor = WR_GL_UM_PREF_SI; /* the SI prefactors only */
+        o->psi_prefactor = WR_GL_PSI_PREF_SI;
         return 0;
     } else
         return 1; /* not an energy option */

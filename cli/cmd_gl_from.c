@@ -76,19 +76,22 @@ static int parse_choice(const char *a, const char *v, struct fopts *o)
 static int value(const char *a, const char *v, void *user)
 {
     struct fopts *o = user;
-    if (!strcmp(a, "--from"))
+    if (!strcmp(a, "--from") || !strcmp(a, "--response")) {
+        if (o->dir) {
+            cli_error("gl: give one of --from and --response, once");
+            return -1;
+        }
         o->dir = v;
-    else if (!strcmp(a, "--response")) {
-        o->dir = v;
-        o->response = 1;
+        o->response = !strcmp(a, "--response");
     } else if (!strcmp(a, "--modes")) {
         free(o->modes);
         o->modes = NULL;
         if (cli_parse_list(a, v, &o->modes, &o->nmodes) != 0)
             return -1;
         for (size_t k = 0; k < o->nmodes; k++)
-            if (!(o->modes[k] >= 1 && o->modes[k] == floor(o->modes[k]))) {
-                cli_error("gl: --modes takes integers >= 1, not %g",
+            if (!(o->modes[k] >= 1 && o->modes[k] <= 1e6 &&
+                  o->modes[k] == floor(o->modes[k]))) {
+                cli_error("gl: --modes takes integers from 1 to 1e6, not %g",
                           o->modes[k]);
                 return -1;
             }
@@ -163,8 +166,14 @@ static int parse(int argc, char **argv, struct fopts *o)
                                                           : "--from");
         return -1;
     }
-    if (!o->response && (o->modes || isfinite(o->rb0))) {
-        cli_error("gl: --modes and --rband belong to --response");
+    if (!o->response && (o->modes || isfinite(o->rb0) || o->phase ||
+                         o->amp != 0.02)) {
+        cli_error("gl: --modes, --amplitude, --rband and --perturb belong to "
+                  "--response");
+        return -1;
+    }
+    if (o->response && o->out) {
+        cli_error("gl: --out is not available with --response");
         return -1;
     }
     if (o->response && o->phase &&

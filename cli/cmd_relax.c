@@ -94,6 +94,7 @@ struct opts {
     wr_relax_options o;
     wr_relax_run_options ro;
     int have_tau, have_bo, have_eps, json, progress, physics_given, physics_any;
+    int bending_given; /* --bending: else --start-from keeps the file's */
     int force, have_sbe;
     double sqrt_bo_eps;
     long levels;
@@ -168,8 +169,10 @@ static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
         *rc = parse_u64(a, v, 1, &o->o.precond_every);
     else if (!strcmp(a, "--precond"))
         *rc = cli_parse_name(a, wr_relax_precond_from_name(v, &o->o.precond));
-    else if (!strcmp(a, "--bending"))
+    else if (!strcmp(a, "--bending")) {
         *rc = cli_parse_name(a, wr_relax_bending_from_name(v, &o->o.bending));
+        o->bending_given = 1;
+    }
     else if (!strcmp(a, "--damping"))
         *rc = cli_parse_double(a, v, &o->o.damping);
     else if (!strcmp(a, "--r-fine"))
@@ -680,6 +683,8 @@ static wr_status start_from(struct opts *o, wr_relax **out)
     fo.r_fine = so.r_fine;
     fo.fine_fraction = so.fine_fraction;
     fo.seed = so.seed;
+    if (!o->bending_given) /* the sheet's functional, unless asked */
+        fo.bending = so.bending;
     fo.nr = o->o.nr; /* 0: twice the checkpoint's (wr_relax_create_from) */
     fo.ntheta = o->o.ntheta;
     s = wr_relax_create_from(src, &fo, out);

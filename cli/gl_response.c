@@ -167,8 +167,10 @@ static wr_status gl_response(const struct fopts *o, const struct fstate *st,
     return s;
 }
 
-/* hoop (3) x U_m form (2) x U_m prefactor (2) x U_psi (2) x hoop strain
- * (2: expanded, exact) x shear (2: none, SI) */
+/* The variants of the JSON: hoop (3) x U_m form (2) x U_m prefactor (2) x
+ * U_psi (2) x hoop strain (2: expanded, exact) x shear (2: none, SI; the
+ * Eq. 15 shear only as the chosen option); the text table's hoop columns are
+ * the chosen options with each hoop form. */
 #define NVAR 96
 
 static void variant(const wr_gl_options *go, int v, wr_gl_options *vo)
@@ -182,30 +184,38 @@ static void variant(const wr_gl_options *go, int v, wr_gl_options *vo)
     vo->shear = (v / 48) % 2 ? WR_GL_SHEAR_SI : WR_GL_SHEAR_NONE;
 }
 
-/* The variant index of options o (its hoop, U_m and strain choices; shear
- * other than none counts as SI). */
-static int variant_of(const wr_gl_options *o)
-{
-    return (int)o->hoop + 3 * (int)o->um_form + 6 * (int)o->um_prefactor +
-           12 * (int)o->psi_prefactor + 24 * (int)o->hoop_strain +
-           48 * (o->shear != WR_GL_SHEAR_NONE);
-}
-
 int gl_response_report(const struct fopts *o, struct fstate *st)
 {
     const size_t nm = o->nmodes;
     double *cf = calloc(nm, sizeof *cf), *cf2 = calloc(nm, sizeof *cf2);
     double *cg = calloc(nm, sizeof *cg), *cv = calloc(NVAR * nm, sizeof *cv);
     double (*parts)[3] = calloc(nm, sizeof *parts);
+    double *ch = calloc(3 * nm, sizeof *ch); /* the three hoop forms */
     int rc = CLI_EXIT_FAIL;
-    if (!cf || !cf2 || !cg || !cv || !parts) {
+    if (!cf || !cf2 || !cg || !cv || !parts || !ch) {
         cli_error("gl: out of memory");
         goto done;
     }
+    /* modes below the Nyquist index of both grids (and an int) */
+    const size_t ntmin = st->nt_in < wr_grid_ntheta(st->g) ? st->nt_in
+                                                             : wr_grid_ntheta(st->g);
+    for (size_t k = 0; k < nm; k++)
+        if (!(o->modes[k] < 0.5 * (double)ntmin)) {
+            cli_error("gl: --modes %g must be below ntheta/2 = %zu (the grid "
+                      "cannot carry it)", o->modes[k], ntmin / 2);
+            rc = CLI_EXIT_USAGE;
+            goto done;
+        }
     double res;
     wr_status s = fvk_response(o, st, cf, cf2, &res);
+    if (s == WR_ENOMEM && !strstr(wr_last_error(), "memory")) {
+        cli_error("gl --response: out of memory");
+        goto done;
+    }
     if (s != WR_OK) {
         rc = cli_lib_error("gl --response: FvK", s);
+        if (s == WR_EINVAL) /* e.g. a checkpoint without the preconditioner */
+            rc = CLI_EXIT_FAIL;
         goto done;
     }
     wr_gl_options go = o->gl;
@@ -219,6 +229,14 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
         variant(&go, v, &vo);
         if ((s = gl_response(o, st, &vo, cv + (size_t)v * nm, NULL)) != WR_OK) {
             rc = cli_lib_error("gl --response: GL variant", s);
+            goto done;
+        }
+    }
+    for (int h = 0; h < 3; h++) { /* the chosen options, each hoop form */
+        wr_gl_options vo = go;
+        vo.hoop = (wr_gl_hoop)h;
+        if ((s = gl_response(o, st, &vo, ch + (size_t)h * nm, NULL)) != WR_OK) {
+            rc = cli_lib_error("gl --response: GL hoop form", s);
             goto done;
         }
     }
@@ -309,20 +327,18 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
                isfinite(o->rb0) ? (o->phase ? "phase, band" : "band")
                                 : (o->phase ? "phase, whole sheet" : "whole sheet"),
                o->relax_bg ? "relax" : "tft", res);
-        printf("c_gl/c_fvk with U_m %s, prefactors %s/%s:\n",
-               wr_gl_um_form_name(go.um_form),
+        printf("c_gl/c_fvk with U_m %s, prefactors %s/%s, hoop strain %s, "
+               "shear %s:\n", wr_gl_um_form_name(go.um_form),
                wr_gl_um_prefactor_name(go.um_prefactor),
-               wr_gl_psi_prefactor_name(go.psi_prefactor));
+               wr_gl_psi_prefactor_name(go.psi_prefactor),
+               wr_gl_hoop_strain_name(go.hoop_strain),
+               wr_gl_shear_name(go.shear));
         printf("  n       c_fvk   c_fvk(2a)        c_gl   ratio    ring  "
                "pointwise  nonlocal\n");
         for (size_t k = 0; k < nm; k++) {
             double rv[3];
-            for (int h = 0; h < 3; h++) {
-                wr_gl_options vo = go;
-                vo.hoop = (wr_gl_hoop)h;
-                int v = variant_of(&vo);
-                rv[h] = cv[(size_t)v * nm + k] / cf[k];
-            }
+            for (int h = 0; h < 3; h++)
+                rv[h] = ch[(size_t)h * nm + k] / cf[k];
             printf("%3d  %10.4e  %10.4e  %10.4e  %6.3f  %6.3f  %9.3f  %8.3f\n",
                    (int)o->modes[k], cf[k], cf2[k], cg[k], cg[k] / cf[k], rv[0],
                    rv[1], rv[2]);
@@ -335,5 +351,6 @@ done:
     free(cg);
     free(cv);
     free(parts);
+    free(ch);
     return rc;
 }

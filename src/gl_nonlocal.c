@@ -69,6 +69,11 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
     if (nr < 2)
         return wr_fail(WR_EINVAL, "%s: hoop nonlocal needs >= 2 radii", f);
     const double r0 = g->r[0], r1 = g->r[nr - 1];
+    if (r_out == 0.0) /* a background filled before the fields existed */
+        return wr_fail(WR_EINVAL, "%s: hoop nonlocal (the default) needs the "
+                       "sheet's Poisson ratio and outer radius: set "
+                       "wr_gl_background.nu and .r_out (r_out may be "
+                       "INFINITY), or choose another hoop form", f);
     if (!(r_out >= r1 * (1.0 - 1e-12)))
         return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal: the sheet's outer "
                        "radius r_out = %g must be >= the last grid radius %g",

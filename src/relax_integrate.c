@@ -52,6 +52,27 @@ static void eval_force(wr_relax *rx)
     rx->force_inf = wr_fvk_force_inf(rx, rx->f);
 }
 
+/* u += H_uu^-1 F_u at the current forces.  P's in-plane block is
+ * S^1/2 H_uu S^1/2 + shift S (S the mass factors of u_r, u_theta; 1 by
+ * default), so the step is S^1/2 P_uu^-1 S^1/2 F_u (the scaling is skipped
+ * for unit factors, which keeps default runs bit-identical). */
+static void newton_inplane(wr_relax *rx)
+{
+    const size_t n = rx->n;
+    for (size_t k = 0; k < 2; k++) {
+        const double c = sqrt(rx->o.mass_scale[k]);
+        if (c != 1.0)
+            for (size_t i = 0; i < n; i++)
+                rx->f[k * n + i] *= c;
+    }
+    wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_INPLANE);
+    for (size_t k = 0; k < 2; k++) {
+        const double c = sqrt(rx->o.mass_scale[k]);
+        for (size_t i = 0; i < n; i++)
+            rx->x[k * n + i] += c != 1.0 ? c * rx->g[k * n + i] : rx->g[k * n + i];
+    }
+}
+
 /* Forces (minus the gradient) at the current state, and M^-1 F.
  *
  * With P and elim set, the in-plane field is first eliminated: the energy
@@ -69,9 +90,7 @@ static void compute_force(wr_relax *rx, int elim)
     eval_force(rx);
     if (has_pc(rx) && rx->pc_ready) {
         if (elim) {
-            wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_INPLANE);
-            for (size_t k = 0; k < 2 * rx->n; k++)
-                rx->x[k] += rx->g[k];
+            newton_inplane(rx);
             eval_force(rx);
         }
         memset(rx->g, 0, 2 * rx->n * sizeof *rx->g);
@@ -553,10 +572,24 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     return s;
 }
 
+/* Max-norm in-plane force at rx->f (units of force_inf). */
+static double inplane_force_inf(const wr_relax *rx)
+{
+    double res = 0.0;
+    for (size_t i = 0; i < rx->nr; i++)
+        for (size_t k = 0; k < 2; k++) {
+            const double *a = rx->f + k * rx->n + i * rx->nt;
+            for (size_t j = 0; j < rx->nt; j++)
+                res = fmax(res, fabs(a[j]) / (rx->wn[i] * rx->dth));
+        }
+    return res;
+}
+
 /* Exact elimination of the in-plane field (relax.h): Newton steps with the
- * in-plane block of P (the exact stretching Hessian up to the zero-mode
- * shift, so each step contracts the error by the shift's factor; two or
- * three steps reach round-off). */
+ * in-plane block of P (newton_inplane: the exact stretching Hessian up to
+ * the zero-mode shift, so each step contracts the error by the shift's
+ * factor; two or three steps reach round-off).  The best state is kept; on
+ * failure the state is restored. */
 wr_status wr_relax_eliminate_inplane(wr_relax *rx, double *residual)
 {
     static const char *f = "wr_relax_eliminate_inplane";
@@ -567,35 +600,38 @@ wr_status wr_relax_eliminate_inplane(wr_relax *rx, double *residual)
     if (!rx->pc_ready)
         WR_TRY(wr_relax_pc_refresh(rx));
     const size_t n2 = 2 * rx->n;
-    double res = INFINITY, prev = INFINITY;
-    for (int it = 0; it < 8; it++) {
-        eval_force(rx);
-        res = 0.0;
-        for (size_t i = 0; i < rx->nr; i++)
-            for (size_t k = 0; k < 2; k++) {
-                const double *a = rx->f + k * rx->n + i * rx->nt;
-                for (size_t j = 0; j < rx->nt; j++)
-                    res = fmax(res, fabs(a[j]) / (rx->wn[i] * rx->dth));
-            }
-        if (!isfinite(res))
-            return wr_fail(WR_ENUMERIC, "%s: in-plane force is not finite", f);
-        if (res == 0.0 || res >= prev)
-            break;
-        prev = res;
-        wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_INPLANE);
-        for (size_t k = 0; k < n2; k++)
-            rx->x[k] += rx->g[k];
+    double *x0 = malloc(n2 * sizeof *x0), *best = malloc(n2 * sizeof *best);
+    if (!x0 || !best) {
+        free(x0);
+        free(best);
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
     }
-    eval_force(rx);
-    res = 0.0;
-    for (size_t i = 0; i < rx->nr; i++)
-        for (size_t k = 0; k < 2; k++) {
-            const double *a = rx->f + k * rx->n + i * rx->nt;
-            for (size_t j = 0; j < rx->nt; j++)
-                res = fmax(res, fabs(a[j]) / (rx->wn[i] * rx->dth));
+    memcpy(x0, rx->x, n2 * sizeof *x0);
+    double res = INFINITY, bres = INFINITY;
+    wr_status s = WR_OK;
+    for (int it = 0; it < 9; it++) {
+        eval_force(rx);
+        res = inplane_force_inf(rx);
+        if (!isfinite(res)) {
+            s = wr_fail(WR_ENUMERIC, "%s: in-plane force is not finite", f);
+            break;
         }
+        if (!(res < bres)) /* no progress: go back to the best state */
+            break;
+        bres = res;
+        memcpy(best, rx->x, n2 * sizeof *best);
+        if (res == 0.0 || it == 8)
+            break;
+        newton_inplane(rx);
+    }
+    memcpy(rx->x, s == WR_OK ? best : x0, n2 * sizeof *best);
+    free(x0);
+    free(best);
+    rx->have_force = 0;
     wr_relax_reset_integrator(rx);
+    if (s != WR_OK)
+        return s;
     if (residual)
-        *residual = res;
+        *residual = bres;
     return WR_OK;
 }

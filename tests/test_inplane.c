@@ -173,6 +173,54 @@ static void test_gradient_and_bounds(void **state)
     wr_inplane_destroy(ip);
 }
 
+/* The elimination is exact for any mass factors of u_r, u_theta (P's
+ * in-plane block is then S^1/2 H S^1/2 + shift S): the same minimum as with
+ * unit factors, to round-off. */
+static void test_eliminate_mass_scales(void **state)
+{
+    (void)state;
+    const double sc[4][2] = {{1, 1}, {3, 1}, {1, 0.3}, {0.4, 0.4}};
+    double e[4], res[4];
+    uint64_t rng = 777;
+    double *z = NULL;
+    for (int k = 0; k < 4; k++) {
+        wr_params p;
+        wr_params_default(&p);
+        p.tau = 3.0;
+        p.bo = 5.0;
+        p.eps = 1e-3;
+        p.stretch = Y;
+        p.r_out = 3.5;
+        wr_relax_options o;
+        wr_relax_options_default(&o);
+        o.nr = 24;
+        o.ntheta = 32;
+        o.zeta_noise = 0.0;
+        o.mass_scale[0] = sc[k][0];
+        o.mass_scale[1] = sc[k][1];
+        wr_relax *rx = NULL;
+        assert_ok(wr_relax_create(&p, &o, &rx));
+        const size_t n = rx->n;
+        if (!z) {
+            z = malloc(n * sizeof *z);
+            assert_non_null(z);
+            for (size_t i = 0; i < n; i++)
+                z[i] = 0.02 * wr_test_urand(&rng);
+        }
+        memcpy(rx->x + 2 * n, z, n * sizeof *z);
+        assert_ok(wr_relax_eliminate_inplane(rx, &res[k]));
+        wr_relax_energy en;
+        wr_fvk_energy(rx, rx->x, &en, NULL);
+        e[k] = en.total;
+        printf("mass factors %g, %g: eliminated energy %.15g, residual %.2g\n",
+               sc[k][0], sc[k][1], e[k], res[k]);
+        assert_true(res[k] < 1e-9);
+        assert_close(e[k], e[0], 1e-12, 0.0);
+        wr_relax_destroy(rx);
+    }
+    free(z);
+}
+
 static void test_bad_arguments(void **state)
 {
     (void)state;
@@ -210,6 +258,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_relaxer),
         cmocka_unit_test(test_gradient_and_bounds),
+        cmocka_unit_test(test_eliminate_mass_scales),
         cmocka_unit_test(test_bad_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -16,14 +16,18 @@
  * sigma_rr, Phi^2, |sigma_tt|, m_bar.  Every sum runs over i, j.
  *
  *  U_m (Eq. 10, (B/2) int dtheta int dr |Psi|^2 r^-3 m^2 (m - m_bar)^2):
- *    WR_GL_UM_COVARIANT (default):
+ *    WR_GL_UM_COVARIANT:
  *      (B/2) sum w_i q r_i^-3 M_i^2 |D Psi - i q_i Psi|^2
  *      = Eq. 10 + (B/2) int r^-3 M^2 (d_theta |Psi|)^2  (the smectic /
  *      superconductor form).
- *    WR_GL_UM_EXACT:
+ *    WR_GL_UM_EXACT (default):
  *      (B/2) sum w_i q r_i^-3 M_i^2 (J - q_i rho)^2 / (rho + eta^2)
  *      = Eq. 10 exactly as eta -> 0 wherever Psi != 0.
- *    Why covariant is the default: it is a smooth quadratic form in Psi,
+ *    Why exact is the default: the quadratic-response test (docs/gl.md)
+ *    finds the covariant form's extra (d_theta |Psi|)^2 term overpricing
+ *    amplitude modulations (c_gl/c_fvk up to 1.48 at n = m/4, against
+ *    0.98-1.07 with the exact form).  What the covariant form offers (it
+ *    was the default before): it is a smooth quadratic form in Psi,
  *    finite and differentiable at the zeros of Psi where defects sit, with
  *    no regularisation parameter; the exact form's 1/(rho + eta^2) makes
  *    the energy landscape stiff (curvature ~ 1/eta^2) exactly at the
@@ -32,7 +36,7 @@
  *    m_bar, against (1/2) 4 |sigma_tt| / r = 4 sqrt(BK)/r of U_psi's
  *    azimuthal term (|sigma_tt| = 2 sqrt(BK)): for a real modulated
  *    amplitude it raises the azimuthal stiffness by the factor 9/8.
- *    Select the exact form to see the difference.
+ *    Select the covariant form for minimisations through many defects.
  *    M_i^2 (the m^2 prefactor): WR_GL_MSQ_MBAR (default) m_bar(r_i)^2 or
  *    WR_GL_MSQ_CARRIER m_a^2; equal to the theory's order in a narrow
  *    annulus.  m_bar^2 is the default because it keeps U_m invariant under
@@ -50,19 +54,19 @@
  *
  *  U_nonlin (Eq. 15, (Y/2) int dtheta int r dr {[m_a^2 |Psi|^2/(4 r^2)
  *            - Phi^2]^2 + (m_a^2/(4 r^4)) |Psi|^4 (d_theta arg Psi)^2}):
- *    hoop term, with S = m_a^2 rho (WR_GL_HOOP_EXPANDED, default, Eq. 15)
- *    or S = |(D + i m_a) Psi|^2 (WR_GL_HOOP_EXACT: the exact fast-averaged
+ *    hoop term, with S = m_a^2 rho (WR_GL_HOOP_EXPANDED, Eq. 15) or
+ *    S = |(D + i m_a) Psi|^2 (WR_GL_HOOP_EXACT, default: the exact fast-averaged
  *    wasted length of zeta = Re[Psi e^{i m_a theta}] is S/(4 r^2); Eq. 15's
  *    m_a^2 |Psi|^2 is its leading term, the difference is 2 m_a J +
  *    |D Psi|^2):
- *      WR_GL_HOOP_RING (default): (Y/2) sum_i w_i r_i 2 pi
+ *      WR_GL_HOOP_RING: (Y/2) sum_i w_i r_i 2 pi
  *                 [ <S>_i / (4 r_i^2) - Phi_i^2 ]^2,
  *        <S>_i = (1/ntheta) sum_j S_ij (SI Sec. 4: u_theta absorbs any
  *        zero-mean azimuthal variation of the wasted length);
  *      WR_GL_HOOP_POINTWISE: (Y/2) sum w_i q r_i [ S_ij/(4 r_i^2) -
  *                 Phi_i^2 ]^2  (Eq. 15 literally; charges every amplitude
  *                 modulation at the stiff scale Y);
- *      WR_GL_HOOP_NONLOCAL: E_in(W), the elastic energy of the in-plane
+ *      WR_GL_HOOP_NONLOCAL (default): E_in(W), the elastic energy of the in-plane
  *                 field that the hoop eigenstrain W = S/(4 r^2) - Phi^2
  *                 forces on the whole sheet [1, r_out] once relaxed
  *                 (src/inplane.h: u_r, u_theta minimise the plane-stress
@@ -84,7 +88,7 @@
  *                 counting it twice.
  *    shear term: f (Y/2) sum w_i q r_i (m_a^2/(4 r_i^4)) J^2, with
  *      f = 1 (WR_GL_SHEAR_EQ15, prefactor 1/8 of Eq. 15) or f = 1/2
- *      (WR_GL_SHEAR_SI, default, the 1/16 of the SI's coarse-grained strain
+ *      (WR_GL_SHEAR_SI, the 1/16 of the SI's coarse-grained strain
  *      energy; docs/theory.md Sec. 3, inconsistency 3), or f = 0
  *      (WR_GL_SHEAR_NONE).  Note: (m_a^2/(4 r^4)) J^2 is exactly the square
  *      of the cross term 2 m_a J / (4 r^2) of the exact hoop strain S/(4r^2)
@@ -166,8 +170,8 @@ extern "C" {
 typedef struct wr_gl wr_gl;
 
 typedef enum wr_gl_um_form {
-    WR_GL_UM_COVARIANT = 0, /* |(D - i q) Psi|^2, default         */
-    WR_GL_UM_EXACT = 1      /* (J - q rho)^2 / (rho + eta^2)        */
+    WR_GL_UM_COVARIANT = 0, /* |(D - i q) Psi|^2                  */
+    WR_GL_UM_EXACT = 1      /* (J - q rho)^2 / (rho + eta^2), default */
 } wr_gl_um_form;
 
 typedef enum wr_gl_msq {
@@ -176,21 +180,22 @@ typedef enum wr_gl_msq {
 } wr_gl_msq;
 
 typedef enum wr_gl_hoop {
-    WR_GL_HOOP_RING = 0,      /* ring-averaged constraint, default     */
+    WR_GL_HOOP_RING = 0,      /* ring-averaged constraint              */
     WR_GL_HOOP_POINTWISE = 1, /* pointwise in theta (Eq. 15)           */
     WR_GL_HOOP_NONLOCAL = 2   /* the relaxed in-plane response of the
-                                 whole sheet (background nu, r_out)    */
+                                 whole sheet (background nu, r_out),
+                                 default                               */
 } wr_gl_hoop;
 
 typedef enum wr_gl_hoop_strain {
-    WR_GL_HOOP_EXPANDED = 0, /* S = m_a^2 |Psi|^2 (Eq. 15), default */
-    WR_GL_HOOP_EXACT = 1     /* S = |(d_theta + i m_a) Psi|^2        */
+    WR_GL_HOOP_EXPANDED = 0, /* S = m_a^2 |Psi|^2 (Eq. 15)          */
+    WR_GL_HOOP_EXACT = 1     /* S = |(d_theta + i m_a) Psi|^2, default */
 } wr_gl_hoop_strain;
 
 typedef enum wr_gl_shear {
     WR_GL_SHEAR_EQ15 = 0, /* 1/8 (Eq. 15)           */
-    WR_GL_SHEAR_SI = 1,   /* 1/16 (SI), default     */
-    WR_GL_SHEAR_NONE = 2  /* term omitted (see above) */
+    WR_GL_SHEAR_SI = 1,   /* 1/16 (SI)              */
+    WR_GL_SHEAR_NONE = 2  /* term omitted (see above), default */
 } wr_gl_shear;
 
 typedef enum wr_gl_bc {
@@ -230,13 +235,17 @@ typedef struct wr_gl_options {
     wr_gl_psi_prefactor psi_prefactor;
 } wr_gl_options;
 
-/* Defaults: carrier 0 (must be set), covariant U_m, m_bar^2, ring hoop,
- * expanded hoop strain, eta 0, weights 1, natural ends, the SI prefactors
- * (U_m B, U_psi 1/4 and 1/2, shear 1/16; docs/gl.md "The energy test").
- * Note: a zeroed struct has the published prefactors (the enum values 0). */
+/* Defaults: carrier 0 (must be set), exact U_m, m_bar^2, nonlocal hoop,
+ * exact hoop strain, no shear term, eta 0, weights 1, natural ends, the SI
+ * prefactors (U_m B, U_psi 1/4 and 1/2); docs/gl.md "The quadratic-response
+ * test" and "The energy test".  Note: a zeroed struct has the published
+ * prefactors with the former local forms (the enum values 0), i.e. what
+ * wr_gl_options_published() selects. */
 WR_API wr_status wr_gl_options_default(wr_gl_options *o);
-/* Set the three prefactor options of o to the published forms (Eq. 10's
- * B/2, Eq. 16's 1/2 and 2 |sigma_tt|, Eq. 15's 1/8), leaving the rest. */
+/* Set o to the published forms: the three prefactors (Eq. 10's B/2,
+ * Eq. 16's 1/2 and 2 |sigma_tt|, Eq. 15's 1/8 shear) with the former local
+ * forms (covariant U_m, ring-averaged hoop, expanded hoop strain), leaving
+ * the rest (carrier, weights, eta, ends). */
 WR_API wr_status wr_gl_options_published(wr_gl_options *o);
 
 /* Background fields at the grid radii, caller-owned arrays of nr values
@@ -280,7 +289,8 @@ WR_API void wr_gl_destroy(wr_gl *gl);
  * wr_gl_create_lame() needs 6 nr doubles more while it runs).  Both create
  * calls refuse with WR_ENOMEM when their need exceeds wr_memory_limit(). */
 WR_API wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes);
-/* The same for options o on a sheet out to r_out (may be inf): adds the
+/* (wr_gl_memory_bytes leaves out the non-local hoop term of the default
+ * options: use this one.)  The same for options o on a sheet out to r_out (may be inf): adds the
  * non-local hoop term's in-plane operator (2 N (ntheta/2 + 1) (4 + 4)
  * doubles and 3 N ntheta more, N the sheet's radii: the grid's plus the
  * cells added out to r_out; gl.h, WR_GL_HOOP_NONLOCAL). */

@@ -256,7 +256,7 @@ WR_API wr_status wr_relax_create(const wr_params *p, const wr_relax_options *o,
                                  wr_relax **out);
 WR_API void wr_relax_destroy(wr_relax *rx);
 
-/* Bytes a relaxer with options o allocates: the handle's arrays (16 nr +
+/* Bytes a relaxer with options o allocates: the handle's arrays (17 nr +
  * 26 nr ntheta doubles) and FFT buffers, plus the 6 (FIRE) or 9 (damped)
  * nr ntheta doubles a run keeps to undo an unstable step; the history grows
  * by 64 bytes per recorded row on top.  wr_relax_create,
