@@ -33,18 +33,25 @@ int cmd_analyze(int argc, char **argv);
 int cmd_analyze_image(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 
-/* The argument loop of every subcommand (argv[0] is the subcommand):
- *   --help / -h          help(stdout) (if help != NULL), then exit(0), or
- *                        return 1 if help_returns (the MPI driver);
+/* The argument loop of every subcommand (argv[0] is the subcommand), with
+ * getopt_long's conventions: "--opt VALUE" or "--opt=VALUE"; an
+ * unambiguous prefix of a long option stands for it ("--max-st" for
+ * "--max-steps"; an exact name always wins); "--" ends the options.  The
+ * long options are the "--name" words of help's text (the one list of
+ * them): for prefixes, for "is ambiguous: --a, --b" and for the "did you
+ * mean --bond?" after a typo (the nearest names by edit distance).
+ *   --help / -h          help(stdout), then exit(0); or, if help_returns
+ *                        (the MPI driver), return 1 (after printing help
+ *                        only if help_returns is 1: 2 on ranks > 0);
  *   --json               *json = 1 (if json != NULL);
  *   another flag         flag(a, user) returns 1 if a is one (handled;
- *                        flag may be NULL);
+ *                        flag may be NULL; "--flag=x" is an error);
  *   --opt VALUE          value(a, v, user): 0 done, -1 bad value (message
  *                        printed), 1 not an option of this command;
  *   anything else        the one positional argument, stored in *path (an
  *                        error if path is NULL or *path is already set).
- * Returns 0 when all arguments were taken, -1 after printing a usage
- * error ("wrinkle: <name>: ..."). */
+ * The callbacks see the full name.  Returns 0 when all arguments were
+ * taken, -1 after printing a usage error ("wrinkle: <name>: ..."). */
 typedef struct cli_command {
     const char *name;
     void (*help)(FILE *f);
@@ -54,6 +61,21 @@ typedef struct cli_command {
 } cli_command;
 int cli_parse_args(const cli_command *c, int argc, char **argv, void *user,
                    int *json, const char **path);
+/* 1 if an argument of argv (before "--") is the long option name of c, in
+ * any of the forms cli_parse_args accepts ("--from", "--from=X", "--fr"). */
+int cli_has_option(const cli_command *c, int argc, char **argv,
+                   const char *name);
+
+/* Output paths, checked before any work (exit 2 on failure, message
+ * "wrinkle: <cmd>: <opt> '<path>': ...").  cli_check_out_file: PATH will
+ * be written as a file: not a directory, in an existing writable
+ * directory.  cli_check_out_dir: DIR is a writable directory, or does not
+ * exist and its parent is one (DIR is created then).  0 or -1. */
+int cli_check_out_file(const char *cmd, const char *opt, const char *path);
+int cli_check_out_dir(const char *cmd, const char *opt, const char *dir);
+/* The directory part of path ("." if none; malloc'd, NULL if out of
+ * memory). */
+char *cli_dirname(const char *path);
 
 /* Print "wrinkle: <msg>" on stderr (one line). */
 void cli_error(const char *fmt, ...) __attribute__((format(printf, 1, 2)));

@@ -6,48 +6,273 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
+
+/* ---- the argument loop, with getopt_long's conventions -------------------
+ * A command's long options are the "--name" words of its help text: the
+ * one place every option is listed, so the names are not written twice.
+ * They serve for unambiguous prefixes ("--max-st" for "--max-steps") and
+ * for the suggestion after a typo; an exact name is always passed on. */
+typedef struct names {
+    char **v;
+    size_t n;
+} names;
+
+static void names_free(names *L)
+{
+    for (size_t k = 0; k < L->n; k++)
+        free(L->v[k]);
+    free(L->v);
+    L->v = NULL;
+    L->n = 0;
+}
+
+static int name_char(char ch)
+{
+    return (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '-';
+}
+
+static void names_add(names *L, const char *s, size_t len)
+{
+    while (len > 2 && s[len - 1] == '-')
+        len--;
+    if (len <= 2)
+        return;
+    for (size_t k = 0; k < L->n; k++)
+        if (strlen(L->v[k]) == len && !strncmp(L->v[k], s, len))
+            return;
+    char **v = realloc(L->v, (L->n + 1) * sizeof *v);
+    if (!v)
+        return;
+    L->v = v;
+    if ((v[L->n] = malloc(len + 1)) == NULL)
+        return;
+    memcpy(v[L->n], s, len);
+    v[L->n++][len] = '\0';
+}
+
+static void names_collect(const cli_command *c, names *L)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    L->v = NULL;
+    L->n = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f)
+        return;
+    fputs("--help --json ", f);
+    if (c->help)
+        c->help(f);
+    if (fclose(f) != 0 || !buf) {
+        free(buf);
+        return;
+    }
+    for (const char *p = buf; *p; p++)
+        if (p[0] == '-' && p[1] == '-' && p[2] >= 'a' && p[2] <= 'z' &&
+            (p == buf || !(name_char(p[-1]) || p[-1] == '_'))) {
+            const char *q = p + 2;
+            while (name_char(*q))
+                q++;
+            names_add(L, p, (size_t)(q - p));
+            p = q - 1;
+        }
+    free(buf);
+}
+
+/* Optimal string alignment distance (edits, and swaps of neighbours). */
+static size_t edit_distance(const char *a, const char *b)
+{
+    size_t la = strlen(a), lb = strlen(b);
+    if (la > 64 || lb > 64)
+        return 99;
+    size_t d[65][65];
+    for (size_t i = 0; i <= la; i++)
+        d[i][0] = i;
+    for (size_t j = 0; j <= lb; j++)
+        d[0][j] = j;
+    for (size_t i = 1; i <= la; i++)
+        for (size_t j = 1; j <= lb; j++) {
+            size_t x = d[i - 1][j] + 1, y = d[i][j - 1] + 1,
+                   z = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            x = x < y ? x : y;
+            x = x < z ? x : z;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < x)
+                x = d[i - 2][j - 2] + 1;
+            d[i][j] = x;
+        }
+    return d[la][lb];
+}
+
+/* "wrinkle: CMD: unknown option '--x'[; did you mean --y?] (see ...)": the
+ * closest names within 1 + len/4 edits. */
+static void unknown_option(const cli_command *c, const names *L, const char *a)
+{
+    char hint[256] = "";
+    size_t best = 1 + strlen(a + 2) / 4, used = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (size_t k = 0; k < L->n; k++) {
+            size_t d = edit_distance(a + 2, L->v[k] + 2);
+            if (d == 0)
+                continue;
+            if (pass == 0 && d < best)
+                best = d;
+            else if (pass == 1 && d == best && used < sizeof hint)
+                used += (size_t)snprintf(hint + used, sizeof hint - used,
+                                         "%s%s", used ? " or " : "; did you mean ",
+                                         L->v[k]);
+        }
+    cli_error("%s: unknown option '%s'%s%s (see wrinkle %s --help)", c->name, a,
+              hint, *hint ? "?" : "", c->name);
+}
+
+enum { NAME_UNLISTED, NAME_EXACT, NAME_PREFIX, NAME_AMBIGUOUS };
+
+/* a (without its "=value") among the names: exact, the unique name it
+ * begins (*full), ambiguous (message printed unless quiet) or not listed
+ * (*full = a then). */
+static int resolve(const cli_command *c, const names *L, const char *a,
+                   const char **full, int quiet)
+{
+    size_t len = strlen(a), hits = 0;
+    *full = a;
+    for (size_t k = 0; k < L->n; k++)
+        if (!strcmp(L->v[k], a))
+            return NAME_EXACT;
+    for (size_t k = 0; k < L->n; k++)
+        if (!strncmp(L->v[k], a, len) && !hits++)
+            *full = L->v[k];
+    if (hits == 1)
+        return NAME_PREFIX;
+    *full = a;
+    if (hits == 0)
+        return NAME_UNLISTED;
+    if (!quiet) {
+        char list[512];
+        size_t used = 0;
+        for (size_t k = 0; k < L->n && used < sizeof list; k++)
+            if (!strncmp(L->v[k], a, len))
+                used += (size_t)snprintf(list + used, sizeof list - used,
+                                         "%s%s", used ? ", " : "", L->v[k]);
+        cli_error("%s: option '%s' is ambiguous: %s", c->name, a, list);
+    }
+    return NAME_AMBIGUOUS;
+}
+
+/* "--name" of "--name=value" in buf (truncated to its size). */
+static void option_name(const char *a, char *buf, size_t size)
+{
+    size_t n = strcspn(a, "=");
+    if (n >= size)
+        n = size - 1;
+    memcpy(buf, a, n);
+    buf[n] = '\0';
+}
+
+int cli_has_option(const cli_command *c, int argc, char **argv,
+                   const char *name)
+{
+    names L;
+    int found = 0;
+    names_collect(c, &L);
+    for (int i = 1; i < argc && !found; i++) {
+        if (!strcmp(argv[i], "--"))
+            break;
+        if (strncmp(argv[i], "--", 2) != 0 || !argv[i][2])
+            continue;
+        char buf[256];
+        const char *full;
+        option_name(argv[i], buf, sizeof buf);
+        resolve(c, &L, buf, &full, 1);
+        found = !strcmp(full, name);
+    }
+    names_free(&L);
+    return found;
+}
+
+static int show_help(const cli_command *c)
+{
+    if (c->help && c->help_returns != 2)
+        c->help(stdout);
+    if (!c->help_returns)
+        exit(CLI_EXIT_OK);
+    return 1;
+}
+
+/* One option argument a (argv[*i]): "--name", "--name=value" or an
+ * abbreviation of a listed name; the value is "=value" or the next
+ * argument.  0 done, -1 error (message printed). */
+static int one_option(const cli_command *c, const names *L, int argc,
+                      char **argv, int *i, void *user, int *json)
+{
+    const char *a = argv[*i], *eq = strchr(a, '=');
+    char name[256];
+    if (strcspn(a, "=") >= sizeof name) {
+        cli_error("%s: option '%.40s...' is too long", c->name, a);
+        return -1;
+    }
+    option_name(a, name, sizeof name);
+    const char *full;
+    int how = resolve(c, L, name, &full, 0);
+    if (how == NAME_AMBIGUOUS)
+        return -1;
+    if (!eq) {
+        if (!strcmp(full, "--help"))
+            return show_help(c);
+        if (json && !strcmp(full, "--json")) {
+            *json = 1;
+            return 0;
+        }
+        if (c->flag && c->flag(full, user))
+            return 0;
+        if (*i + 1 >= argc) {
+            if (how == NAME_UNLISTED)
+                unknown_option(c, L, name);
+            else
+                cli_error("%s: option %s needs a value", c->name, full);
+            return -1;
+        }
+    }
+    const char *v = eq ? eq + 1 : argv[++*i];
+    int rc = c->value(full, v, user);
+    if (rc == 1 && eq && ((json && !strcmp(full, "--json")) ||
+                          !strcmp(full, "--help") ||
+                          (c->flag && c->flag(full, user)))) {
+        cli_error("%s: option %s takes no value", c->name, full);
+        return -1;
+    }
+    if (rc == 1)
+        unknown_option(c, L, name);
+    return rc != 0 ? -1 : 0;
+}
 
 int cli_parse_args(const cli_command *c, int argc, char **argv, void *user,
                    int *json, const char **path)
 {
-    for (int i = 1; i < argc; i++) {
+    names L;
+    int rc = 0, positional = 0;
+    names_collect(c, &L);
+    for (int i = 1; i < argc && rc == 0; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
-            if (c->help)
-                c->help(stdout);
-            if (!c->help_returns)
-                exit(CLI_EXIT_OK);
-            return 1;
-        }
-        if (json && !strcmp(a, "--json")) {
-            *json = 1;
-            continue;
-        }
-        if (c->flag && c->flag(a, user))
-            continue;
-        if (strncmp(a, "--", 2) != 0) {
+        if (!positional && !strcmp(a, "--"))
+            positional = 1;
+        else if (!positional && !strcmp(a, "-h"))
+            rc = show_help(c);
+        else if (positional || strncmp(a, "--", 2) != 0) {
             if (!path || *path) {
                 cli_error("%s: unexpected argument '%s'", c->name, a);
-                return -1;
-            }
-            *path = a;
-            continue;
-        }
-        if (i + 1 >= argc) {
-            cli_error("%s: option %s needs a value", c->name, a);
-            return -1;
-        }
-        int rc = c->value(a, argv[++i], user);
-        if (rc == 1)
-            cli_error("%s: unknown option '%s' (see wrinkle %s --help)",
-                      c->name, a, c->name);
-        if (rc != 0)
-            return -1;
+                rc = -1;
+            } else
+                *path = a;
+        } else
+            rc = one_option(c, &L, argc, argv, &i, user, json);
     }
-    return 0;
+    names_free(&L);
+    return rc;
 }
 
 const char *cli_renamed(const char *cmd, const char *a, const cli_rename *t,
@@ -77,6 +302,101 @@ int cli_sqrt_bo_eps(const char *cmd, wr_params *p, double s, int have_s,
     }
     p->eps = s * s / p->bo;
     *have_eps = 1;
+    return 0;
+}
+
+char *cli_dirname(const char *path)
+{
+    size_t n = strlen(path);
+    while (n > 1 && path[n - 1] == '/')
+        n--;
+    while (n > 0 && path[n - 1] != '/')
+        n--;
+    while (n > 1 && path[n - 1] == '/')
+        n--;
+    if (n == 0)
+        return strdup(".");
+    char *d = malloc(n + 1);
+    if (d) {
+        memcpy(d, path, n);
+        d[n] = '\0';
+    }
+    return d;
+}
+
+/* dir is an existing directory we may create files in: 0, or -1 with
+ * the reason in *why. */
+static int writable_dir(const char *dir, const char **why)
+{
+    struct stat st;
+    if (stat(dir, &st) != 0) {
+        *why = strerror(errno);
+        return -1;
+    }
+    if (!S_ISDIR(st.st_mode)) {
+        *why = "not a directory";
+        return -1;
+    }
+    if (access(dir, W_OK | X_OK) != 0) {
+        *why = strerror(errno);
+        return -1;
+    }
+    return 0;
+}
+
+/* The parent of path exists and is writable (message otherwise). */
+static int parent_ok(const char *cmd, const char *opt, const char *path)
+{
+    char *d = cli_dirname(path);
+    const char *why = "out of memory";
+    int rc = d ? writable_dir(d, &why) : -1;
+    if (rc)
+        cli_error("%s: %s '%s': cannot write in directory '%s': %s", cmd, opt,
+                  path, d ? d : "", why);
+    free(d);
+    return rc;
+}
+
+int cli_check_out_file(const char *cmd, const char *opt, const char *path)
+{
+    struct stat st;
+    if (!*path) {
+        cli_error("%s: %s needs a file name", cmd, opt);
+        return -1;
+    }
+    if (stat(path, &st) == 0) {
+        if (S_ISDIR(st.st_mode)) {
+            cli_error("%s: %s '%s' is a directory; give a file name", cmd, opt,
+                      path);
+            return -1;
+        }
+        if (access(path, W_OK) != 0) {
+            cli_error("%s: %s '%s' is not writable: %s", cmd, opt, path,
+                      strerror(errno));
+            return -1;
+        }
+    }
+    return parent_ok(cmd, opt, path);
+}
+
+int cli_check_out_dir(const char *cmd, const char *opt, const char *dir)
+{
+    struct stat st;
+    const char *why;
+    if (!*dir) {
+        cli_error("%s: %s needs a directory", cmd, opt);
+        return -1;
+    }
+    if (stat(dir, &st) != 0)
+        return parent_ok(cmd, opt, dir); /* created later */
+    if (!S_ISDIR(st.st_mode)) {
+        cli_error("%s: %s '%s' exists and is not a directory", cmd, opt, dir);
+        return -1;
+    }
+    if (writable_dir(dir, &why) != 0) {
+        cli_error("%s: %s '%s' is not writable: %s", cmd, opt, dir, why);
+        return -1;
+    }
     return 0;
 }
 

@@ -236,6 +236,9 @@ static int parse_value(const char *a, const char *v, void *user)
     return parse_choice(a, v, o);
 }
 
+static int flag(const char *a, void *user);
+static const cli_command gl_cmd = {"gl", help, flag, parse_value, 0};
+
 /* Flags; "--progress" without a number after it (the old --progress N is
  * the value option --progress-every N, see renames). */
 static int flag(const char *a, void *user)
@@ -265,12 +268,11 @@ static int parse(int argc, char **argv, struct opts *o)
     o->ftol = 1e-12;
     o->xtol = 1e-10;
     o->init = "slaved";
-    static const cli_command cmd = {"gl", help, flag, parse_value, 0};
     for (int i = 1; i + 1 < argc; i++) /* the old --progress N */
         if (!strcmp(argv[i], "--progress") && argv[i + 1][0] >= '0' &&
             argv[i + 1][0] <= '9')
             o->progress_number_follows = 1;
-    if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
+    if (cli_parse_args(&gl_cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
     if (cli_sqrt_bo_eps("gl", &o->p, o->sqrt_bo_eps, o->have_sbe, &o->have_eps))
         return -1;
@@ -282,6 +284,8 @@ static int parse(int argc, char **argv, struct opts *o)
         cli_error("gl: --rmin, --rmax, --nr and --ntheta are required");
         return -1;
     }
+    if (o->out && cli_check_out_file("gl", "--out", o->out) != 0)
+        return -1;
     if (o->noise == -1)
         o->noise = !strcmp(o->init, "random") ? 1.0 : 0.0;
     if (o->noise < 0) {
@@ -657,9 +661,9 @@ static int run(struct opts *o, struct state *st, struct report *R)
 
 int cmd_gl(int argc, char **argv)
 {
-    for (int i = 1; i < argc; i++)
-        if (!strcmp(argv[i], "--from") || !strcmp(argv[i], "--response"))
-            return cmd_gl_from(argc, argv);
+    if (cli_has_option(&gl_cmd, argc, argv, "--from") ||
+        cli_has_option(&gl_cmd, argc, argv, "--response"))
+        return cmd_gl_from(argc, argv);
     struct opts o;
     struct state st;
     struct report R;

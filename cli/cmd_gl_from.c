@@ -147,6 +147,8 @@ static int parse(int argc, char **argv, struct fopts *o)
                                                           : "--from");
         return -1;
     }
+    if (o->out && cli_check_out_file("gl", "--out", o->out) != 0)
+        return -1;
     if (!o->response && (o->modes || isfinite(o->rb0))) {
         cli_error("gl: --modes and --rband belong to --response");
         return -1;

@@ -156,8 +156,9 @@ static int parse_flag(const char *a, void *user)
 /* Returns 0, 1 (help printed) or -1 (usage error). */
 static int parse(int argc, char **argv, sweep_opts *o, int rank)
 {
-    cli_command cmd = {"sweep", rank == 0 ? help : NULL, parse_flag,
-                       parse_value, 1};
+    /* every rank reads the option names from help; rank 0 prints it */
+    cli_command cmd = {"sweep", help, parse_flag, parse_value,
+                       rank == 0 ? 1 : 2};
     sweep_case_defaults(&o->rc);
     o->refine_extend = 3;
     o->refine_rounds = 8;
@@ -166,6 +167,15 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
         return rc;
     if (!o->taus || !o->bos || !o->out) {
         cli_error("sweep: --taus, --bonds and --out are required");
+        return -1;
+    }
+    struct stat st;
+    if (cli_check_out_dir("sweep", "--out", o->out) != 0 ||
+        (o->rc.save_dir &&
+         cli_check_out_dir("sweep", "--save-fields", o->rc.save_dir) != 0))
+        return -1;
+    if (o->rc.save_dir && stat(o->rc.save_dir, &st) != 0) {
+        cli_error("sweep: --save-fields '%s' does not exist", o->rc.save_dir);
         return -1;
     }
     if ((o->sqrt_bo_eps > 0) == (o->eps > 0) || o->sqrt_bo_eps < 0 || o->eps < 0) {

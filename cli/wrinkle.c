@@ -27,7 +27,11 @@ static void usage(FILE *f)
     for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
         fprintf(f, "  %-14s %s\n", commands[i].name, commands[i].summary);
     fprintf(f, "\n  wrinkle COMMAND --help   options of a command\n"
-               "  wrinkle --version        print the version\n");
+               "  wrinkle --version        print the version\n\n"
+               "Options are GNU long options: --opt VALUE or --opt=VALUE, an\n"
+               "unambiguous prefix for the whole name (--max-st for --max-steps),\n"
+               "-- before a positional argument that starts with --.  Output\n"
+               "paths (--out) are checked before any work.\n");
 }
 
 /* OpenMP threads wait passively at barriers unless the environment says

@@ -139,6 +139,36 @@ pycheck "j['class'] == 'flat' and j['wrinkled_rings'] == 0"
 echo '{"tau": 1.5, "Bo": -3}' > "$tmp/r15/sheet.json"
 expect 1 analyze "$tmp/r15" --json
 
+# GNU long options in every command (cli_parse_args): --opt=value, an
+# unambiguous prefix, "ambiguous" naming the candidates, "did you mean".
+expect 0 tft --tau=6 --bond=27 --sqrt-bo=0.01 --json
+pycheck "j['tau'] == 6 and j['Bo'] == 27 and j['eps'] == 0.01**2/27"
+expect 2 relax --bnd 3
+grep -q "unknown option '--bnd'; did you mean --bond?" "$tmp/err" || { echo "FAIL: --bnd suggestion"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 2 relax --tau 6 --max-stpes 3
+grep -q "did you mean --max-steps?" "$tmp/err" || { echo "FAIL: --max-stpes suggestion"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 2 relax --tau 6 --max-s 3
+grep -q "option '--max-s' is ambiguous: --max-steps, --max-seconds" "$tmp/err" || { echo "FAIL: ambiguous prefix"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 2 relax --force=1
+grep -q "option --force takes no value" "$tmp/err" || { echo "FAIL: flag with a value"; fails=$((fails + 1)); }
+expect 2 sweep --taus 3 --bnds 1
+grep -q "did you mean --bonds?" "$tmp/err" || { echo "FAIL: sweep suggestion"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 0 gl --tau 6 --bond 27 --sqrt-bo-eps 0.01 --rmin=2.2 --rmax 2.6 --nr 4 \
+    --ntheta 16 --max-ev 0 --json
+pycheck "j['rmin'] == 2.2 and j['evaluations'] == 0"
+"$tool" relax --tau=1.5 --bond 30 --eps 3e-5 --rout 8 --nr 24 --ntheta 32 \
+    --max-st=20 --converge=either --json --out="$tmp/gnu" > "$tmp/out" 2> "$tmp/err"
+pycheck "j['steps'] == 20 and j['status'] == 'max_steps'"
+# --out is checked before any work in every command that writes.
+expect 2 gl --tau 6 --bond 27 --sqrt-bo-eps 0.01 --rmin 2.2 --rmax 2.6 --nr 64 \
+    --ntheta 512 --out "$tmp/nodir/psi.npy"
+grep -q "'$tmp/nodir/psi.npy': cannot write in directory '$tmp/nodir'" "$tmp/err" || { echo "FAIL: gl --out nodir"; cat "$tmp/err"; fails=$((fails + 1)); }
+expect 2 gl --tau 6 --bond 27 --sqrt-bo-eps 0.01 --rmin 2.2 --rmax 2.6 --nr 4 \
+    --ntheta 16 --out "$tmp"
+expect 2 gl --from "$tmp/r15" --out "$tmp/nodir/psi.npy"
+expect 2 sweep --taus 3 --bonds 1 --sqrt-bo-eps 0.01 --synthetic 1,1 --out "$tmp/nodir/sw"
+expect 2 sweep --taus 3 --bonds 1 --sqrt-bo-eps 0.01 --synthetic 1,1 --out "$tmp/sw" \
+    --save-fields "$tmp/nodir"
 if [ "$fails" -ne 0 ]; then
     echo "test_cli: $fails failure(s)"; exit 1
 fi
