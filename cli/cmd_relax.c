@@ -64,7 +64,8 @@ static void help(FILE *f)
 "4 m_bar(L) (at least 64), radial spacing <= min(lambda_bar/8, 0.02) over\n"
 "[1, 1.25 L], geometric beyond.  --resume continues a checkpoint\n"
 "bit-identically (parameters and grid come from the file; only run\n"
-"options may be given).  --start-from carries a checkpoint's state to a new\n"
+"options may be given) and writes its outputs in FILE's directory unless\n"
+"--out is given (stderr names it).  --start-from carries a checkpoint's state to a new\n"
 "grid (default twice the checkpoint's in each direction; spectral in theta,\n"
 "cubic in r) and relaxes on it.  --max-steps counts all steps, across resumes.\n"
 "Outputs in DIR: zeta.npy, u_r.npy, u_theta.npy ([nr][ntheta]),\n"
@@ -74,7 +75,8 @@ static void help(FILE *f)
 "stderr at most once a second (if stderr is a terminal, or --progress).\n"
 "DIR is checked before any work: a file that is not a directory is\n"
 "refused, and so is a directory holding a run's outputs unless --force\n"
-"(or unless --resume continues DIR/checkpoint.wrc in place).\n"
+"(or unless --resume continues in place), and so is a missing parent or\n"
+"an unreadable --resume / --start-from FILE.\n"
 "Exit status 0 if converged, 1 otherwise (outputs are still written).\n"
 "JSON keys: status (converged, max_steps, max_seconds, interrupted;\n"
 "earlier versions wrote converged_force or converged_energy), stop (the\n"
@@ -98,6 +100,7 @@ struct opts {
     double sqrt_bo_eps;
     long levels;
     const char *out, *resume, *start_from;
+    char *out_alloc; /* the checkpoint's directory: --resume without --out */
     wr_warnings warn;
 };
 
@@ -251,10 +254,17 @@ static int parse(int argc, char **argv, struct opts *o)
     wr_relax_options_default(&o->o);
     o->o.nr = o->o.ntheta = 0; /* auto */
     wr_relax_run_options_default(&o->ro);
-    o->out = "relax-out";
     o->levels = 1;
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
+    if (!o->out && o->resume) { /* in place: next to the checkpoint */
+        if (!(o->out_alloc = cli_dirname(o->resume))) {
+            cli_error("relax: out of memory");
+            return -1;
+        }
+        o->out = o->out_alloc;
+    } else if (!o->out)
+        o->out = "relax-out";
     int physics = o->physics_any;
     if (cli_sqrt_bo_eps("relax", &o->p, o->sqrt_bo_eps, o->have_sbe, &o->have_eps))
         return -1;
@@ -323,18 +333,25 @@ static const char *const out_names[] = {"u_r.npy", "u_theta.npy", "zeta.npy",
                                         "radii.npy", "sheet.vts", "energy.csv",
                                         "checkpoint.wrc", "sheet.json"};
 
-/* --out DIR before any work: not a file; not a directory with a run in it
- * unless --force or --resume DIR/checkpoint.wrc. */
+/* Before any work: the --resume or --start-from file can be read (named
+ * otherwise); --out DIR is, or can be created as, a writable directory
+ * (cli_check_out_dir), not one with a run in it unless --force, --resume
+ * DIR/checkpoint.wrc, or --resume without --out (in place). */
 static int check_out(const struct opts *o)
 {
     struct stat st;
-    if (stat(o->out, &st) != 0)
-        return 0; /* created later */
-    if (!S_ISDIR(st.st_mode)) {
-        cli_error("relax: --out '%s' exists and is not a directory", o->out);
+    const char *in = o->resume ? o->resume : o->start_from;
+    FILE *f = in ? fopen(in, "rb") : NULL;
+    if (in && !f) {
+        cli_error("relax: %s '%s': %s", o->resume ? "--resume" : "--start-from",
+                  in, strerror(errno));
         return -1;
     }
-    if (o->force)
+    if (f)
+        fclose(f);
+    if (cli_check_out_dir("relax", "--out", o->out) != 0)
+        return -1;
+    if (o->force || o->out_alloc || stat(o->out, &st) != 0)
         return 0;
     if (o->resume) {
         char *ck = cli_join(o->out, "checkpoint.wrc");
@@ -691,8 +708,10 @@ int cmd_relax(int argc, char **argv)
 {
     struct opts o;
     memset(&o, 0, sizeof o);
-    if (parse(argc, argv, &o) != 0 || check_out(&o) != 0)
+    if (parse(argc, argv, &o) != 0 || check_out(&o) != 0) {
+        free(o.out_alloc);
         return CLI_EXIT_USAGE;
+    }
     if (o.ro.require_both && o.ro.etol > 0 && o.ro.max_steps < o.ro.etol_window)
         cli_error("relax: note: --converge both needs %llu steps for the energy "
                   "criterion; --max-steps %llu cannot converge (--converge "
@@ -703,8 +722,11 @@ int cmd_relax(int argc, char **argv)
     wr_status s;
     if (o.resume) {
         s = wr_relax_checkpoint_read(o.resume, &rx);
-        if (s != WR_OK)
+        if (s != WR_OK) {
+            free(o.out_alloc);
             return cli_lib_error("relax: --resume", s);
+        }
+        cli_error("relax: resuming '%s'; outputs in '%s'", o.resume, o.out);
     } else if (o.start_from) {
         s = start_from(&o, &rx);
         if (s != WR_OK)
@@ -763,6 +785,7 @@ int cmd_relax(int argc, char **argv)
     rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
     free(ck);
+    free(o.out_alloc);
     wr_relax_destroy(rx);
     return rc;
 }

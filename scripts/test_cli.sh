@@ -169,6 +169,23 @@ expect 2 gl --from "$tmp/r15" --out "$tmp/nodir/psi.npy"
 expect 2 sweep --taus 3 --bonds 1 --sqrt-bo-eps 0.01 --synthetic 1,1 --out "$tmp/nodir/sw"
 expect 2 sweep --taus 3 --bonds 1 --sqrt-bo-eps 0.01 --synthetic 1,1 --out "$tmp/sw" \
     --save-fields "$tmp/nodir"
+# relax: --out, and --resume continues in the checkpoint's directory (named on stderr), not
+# in ./relax-out; a missing checkpoint is named.
+expect 2 relax --tau 6 --bond 30 --eps 3e-5 --out "$tmp/nodir/run"
+mkdir "$tmp/cwd"
+cp "$tmp/gnu/zeta.npy" "$tmp/zeta20.npy"
+atool=$(cd "$(dirname "$tool")" && pwd)/$(basename "$tool")
+(cd "$tmp/cwd" && "$atool" relax --resume "$tmp/gnu/checkpoint.wrc" --max-steps 40 \
+    --converge either --json > "$tmp/out" 2> "$tmp/err")
+pycheck "j['steps'] == 40 and j['status'] == 'max_steps'"
+grep -q "outputs in '$tmp/gnu'" "$tmp/err" || { echo "FAIL: resume names its directory"; cat "$tmp/err"; fails=$((fails + 1)); }
+[ ! -e "$tmp/cwd/relax-out" ] && ! cmp -s "$tmp/zeta20.npy" "$tmp/gnu/zeta.npy" ||
+    { echo "FAIL: resume did not write next to its checkpoint"; fails=$((fails + 1)); }
+mkdir -p "$tmp/cwd/relax-out" && : > "$tmp/cwd/relax-out/zeta.npy"
+(cd "$tmp/cwd" && "$atool" relax --resume run/checkpoint.wrc > "$tmp/out" 2> "$tmp/err")
+[ $? -eq 2 ] && grep -q "^wrinkle: relax: --resume 'run/checkpoint.wrc': No such file" "$tmp/err" ||
+    { echo "FAIL: missing checkpoint not named"; cat "$tmp/err"; fails=$((fails + 1)); }
+
 if [ "$fails" -ne 0 ]; then
     echo "test_cli: $fails failure(s)"; exit 1
 fi
