@@ -150,7 +150,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
                                              "auto", steps, seconds))
         res = rx.run(max_steps=steps, max_seconds=seconds, ftol=1e-4,
                      etol=1e-6, converge="both", progress=True)
-        rdir = rx.save(os.path.join(out, "relax"))
+        rdir = rx.save(os.path.join(out, "relax"), overwrite=True)
         r, zeta = rx.radii, rx.zeta
         meas = rx.measure()          # zeta_max
         ext = rx.extent()            # the one L_measured, and L_fit

@@ -65,7 +65,7 @@ def relaxed(tau, bo, sbe, m_imp, path):
                      etol=1e-8, require_both=True)
         if not res.converged:
             raise SystemExit("%s: not converged (%s)" % (path, res.stop))
-        rx.save(path)
+        rx.save(path, overwrite=True)
         return dict(steps=res.steps, seconds=res.seconds, grid=rx.shape)
 
 

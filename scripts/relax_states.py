@@ -74,7 +74,7 @@ def main():
         res = rx.run(max_steps=a.max_steps, max_seconds=a.max_seconds,
                      ftol=a.ftol, etol=a.etol, require_both=True)
         d = os.path.join(a.out, st.replace(":", "-"))
-        rx.save(d)
+        rx.save(d, overwrite=True)
         z = rx.zeta
         ap_ = analysis.params_for_sheet(p)
         with analysis.Analysis(rx.radii, rx.ntheta, **ap_) as an:

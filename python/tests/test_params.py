@@ -90,3 +90,20 @@ def test_plausibility_warnings_name_the_value():
     assert [m.split(" ")[0] for m in p.warnings()] == ["eps", "Y/gamma_in",
                                                       "lambda_bar"]
     assert Params().warnings() == []
+
+
+def test_cli_names_are_the_keywords():
+    """One set of names: the CLI's --bond, --poisson, --rout, --sqrt-bo-eps
+    as keywords; the short field names bo, nu stay as aliases."""
+    from wrinkle.params import Params
+    p = Params(tau=6, bond=27, sqrt_bo_eps=0.01, rout=12, poisson=0.25)
+    assert p == Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12, nu=0.25)
+    assert (p.bond, p.poisson, p.bo, p.nu) == (27, 0.25, 27, 0.25)
+    assert p.replace(bond=3).bo == 3 and p.replace(poisson=0.1).nu == 0.1
+    assert p.replace(bond=30, sqrt_bo_eps=0.03).eps == 0.03 ** 2 / 30
+    with pytest.raises(TypeError):
+        Params(bond=1, bo=2)
+    with pytest.raises(TypeError):
+        p.replace(bond=1, bo=2)
+    from wrinkle.params import as_params
+    assert as_params(dict(tau=6, bond=27, eps=1e-5)).bo == 27

@@ -352,3 +352,47 @@ def test_convergence_needs_force_and_energy(cli, tmp_path):
     with relax.Relaxer(SMALL_CASE, **opts) as rx:
         with pytest.raises(ValueError, match="converge"):
             rx.run(converge="neither")
+
+
+def test_max_steps_counts_all_steps_across_resumes(tmp_path):
+    ck = tmp_path / "c.wrc"
+    with relax.Relaxer(P, **SMALL) as a:
+        a.run(max_steps=20)
+        a.checkpoint(ck)
+    with relax.Relaxer.from_checkpoint(ck) as b:
+        res = b.run(max_steps=50)
+    assert (res.steps, res.steps_run) == (50, 30)
+
+
+def test_save_refuses_a_run_directory_unless_overwrite(tmp_path):
+    with relax.Relaxer(P, **SMALL) as rx:
+        rx.run(max_steps=3)
+        rx.save(tmp_path / "run")
+        before = (tmp_path / "run" / "zeta.npy").read_bytes()
+        rx.run(max_steps=10)
+        with pytest.raises(FileExistsError, match="holds the outputs"):
+            rx.save(tmp_path / "run")
+        assert (tmp_path / "run" / "zeta.npy").read_bytes() == before
+        rx.save(tmp_path / "run", overwrite=True)
+        assert (tmp_path / "run" / "zeta.npy").read_bytes() != before
+        (tmp_path / "other").mkdir()
+        (tmp_path / "other" / "notes.txt").write_text("x")
+        rx.save(tmp_path / "other")            # no run in it: fine
+        (tmp_path / "file").write_text("x")
+        with pytest.raises(NotADirectoryError):
+            rx.save(tmp_path / "file", overwrite=True)
+
+
+def test_relaxer_takes_the_cli_names():
+    """Relaxer(tau=.., bond=.., sqrt_bo_eps=.., rout=.., noise=..): the
+    sheet by Params' keywords (r_out 10 by default, as `wrinkle relax`) and
+    noise for zeta_noise, as the CLI spells them."""
+    with relax.Relaxer(tau=6, bond=30, eps=3e-5, rout=12, stretch=1e3,
+                       poisson=0.3, noise=0.0, **SMALL) as rx:
+        assert rx.params == P and rx.options["zeta_noise"] == 0.0
+    with relax.Relaxer(tau=6, bond=30, eps=3e-5, **SMALL) as rx:
+        assert rx.params.r_out == 10
+    with pytest.raises(TypeError):
+        relax.Relaxer(P, tau=5, **SMALL)
+    with pytest.raises(TypeError):
+        relax.Relaxer(P, noise=0.1, zeta_noise=0.1, **SMALL)

@@ -4,7 +4,7 @@ wrinkle amplitude Psi (docs/theory.md Secs. 4-5, 7; paper Eqs. 10, 12, 13,
 minimisation with a Python monitor, initial fields, .npy I/O, defects and
 modulation lengths.
 
-    >>> p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01)
+    >>> p = wrinkle.Params(tau=6, bond=27, sqrt_bo_eps=0.01)
     >>> with wrinkle.Grid(nr=48, ntheta=512, r_min=2.2, r_max=2.6) as g, \\
     ...      wrinkle.GL(g, p, carrier=129) as gl:
     ...     psi = gl.init_slaved() + gl.init_random(1e-2 * gl.psi_scale, seed=1)

@@ -4,7 +4,7 @@ include/wrinkle/params.h).
 Library units: R_in = 1, gamma_in = 1; then B = eps, K = Bo, Y = stretch,
 gamma_out = 1/tau, R_out = r_out (may be ``math.inf``).
 
-    >>> p = Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+    >>> p = Params(tau=6, bond=27, sqrt_bo_eps=0.01, r_out=12)
     >>> p.eps                       # 1e-4 / 27
     >>> q = p.replace(tau=5)
     >>> d = Dimensional(thickness=100e-9, young=3.4e9, gamma_out=0.07,
@@ -19,6 +19,25 @@ from . import _lib
 
 FIELDS = ("tau", "bo", "eps", "stretch", "r_out", "nu")
 
+# The command line's names (--bond, --poisson, --rout) are the documented
+# keywords; the C field names (bo, nu, r_out) stay as aliases.
+ALIASES = {"bond": "bo", "poisson": "nu", "rout": "r_out"}
+KEYWORDS = frozenset(FIELDS + ("sqrt_bo_eps",) + tuple(ALIASES))
+
+
+def _canonical(kw, who="Params"):
+    """kw with the CLI's names mapped to the fields (bond -> bo, poisson ->
+    nu, rout -> r_out); TypeError if a field is given twice."""
+    out = {}
+    for k, v in kw.items():
+        f = ALIASES.get(k, k)
+        if f in out:
+            raise TypeError("%s: %s given twice (as %s)"
+                            % (who, f, " and ".join(
+                                n for n in kw if ALIASES.get(n, n) == f)))
+        out[f] = v
+    return out
+
 
 def _default_c():
     c = _lib.CParams()
@@ -30,11 +49,16 @@ class Params:
     """Dimensionless parameters (wr_params), immutable and validated.
 
     tau      confinement gamma_in/gamma_out (> 0)
-    bo       Bond-like number K R_in^2/gamma_in (> 0)
+    bond     Bond-like number K R_in^2/gamma_in (> 0; alias bo)
     eps      inverse bendability B/(gamma_in R_in^2) (> 0)
     stretch  Y/gamma_in (> 0)
-    r_out    R_out/R_in (> 1, or math.inf)
-    nu       Poisson ratio (-1 < nu <= 0.5)
+    r_out    R_out/R_in (> 1, or math.inf; alias rout)
+    poisson  Poisson ratio (-1 < nu <= 0.5; alias nu)
+
+    The keywords are the command line's option names (--tau, --bond,
+    --eps, --sqrt-bo-eps, --stretch, --rout, --poisson); the short field
+    names bo, nu are accepted too, and are the attributes and as_dict()
+    keys (bond and poisson are attributes as well).
 
     Unspecified fields take the library defaults (wr_params_default: tau = 6,
     Bo = 27, sqrt(Bo eps) = 0.01, stretch = 1e4, r_out = inf, nu = 0.3).
@@ -45,9 +69,18 @@ class Params:
 
     __slots__ = ("_c",)
 
-    def __init__(self, tau=None, bo=None, eps=None, stretch=None, r_out=None,
-                 nu=None, *, sqrt_bo_eps=None, validate=True):
+    def __init__(self, tau=None, bond=None, eps=None, stretch=None,
+                 r_out=None, poisson=None, *, sqrt_bo_eps=None, bo=None,
+                 nu=None, rout=None, validate=True):
         c = _default_c()
+        both = [(bond, bo, "bond", "bo"), (poisson, nu, "poisson", "nu"),
+                (r_out, rout, "r_out", "rout")]
+        for a, b, na, nb in both:
+            if a is not None and b is not None:
+                raise TypeError("Params: give %s or %s, not both" % (na, nb))
+        bo = bond if bond is not None else bo
+        nu = poisson if poisson is not None else nu
+        r_out = r_out if r_out is not None else rout
         given = dict(tau=tau, bo=bo, eps=eps, stretch=stretch, r_out=r_out,
                      nu=nu)
         if sqrt_bo_eps is not None:
@@ -85,6 +118,8 @@ class Params:
     stretch = property(lambda s: s._c.stretch, doc="Y / gamma_in")
     r_out = property(lambda s: s._c.r_out, doc="R_out / R_in")
     nu = property(lambda s: s._c.nu, doc="Poisson ratio")
+    bond = property(lambda s: s._c.bo, doc="K R_in^2 / gamma_in (= bo)")
+    poisson = property(lambda s: s._c.nu, doc="Poisson ratio (= nu)")
 
     @property
     def sqrt_bo_eps(self):
@@ -97,8 +132,10 @@ class Params:
         return 1.0 / self.eps
 
     def replace(self, **kw):
-        """A copy with some fields changed (validated)."""
+        """A copy with some fields changed (validated); keywords as for
+        Params (bond or bo, poisson or nu, ...)."""
         d = self.as_dict()
+        kw = _canonical(kw, "Params.replace")
         if "sqrt_bo_eps" in kw:
             d.pop("eps")
         d.update(kw)
@@ -231,5 +268,5 @@ def as_params(p):
     if p is None:
         return Params()
     if isinstance(p, dict):
-        return Params(**p)
+        return Params(**_canonical(p))
     raise TypeError("expected wrinkle.Params, got %s" % type(p).__name__)

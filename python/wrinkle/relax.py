@@ -4,9 +4,11 @@ damped dynamics on a stretched polar grid, with a Python monitor (progress,
 stop, Ctrl-C), energy history, measurements, .npy / .vts / CSV output and
 bit-identical checkpoints.
 
-    >>> p = wrinkle.Params(tau=6, bo=30, sqrt_bo_eps=0.03, r_out=12,
+    >>> p = wrinkle.Params(tau=6, bond=30, sqrt_bo_eps=0.03, r_out=12,
     ...                    stretch=1e3)
     >>> with wrinkle.Relaxer(p, nr=160, ntheta=512) as rx:
+    ...     # or wrinkle.Relaxer(tau=6, bond=30, sqrt_bo_eps=0.03, rout=12,
+    ...     #                    stretch=1e3, nr=160, ntheta=512)
     ...     res = rx.run(max_steps=20000, ftol=1e-4, progress=True)
     ...     zeta = rx.state().zeta            # [nr][ntheta]
     ...     rx.measure().L_measured, rx.history().total
@@ -28,7 +30,7 @@ import numpy as np
 from . import _lib, errors
 from ._callback import Monitor
 from ._handle import Handle
-from .params import Params, as_params
+from .params import KEYWORDS as _PARAM_KEYWORDS, Params, as_params
 
 _AVAILABLE = _lib.has("wr_relax_create")
 
@@ -265,19 +267,34 @@ class _Progress:
 
 class Relaxer(Handle):
     """A wr_relax handle for params (finite r_out).  Keyword options as
-    wr_relax_options (see default_options()): nr, ntheta (default: the
-    automatic grid of resolution(), as `wrinkle relax`), r_fine,
-    fine_fraction, init (INITS), seed, zeta_noise, integrator
-    (INTEGRATORS), precond (PRECONDS; default linear),
-    precond_every, dt_init, dt_max (0: automatic), damping, mass_scale,
-    bending (BENDINGS: "kirchhoff", the default, or "laplacian")."""
+    wr_relax_options (see default_options()) under the names of `wrinkle
+    relax`'s options: nr, ntheta (default: the automatic grid of
+    resolution(), as `wrinkle relax`), r_fine, fine_fraction, init
+    (INITS), seed, noise (alias zeta_noise), integrator (INTEGRATORS),
+    precond (PRECONDS; default linear), precond_every, dt_init, dt_max (0:
+    automatic), damping, mass_scale, bending (BENDINGS: "kirchhoff", the
+    default, or "laplacian").  Without params, the sheet may be given by
+    Params' keywords (tau, bond, eps or sqrt_bo_eps, stretch, r_out or
+    rout, poisson; bo and nu as aliases), with r_out 10 when not given,
+    as `wrinkle relax`."""
 
     _destroy_fn = staticmethod(lambda h: _destroy(h))
 
     def __init__(self, params=None, **options):
         _need()
+        sheet = {k: options.pop(k) for k in list(options)
+                 if k in _PARAM_KEYWORDS}
+        if sheet and params is not None:
+            raise TypeError("Relaxer: give params or the sheet's keywords "
+                            "(%s), not both" % ", ".join(sorted(sheet)))
+        if sheet and "r_out" not in sheet and "rout" not in sheet:
+            sheet["r_out"] = 10.0  # `wrinkle relax --rout`'s default
+        if "noise" in options:
+            if "zeta_noise" in options:
+                raise TypeError("Relaxer: give noise or zeta_noise, not both")
+            options["zeta_noise"] = options.pop("noise")
         super().__init__()
-        p = as_params(params)
+        p = Params(**sheet) if sheet else as_params(params)
         c = COptions()
         _options_default(ctypes.byref(c))
         for k, v in options.items():
@@ -473,10 +490,29 @@ class Relaxer(Handle):
         """Versioned, checksummed checkpoint (crash-safe write)."""
         _ckpt_write(self._ptr(), _lib.fspath(path))
 
-    def save(self, directory):
+    # The files of a run (`wrinkle relax --out DIR`'s list).
+    OUTPUTS = ("u_r.npy", "u_theta.npy", "zeta.npy", "radii.npy",
+               "sheet.vts", "energy.csv", "checkpoint.wrc", "sheet.json")
+
+    def save(self, directory, overwrite=False):
         """The files `wrinkle relax --out DIR` writes: zeta.npy, u_r.npy,
-        u_theta.npy, radii.npy, sheet.vts, energy.csv, checkpoint.wrc."""
+        u_theta.npy, radii.npy, sheet.vts, energy.csv, checkpoint.wrc.
+        A directory that already holds a run's outputs (OUTPUTS) is
+        refused with FileExistsError unless overwrite=True, as `wrinkle
+        relax` refuses it without --force; a file that is not a directory
+        raises NotADirectoryError.  Returns directory."""
         from . import npy
+        d = os.fspath(directory)
+        if os.path.exists(d) and not os.path.isdir(d):
+            raise NotADirectoryError("Relaxer.save: %r exists and is not a "
+                                     "directory" % d)
+        if not overwrite and os.path.isdir(d):
+            there = [f for f in self.OUTPUTS
+                     if os.path.exists(os.path.join(d, f))]
+            if there:
+                raise FileExistsError(
+                    "Relaxer.save: %r holds the outputs of a run (%s); give "
+                    "another directory, or overwrite=True" % (d, there[0]))
         os.makedirs(directory, exist_ok=True)
         s = self.state()
         for k in ("zeta", "u_r", "u_theta"):
@@ -491,7 +527,11 @@ class Relaxer(Handle):
             etol_window=None, history_every=None, checkpoint_every=0,
             checkpoint_path=None, callback=None, progress=False,
             record_every=0, require_both=True, converge=None):
-        """Relax from the current state.  ``callback(info)`` (an Info) runs
+        """Relax from the current state.  max_steps counts all steps of
+        this relaxer, across resumes (as `wrinkle relax --max-steps`): a
+        relaxer at step 150 (from_checkpoint) run with max_steps=300
+        takes 150 more steps; result.steps is the total, result.steps_run
+        this call's.  ``callback(info)`` (an Info) runs
         after every step; a true return stops (status WR_ESTOPPED, stop
         "monitor"); an exception stops and is re-raised here.
         progress=True prints one line a second on stderr (or pass a

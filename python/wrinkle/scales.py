@@ -7,7 +7,7 @@ Known inconsistencies of the paper are kept as published (see scales.h):
 ``ell_par`` is Eq. 17; ``pure_state(...).half_period`` (pi/d) is sqrt(2)
 times it when |sigma_tt| = 2 sqrt(B K).
 
-    >>> p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01)
+    >>> p = wrinkle.Params(tau=6, bond=27, sqrt_bo_eps=0.01)
     >>> wrinkle.scales.lambda_bar(p)
     >>> wrinkle.scales.ell_par_over_lambda(p, np.linspace(1, 2.9, 50))
 """

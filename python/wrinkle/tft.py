@@ -2,7 +2,7 @@
 state (docs/theory.md Sec. 2; paper Eqs. 4-6, SI Eqs. S1-S5, S8, SI 7C;
 include/wrinkle/tft.h).
 
-    >>> p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12)
+    >>> p = wrinkle.Params(tau=6, bond=27, sqrt_bo_eps=0.01, r_out=12)
     >>> f = wrinkle.tft.fields(p, np.linspace(1, 12, 200))
     >>> f.sigma_rr, f.phi2, f.zone          # numpy arrays
     >>> wrinkle.tft.extent(p)              # L = 3.2153903...
