@@ -14,11 +14,15 @@ LIBDIR       ?= $(PREFIX)/lib
 INCLUDEDIR   ?= $(PREFIX)/include
 BINDIR       ?= $(PREFIX)/bin
 PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
-PYTHONDIR    ?= $(PREFIX)/lib/python3/dist-packages
+# Debian's python3 searches PREFIX/lib/python3.X/dist-packages for PREFIX
+# /usr/local and /usr (X from $(PYTHON); python3 if there is none); for
+# another prefix `make install` prints the PYTHONPATH line to use.
+PYTHONDIR    ?= $(PREFIX)/lib/python$(PYVER)/dist-packages
 DESTDIR      ?=
 
 CC     ?= cc
 PYTHON ?= /usr/bin/python3
+PYVER  := $(or $(shell $(PYTHON) -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null),3)
 OPT    ?= -O2
 CSTD   := -std=c11
 WARN   := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -338,6 +342,11 @@ install: build
 	@if [ -d python/wrinkle ]; then cd python && find wrinkle -name '*.py' | \
 	    while read -r f; do install -D -m 644 "$$f" "$(DESTDIR)$(PYTHONDIR)/$$f" \
 	    || exit 1; done; fi
+	@if [ -d python/wrinkle ] && [ -z "$(DESTDIR)" ] && ! $(PYTHON) -c 'import os, sys; \
+	    d = os.path.realpath("$(PYTHONDIR)"); \
+	    sys.exit(0 if d in map(os.path.realpath, filter(None, sys.path)) else 1)' 2>/dev/null; then \
+	    echo "make install: $(PYTHON) does not search $(PYTHONDIR); for the Python package:"; \
+	    echo "  export PYTHONPATH=$(PYTHONDIR)\$${PYTHONPATH:+:\$$PYTHONPATH}"; fi
 
 uninstall:
 	rm -f $(DESTDIR)$(LIBDIR)/libwrinkle.a $(DESTDIR)$(LIBDIR)/$(notdir $(SHARED)) \

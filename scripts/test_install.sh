@@ -7,7 +7,7 @@ set -eu
 top=$(cd "$(dirname "$0")/.." && pwd)
 prefix=$(mktemp -d /tmp/wrinkle-install.XXXXXX)
 trap 'rm -rf "$prefix"' EXIT
-make -s -C "$top" install PREFIX="$prefix" >/dev/null
+make -s -C "$top" install PREFIX="$prefix" > "$prefix/install.txt"
 export PKG_CONFIG_PATH="$prefix/lib/pkgconfig"
 flags=$(pkg-config --cflags --libs libwrinkle)
 # A sanitizer build (make check SANITIZE=1) passes its flags: programs that
@@ -50,11 +50,31 @@ cc -std=c11 $san -o "$prefix/example_static" "$top/tests/external/example.c" \
     -Wl,-Bstatic -L"$prefix/lib" -lwrinkle -Wl,-Bdynamic $sflags -lm -fopenmp
 "$prefix/example_static" >/dev/null
 [ -x "$prefix/bin/wrinkle" ] && "$prefix/bin/wrinkle" --version >/dev/null
-if [ -f "$prefix/lib/python3/dist-packages/wrinkle/__init__.py" ] && [ -x /usr/bin/python3 ]; then
-    env $pyenv PYTHONPATH="$prefix/lib/python3/dist-packages" WRINKLE_LIBRARY="$prefix/lib/libwrinkle.so" \
-        /usr/bin/python3 -c "import wrinkle; print('python package', wrinkle.__version__)"
+# The Python package: for a prefix python3 does not search, make install
+# prints the PYTHONPATH line, and that line (with nothing else: the package
+# finds PREFIX/lib/libwrinkle.so itself) makes it importable.
+if [ -x /usr/bin/python3 ] && [ -d "$top/python/wrinkle" ]; then
+    pyver=$(/usr/bin/python3 -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+    pydir="$prefix/lib/python$pyver/dist-packages"
+    [ -f "$pydir/wrinkle/__init__.py" ] ||
+        { echo "test_install: no Python package in $pydir" >&2; exit 1; }
+    line=$(grep '^  export PYTHONPATH=' "$prefix/install.txt") ||
+        { echo "test_install: make install printed no PYTHONPATH line:" >&2; cat "$prefix/install.txt" >&2; exit 1; }
+    (eval "$line" && env -u WRINKLE_LIBRARY $pyenv /usr/bin/python3 -c \
+        "import wrinkle, sys; assert wrinkle._lib.path.startswith('$prefix/lib/'), wrinkle._lib.path; print('python package', wrinkle.__version__)")
+    # The default prefix /usr/local: the package lands where Debian's
+    # python3 looks (/usr/local/lib/python3.X/dist-packages), so no line.
+    stage="$prefix/stage"
+    make -s -C "$top" install DESTDIR="$stage" > /dev/null
+    /usr/bin/python3 -c "import sys; sys.exit(0 if '/usr/local/lib/python$pyver/dist-packages' in sys.path else 1)" &&
+        [ -f "$stage/usr/local/lib/python$pyver/dist-packages/wrinkle/__init__.py" ] ||
+        { echo "test_install: the default prefix's package is not on python3's path" >&2; exit 1; }
+    make -s -C "$top" uninstall DESTDIR="$stage" > /dev/null
+    [ "$(find "$stage" -type f | wc -l)" -eq 0 ] ||
+        { echo "test_install: uninstall DESTDIR left files" >&2; exit 1; }
+    rm -rf "$stage"
 fi
 make -s -C "$top" uninstall PREFIX="$prefix" >/dev/null
-left=$(find "$prefix" -type f ! -name 'example*' ! -name 'quickstart*' | wc -l)
+left=$(find "$prefix" -type f ! -name 'example*' ! -name 'quickstart*' ! -name install.txt | wc -l)
 [ "$left" -eq 0 ] || { echo "test_install: uninstall left $left files" >&2; exit 1; }
-echo "test_install: install, pkg-config build (C, C as C++17, C++17, quick start; shared and static), uninstall: ok"
+echo "test_install: install, pkg-config build (C, C as C++17, C++17, quick start; shared and static), Python package (PYTHONPATH line; default prefix on python3's path), uninstall: ok"

@@ -5,7 +5,7 @@ Search order for the shared library (the first that exists is loaded):
   2. ``$WRINKLE_LIBRARY`` (a path; if set it must load);
   3. the repository's ``lib/`` (``python/wrinkle`` -> ``../../lib``);
   4. ``PREFIX/lib`` when the package is installed as
-     ``PREFIX/lib/python3/dist-packages/wrinkle`` (``make install``);
+     ``PREFIX/lib/python3.X/dist-packages/wrinkle`` (``make install``);
   5. ``ctypes.util.find_library("wrinkle")`` (ldconfig cache, LD_LIBRARY_PATH).
 The run-time ``wr_version()`` must equal this package's ``__version__``.
 
