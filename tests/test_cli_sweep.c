@@ -146,9 +146,10 @@ static void test_usage(void **st)
     assert_int_equal(run(tool, "sweep --help"), 0);
     assert_non_null(strstr(out, "usage: wrinkle sweep"));
     char a[1024];
+    /* --out is checked before any case runs: usage error */
     snprintf(a, sizeof a, "sweep " GRID " --out %s/nodir/sub", dir);
-    assert_int_equal(run(tool, a), 1);
-    assert_non_null(strstr(out, "cannot create"));
+    assert_int_equal(run(tool, a), 2);
+    assert_non_null(strstr(out, "cannot write in directory"));
 }
 
 static int have_mpi(void)

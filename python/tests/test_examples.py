@@ -111,7 +111,8 @@ def test_installed_package_imports(tmp_path):
                         "PREFIX=/opt/wr"], cwd=str(ROOT),
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    pkg = dest / "opt/wr/lib/python3/dist-packages"
+    # PREFIX/lib/python3.X/dist-packages (X of the Makefile's /usr/bin/python3)
+    pkg = dest / ("opt/wr/lib/python%d.%d/dist-packages" % sys.version_info[:2])
     assert (pkg / "wrinkle" / "__init__.py").exists()
     env = {k: v for k, v in os.environ.items() if k != "WRINKLE_LIBRARY"}
     env["PYTHONPATH"] = str(pkg)
