@@ -16,6 +16,7 @@
 #include "wrinkle/image.h"
 #include "wrinkle/sweep.h"
 #include "wrinkle/relax.h"
+#include "wrinkle/protocol.h"
 #include "wrinkle/names.h"
 
 #endif
