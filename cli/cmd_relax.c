@@ -30,11 +30,18 @@ static void help(FILE *f)
 "                     [--damping G] [--r-fine R] [--fine-fraction F]\n"
 "                     [--precond %s] [--precond-every K]\n"
 "                     [--dt-init D] [--multilevel L] [--converge either|both]\n"
-"                     [--bending %s]\n"
+"                     [--bending %s] [--protocol NAME[:PARAMS] | help]\n"
 "       wrinkle relax --resume FILE [run options] [--out DIR]\n"
 "       wrinkle relax --start-from FILE [--nr N] [--ntheta M] [options]\n"
 "\n", integ, init, precond, bend);
     fputs(
+"--protocol NAME[:PARAMS] (default seed): the path to the relaxed state\n"
+"(protocol.h, docs/relax.md \"Protocols\"): seed, ramp[:N], anneal[:K],\n"
+"multistart[:K], lowest[:K]; every stage is relaxed to the stopping rule,\n"
+"the lowest converged state at the target is kept; --protocol help lists\n"
+"them with their parameters.  Not with --multilevel or --start-from; a\n"
+"protocol's checkpoint (checkpoint.wrc with checkpoint.wrc.protocol and\n"
+"checkpoint.wrc.best) resumes it mid-way with --resume.\n"
 "--bending kirchhoff (the default): (B/2)(lap zeta)^2 - B (1 - nu)\n"
 "det(grad grad zeta), the Kirchhoff plate (its free edge is an ABAQUS\n"
 "shell's); laplacian: (B/2)(lap zeta)^2 alone (bending Poisson ratio 1).\n"
@@ -86,7 +93,9 @@ static void help(FILE *f)
 "flat floor; null: no wrinkles), L_tft, L_residual\n"
 "(wr_tft_extent_residual), class (flat, defect-free, defect-rich), m_of_r\n"
 "([r, dominant mode] of the wrinkled rings r <= L_measured), zeta_max,\n"
-"warnings (plausibility, also on stderr), bending.\n", f);
+"warnings (plausibility, also on stderr), bending, protocol (its spec),\n"
+"stages ([{name, tau, energy, steps, seconds, converged, stop}], one per\n"
+"stage; the seeded run is one stage).\n", f);
 }
 
 struct opts {
@@ -97,7 +106,9 @@ struct opts {
     int force, have_sbe;
     double sqrt_bo_eps;
     long levels;
-    const char *out, *resume, *start_from;
+    const char *out, *resume, *start_from, *protocol;
+    int protocol_help;
+    wr_protocol_options po;
     wr_warnings warn;
 };
 
@@ -125,6 +136,25 @@ static int parse_u64(const char *a, const char *v, long min, uint64_t *out)
         return -1;
     *out = (uint64_t)x;
     return 0;
+}
+
+/* --protocol NAME[:PARAMS] (the library's specs, protocol.h) or help. */
+static int parse_protocol(const char *a, const char *v, struct opts *o)
+{
+    if (!strcmp(v, "help")) {
+        o->protocol_help = 1;
+        return 0;
+    }
+    o->protocol = v;
+    return cli_parse_name(a, wr_protocol_parse(v, &o->po));
+}
+
+static void protocol_help(void)
+{
+    printf("protocols (wrinkle relax --protocol NAME[:PARAMS]; PARAMS a bare "
+           "number for the first parameter or key=value,...):\n");
+    for (int k = 0; wr_protocol_name(k); k++)
+        printf("  %-11s %s\n", wr_protocol_name(k), wr_protocol_doc(k));
 }
 
 /* Options that shape the physics or the grid (not allowed with --resume). */
@@ -180,6 +210,8 @@ static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
         *rc = cli_parse_name(a, wr_relax_integrator_from_name(v, &o->o.integrator));
     else if (!strcmp(a, "--init"))
         *rc = cli_parse_name(a, wr_relax_init_from_name(v, &o->o.init));
+    else if (!strcmp(a, "--protocol"))
+        *rc = parse_protocol(a, v, o);
     else {
         o->physics_given = 0;
         return 0;
@@ -255,6 +287,8 @@ static int parse(int argc, char **argv, struct opts *o)
     o->levels = 1;
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
+    if (o->protocol_help)
+        return 0;
     int physics = o->physics_any;
     if (cli_sqrt_bo_eps("relax", &o->p, o->sqrt_bo_eps, o->have_sbe, &o->have_eps))
         return -1;
@@ -267,6 +301,11 @@ static int parse(int argc, char **argv, struct opts *o)
                           o->have_eps)) {
         cli_error("relax: --start-from takes the sheet from the checkpoint; "
                   "give only the grid (--nr, --ntheta) and run options");
+        return -1;
+    }
+    if (o->protocol && (o->start_from || o->levels > 1)) {
+        cli_error("relax: --protocol starts from the seeded sheet; not with "
+                  "--start-from or --multilevel");
         return -1;
     }
     if (!o->resume && !o->start_from &&
@@ -321,7 +360,9 @@ static int monitor(const wr_relax_info *in, void *user)
 
 static const char *const out_names[] = {"u_r.npy", "u_theta.npy", "zeta.npy",
                                         "radii.npy", "sheet.vts", "energy.csv",
-                                        "checkpoint.wrc", "sheet.json"};
+                                        "checkpoint.wrc", "sheet.json",
+                                        "checkpoint.wrc.protocol",
+                                        "checkpoint.wrc.best"};
 
 /* --out DIR before any work: not a file; not a directory with a run in it
  * unless --force or --resume DIR/checkpoint.wrc. */
@@ -545,8 +586,52 @@ static wr_status measure(wr_relax *rx, const wr_params *p, size_t nr,
     return s;
 }
 
+/* The protocol's spec and stage records (the seeded run: one stage). */
+struct stages {
+    char spec[160];
+    size_t n;
+    wr_protocol_stage *st;
+};
+
+static void json_stages(FILE *f, const struct stages *sg)
+{
+    fputs(", \"protocol\": ", f);
+    json_string(f, sg->spec);
+    fputs(", \"stages\": [", f);
+    for (size_t k = 0; k < sg->n; k++) {
+        const wr_protocol_stage *t = &sg->st[k];
+        fputs(k ? ", {\"name\": " : "{\"name\": ", f);
+        json_string(f, t->name);
+        fputs(", \"tau\": ", f);
+        json_number(f, t->tau);
+        fputs(", \"energy\": ", f);
+        json_number(f, t->energy);
+        fprintf(f, ", \"steps\": %llu, \"seconds\": ",
+                (unsigned long long)t->steps);
+        json_number(f, t->seconds);
+        fprintf(f, ", \"converged\": %s, \"stop\": ",
+                t->converged ? "true" : "false");
+        json_string(f, wr_relax_stop_name(t->stop));
+        fputc('}', f);
+    }
+    fputc(']', f);
+}
+
+static void text_stages(const struct stages *sg)
+{
+    if (sg->n < 2 && !strcmp(sg->spec, "seed"))
+        return;
+    printf("protocol %s: %zu stages\n", sg->spec, sg->n);
+    for (size_t k = 0; k < sg->n; k++)
+        printf("  %-16s tau %-8.5g energy %.12g  %llu steps  %.2f s  %s\n",
+               sg->st[k].name, sg->st[k].tau, sg->st[k].energy,
+               (unsigned long long)sg->st[k].steps, sg->st[k].seconds,
+               sg->st[k].converged ? "converged"
+                                   : wr_relax_stop_name(sg->st[k].stop));
+}
+
 static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
-                   int json, const wr_warnings *warn)
+                   int json, const wr_warnings *warn, const struct stages *sg)
 {
     wr_params p;
     size_t nr, nt;
@@ -629,6 +714,7 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         fputs("], \"zeta_max\": ", f);
         json_number(f, q.zmax);
         json_warnings(f, warn);
+        json_stages(f, sg);
         fputs("}\n", f);
     } else {
         printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
@@ -640,6 +726,7 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
                e->boundary);
         printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
                res->force_inf, res->energy_change, res->dt);
+        text_stages(sg);
         if (res->precond_refreshes)
             printf("preconditioner: %llu refreshes, %.2f s\n",
                    (unsigned long long)res->precond_refreshes,
@@ -687,11 +774,67 @@ static wr_status start_from(struct opts *o, wr_relax **out)
     return s;
 }
 
+/* The seeded run (no --protocol) as a one-stage protocol record. */
+static void seed_stage(const wr_relax *rx, wr_status s,
+                       const wr_relax_result *res, struct stages *sg)
+{
+    wr_params p;
+    wr_relax_options ro;
+    wr_relax_params(rx, &p, &ro);
+    snprintf(sg->spec, sizeof sg->spec, "seed");
+    sg->n = 1;
+    wr_protocol_stage *t = sg->st;
+    memset(t, 0, sizeof *t);
+    snprintf(t->name, sizeof t->name, "seed %llu", (unsigned long long)ro.seed);
+    t->tau = p.tau;
+    t->energy = res->energy.total;
+    t->steps = res->steps;
+    t->seconds = res->seconds;
+    t->status = (int)s;
+    t->stop = res->stop;
+    t->converged = s == WR_OK;
+}
+
+static int protocol_stages(const wr_protocol *pr, struct stages *sg)
+{
+    wr_protocol_options po;
+    size_t done;
+    wr_protocol_get_options(pr, &po);
+    wr_protocol_format(&po, sg->spec, sizeof sg->spec);
+    wr_protocol_progress(pr, NULL, &done);
+    sg->st = calloc(done ? done : 1, sizeof *sg->st);
+    if (!sg->st)
+        return -1;
+    for (size_t k = 0; k < done; k++)
+        wr_protocol_stage_info(pr, k, &sg->st[k]);
+    sg->n = done;
+    return 0;
+}
+
+/* A plain checkpoint must not leave a protocol's side files beside it. */
+static void remove_side_files(const char *ck)
+{
+    char *sp = malloc(strlen(ck) + 16);
+    if (!sp)
+        return;
+    sprintf(sp, "%s.protocol", ck);
+    unlink(sp);
+    sprintf(sp, "%s.best", ck);
+    unlink(sp);
+    free(sp);
+}
+
 int cmd_relax(int argc, char **argv)
 {
     struct opts o;
     memset(&o, 0, sizeof o);
-    if (parse(argc, argv, &o) != 0 || check_out(&o) != 0)
+    if (parse(argc, argv, &o) != 0)
+        return CLI_EXIT_USAGE;
+    if (o.protocol_help) {
+        protocol_help();
+        return CLI_EXIT_OK;
+    }
+    if (check_out(&o) != 0)
         return CLI_EXIT_USAGE;
     if (o.ro.require_both && o.ro.etol > 0 && o.ro.max_steps < o.ro.etol_window)
         cli_error("relax: note: --converge both needs %llu steps for the energy "
@@ -700,8 +843,13 @@ int cmd_relax(int argc, char **argv)
                   (unsigned long long)o.ro.etol_window,
                   (unsigned long long)o.ro.max_steps);
     wr_relax *rx = NULL;
+    wr_protocol *pr = NULL;
     wr_status s;
-    if (o.resume) {
+    if (o.resume && wr_protocol_checkpoint_exists(o.resume)) {
+        s = wr_protocol_checkpoint_read(o.resume, &pr);
+        if (s != WR_OK)
+            return cli_lib_error("relax: --resume", s);
+    } else if (o.resume) {
         s = wr_relax_checkpoint_read(o.resume, &rx);
         if (s != WR_OK)
             return cli_lib_error("relax: --resume", s);
@@ -712,12 +860,15 @@ int cmd_relax(int argc, char **argv)
     } else {
         if (auto_resolution(&o) != 0)
             return CLI_EXIT_FAIL;
-        s = wr_relax_create(&o.p, &o.o, &rx);
+        s = o.protocol ? wr_protocol_create(&o.p, &o.o, &o.po, &pr)
+                       : wr_relax_create(&o.p, &o.o, &rx);
         if (s != WR_OK)
             return cli_lib_error("relax", s);
     }
     int rc = CLI_EXIT_FAIL;
     char *ck = NULL;
+    wr_protocol_stage seed_rec;
+    struct stages sg = {"", 0, &seed_rec};
     if (make_dir(o.out) != 0 || !(ck = cli_join(o.out, "checkpoint.wrc")))
         goto done;
     struct monitor_ctx mc = {o.progress || isatty(STDERR_FILENO),
@@ -733,12 +884,16 @@ int cmd_relax(int argc, char **argv)
     sigaction(SIGINT, &sa, &old);
     wr_relax_result res;
     memset(&res, 0, sizeof res);
-    s = o.levels > 1 ? coarse_levels(&o, &rx, &res) : WR_OK;
-    if (s == WR_OK) {
-        wr_relax_result fine;
-        memset(&fine, 0, sizeof fine);
-        s = wr_relax_run(rx, &o.ro, &fine);
-        add_result(&res, &fine);
+    if (pr) {
+        s = wr_protocol_run(pr, &o.ro, &res);
+    } else {
+        s = o.levels > 1 ? coarse_levels(&o, &rx, &res) : WR_OK;
+        if (s == WR_OK) {
+            wr_relax_result fine;
+            memset(&fine, 0, sizeof fine);
+            s = wr_relax_run(rx, &o.ro, &fine);
+            add_result(&res, &fine);
+        }
     }
     sigaction(SIGINT, &old, NULL);
     if (mc.show && mc.tty)
@@ -749,7 +904,13 @@ int cmd_relax(int argc, char **argv)
     }
     if (s != WR_OK)
         cli_error("relax: %s", wr_last_error());
-    wr_status cs = wr_relax_checkpoint_write(rx, ck);
+    wr_status cs;
+    if (pr) {
+        cs = wr_protocol_checkpoint_write(pr, ck);
+    } else {
+        remove_side_files(ck);
+        cs = wr_relax_checkpoint_write(rx, ck);
+    }
     if (cs != WR_OK) {
         cli_lib_error("relax: checkpoint", cs);
         goto done;
@@ -757,12 +918,25 @@ int cmd_relax(int argc, char **argv)
     if (s == WR_ESTOPPED)
         cli_error("relax: interrupted at step %llu; checkpoint written to %s",
                   (unsigned long long)res.steps, ck);
+    if (pr) {
+        if (protocol_stages(pr, &sg) != 0 ||
+            wr_protocol_take_relaxer(pr, &rx) != WR_OK) {
+            cli_error("relax: out of memory");
+            sg.st = sg.st ? sg.st : &seed_rec;
+            goto done;
+        }
+    } else {
+        seed_stage(rx, s, &res, &sg);
+    }
     if (write_outputs(rx, o.out) != 0)
         goto done;
-    report(rx, s, &res, o.json, &o.warn);
+    report(rx, s, &res, o.json, &o.warn, &sg);
     rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
+    if (sg.st != &seed_rec)
+        free(sg.st);
     free(ck);
+    wr_protocol_destroy(pr);
     wr_relax_destroy(rx);
     return rc;
 }
