@@ -9,6 +9,7 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.npy      .npy read/write through the C library
   wrinkle.Grid, wrinkle.GL  polar grid and GL energy, gradient, L-BFGS (gl)
   wrinkle.Relaxer  FvK relaxation to a wrinkle pattern (relax)
+  wrinkle.Protocol relaxation protocols for low-lying states (protocol)
   wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
   wrinkle.image    PGM/PNG images, background removal, polar resampling
   wrinkle.sweep    phase-diagram sweeps: results table, Bo_c, fitted exponent
@@ -29,6 +30,8 @@ from . import tft, scales, npy
 from . import analysis, image, gl, relax
 from .gl import Grid, GL
 from .relax import Relaxer
+from . import protocol
+from .protocol import Protocol, run_protocol
 from . import sweep
 
 library_path = _lib.path
@@ -51,7 +54,8 @@ def __getattr__(name):
 
 __all__ = ["__version__", "Params", "Dimensional", "Units",
            "units_from_dimensional", "tft", "scales", "npy", "analysis",
-           "image", "gl", "Grid", "GL", "relax", "Relaxer", "sweep",
+           "image", "gl", "Grid", "GL", "relax", "Relaxer", "protocol",
+           "Protocol", "run_protocol", "sweep",
            "errors", "WrinkleError", "WrinkleValueError",
            "WrinkleMemoryError", "WrinkleIOError", "WrinkleFormatError",
            "WrinkleNumericError", "WrinkleStopped", "strerror", "last_error",

@@ -263,6 +263,70 @@ class _Progress:
             self.stream.flush()
 
 
+def options_struct(p, options):
+    """The wr_relax_options of Relaxer's keyword options for params p
+    (the automatic grid where nr or ntheta is not given)."""
+    c = COptions()
+    _options_default(ctypes.byref(c))
+    for k, v in options.items():
+        if k == "integrator":
+            c.integrator = _lib.enum_value("relax_integrator", v, k)
+        elif k == "init":
+            c.init = _lib.enum_value("relax_init", v, k)
+        elif k == "precond":
+            c.precond = _lib.enum_value("relax_precond", v, k)
+        elif k == "bending":
+            c.bending = _lib.enum_value("relax_bending", v, k)
+        elif k == "mass_scale":
+            c.mass_scale = (_d * 3)(*map(float, v))
+        elif k == "precond_every":
+            if int(v) < 1:
+                raise ValueError("Relaxer: precond_every must be >= 1, "
+                                 "not %r" % (v,))
+            c.precond_every = int(v)
+        elif k in ("nr", "ntheta", "seed"):
+            setattr(c, k, int(v))
+        elif k in ("r_fine", "fine_fraction", "zeta_noise", "dt_init",
+                   "dt_max", "damping"):
+            setattr(c, k, float(v))
+        else:
+            raise TypeError("Relaxer: unknown option %r" % k)
+    if "nr" not in options or "ntheta" not in options:
+        nr, nt = resolution(p, c.r_fine, c.fine_fraction)
+        c.nr = int(options.get("nr", nr))
+        c.ntheta = int(options.get("ntheta", nt))
+    return c
+
+
+def run_options_struct(max_steps=None, max_seconds=None, ftol=None,
+                       etol=None, checkpoint_every=0, checkpoint_path=None,
+                       require_both=True, converge=None, etol_window=None,
+                       history_every=None):
+    """The wr_relax_run_options of Relaxer.run's keywords (the library's
+    defaults for None)."""
+    o = CRunOptions()
+    _run_options_default(ctypes.byref(o))
+    for k, v in (("max_steps", max_steps), ("etol_window", etol_window),
+                 ("history_every", history_every)):
+        if v is not None:
+            setattr(o, k, int(v))
+    for k, v in (("max_seconds", max_seconds), ("ftol", ftol),
+                 ("etol", etol)):
+        if v is not None:
+            setattr(o, k, float(v))
+    o.checkpoint_every = int(checkpoint_every)
+    if converge is not None:
+        if converge not in ("both", "either"):
+            raise ValueError("Relaxer.run: converge must be 'both' or "
+                             "'either', not %r" % (converge,))
+        require_both = converge == "both"
+    o.require_both = 1 if require_both else 0
+    ck = None if checkpoint_path is None else _lib.fspath(checkpoint_path)
+    o.checkpoint_path = ck
+    o._ck = ck  # keeps the path alive with the struct
+    return o
+
+
 class Relaxer(Handle):
     """A wr_relax handle for params (finite r_out).  Keyword options as
     wr_relax_options (see default_options()): nr, ntheta (default: the
@@ -278,35 +342,7 @@ class Relaxer(Handle):
         _need()
         super().__init__()
         p = as_params(params)
-        c = COptions()
-        _options_default(ctypes.byref(c))
-        for k, v in options.items():
-            if k == "integrator":
-                c.integrator = _lib.enum_value("relax_integrator", v, k)
-            elif k == "init":
-                c.init = _lib.enum_value("relax_init", v, k)
-            elif k == "precond":
-                c.precond = _lib.enum_value("relax_precond", v, k)
-            elif k == "bending":
-                c.bending = _lib.enum_value("relax_bending", v, k)
-            elif k == "mass_scale":
-                c.mass_scale = (_d * 3)(*map(float, v))
-            elif k == "precond_every":
-                if int(v) < 1:
-                    raise ValueError("Relaxer: precond_every must be >= 1, "
-                                     "not %r" % (v,))
-                c.precond_every = int(v)
-            elif k in ("nr", "ntheta", "seed"):
-                setattr(c, k, int(v))
-            elif k in ("r_fine", "fine_fraction", "zeta_noise", "dt_init",
-                       "dt_max", "damping"):
-                setattr(c, k, float(v))
-            else:
-                raise TypeError("Relaxer: unknown option %r" % k)
-        if "nr" not in options or "ntheta" not in options:
-            nr, nt = resolution(p, c.r_fine, c.fine_fraction)
-            c.nr = int(options.get("nr", nr))
-            c.ntheta = int(options.get("ntheta", nt))
+        c = options_struct(p, options)
         h = ctypes.c_void_p()
         _create(p._ref, ctypes.byref(c), ctypes.byref(h))
         self._set_handle(h)
@@ -333,6 +369,15 @@ class Relaxer(Handle):
         new._set_handle(h)
         new._init_shape()
         return new
+
+    @classmethod
+    def _from_handle(cls, h):
+        """A Relaxer owning the wr_relax handle h."""
+        self = cls.__new__(cls)
+        Handle.__init__(self)
+        self._set_handle(h)
+        self._init_shape()
+        return self
 
     @classmethod
     def from_checkpoint(cls, path):
@@ -509,25 +554,11 @@ class Relaxer(Handle):
         Ctrl-C stops the run cleanly at the next step and raises
         KeyboardInterrupt (its .result is the RelaxResult); the relaxer
         keeps the state it reached and can run on."""
-        o = CRunOptions()
-        _run_options_default(ctypes.byref(o))
-        for k, v in (("max_steps", max_steps), ("etol_window", etol_window),
-                     ("history_every", history_every)):
-            if v is not None:
-                setattr(o, k, int(v))
-        for k, v in (("max_seconds", max_seconds), ("ftol", ftol),
-                     ("etol", etol)):
-            if v is not None:
-                setattr(o, k, float(v))
-        o.checkpoint_every = int(checkpoint_every)
-        if converge is not None:
-            if converge not in ("both", "either"):
-                raise ValueError("Relaxer.run: converge must be 'both' or "
-                                 "'either', not %r" % (converge,))
-            require_both = converge == "both"
-        o.require_both = 1 if require_both else 0
-        ck = None if checkpoint_path is None else _lib.fspath(checkpoint_path)
-        o.checkpoint_path = ck
+        o = run_options_struct(max_steps, max_seconds, ftol, etol,
+                               checkpoint_every, checkpoint_path,
+                               require_both, converge, etol_window,
+                               history_every)
+        ck = o.checkpoint_path
         prog = None
         if progress:
             prog = _Progress(None if progress is True else progress)
