@@ -89,7 +89,7 @@ TOOL     := $(OUT)bin/wrinkle
 
 .PHONY: all build mpi deps deps-python deps-vtk deps-mpi check check-run check-c \
         check-python check-symbols check-install check-cli check-vts \
-        check-headers check-notebook demo \
+        check-headers check-notebook check-slow demo \
         demo-run bench bench-run install uninstall clean valgrind
 .DELETE_ON_ERROR:
 
@@ -233,6 +233,12 @@ PY_ENV = PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/$(SOLINK) \
 check-python: build
 	@if [ -d python/tests ]; then \
 	    $(PY_SANENV) $(PY_ENV) $(PYTHON) -m pytest -q python/tests; fi
+
+# Slow checks, not part of `make check` (several minutes of CPU): the
+# `lowest` protocol from seed 1 must end at or below the imposed m = 34
+# state at tau 5, Bo 20, sqrt(Bo eps) 0.03 (docs/relax.md "Protocols").
+check-slow: build
+	$(PY_ENV) OMP_NUM_THREADS=1 $(PYTHON) scripts/protocol_states.py --check lowest
 
 # examples/*.ipynb run headless by Debian's nbconvert (jupyter-nbconvert,
 # python3-ipykernel: the python3 kernel is /usr/bin/python3); a failing cell
