@@ -47,7 +47,11 @@ void sweep_case_help(FILE *f)
 "  --max-seconds S per case (none); column stop of the table: the criteria\n"
 "  that held (force, energy, force_and_energy) or steps, time, none\n"
 "  --seed S (1) --noise A (1e-4); --save-fields D: keep D/case-ID/zeta.npy\n"
-"  and radii.npy of every case (D must exist)\n", f);
+"  and radii.npy of every case (D must exist)\n"
+"  --protocol NAME[:PARAMS] (seed): the relaxation protocol of every case\n"
+"  (wrinkle relax --protocol help); --max-steps then counts per stage and\n"
+"  --max-seconds per case; column protocol of the table: its canonical\n"
+"  spec, with ';' for ','\n", f);
 }
 
 int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
@@ -92,6 +96,9 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
     else if (!strcmp(a, "--seed")) {
         rc = cli_parse_long(a, v, 0, 4000000000000000000L, &x);
         o->seed = (unsigned long long)x;
+    } else if (!strcmp(a, "--protocol")) {
+        rc = cli_parse_name(a, wr_protocol_parse(v, &o->po));
+        o->have_protocol = !rc;
     } else if (!strcmp(a, "--save-fields")) {
         o->save_dir = v;
         rc = 0;
@@ -188,8 +195,15 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
     wr_params p;
     wr_relax_options ro;
     TRY(setup(o, c, &p, &ro));
-    wr_relax *rx;
-    TRY(wr_relax_create(&p, &ro, &rx));
+    wr_relax *rx = NULL;
+    wr_protocol *pr = NULL;
+    if (o->have_protocol) {
+        TRY(wr_protocol_create(&p, &ro, &o->po, &pr));
+        wr_protocol_format(&o->po, w->protocol, sizeof w->protocol);
+    } else {
+        TRY(wr_relax_create(&p, &ro, &rx));
+        snprintf(w->protocol, sizeof w->protocol, "seed");
+    }
     wr_relax_run_options run;
     wr_relax_run_options_default(&run);
     run.max_steps = (uint64_t)o->max_steps;
@@ -200,7 +214,15 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
     run.max_seconds = o->max_seconds;
     wr_relax_result res;
     memset(&res, 0, sizeof res);
-    wr_status st = wr_relax_run(rx, &run, &res);
+    wr_status st = pr ? wr_protocol_run(pr, &run, &res)
+                      : wr_relax_run(rx, &run, &res);
+    if (pr) { /* the kept state's handle (NULL only if no stage ran) */
+        if (wr_protocol_take_relaxer(pr, &rx) != WR_OK)
+            rx = NULL;
+        wr_protocol_destroy(pr);
+        if (!rx)
+            return st != WR_OK ? st : WR_EFAILED;
+    }
     /* a fault (WR_ENUMERIC, ...) has no stop of its own to record */
     w->stop = st == WR_OK || st == WR_EMAXITER || st == WR_EMAXTIME ||
                       st == WR_ESTOPPED
@@ -232,6 +254,8 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
 void sweep_case_run(const sweep_case_opts *o, const wr_sweep_case *c,
                     wr_sweep_row *w)
 {
+    if (o->have_protocol) /* recorded even if the case fails */
+        wr_protocol_format(&o->po, w->protocol, sizeof w->protocol);
     wr_status s = relax_case(o, c, w);
     w->status = (int)s;
     if (s == WR_ENUMERIC || (s != WR_OK && s != WR_EMAXITER && s != WR_EMAXTIME))

@@ -13,6 +13,8 @@ typedef struct sweep_case_opts {
     int require_both;  /* --converge both (default) | either */
     unsigned long long seed;
     const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
+    int have_protocol;    /* --protocol given (else the seeded run)        */
+    wr_protocol_options po;
 } sweep_case_opts;
 
 void sweep_case_defaults(sweep_case_opts *o);

@@ -88,16 +88,26 @@ wr_status wr_sweep_row_format(const wr_sweep_row *w, char *buf, size_t cap)
     if (!stop_name(w->stop))
         return wr_fail(WR_EINVAL, "%s: stop %d is not a wr_relax_stop or "
                        "WR_SWEEP_NONE", fn, w->stop);
+    char proto[sizeof w->protocol];
+    size_t np = strnlen(w->protocol, sizeof w->protocol);
+    if (np == sizeof w->protocol)
+        return wr_fail(WR_EINVAL, "%s: protocol is not terminated", fn);
+    snprintf(proto, sizeof proto, "%s", np ? w->protocol : "seed");
+    for (char *c = proto; *c; c++) /* one CSV field: ',' -> ';' */
+        if (*c == ',')
+            *c = ';';
+        else if (*c == '\n' || *c == '\r')
+            return wr_fail(WR_EINVAL, "%s: protocol has a line break", fn);
     int n = snprintf(buf, cap,
                      "%zu,%.17g,%.17g,%.17g,%s,%s,%" PRIu64 ",%s,%zu,%ld,%ld,"
-                     "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s",
+                     "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s",
                      w->id, w->tau, w->bo, w->eps,
                      wr_sweep_status_name(w->status),
                      w->status == WR_OK ? "yes" : "no", w->steps,
                      class_name(w->pattern), w->n_defects, w->net_charge,
                      w->dm, w->defects_per_wrinkle, w->m_inner, w->m_outer,
                      w->m_mean, w->L_measured, w->L_fit, w->energy,
-                     w->force_inf, stop_name(w->stop));
+                     w->force_inf, stop_name(w->stop), proto);
     if (n < 0 || (size_t)n >= cap)
         return wr_fail(WR_EINVAL, "%s: buffer of %zu bytes is too small", fn, cap);
     return WR_OK;
@@ -130,10 +140,10 @@ static int p_long(const char *s, long *v)
     return e != s && *e == '\0' && errno == 0;
 }
 
-#define NFIELDS 20
+#define NFIELDS 21
 
 /* A line of nfields (NFIELDS, or NFIELDS - 1 in a table of
- * WR_SWEEP_CSV_HEADER_V1). */
+ * WR_SWEEP_CSV_HEADER_V2, NFIELDS - 2 with WR_SWEEP_CSV_HEADER_V1). */
 static wr_status parse_line(char *line, size_t lineno, const char *path,
                             size_t nfields, wr_sweep_row *w)
 {
@@ -153,7 +163,19 @@ static wr_status parse_line(char *line, size_t lineno, const char *path,
         return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: %zu "
                        "fields, expected %zu", path, lineno, k, nfields);
     w->stop = WR_SWEEP_NONE;
-    if (nfields == NFIELDS && strcmp(f[19], "none")) {
+    memset(w->protocol, 0, sizeof w->protocol);
+    snprintf(w->protocol, sizeof w->protocol, "seed");
+    if (nfields == NFIELDS) {
+        if (strlen(f[20]) >= sizeof w->protocol || !*f[20])
+            return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' line %zu: "
+                           "protocol '%.40s' is empty or too long", path,
+                           lineno, f[20]);
+        snprintf(w->protocol, sizeof w->protocol, "%s", f[20]);
+        for (char *c = w->protocol; *c; c++)
+            if (*c == ';')
+                *c = ',';
+    }
+    if (nfields >= NFIELDS - 1 && strcmp(f[19], "none")) {
         wr_relax_stop rs;
         if (wr_relax_stop_from_name(f[19], &rs) != WR_OK ||
             strcmp(f[19], wr_relax_stop_name(rs))) /* the exact spelling */
@@ -225,6 +247,8 @@ static wr_status read_rows(FILE *fp, const char *path, wr_sweep_row *rows,
         line[len - 1] = '\0';
         if (lineno == 1) {
             if (!strcmp(line, WR_SWEEP_CSV_HEADER_V1))
+                nfields = NFIELDS - 2;
+            else if (!strcmp(line, WR_SWEEP_CSV_HEADER_V2))
                 nfields = NFIELDS - 1;
             else if (strcmp(line, WR_SWEEP_CSV_HEADER))
                 return wr_fail(WR_EFORMAT, "wr_sweep_table_read: '%s' has header "

@@ -132,9 +132,9 @@ static void test_table(void **st)
         fclose(tf);
         assert_non_null(strstr(text, "\n5,5,10,1.0000000000000001e-05,max_steps,no,"
                                      "12345678901,none,"));
-        assert_non_null(strstr(text, ",nan,inf,steps\n"));
-        assert_non_null(strstr(text, ",force_and_energy\n"));
-        assert_non_null(strstr(text, ",none\n"));
+        assert_non_null(strstr(text, ",nan,inf,steps,seed\n"));
+        assert_non_null(strstr(text, ",force_and_energy,seed\n"));
+        assert_non_null(strstr(text, ",none,seed\n"));
         assert_non_null(strstr(text, "\n7,3,0.10000000000000001,0.001,converged,yes,"));
     }
     assert_string_equal(wr_sweep_status_name(WR_OK), "converged");
@@ -196,7 +196,8 @@ static void expect_bad_table(const char *text, const char *needle)
     unlink(path);
 }
 
-#define H WR_SWEEP_CSV_HEADER "\n"
+/* field tests on tables of the 20-column header (read as protocol seed) */
+#define H WR_SWEEP_CSV_HEADER_V2 "\n"
 #define GOOD "3,3,0.1,0.001,converged,yes,10,defect-free,0,0,0,0,30,30,30,2,nan,1,1e-5,force\n"
 
 /* A table written before the stop column reads with stop none, and the
@@ -229,7 +230,20 @@ static void test_table_v1(void **st)
     fclose(f);
     assert_true(strncmp(text, WR_SWEEP_CSV_HEADER "\n",
                         strlen(WR_SWEEP_CSV_HEADER) + 1) == 0);
-    assert_non_null(strstr(text, ",none\n4,"));
+    assert_non_null(strstr(text, ",none,seed\n4,"));
+    unlink(path);
+    /* the protocol column: commas as ';' in the file, back on reading */
+    w = row(5, 3, 0.2, WR_PATTERN_DEFECT_RICH);
+    snprintf(w.protocol, sizeof w.protocol, "lowest:starts=3,kicks=2");
+    assert_ok(wr_sweep_table_add(path, &w));
+    assert_ok(wr_sweep_table_read(path, r, 3, &n));
+    assert_int_equal(n, 1);
+    assert_string_equal(r[0].protocol, "lowest:starts=3,kicks=2");
+    f = fopen(path, "r");
+    len = fread(text, 1, sizeof text - 1, f);
+    text[len] = '\0';
+    fclose(f);
+    assert_non_null(strstr(text, ",lowest:starts=3;kicks=2\n"));
     unlink(path);
 }
 

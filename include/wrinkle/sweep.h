@@ -38,6 +38,11 @@
  *                              or the row comes from a table written before
  *                              this column: such tables, 19 columns, are
  *                              still read, and rewritten with it)
+ *   protocol                   the relaxation protocol of the case
+ *                              (protocol.h, the canonical spec with ';'
+ *                              for ',', e.g. lowest:starts=3;kicks=2;...;
+ *                              seed for a seeded run and for rows of
+ *                              tables written before this column)
  * A number without a value is written "nan" (never 0).
  * Wall-clock times are deliberately not in the table (they would make two
  * runs of the same sweep differ).
@@ -73,6 +78,13 @@ extern "C" {
 #endif
 
 #define WR_SWEEP_CSV_HEADER                                                  \
+    "id,tau,bo,eps,status,converged,steps,class,n_defects,net_charge,dm,"    \
+    "defects_per_wrinkle,m_inner,m_outer,m_mean,L_measured,L_fit,energy,"    \
+    "force_inf,stop,protocol"
+
+/* The header of tables written before the protocol column (20 columns,
+ * read with protocol "seed", the only path they had). */
+#define WR_SWEEP_CSV_HEADER_V2                                               \
     "id,tau,bo,eps,status,converged,steps,class,n_defects,net_charge,dm,"    \
     "defects_per_wrinkle,m_inner,m_outer,m_mean,L_measured,L_fit,energy,"    \
     "force_inf,stop"
@@ -117,6 +129,7 @@ typedef struct wr_sweep_row {
     double defects_per_wrinkle, m_inner, m_outer, m_mean;
     double L_measured, L_fit, energy, force_inf;
     int stop;            /* wr_relax_stop of the run, or WR_SWEEP_NONE */
+    char protocol[96];   /* canonical protocol spec ("" is written "seed") */
 } wr_sweep_row;
 
 /* Name of a case status in the table: "converged" (WR_OK), "invalid",
@@ -127,7 +140,7 @@ typedef struct wr_sweep_row {
 WR_API const char *wr_sweep_status_name(int status);
 
 /* One CSV line for row (no newline) into buf[cap]; WR_EINVAL if too small
- * (320 bytes always suffice), or if status or stop is not a value of its
+ * (448 bytes always suffice), or if status or stop is not a value of its
  * enum (stop: or WR_SWEEP_NONE). */
 WR_API wr_status wr_sweep_row_format(const wr_sweep_row *row, char *buf,
                                      size_t cap);

@@ -37,7 +37,7 @@ class _CRow(ctypes.Structure):
                 ("m_outer", c_double), ("m_mean", c_double),
                 ("L_measured", c_double), ("L_fit", c_double),
                 ("energy", c_double), ("force_inf", c_double),
-                ("stop", c_int)]
+                ("stop", c_int), ("protocol", ctypes.c_char * 96)]
 
 
 class _CPoint(ctypes.Structure):
@@ -80,19 +80,22 @@ _lib.declare("wr_phase_write_json", [ctypes.c_char_p, P(_CPoint), c_size_t,
 Case = namedtuple("Case", [k for k, _ in _CCase._fields_])
 # stop defaults to NONE ("not recorded"), so Rows built without it (code
 # written before the column) still work
-Row = namedtuple("Row", [k for k, _ in _CRow._fields_], defaults=(NONE,))
+Row = namedtuple("Row", [k for k, _ in _CRow._fields_],
+                 defaults=(NONE, "seed"))
 PhasePoint = namedtuple("PhasePoint", [k for k, _ in _CPoint._fields_])
 PhaseFit = namedtuple("PhaseFit", [k for k, _ in _CFit._fields_])
 
 
 def _tuple(cls, s):
-    return cls(*(getattr(s, k) for k, _ in s._fields_))
+    v = (getattr(s, k) for k, _ in s._fields_)
+    return cls(*(x.decode() if isinstance(x, bytes) else x for x in v))
 
 
 def _struct(cls, t):
     s = cls()
     for k, _ in cls._fields_:
-        setattr(s, k, getattr(t, k))
+        v = getattr(t, k)
+        setattr(s, k, v.encode() if isinstance(v, str) else v)
     return s
 
 
