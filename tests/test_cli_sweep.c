@@ -212,10 +212,11 @@ static void test_mpi_relax(void **st)
     char *csv = slurp("rs", "results.csv");
     assert_non_null(strstr(csv, "\n11,5,10,"));
     /* per-case stop: 300 steps are below the default energy window, so no
-     * case converges (--converge both); each row ends with its stop */
-    assert_non_null(strstr(csv, ",force_inf,stop\n"));
+     * case converges (--converge both); each row ends with its stop and
+     * its protocol (seed: no --protocol) */
+    assert_non_null(strstr(csv, ",force_inf,stop,protocol\n"));
     assert_null(strstr(csv, ",converged,yes,"));
-    assert_non_null(strstr(csv, ",steps\n11,5,10,"));
+    assert_non_null(strstr(csv, ",steps,seed\n11,5,10,"));
 }
 
 
