@@ -22,9 +22,9 @@ static const char *const proto_docs[WR_PROTOCOL_COUNT] = {
     "kick, each relaxed; the lowest converged state is kept",
     "starts=K (4) relaxations from seeds seed .. seed+K-1; the lowest "
     "converged state is kept",
-    "multistart with starts=K (3), then kicks=J (2) kicks of the best as in "
-    "anneal (amp=0.5, decay=0.5): the lowest states per unit of time on "
-    "the small cases of docs/relax.md"};
+    "ramp with steps=N (4) and start=0.25, then kicks=J (2) kicks of the "
+    "final state as in anneal (amp=0.5, decay=0.5): the lowest states per "
+    "unit of time at tau 5, Bo 20 (docs/relax.md)"};
 
 const char *wr_protocol_name(int k)
 {
@@ -44,7 +44,7 @@ static void defaults(wr_protocol_kind k, wr_protocol_options *o)
     o->kind = k;
     o->steps = 4;
     o->start = 0.25;
-    o->starts = k == WR_PROTOCOL_LOWEST ? 3 : 4;
+    o->starts = 4;
     o->kicks = k == WR_PROTOCOL_LOWEST ? 2 : 4;
     o->amp = 0.5;
     o->decay = 0.5;
@@ -57,7 +57,8 @@ static const char *const *keys_of(wr_protocol_kind k)
     static const char *const ramp[] = {"steps", "start", NULL};
     static const char *const anneal[] = {"kicks", "amp", "decay", NULL};
     static const char *const multi[] = {"starts", NULL};
-    static const char *const low[] = {"starts", "kicks", "amp", "decay", NULL};
+    static const char *const low[] = {"steps", "kicks", "start", "amp",
+                                      "decay", NULL};
     switch (k) {
     case WR_PROTOCOL_RAMP: return ramp;
     case WR_PROTOCOL_ANNEAL: return anneal;
@@ -198,8 +199,9 @@ wr_status wr_protocol_format(const wr_protocol_options *o, char *buf,
         w = snprintf(buf, cap, "multistart:starts=%u", o->starts);
         break;
     case WR_PROTOCOL_LOWEST:
-        w = snprintf(buf, cap, "lowest:starts=%u,kicks=%u,amp=%.17g,"
-                     "decay=%.17g", o->starts, o->kicks, o->amp, o->decay);
+        w = snprintf(buf, cap, "lowest:steps=%u,kicks=%u,start=%.17g,"
+                     "amp=%.17g,decay=%.17g", o->steps, o->kicks, o->start,
+                     o->amp, o->decay);
         break;
     default:
         w = snprintf(buf, cap, "%s", n);
@@ -272,11 +274,12 @@ wr_status wr_protocol_make_plan(wr_protocol *pr)
         add_kicks(pr);
         break;
     case WR_PROTOCOL_MULTISTART:
-    case WR_PROTOCOL_LOWEST:
         for (unsigned k = 0; k < po->starts; k++)
             add_stage(pr, WR_PST_START, pr->p.tau, pr->o.seed + k, 0, 0);
-        if (po->kind == WR_PROTOCOL_LOWEST)
-            add_kicks(pr);
+        break;
+    case WR_PROTOCOL_LOWEST:
+        WR_TRY(add_ramp(pr));
+        add_kicks(pr);
         break;
     default:
         return wr_fail(WR_EINVAL, "wr_protocol_create: unknown protocol %d",

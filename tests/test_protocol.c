@@ -78,7 +78,7 @@ static void test_specs(void **state)
     assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
     assert_string_equal(buf, "ramp:steps=3,start=0.5");
     assert_int_equal(wr_protocol_parse("lowest", &po), WR_OK);
-    assert_int_equal(po.starts, 3);
+    assert_int_equal(po.steps, 4);
     assert_int_equal(po.kicks, 2);
     assert_int_equal(wr_protocol_parse("anneal:kicks=2,amp=0.3", &po), WR_OK);
     assert_int_equal(po.kicks, 2);
@@ -161,7 +161,8 @@ static void test_seed_and_ramp1(void **state)
 static void test_protocols(void **state)
 {
     (void)state;
-    const char *specs[] = {"ramp:3", "anneal:2", "multistart:3", "lowest:2,1"};
+    const char *specs[] = {"ramp:3", "anneal:2", "multistart:3",
+                           "lowest:steps=2,kicks=1"};
     for (size_t k = 0; k < 4; k++) {
         wr_protocol *pr;
         wr_relax_result res;
@@ -224,7 +225,7 @@ static int stop_at(const wr_relax_info *in, void *user)
 static void test_resume(void **state)
 {
     (void)state;
-    const char *specs[] = {"ramp:3", "lowest:2,1"};
+    const char *specs[] = {"ramp:3", "lowest:steps=2,kicks=1"};
     const char *ck = "build/tests/protocol.wrc";
     for (size_t k = 0; k < 2; k++) {
         wr_protocol *ref;

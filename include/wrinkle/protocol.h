@@ -30,12 +30,13 @@
  *   multistart[:starts=K]  K relaxations (default 4) from seeds seed,
  *                          seed + 1, .., seed + K - 1; the lowest converged
  *                          is kept.  Cost: K relaxations.
- *   lowest[:starts=K,kicks=J,amp=A,decay=D]
- *                          multistart (default K = 3) then J kicks
- *                          (default 2, A = 0.5, D = 0.5) of the best as in
- *                          anneal: the combination that found the lowest
- *                          states per unit of time on the small cases of
- *                          docs/relax.md.  Cost: K + J relaxations.
+ *   lowest[:steps=N,kicks=J,start=S,amp=A,decay=D]
+ *                          ramp (default N = 4, S = 0.25) then J kicks
+ *                          (default 2, A = 0.5, D = 0.5) of its final
+ *                          state as in anneal: the combination that found
+ *                          the lowest states per unit of time at tau 5,
+ *                          Bo 20 (docs/relax.md).  Cost: N + J
+ *                          relaxations.
  * Every stage is recorded (wr_protocol_stage): name, tau, energy, steps,
  * seconds, stop and whether it converged.
  *
@@ -95,9 +96,9 @@ WR_API const char *wr_protocol_doc(int k);
 /* Parsed parameters of a protocol spec. */
 typedef struct wr_protocol_options {
     wr_protocol_kind kind;
-    unsigned steps;  /* ramp: stages, 1..64                     */
-    double start;    /* ramp: tau_0 - 2 = (tau_w - 2)(1 + start), > 0 */
-    unsigned starts; /* multistart, lowest: seeds, 1..1000      */
+    unsigned steps;  /* ramp, lowest: stages, 1..64             */
+    double start;    /* ramp, lowest: tau_0 - 2 = (tau_w - 2)(1 + start) */
+    unsigned starts; /* multistart: seeds, 1..1000              */
     unsigned kicks;  /* anneal, lowest: kicks, 0..1000          */
     double amp;      /* anneal, lowest: first kick, (0, 10]     */
     double decay;    /* anneal, lowest: factor per kick, (0, 1] */

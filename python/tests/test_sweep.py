@@ -72,17 +72,19 @@ def test_stop_column(tmp_path):
     sweep.add_row(p, sweep.Row(1, 3.0, 2.0, 5e-5, 8, 300, 1, 0, 0, 0, 0.0,
                                30.0, 30.0, 30.0, 2.0, nan, -1.0, 1e-5))
     text = p.read_text()
-    assert text.splitlines()[0].endswith(",force_inf,stop")
+    assert text.splitlines()[0].endswith(",force_inf,stop,protocol")
     assert ",converged,yes," in text and text.splitlines()[1].endswith(
-        ",force_and_energy")
-    assert text.splitlines()[2].endswith(",none")
+        ",force_and_energy,seed")
+    assert text.splitlines()[2].endswith(",none,seed")
     rows = sweep.read_table(p)
     assert [sweep.stop_name(r.stop) for r in rows] == ["force_and_energy",
                                                        "none"]
     assert stops[rows[0].stop] == "force_and_energy"
+    assert rows[0].protocol == "seed"
     old = tmp_path / "old.csv"
     old.write_text("\n".join(text.splitlines()[:2]).replace(
-        ",force_inf,stop", ",force_inf").replace(",force_and_energy", "")
+        ",force_inf,stop,protocol", ",force_inf").replace(
+            ",force_and_energy,seed", "")
         + "\n")
     (r,) = sweep.read_table(old)
     assert r.status == 0 and r.stop == sweep.NONE

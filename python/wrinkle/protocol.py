@@ -58,6 +58,8 @@ if _AVAILABLE:
     _stage = D("wr_protocol_stage_info", [_V, _sz, _P(CStage)])
     _get_options = D("wr_protocol_get_options", [_V, _P(COptions)])
     _take = D("wr_protocol_take_relaxer", [_V, _P(_V)])
+    # borrowed; the binding hands out only owned handles (relaxer())
+    _borrow = D("wr_protocol_relaxer", [_V], _V, status=False)
     _ck_write = D("wr_protocol_checkpoint_write", [_V, ctypes.c_char_p])
     _ck_read = D("wr_protocol_checkpoint_read", [ctypes.c_char_p, _P(_V)])
     _ck_exists = D("wr_protocol_checkpoint_exists", [ctypes.c_char_p], _i,
