@@ -183,7 +183,7 @@ $(B)/tests/test_%: tests/test_%.c $(TEST_UTIL) $(STATIC)
 
 $(B)/bench/bench_%: bench/bench_%.c $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) -O3 -Isrc $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
+	$(CC) $(BASE_CFLAGS) -O3 -Isrc -Icli $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
 
 # Header dependencies written by -MMD -MP (absent before the first build).
 -include $(wildcard $(B)/lib/*.d $(B)/cli/*.d $(B)/tests/*.d $(B)/bench/*.d \

@@ -4,7 +4,10 @@
  * human-readable table on stdout and writes its figures to
  * $WR_BENCH_OUT/<name>.json (default build/bench/out), which
  * bench/collect.py merges into bench/results.json.  Not part of the
- * library. */
+ * library.  Like the `wrinkle` tool, every program starts with
+ * cli_passive_openmp(argv) (cli/omp_wait.h): OpenMP threads wait passively
+ * unless OMP_WAIT_POLICY is set (OMP_WAIT_POLICY=active measures
+ * spinning barriers). */
 #ifndef WRINKLE_BENCH_COMMON_H
 #define WRINKLE_BENCH_COMMON_H
 
@@ -14,9 +17,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <time.h>
 
+#include "omp_wait.h" /* cli/: passive OpenMP waiting by default */
 #include "wrinkle.h"
 
 /* The GL problem of every benchmark: the defect-rich Lamé case of
@@ -184,10 +189,26 @@ static inline int bench_quick(void)
     return q && strcmp(q, "1") == 0;
 }
 
+/* The OpenMP wait policy of this run, lower case: "passive" (the default,
+ * cli/omp_wait.h), "active", or "default" (libgomp's own: spinning for a
+ * while, then sleeping) when OMP_WAIT_POLICY is unset or empty. */
+static inline const char *bench_wait_policy(void)
+{
+    const char *w = getenv("OMP_WAIT_POLICY");
+    if (!w || !*w)
+        return "default";
+    if (!strcasecmp(w, "passive"))
+        return "passive";
+    if (!strcasecmp(w, "active"))
+        return "active";
+    return "other";
+}
+
 /* WR_BENCH_THREADS_ONLY=1: only the 1 vs 2 thread figures, written to
- * <name>_threads_<OMP_WAIT_POLICY>.json (scripts/bench.sh reruns them with
- * OMP_WAIT_POLICY=passive: on a loaded machine a spinning OpenMP thread
- * whose partner is descheduled wastes its time slice at every barrier). */
+ * <name>_threads_<policy>.json (scripts/bench.sh reruns them with
+ * OMP_WAIT_POLICY=active for comparison: on a loaded machine a spinning
+ * OpenMP thread whose partner is descheduled wastes its time slice at
+ * every barrier). */
 static inline int bench_threads_only(void)
 {
     const char *q = getenv("WR_BENCH_THREADS_ONLY");
@@ -198,8 +219,7 @@ static inline const char *bench_name(const char *base, char *buf, size_t cap)
 {
     if (!bench_threads_only())
         return base;
-    const char *w = getenv("OMP_WAIT_POLICY");
-    snprintf(buf, cap, "%s_threads_%s", base, w && *w ? w : "default");
+    snprintf(buf, cap, "%s_threads_%s", base, bench_wait_policy());
     return buf;
 }
 

@@ -164,8 +164,10 @@ static int kernel_mode(const char *k)
     return 0;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    (void)argc;
+    cli_passive_openmp(argv); /* omp_wait.h, via bench_common.h */
     const char *kern = getenv("WR_BENCH_KERNEL");
     if (kern)
         return fftw_init_threads() ? kernel_mode(kern) : 1;
@@ -268,12 +270,13 @@ int main(void)
         }
     for (int k = 0; k < 6; k++)
         st[k] = bench_stats(t[k], runs);
-    const char *wp = getenv("OMP_WAIT_POLICY");
     printf("threads at %zux%zu (OMP_WAIT_POLICY %s): eval+grad %.4g s (1) "
            "%.4g s (2), speed-up %.2f; FFT floor %.4g s (1) %.4g s (2), "
-           "speed-up %.2f\n", nr, nt, wp ? wp : "default", st[0].median, st[2].median, st[0].median / st[2].median,
-           st[1].median, st[3].median, st[1].median / st[3].median);
+           "speed-up %.2f\n", nr, nt, bench_wait_policy(), st[0].median,
+           st[2].median, st[0].median / st[2].median, st[1].median,
+           st[3].median, st[1].median / st[3].median);
     bj_open(&j, "threads", '{');
+    bj_str(&j, "wait_policy", bench_wait_policy());
     bj_int(&j, "nr", (long)nr);
     bj_int(&j, "ntheta", (long)nt);
     bj_stat(&j, "eval_grad_1_s", st[0]);

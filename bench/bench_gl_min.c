@@ -66,8 +66,10 @@ static int stop_at(const wr_gl_iter_info *info, void *user)
     return info->energy <= *(const double *)user;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    (void)argc;
+    cli_passive_openmp(argv); /* omp_wait.h, via bench_common.h */
     static const size_t sizes[2][2] = {{64, 256}, {128, 512}};
     int quick = bench_quick(), runs = quick ? 2 : 5;
     char path[512];

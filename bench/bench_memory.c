@@ -145,6 +145,7 @@ static int measure(bench_json *j, const char *self, const char *what,
 
 int main(int argc, char **argv)
 {
+    cli_passive_openmp(argv); /* omp_wait.h, via bench_common.h */
     if (argc == 5 && strcmp(argv[1], "child") == 0) {
         size_t nr = strtoul(argv[3], NULL, 10), nt = strtoul(argv[4], NULL, 10);
         if (strcmp(argv[2], "empty") == 0)

@@ -6,7 +6,9 @@
  * against damped velocity Verlet to the same force tolerance from the same
  * start, the cost of one step against the number of grid points N (fitted
  * exponent of t_step ~ N^a over a 64-fold range of N), and 1 vs 2 OpenMP
- * threads for a step.
+ * threads for a step (plain FIRE and the default preconditioned relaxer)
+ * under the run's OpenMP wait policy (passive unless OMP_WAIT_POLICY says
+ * otherwise: cli/omp_wait.h).
  *
  * Set-up: default parameters (tau = 6, Bo = 27, sqrt(Bo eps) = 0.01,
  * Y = 1e4, nu = 0.3) with R_out = 10, default relaxer options (Lame start
@@ -224,8 +226,10 @@ static void conv_json(bench_json *j, const char *key, const conv *c, int n)
     bj_stat(j, key, bench_stats(t, n));
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    (void)argc;
+    cli_passive_openmp(argv); /* omp_wait.h, via bench_common.h */
     int quick = bench_quick(), runs = quick ? 1 : 3;
     double tmin = quick ? 0.05 : 0.25, cap = quick ? 10.0 : 120.0;
     char path[512], nb[128];
@@ -393,33 +397,49 @@ int main(void)
     bj_int(&j, "n_max", (long)(ss[nsz - 1][0] * ss[nsz - 1][1]));
     bj_close(&j, '}');
 
-    /* 4. 1 vs 2 threads for a step at 160 x 256 */
+    /* 4. 1 vs 2 threads for a step at 160 x 256: plain FIRE (diagonal
+     * masses; the figure of earlier runs) and the default relaxer (the
+     * preconditioner, damped dynamics, in-plane elimination, a refresh of
+     * P every 100 steps), the four kernels interleaved. */
 threads:;
     step_ctx t1 = {make(160, 256, WR_RELAX_FIRE), 0, 1};
     step_ctx t2 = {make(160, 256, WR_RELAX_FIRE), 0, 2};
-    if (!t1.rx || !t2.rx)
+    step_ctx p1 = {make_pc(160, 256, WR_RELAX_AUTO, WR_RELAX_PRECOND_LINEAR),
+                   0, 1};
+    step_ctx p2 = {make_pc(160, 256, WR_RELAX_AUTO, WR_RELAX_PRECOND_LINEAR),
+                   0, 2};
+    if (!t1.rx || !t2.rx || !p1.rx || !p2.rx)
         return 1;
-    bench_fn tf[2] = {k_steps, k_steps};
-    void *tc[2] = {&t1, &t2};
-    bench_stat ts[2];
-    if (bench_interleaved(2, tf, tc, quick ? 3 : 7, tmin, ts, NULL) != 0)
+    bench_fn tf[4] = {k_steps, k_steps, k_steps, k_steps};
+    void *tc[4] = {&t1, &t2, &p1, &p2};
+    bench_stat ts[4];
+    if (bench_interleaved(4, tf, tc, quick ? 3 : 7, tmin, ts, NULL) != 0)
         return 1;
-    ts[0] = bench_scale(ts[0], 0.1);
-    ts[1] = bench_scale(ts[1], 0.1);
-    printf("step at 160x256 (OMP_WAIT_POLICY %s): %.4g s (1 thread), %.4g s "
-           "(2 threads), speed-up %.2f\n",
-           getenv("OMP_WAIT_POLICY") ? getenv("OMP_WAIT_POLICY") : "default",
-           ts[0].median, ts[1].median,
+    for (int k = 0; k < 4; k++)
+        ts[k] = bench_scale(ts[k], 0.1);
+    printf("step at 160x256 (OMP_WAIT_POLICY %s), plain FIRE: %.4g s "
+           "(1 thread), %.4g s (2 threads), speed-up %.2f\n",
+           bench_wait_policy(), ts[0].median, ts[1].median,
            ts[0].median / ts[1].median);
+    printf("step at 160x256 (OMP_WAIT_POLICY %s), default (P, damped): "
+           "%.4g s (1 thread), %.4g s (2 threads), speed-up %.2f\n",
+           bench_wait_policy(), ts[2].median, ts[3].median,
+           ts[2].median / ts[3].median);
     bj_open(&j, "threads", '{');
+    bj_str(&j, "wait_policy", bench_wait_policy());
     bj_int(&j, "nr", 160);
     bj_int(&j, "ntheta", 256);
     bj_stat(&j, "step_1_s", ts[0]);
     bj_stat(&j, "step_2_s", ts[1]);
     bj_num(&j, "speedup", ts[0].median / ts[1].median);
+    bj_stat(&j, "precond_step_1_s", ts[2]);
+    bj_stat(&j, "precond_step_2_s", ts[3]);
+    bj_num(&j, "precond_speedup", ts[2].median / ts[3].median);
     bj_close(&j, '}');
     wr_relax_destroy(t1.rx);
     wr_relax_destroy(t2.rx);
+    wr_relax_destroy(p1.rx);
+    wr_relax_destroy(p2.rx);
     bj_close(&j, '}');
     fputc('\n', f);
     return fclose(f) != 0;

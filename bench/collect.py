@@ -133,7 +133,9 @@ def table(res):
                 targets.append(("GL eval within 2x of FFT floor at 256x1024",
                                 s["ratio_grad"], "<= 2", s["ratio_grad"] <= 2))
         t = f["threads"]
-        rows.append(("GL eval 1 thread 256x1024", fmt(t["eval_grad_1_s"], " s")))
+        rows.append(("GL eval 1 thread 256x1024 (%s waiting)"
+                     % t.get("wait_policy", "default"),
+                     fmt(t["eval_grad_1_s"], " s")))
         rows.append(("GL eval 2 threads", fmt(t["eval_grad_2_s"], " s")))
         rows.append(("  speed-up (FFT floor: %.2fx)" % t["speedup_floor"],
                      fmt(t["speedup_eval"], "x", prec=3)))
@@ -142,10 +144,10 @@ def table(res):
                          "%.3gx" % t["speedup_control"]))
         targets.append(("2-thread speed-up, GL evaluation", t["speedup_eval"],
                         ">= 1.6", t["speedup_eval"] >= 1.6))
-        tp = res.get("gl_floor_threads_passive")
+        tp = res.get("gl_floor_threads_active")
         if tp:
             tp = tp["threads"]
-            rows.append(("  with OMP_WAIT_POLICY=passive", "%s / %s: %.3gx"
+            rows.append(("  with OMP_WAIT_POLICY=active", "%s / %s: %.3gx"
                          % (fmt(tp["eval_grad_1_s"], " s"),
                             fmt(tp["eval_grad_2_s"], " s"),
                             tp["speedup_eval"])))
@@ -263,16 +265,24 @@ def table(res):
         targets.append(("per-step cost exponent", sc["exponent"], "<= 1.15",
                         sc["exponent"] <= 1.15))
         t = rx["threads"]
-        rows.append(("Relax step 1 / 2 threads %dx%d" % (t["nr"], t["ntheta"]),
+        wp = t.get("wait_policy", "default")
+        rows.append(("Relax step 1 / 2 threads %dx%d, plain FIRE (%s waiting)"
+                     % (t["nr"], t["ntheta"], wp),
                      "%s / %s" % (fmt(t["step_1_s"], " s"),
                                   fmt(t["step_2_s"], " s"))))
         rows.append(("  speed-up", fmt(t["speedup"], "x", prec=3)))
-        targets.append(("2-thread speed-up, relaxer step", t["speedup"],
-                        ">= 1.6", t["speedup"] >= 1.6))
-        tp = res.get("relax_threads_passive")
+        targets.append(("2-thread speed-up, relaxer step (%s)" % wp,
+                        t["speedup"], ">= 1.6", t["speedup"] >= 1.6))
+        if "precond_speedup" in t:
+            rows.append(("  default relaxer (P, damped) 1 / 2 threads",
+                         "%s / %s: %.3gx"
+                         % (fmt(t["precond_step_1_s"], " s"),
+                            fmt(t["precond_step_2_s"], " s"),
+                            t["precond_speedup"])))
+        tp = res.get("relax_threads_active")
         if tp and tp.get("available"):
             tp = tp["threads"]
-            rows.append(("  with OMP_WAIT_POLICY=passive", "%s / %s: %.3gx"
+            rows.append(("  with OMP_WAIT_POLICY=active", "%s / %s: %.3gx"
                          % (fmt(tp["step_1_s"], " s"), fmt(tp["step_2_s"], " s"),
                             tp["speedup"])))
     elif rx is not None:
@@ -296,7 +306,7 @@ def main():
     inp = Path(a.inp)
     res = dict(machine=machine())
     for name in ("gl_floor", "numpy", "gl_min", "gl_scipy", "relax", "memory",
-                 "gl_floor_threads_passive", "relax_threads_passive"):
+                 "gl_floor_threads_active", "relax_threads_active"):
         v = load(inp, name)
         if v is not None:
             res[name] = v

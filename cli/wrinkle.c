@@ -2,9 +2,9 @@
  * subcommand per file (cmd_<name>.c). */
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cli.h"
+#include "omp_wait.h"
 
 static const struct {
     const char *name;
@@ -30,24 +30,9 @@ static void usage(FILE *f)
                "  wrinkle --version        print the version\n");
 }
 
-/* OpenMP threads wait passively at barriers unless the environment says
- * otherwise: on a shared machine a spinning barrier takes the core from the
- * other work and two threads end up slower than one (docs/bench.md,
- * "Threads under load").  libgomp reads OMP_WAIT_POLICY when it is
- * loaded, before main, so the tool sets it and executes itself once more. */
-static void passive_openmp(char **argv)
-{
-    if (getenv("OMP_WAIT_POLICY") || getenv("WRINKLE_NO_REEXEC"))
-        return;
-    if (setenv("OMP_WAIT_POLICY", "PASSIVE", 0) != 0 ||
-        setenv("WRINKLE_NO_REEXEC", "1", 0) != 0)
-        return;
-    execv("/proc/self/exe", argv); /* returns only on failure: go on */
-}
-
 int main(int argc, char **argv)
 {
-    passive_openmp(argv);
+    cli_passive_openmp(argv); /* omp_wait.h */
     if (argc < 2) {
         cli_error("missing command (see wrinkle --help)");
         return CLI_EXIT_USAGE;

@@ -6,6 +6,10 @@
 # description of the machine into bench/results.json and print the table
 # (bench/collect.py).  Intermediate outputs: build/bench/out/.
 # WR_BENCH_QUICK=1: few short repetitions (a smoke test, not for quoting).
+# The C programs, like the `wrinkle` tool, run with OMP_WAIT_POLICY=PASSIVE
+# unless the environment sets it (cli/omp_wait.h); their 1 vs 2 thread
+# figures are then rerun with OMP_WAIT_POLICY=active (spinning barriers)
+# for comparison.
 set -eu
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-/usr/bin/python3}
@@ -22,10 +26,10 @@ for b in "$bin"/bench_*; do
     echo "== $b"
     "$b"
 done
-echo "== 1 vs 2 threads again with OMP_WAIT_POLICY=passive"
+echo "== 1 vs 2 threads again with OMP_WAIT_POLICY=active"
 for b in "$bin"/bench_gl_floor "$bin"/bench_relax; do
     [ -x "$b" ] || continue
-    OMP_WAIT_POLICY=passive WR_BENCH_THREADS_ONLY=1 "$b"
+    OMP_WAIT_POLICY=active WR_BENCH_THREADS_ONLY=1 "$b"
 done
 echo "== bench/reference/bench_numpy.py"
 PYTHONPATH=$(pwd)/python WRINKLE_LIBRARY=${WRINKLE_LIBRARY:-$(pwd)/lib/libwrinkle.so} \
