@@ -266,6 +266,7 @@ static const relax_array relax_arrays[] = {
     RA(d2z, 0, 1, 0, 0, 0),    RA(cc, 0, 8, 0, 0, 0),
     RA(pn, 0, 1, 0, 0, 0),     RA(qz, 0, 1, 0, 0, 0),
     RA(lam, 0, 1, 0, 0, 0),    RA(ring_e, 4, 0, 0, 0, 0),
+    RA(ring_d, 9, 0, 0, 0, 0),
     RA(lrr, 3, 0, 0, 0, 0),    RA(lamk, 0, 2, 0, 0, 0),
     RA(spec, 0, 0, 4, 0, 0),   RA(pc_ref, 2, 0, 0, 1, 0),
     RA(pc_fac, 0, 0, 0, 1, 1),

@@ -242,19 +242,26 @@ void wr_fvk_energy(wr_relax *rx, const double *x, wr_relax_energy *e,
     e->total = e->stretch + e->bend + e->substrate + e->boundary;
 }
 
+/* Per (field, ring) maxima combined by max, which is exact and
+ * order-independent (no block maximum is NaN: the comparison skips NaN), so
+ * the result does not depend on the thread count. */
 double wr_fvk_force_inf(const wr_relax *rx, const double *f)
 {
+    const long nb = (long)(3 * rx->nr);
     double m = 0.0;
-    for (size_t k = 0; k < 3; k++)
-        for (size_t i = 0; i < rx->nr; i++) {
-            const double *a = f + k * rx->n + i * rx->nt;
-            double s = 0.0;
-            for (size_t j = 0; j < rx->nt; j++) {
-                double t = fabs(a[j]);
-                s = t > s ? t : s;
-            }
-            m = fmax(m, s / (rx->wn[i] * rx->dth));
+#pragma omp parallel for schedule(static) reduction(max : m) \
+    if (rx->n >= WR_RELAX_OMP_MIN)
+    for (long bl = 0; bl < nb; bl++) {
+        const size_t k = (size_t)bl / rx->nr, i = (size_t)bl % rx->nr;
+        const double *a = f + k * rx->n + i * rx->nt;
+        double s = 0.0;
+        for (size_t j = 0; j < rx->nt; j++) {
+            double t = fabs(a[j]);
+            s = t > s ? t : s;
         }
+        s /= rx->wn[i] * rx->dth;
+        m = s > m ? s : m;
+    }
     return m;
 }
 
@@ -262,12 +269,18 @@ void wr_fvk_stresses(wr_relax *rx, const double *x, double *srr, double *stt)
 {
     const size_t nr = rx->nr, nt = rx->nt, n = rx->n;
     const double nu = rx->p.nu, C = rx->p.stretch / (1.0 - nu * nu);
-    for (size_t i = 0; i < nr; i++) {
+    const long nrl = (long)nr;
+#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
+    for (long il = 0; il < nrl; il++) {
+        size_t i = (size_t)il;
         wr_fvk_ring_deriv(rx, i, x + i * nt, rx->dur + i * nt, NULL);
         wr_fvk_ring_deriv(rx, i, x + n + i * nt, rx->dut + i * nt, NULL);
         wr_fvk_ring_deriv(rx, i, x + 2 * n + i * nt, rx->dz + i * nt, NULL);
     }
-    for (size_t c = 0; c + 1 < nr; c++) {
+    /* each cell's sums in theta order, whatever thread does the cell */
+#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
+    for (long cl = 0; cl < nrl - 1; cl++) {
+        const size_t c = (size_t)cl;
         double a = 0.0, b = 0.0;
         for (size_t j = 0; j < nt; j++) {
             cell_pt q;

@@ -43,12 +43,24 @@ void wr_relax_reset_integrator(wr_relax *rx)
 }
 
 
+/* The loops over whole [k][n] arrays below run OpenMP-parallel over
+ * (field, ring) blocks of ntheta values: every element is computed alone,
+ * so the result does not depend on the thread count; the sums of dots()
+ * are taken per block and added in block order. */
+#define OMP_BLOCKS                                                            \
+    _Pragma("omp parallel for schedule(static) if (rx->n >= WR_RELAX_OMP_MIN)")
+
 static void eval_force(wr_relax *rx)
 {
-    const size_t m = 3 * rx->n;
+    const size_t nt = rx->nt;
+    const long nb = (long)(3 * rx->nr);
     wr_fvk_energy(rx, rx->x, &rx->e, rx->f);
-    for (size_t k = 0; k < m; k++)
-        rx->f[k] = -rx->f[k];
+    OMP_BLOCKS
+    for (long bl = 0; bl < nb; bl++) {
+        double *f = rx->f + (size_t)bl * nt;
+        for (size_t j = 0; j < nt; j++)
+            f[j] = -f[j];
+    }
     rx->force_inf = wr_fvk_force_inf(rx, rx->f);
 }
 
@@ -68,13 +80,22 @@ static void compute_force(wr_relax *rx, int elim)
 {
     eval_force(rx);
     if (has_pc(rx) && rx->pc_ready) {
+        const size_t nt = rx->nt;
+        const long nb = (long)(2 * rx->nr);
         if (elim) {
             wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_INPLANE);
-            for (size_t k = 0; k < 2 * rx->n; k++)
-                rx->x[k] += rx->g[k];
+            OMP_BLOCKS
+            for (long bl = 0; bl < nb; bl++) {
+                double *x = rx->x + (size_t)bl * nt;
+                const double *g = rx->g + (size_t)bl * nt;
+                for (size_t j = 0; j < nt; j++)
+                    x[j] += g[j];
+            }
             eval_force(rx);
         }
-        memset(rx->g, 0, 2 * rx->n * sizeof *rx->g);
+        OMP_BLOCKS
+        for (long bl = 0; bl < nb; bl++)
+            memset(rx->g + (size_t)bl * nt, 0, nt * sizeof *rx->g);
         wr_relax_pc_solve(rx, rx->f, rx->g, WR_PC_ZETA);
     }
     rx->have_force = 1;
@@ -85,35 +106,39 @@ static void compute_force(wr_relax *rx, int elim)
 static void dots(const wr_relax *rx, double *P, double *vv, double *ff)
 {
     const size_t nt = rx->nt, nr = rx->nr;
+    const long nb = (long)(3 * nr);
     const int pc = has_pc(rx);
-    double sp = 0.0, sv = 0.0, sf = 0.0;
-    for (size_t fld = 0; fld < 3; fld++)
-        for (size_t i = 0; i < nr; i++) {
-            const double m = rx->mass[fld * nr + i];
-            const size_t o = fld * rx->n + i * nt;
-            double a = 0.0, b = 0.0, c = 0.0;
-            if (pc) {
-                for (size_t j = 0; j < nt; j++) {
-                    double v = rx->v[o + j], F = rx->f[o + j];
-                    a += F * v;
-                    b += v * rx->pm[o + j];
-                    c += F * rx->g[o + j];
-                }
-                sp += a;
-                sv += b;
-                sf += c;
-                continue;
-            }
+    double *d = rx->ring_d;
+    OMP_BLOCKS
+    for (long bl = 0; bl < nb; bl++) {
+        const size_t o = (size_t)bl * nt;
+        const double *v = rx->v + o, *F = rx->f + o;
+        double a = 0.0, b = 0.0, c = 0.0;
+        if (pc) {
+            const double *p = rx->pm + o, *g = rx->g + o;
             for (size_t j = 0; j < nt; j++) {
-                double v = rx->v[o + j], F = rx->f[o + j];
-                a += F * v;
-                b += v * v;
-                c += F * F;
+                a += F[j] * v[j];
+                b += v[j] * p[j];
+                c += F[j] * g[j];
             }
-            sp += a;
-            sv += m * b;
-            sf += c / m;
+        } else {
+            for (size_t j = 0; j < nt; j++) {
+                a += F[j] * v[j];
+                b += v[j] * v[j];
+                c += F[j] * F[j];
+            }
         }
+        d[3 * bl] = a;
+        d[3 * bl + 1] = b;
+        d[3 * bl + 2] = c;
+    }
+    double sp = 0.0, sv = 0.0, sf = 0.0;
+    for (size_t b = 0; b < 3 * nr; b++) {
+        const double m = rx->mass[b];
+        sp += d[3 * b];
+        sv += pc ? d[3 * b + 1] : m * d[3 * b + 1];
+        sf += pc ? d[3 * b + 2] : d[3 * b + 2] / m;
+    }
     *P = sp;
     *vv = sv;
     *ff = sf;
@@ -175,9 +200,28 @@ static void mix_drift(wr_relax *rx, double a, double s, double dt)
 
 static void drift(wr_relax *rx, double h)
 {
-    const size_t m = 3 * rx->n;
-    for (size_t k = 0; k < m; k++)
-        rx->x[k] += h * rx->v[k];
+    const size_t nt = rx->nt;
+    const long nb = (long)(3 * rx->nr);
+    OMP_BLOCKS
+    for (long bl = 0; bl < nb; bl++) {
+        double *x = rx->x + (size_t)bl * nt;
+        const double *v = rx->v + (size_t)bl * nt;
+        for (size_t j = 0; j < nt; j++)
+            x[j] += h * v[j];
+    }
+}
+
+/* a *= s over a [3][n] array. */
+static void scale(wr_relax *rx, double *a, double s)
+{
+    const size_t nt = rx->nt;
+    const long nb = (long)(3 * rx->nr);
+    OMP_BLOCKS
+    for (long bl = 0; bl < nb; bl++) {
+        double *y = a + (size_t)bl * nt;
+        for (size_t j = 0; j < nt; j++)
+            y[j] *= s;
+    }
 }
 
 static void fire_step(wr_relax *rx)
@@ -201,10 +245,8 @@ static void fire_step(wr_relax *rx)
                 rx->dt *= FIRE_FDEC;
             rx->alpha = FIRE_ALPHA0;
         }
-        for (size_t k = 0; k < m; k++) {
-            rx->x[k] -= 0.5 * rx->dt * rx->v[k];
-            rx->v[k] = 0.0;
-        }
+        drift(rx, -0.5 * rx->dt);
+        memset(rx->v, 0, m * sizeof *rx->v);
         if (has_pc(rx))
             memset(rx->pm, 0, m * sizeof *rx->pm);
     }
@@ -243,12 +285,16 @@ size_t wr_relax_backup_fields(const wr_relax_options *o)
 static void backup(wr_relax *rx, double *bk, int restore)
 {
     double *a[5];
-    const size_t na = backup_arrays(rx, a), m = 3 * rx->n;
-    for (size_t k = 0; k < na; k++) {
+    const size_t na = backup_arrays(rx, a), nt = rx->nt, nb3 = 3 * rx->nr;
+    const long nb = (long)(na * nb3);
+    OMP_BLOCKS
+    for (long bl = 0; bl < nb; bl++) {
+        const size_t k = (size_t)bl / nb3, o = ((size_t)bl % nb3) * nt;
+        double *src = a[k] + o, *dst = bk + (size_t)bl * nt;
         if (restore)
-            memcpy(a[k], bk + k * m, m * sizeof *bk);
+            memcpy(src, dst, nt * sizeof *bk);
         else
-            memcpy(bk + k * m, a[k], m * sizeof *bk);
+            memcpy(dst, src, nt * sizeof *bk);
     }
 }
 
@@ -258,7 +304,6 @@ static void backup(wr_relax *rx, double *bk, int restore)
  * DAMP_NGROW accepted steps in a row grow it by 1.1 up to dt_max. */
 static wr_status damped_step(wr_relax *rx, double *bk)
 {
-    const size_t m = 3 * rx->n;
     double P, vv, ff;
     if (isnan(rx->emech_prev)) {
         dots(rx, &P, &vv, &ff);
@@ -273,11 +318,9 @@ static wr_status damped_step(wr_relax *rx, double *bk)
         drift(rx, dt);
         compute_force(rx, 1);
         kick(rx, 1.0, 0.5 * dt);
-        for (size_t k = 0; k < m; k++)
-            rx->v[k] *= dec;
+        scale(rx, rx->v, dec);
         if (has_pc(rx))
-            for (size_t k = 0; k < m; k++)
-                rx->pm[k] *= dec;
+            scale(rx, rx->pm, dec);
         dots(rx, &P, &vv, &ff);
         double em = rx->e.total + 0.5 * vv;
         double scale = fabs(rx->e.stretch) + fabs(rx->e.bend) +

@@ -50,6 +50,8 @@ struct wr_relax {
     double *lamk;    /* [2][n] Kirchhoff cotangents per node: of H_rr, and
                         of d_r(D zeta) / r (relax_fvk.c) */
     double *ring_e;  /* [nr][4] per-ring energy partials */
+    double *ring_d;  /* [3][nr][3] per-(field, ring) partial sums of the
+                        integrator's dot products (relax_integrate.c) */
     double *spec;    /* [nr][2][nk] complex, interleaved: FFT buffers */
     /* preconditioner (relax_precond.c; allocated only with a precond) */
     double *pc_ref;  /* [2][nr] reference ring-averaged stresses per cell:
