@@ -50,18 +50,27 @@ void wr_relax_reset_integrator(wr_relax *rx)
 #define OMP_BLOCKS                                                            \
     _Pragma("omp parallel for schedule(static) if (rx->n >= WR_RELAX_OMP_MIN)")
 
+/* Forces F = -grad E and their max-norm in one sweep (the same value as
+ * wr_fvk_force_inf: per-block maxima combined by max, exact in any order). */
 static void eval_force(wr_relax *rx)
 {
-    const size_t nt = rx->nt;
-    const long nb = (long)(3 * rx->nr);
+    const size_t nt = rx->nt, nr = rx->nr;
+    const long nb = (long)(3 * nr);
+    double m = 0.0;
     wr_fvk_energy(rx, rx->x, &rx->e, rx->f);
-    OMP_BLOCKS
+#pragma omp parallel for schedule(static) reduction(max : m) \
+    if (rx->n >= WR_RELAX_OMP_MIN)
     for (long bl = 0; bl < nb; bl++) {
-        double *f = rx->f + (size_t)bl * nt;
-        for (size_t j = 0; j < nt; j++)
+        double *f = rx->f + (size_t)bl * nt, s = 0.0;
+        for (size_t j = 0; j < nt; j++) {
             f[j] = -f[j];
+            double t = fabs(f[j]);
+            s = t > s ? t : s;
+        }
+        s /= rx->wn[(size_t)bl % nr] * rx->dth;
+        m = s > m ? s : m;
     }
-    rx->force_inf = wr_fvk_force_inf(rx, rx->f);
+    rx->force_inf = m;
 }
 
 /* Forces (minus the gradient) at the current state, and M^-1 F.
