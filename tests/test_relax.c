@@ -375,23 +375,29 @@ static void test_checkpoint_reject(void **state)
 }
 
 /* Results do not depend on the number of OpenMP threads (grid above the
- * serial threshold, 16384 nodes). */
+ * serial threshold, 16384 nodes): FIRE and damped dynamics, both with the
+ * default preconditioner (the damped path also runs the backup, decay and
+ * drift sweeps; FIRE the mixing dot products). */
 static void test_threads(void **state)
 {
     (void)state;
+    static const wr_relax_integrator integ[2] = {WR_RELAX_FIRE,
+                                                 WR_RELAX_DAMPED};
     int saved = omp_get_max_threads();
-    wr_relax *a, *b;
-    omp_set_num_threads(1);
-    a = wrinkly(WR_RELAX_FIRE, 64, 256);
-    wr_relax_run_options ro = steps_only(30);
-    assert_status(wr_relax_run(a, &ro, NULL), WR_EMAXITER);
-    omp_set_num_threads(2);
-    b = wrinkly(WR_RELAX_FIRE, 64, 256);
-    assert_status(wr_relax_run(b, &ro, NULL), WR_EMAXITER);
-    omp_set_num_threads(saved);
-    assert_same_state(a, b);
-    wr_relax_destroy(a);
-    wr_relax_destroy(b);
+    for (int k = 0; k < 2; k++) {
+        wr_relax *a, *b;
+        omp_set_num_threads(1);
+        a = wrinkly(integ[k], 64, 256);
+        wr_relax_run_options ro = steps_only(30);
+        assert_status(wr_relax_run(a, &ro, NULL), WR_EMAXITER);
+        omp_set_num_threads(2);
+        b = wrinkly(integ[k], 64, 256);
+        assert_status(wr_relax_run(b, &ro, NULL), WR_EMAXITER);
+        omp_set_num_threads(saved);
+        assert_same_state(a, b);
+        wr_relax_destroy(a);
+        wr_relax_destroy(b);
+    }
 }
 
 /* Every public function rejects bad arguments with a specific message. */
