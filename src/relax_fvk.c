@@ -201,25 +201,31 @@ void wr_fvk_energy(wr_relax *rx, const double *x, wr_relax_energy *e,
     const size_t nr = rx->nr, nt = rx->nt, n = rx->n;
     const long nrl = (long)nr;
     const int g = grad != NULL;
-#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
-    for (long il = 0; il < nrl; il++) {
-        size_t i = (size_t)il;
-        wr_fvk_ring_deriv(rx, i, x + i * nt, rx->dur + i * nt, NULL);
-        wr_fvk_ring_deriv(rx, i, x + n + i * nt, rx->dut + i * nt, NULL);
-        wr_fvk_ring_deriv(rx, i, x + 2 * n + i * nt, rx->dz + i * nt,
-                          rx->d2z + i * nt);
-    }
-#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
-    for (long il = 0; il < nrl; il++) {
-        size_t i = (size_t)il;
-        double *re = rx->ring_e + 4 * i;
-        re[0] = i + 1 < nr ? cell_energy(rx, x, i, g) : 0.0;
-        node_energy(rx, x, i, &re[1], &re[2]);
-    }
-    if (g) {
-#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
-        for (long il = 0; il < nrl; il++)
-            node_gradient(rx, x, (size_t)il, grad);
+    /* One parallel region, three ring loops (each needs its neighbours'
+     * results of the one before): two barriers instead of three forks and
+     * joins, which matter with passive waiting. */
+#pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
+    {
+#pragma omp for schedule(dynamic, 4)
+        for (long il = 0; il < nrl; il++) {
+            size_t i = (size_t)il;
+            wr_fvk_ring_deriv(rx, i, x + i * nt, rx->dur + i * nt, NULL);
+            wr_fvk_ring_deriv(rx, i, x + n + i * nt, rx->dut + i * nt, NULL);
+            wr_fvk_ring_deriv(rx, i, x + 2 * n + i * nt, rx->dz + i * nt,
+                              rx->d2z + i * nt);
+        }
+#pragma omp for schedule(dynamic, 4)
+        for (long il = 0; il < nrl; il++) {
+            size_t i = (size_t)il;
+            double *re = rx->ring_e + 4 * i;
+            re[0] = i + 1 < nr ? cell_energy(rx, x, i, g) : 0.0;
+            node_energy(rx, x, i, &re[1], &re[2]);
+        }
+        if (g) {
+#pragma omp for schedule(dynamic, 4)
+            for (long il = 0; il < nrl; il++)
+                node_gradient(rx, x, (size_t)il, grad);
+        }
     }
     /* Dead loads: gamma_in R_in = 1 at r = 1, gamma_out R_out = R_out/tau. */
     const double fo = rx->r[nr - 1] / rx->p.tau;

@@ -197,19 +197,21 @@ static size_t part_f1(int part)
 }
 
 /* Forward transforms of the fields of a part of x into the mode-major
- * buffer, with the in-plane rows (û_r, i û_theta). */
+ * buffer, with the in-plane rows (û_r, i û_theta).  to_modes and
+ * from_modes are called inside a parallel region (their loops are
+ * orphaned worksharing: serial outside one). */
 static void to_modes(wr_relax *rx, const double *x, int part)
 {
     const size_t nr = rx->nr, nt = rx->nt, nk = rx->nk, f0 = part_f0(part);
     const long nb = (long)((part_f1(part) - f0) * nr);
-#pragma omp parallel for schedule(dynamic, 16) if (rx->n >= WR_RELAX_OMP_MIN)
+#pragma omp for schedule(dynamic, 16)
     for (long bl = 0; bl < nb; bl++) {
         const size_t fld = f0 + (size_t)bl / nr, i = (size_t)bl % nr;
         fftw_execute_dft_r2c(rx->fwd, (double *)x + fld * rx->n + i * nt,
                              (fftw_complex *)ring_spec(rx, fld, i));
     }
     const long nkl = (long)nk;
-#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
+#pragma omp for schedule(dynamic, 4)
     for (long ql = 0; ql < nkl; ql++) {
         const size_t q = (size_t)ql;
         double *u = mode_u(rx, q), *z = mode_z(rx, q);
@@ -235,7 +237,7 @@ static void from_modes(wr_relax *rx, double *out, int part)
     const size_t nr = rx->nr, nt = rx->nt, nk = rx->nk, f0 = part_f0(part);
     const double s = 1.0 / (double)nt;
     const long nkl = (long)nk;
-#pragma omp parallel for schedule(dynamic, 4) if (rx->n >= WR_RELAX_OMP_MIN)
+#pragma omp for schedule(dynamic, 4)
     for (long ql = 0; ql < nkl; ql++) {
         const size_t q = (size_t)ql;
         const double *u = mode_u(rx, q), *z = mode_z(rx, q);
@@ -254,7 +256,7 @@ static void from_modes(wr_relax *rx, double *out, int part)
         }
     }
     const long nb = (long)((part_f1(part) - f0) * nr);
-#pragma omp parallel for schedule(dynamic, 16) if (rx->n >= WR_RELAX_OMP_MIN)
+#pragma omp for schedule(dynamic, 16)
     for (long bl = 0; bl < nb; bl++) {
         const size_t fld = f0 + (size_t)bl / nr, i = (size_t)bl % nr;
         fftw_execute_dft_c2r(rx->bwd, (fftw_complex *)ring_spec(rx, fld, i),
@@ -264,17 +266,22 @@ static void from_modes(wr_relax *rx, double *out, int part)
 
 void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part)
 {
-    to_modes(rx, F, part);
     const long nkl = (long)rx->nk;
-#pragma omp parallel for schedule(dynamic, 8) if (rx->n >= WR_RELAX_OMP_MIN)
-    for (long ql = 0; ql < nkl; ql++) {
-        const size_t q = (size_t)ql;
-        if (part & WR_PC_INPLANE)
-            wr_band_solve(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q));
-        if (part & WR_PC_ZETA)
-            wr_band_solve(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q));
+    /* one region: transforms, solves and inverse transforms separated by
+     * barriers, not by forks and joins */
+#pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
+    {
+        to_modes(rx, F, part);
+#pragma omp for schedule(dynamic, 8)
+        for (long ql = 0; ql < nkl; ql++) {
+            const size_t q = (size_t)ql;
+            if (part & WR_PC_INPLANE)
+                wr_band_solve(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q));
+            if (part & WR_PC_ZETA)
+                wr_band_solve(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q));
+        }
+        from_modes(rx, g, part);
     }
-    from_modes(rx, g, part);
 }
 
 wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
@@ -282,6 +289,7 @@ wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
     double *t = malloc(4 * rx->nr * sizeof *t);
     if (!t)
         return wr_fail(WR_ENOMEM, "wr_relax_run: out of memory (P v)");
+#pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
     to_modes(rx, v, WR_PC_ALL);
     for (size_t q = 0; q < rx->nk; q++) {
         double *u = mode_u(rx, q), *z = mode_z(rx, q);
@@ -291,6 +299,7 @@ wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
         wr_band_mul_l(pc_bz(rx, q), rx->nr, PC_BZ, t, z);
     }
     free(t);
+#pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
     from_modes(rx, out, WR_PC_ALL);
     return WR_OK;
 }
