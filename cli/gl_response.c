@@ -184,6 +184,22 @@ static void variant(const wr_gl_options *go, int v, wr_gl_options *vo)
     vo->shear = (v / 48) % 2 ? WR_GL_SHEAR_SI : WR_GL_SHEAR_NONE;
 }
 
+/* The form options of o as JSON members (no braces). */
+static void json_forms(FILE *out, const wr_gl_options *o)
+{
+    const char *k[6] = {"hoop", "hoop_strain", "shear", "um_form", "um", "psi"};
+    const char *v[6] = {wr_gl_hoop_name(o->hoop),
+                        wr_gl_hoop_strain_name(o->hoop_strain),
+                        wr_gl_shear_name(o->shear),
+                        wr_gl_um_form_name(o->um_form),
+                        wr_gl_um_prefactor_name(o->um_prefactor),
+                        wr_gl_psi_prefactor_name(o->psi_prefactor)};
+    for (int t = 0; t < 6; t++) {
+        fprintf(out, "%s\"%s\": ", t ? ", " : "", k[t]);
+        json_string(out, v[t]);
+    }
+}
+
 int gl_response_report(const struct fopts *o, struct fstate *st)
 {
     const size_t nm = o->nmodes;
@@ -265,18 +281,8 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
         json_string(out, o->relax_bg ? "relax" : "tft");
         fputs(", \"inplane_residual\": ", out);
         json_number(out, res);
-        fputs(", \"options\": {\"hoop\": ", out);
-        json_string(out, wr_gl_hoop_name(go.hoop));
-        fputs(", \"hoop_strain\": ", out);
-        json_string(out, wr_gl_hoop_strain_name(go.hoop_strain));
-        fputs(", \"um_form\": ", out);
-        json_string(out, wr_gl_um_form_name(go.um_form));
-        fputs(", \"um\": ", out);
-        json_string(out, wr_gl_um_prefactor_name(go.um_prefactor));
-        fputs(", \"psi\": ", out);
-        json_string(out, wr_gl_psi_prefactor_name(go.psi_prefactor));
-        fputs(", \"shear\": ", out);
-        json_string(out, wr_gl_shear_name(go.shear));
+        fputs(", \"options\": {", out);
+        json_forms(out, &go);
         fputs("}, \"response\": [", out);
         for (size_t k = 0; k < nm; k++) {
             fprintf(out, "%s{\"n\": %d, \"c_fvk\": ", k ? ", " : "",
@@ -298,18 +304,8 @@ int gl_response_report(const struct fopts *o, struct fstate *st)
             for (int v = 0; v < NVAR; v++) {
                 wr_gl_options vo;
                 variant(&go, v, &vo);
-                fputs(v ? ", {\"hoop\": " : "{\"hoop\": ", out);
-                json_string(out, wr_gl_hoop_name(vo.hoop));
-                fputs(", \"hoop_strain\": ", out);
-                json_string(out, wr_gl_hoop_strain_name(vo.hoop_strain));
-                fputs(", \"shear\": ", out);
-                json_string(out, wr_gl_shear_name(vo.shear));
-                fputs(", \"um_form\": ", out);
-                json_string(out, wr_gl_um_form_name(vo.um_form));
-                fputs(", \"um\": ", out);
-                json_string(out, wr_gl_um_prefactor_name(vo.um_prefactor));
-                fputs(", \"psi\": ", out);
-                json_string(out, wr_gl_psi_prefactor_name(vo.psi_prefactor));
+                fputs(v ? ", {" : "{", out);
+                json_forms(out, &vo);
                 fputs(", \"c_gl\": ", out);
                 json_number(out, cv[(size_t)v * nm + k]);
                 fputs(", \"ratio\": ", out);
