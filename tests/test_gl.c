@@ -86,7 +86,7 @@ static void test_rejections(void **state)
     /* caller background with a bad value */
     double srr[4] = {1, 1, 1, 1}, phi2[4] = {0, 0, -1e-3, 0}, stt[4] = {1, 1, 1, 1},
            mb[4] = {100, 100, 100, 100};
-    wr_gl_background bg = {1e-4, 27, 1e4, srr, phi2, stt, mb, NULL};
+    wr_gl_background bg = {1e-4, 27, 1e4, srr, phi2, stt, mb, NULL, 0.3, INFINITY};
     assert_status(wr_gl_create(g, &bg, &o, &gl), WR_EINVAL);
     phi2[2] = 0;
     bg.B = 0;
@@ -245,7 +245,7 @@ static wr_gl *analytic_gl(const wr_grid *g, double s0, int stt_prop_r,
         stt[i] = stt_prop_r ? s0 * r[i] : s0;
         mb[i] = 10.0;
     }
-    wr_gl_background bg = {1.0, 1.0, 1.0, srr, phi2, stt, mb, NULL};
+    wr_gl_background bg = {1.0, 1.0, 1.0, srr, phi2, stt, mb, NULL, 0.3, INFINITY};
     wr_gl_options o;
     wr_gl_options_default(&o);
     wr_gl_options_published(&o); /* the published forms */

@@ -172,7 +172,7 @@ static wr_gl_background good_bg(void)
         bg_mbar[i] = 40.0 * (1.0 + i / 7.0);
     }
     wr_gl_background bg = {1e-4, 1.0, 1e4, bg_srr, bg_phi2, bg_stt, bg_mbar,
-                           NULL};
+                           NULL, 0.3, INFINITY};
     return bg;
 }
 
