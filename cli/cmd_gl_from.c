@@ -448,8 +448,10 @@ int cmd_gl_from(int argc, char **argv)
     struct fstate st;
     memset(&o, 0, sizeof o);
     memset(&st, 0, sizeof st);
-    if (parse(argc, argv, &o) != 0)
+    if (parse(argc, argv, &o) != 0) {
+        free(o.modes);
         return CLI_EXIT_USAGE;
+    }
     int rc = gl_from_load(&o, &st);
     if (rc == 0)
         rc = o.response ? gl_response_report(&o, &st) : report(&o, &st);
