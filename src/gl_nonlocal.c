@@ -34,18 +34,28 @@ void wr_gl_nonlocal_free(wr_gl *gl)
     gl->nl_w = gl->nl_gw = gl->nl_node = NULL;
 }
 
-/* Cells added inside (from 1 to r_0) and outside (to r_out, finite) the
- * grid's radii. */
-static void extension(const wr_grid *g, double r_out, size_t *nin, size_t *nout)
+/* The sheet's radii (see the top of the file) into rad (may be NULL: count
+ * only); returns their number, *nin the cells added inside r_0. */
+static size_t sheet_radii(const wr_grid *g, double r_out, size_t *nin,
+                          double *rad)
 {
     const size_t nr = g->nr;
     const double r0 = g->r[0], r1 = g->r[nr - 1], h0 = g->h[0];
-    *nin = r0 > 1.0 + 1e-9 * h0 ? (size_t)ceil((r0 - 1.0) / h0 - 1e-9) : 0;
-    *nout = 0;
-    for (double r = r1, h = g->h[nr - 2]; r_out - r > 1e-9 * h; (*nout)++) {
+    const size_t ni = r0 > 1.0 + 1e-9 * h0 ? (size_t)ceil((r0 - 1.0) / h0 - 1e-9)
+                                           : 0;
+    for (size_t k = 0; rad && k < ni; k++)
+        rad[k] = 1.0 + (r0 - 1.0) * (double)k / (double)ni;
+    if (rad)
+        memcpy(rad + ni, g->r, nr * sizeof *rad);
+    size_t k = ni + nr;
+    for (double r = r1, h = g->h[nr - 2]; r_out - r > 1e-9 * h; k++) {
         h *= NL_GROWTH;
         r = (r_out - (r + h) < 0.5 * h) ? r_out : r + h;
+        if (rad)
+            rad[k] = r;
     }
+    *nin = ni;
+    return k;
 }
 
 size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out)
@@ -54,9 +64,8 @@ size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out)
         return 0;
     if (isinf(r_out))
         r_out = NL_FAR * g->r[g->nr - 1];
-    size_t nin, nout;
-    extension(g, r_out, &nin, &nout);
-    const size_t nn = nin + g->nr + nout, nt = g->ntheta;
+    size_t nin;
+    const size_t nn = sheet_radii(g, r_out, &nin, NULL), nt = g->ntheta;
     size_t d = wr_bytes_add(wr_bytes(2 * (nn - 1), nt), wr_bytes(g->nr, nt));
     return wr_bytes_add(wr_inplane_bytes(nn, nt), wr_bytes(d, sizeof(double)));
 }
@@ -86,21 +95,12 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
     if (r0 < 1.0 - 1e-12)
         return wr_fail(WR_EDOMAIN, "%s: hoop nonlocal: the grid starts at r = "
                        "%g, inside the hole (R_in = 1)", f, r0);
-    size_t nin, nout;
-    extension(g, r_out, &nin, &nout);
-    const size_t nn = nin + nr + nout;
+    size_t nin;
+    const size_t nn = sheet_radii(g, r_out, &nin, NULL);
     double *rad = malloc(nn * sizeof *rad);
     if (!rad)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);
-    for (size_t k = 0; k < nin; k++)
-        rad[k] = 1.0 + (r0 - 1.0) * (double)k / (double)nin;
-    memcpy(rad + nin, g->r, nr * sizeof *rad);
-    size_t k = nin + nr;
-    for (double r = r1, h = g->h[nr - 2]; k < nn; k++) {
-        h *= NL_GROWTH;
-        r = (r_out - (r + h) < 0.5 * h) ? r_out : r + h;
-        rad[k] = r;
-    }
+    sheet_radii(g, r_out, &nin, rad);
     wr_status s = wr_inplane_create(rad, nn, nt, g->sector, gl->Y, nu, &gl->nl);
     free(rad);
     if (s != WR_OK)
