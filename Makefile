@@ -1,7 +1,8 @@
 # libwrinkle build.  `make` (library + tool), `make check`, `make demo`,
 # `make bench`, `make install`/`uninstall`, `make clean`.
 # Missing Debian packages are installed by scripts/deps.sh when run as root,
-# by the top-level targets all, check, demo, bench and deps* only.
+# by the targets check, demo, bench and deps* only: plain `make` (and
+# `make build`, `install`) never installs anything.
 
 VERSION_H := include/wrinkle/version.h
 V_MAJOR := $(shell sed -n 's/^\#define WR_VERSION_MAJOR \([0-9]*\)/\1/p' $(VERSION_H))
@@ -71,15 +72,18 @@ CMOCKA_LIBS   = $(shell pkg-config --libs cmocka)
 BASE_CFLAGS = $(CSTD) $(OPT) -g $(WARN) -MMD -MP -fopenmp -D_POSIX_C_SOURCE=200809L \
               -Iinclude $(SANFLAGS) $(CFLAGS)
 LIB_CFLAGS  = $(BASE_CFLAGS) -fPIC -fvisibility=hidden -DWR_BUILDING_LIBRARY \
-              -Isrc $(DEP_CFLAGS)
+              $(SRC_INC) $(DEP_CFLAGS)
 LDLIBS_ALL  = $(DEP_LIBS) -fopenmp $(SANFLAGS) $(LDFLAGS)
 
-LIB_SRC := $(sort $(wildcard src/*.c))
+LIB_SRC := $(sort $(wildcard src/*/*.c))
+# The library's modules are the folders of src/; their private headers are
+# included by name.
+SRC_INC := $(patsubst %/,-I%,$(sort $(dir $(wildcard src/*/*.c src/*/*.h))))
 LIB_OBJ := $(patsubst src/%.c,$(B)/lib/%.o,$(LIB_SRC))
 CLI_SRC := $(sort $(wildcard cli/*.c))
 CLI_OBJ := $(patsubst cli/%.c,$(B)/cli/%.o,$(CLI_SRC))
-TEST_SRC := $(sort $(wildcard tests/test_*.c))
-TEST_BIN := $(patsubst tests/%.c,$(B)/tests/%,$(TEST_SRC))
+TEST_SRC := $(sort $(wildcard tests/c/test_*.c))
+TEST_BIN := $(patsubst tests/c/%.c,$(B)/tests/%,$(TEST_SRC))
 TEST_UTIL := $(B)/tests/testutil.o
 BENCH_SRC := $(sort $(wildcard bench/bench_*.c))
 BENCH_BIN := $(patsubst bench/%.c,$(B)/bench/%,$(BENCH_SRC))
@@ -98,15 +102,13 @@ TOOL     := $(OUT)bin/wrinkle
 .DELETE_ON_ERROR:
 
 # ---- top-level targets -----------------------------------------------------
-# Only these install missing Debian packages (scripts/deps.sh: as root it
+# Only these (not `all`) install missing Debian packages (scripts/deps.sh: as root it
 # runs apt-get, otherwise it prints the command): first the installer, then
 # a fresh make that sees what was installed (pkg-config flags, MPI).  The
 # rules below never run the installer.
 SUBMAKE = @$(MAKE) --no-print-directory
 
-all:
-	@scripts/deps.sh core
-	$(SUBMAKE) build
+all: build
 check:
 	@scripts/deps.sh core python vtk notebook
 	$(SUBMAKE) check-run
@@ -176,22 +178,22 @@ $(PCFILE): pkgconfig/libwrinkle.pc.in $(VERSION_H)
 	sed -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
 	    -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g' $< > $@
 
-$(TEST_UTIL): tests/testutil.c
+$(TEST_UTIL): tests/c/testutil.c
 	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) -Isrc $(DEP_CFLAGS) $(CMOCKA_CFLAGS) -c $< -o $@
+	$(CC) $(BASE_CFLAGS) $(SRC_INC) $(DEP_CFLAGS) $(CMOCKA_CFLAGS) -c $< -o $@
 
-$(B)/tests/test_%: tests/test_%.c $(TEST_UTIL) $(STATIC)
+$(B)/tests/test_%: tests/c/test_%.c $(TEST_UTIL) $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) -Isrc $(DEP_CFLAGS) $(CMOCKA_CFLAGS) -o $@ $< \
+	$(CC) $(BASE_CFLAGS) $(SRC_INC) $(DEP_CFLAGS) $(CMOCKA_CFLAGS) -o $@ $< \
 	    $(TEST_UTIL) $(STATIC) $(CMOCKA_LIBS) $(LDLIBS_ALL)
 
 $(B)/bench/bench_%: bench/bench_%.c $(STATIC)
 	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) -O3 -Isrc -Icli $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
+	$(CC) $(BASE_CFLAGS) -O3 $(SRC_INC) -Icli $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
 
 # Header dependencies written by -MMD -MP (absent before the first build).
--include $(wildcard $(B)/lib/*.d $(B)/cli/*.d $(B)/tests/*.d $(B)/bench/*.d \
-                    fuzz/build/lib/*.d fuzz/build/cli/*.d fuzz/build/*.d)
+-include $(wildcard $(B)/lib/*/*.d $(B)/cli/*.d $(B)/tests/*.d $(B)/bench/*.d \
+                    build/fuzz/lib/*/*.d build/fuzz/cli/*.d build/fuzz/*.d)
 
 # ---- tests -----------------------------------------------------------------
 # (The C tests write scratch files below build/tests/ in either flavour.)
@@ -218,14 +220,14 @@ check-symbols: $(SOLINK)
 	@scripts/check_symbols.sh $(SOLINK)
 
 check-cli: $(TOOL)
-	@scripts/test_cli.sh $(TOOL)
-	@scripts/test_gl_from.sh $(TOOL)
+	@tests/cli/test_cli.sh $(TOOL)
+	@tests/cli/test_gl_from.sh $(TOOL)
 
 check-install: build
-	@WR_SANFLAGS="$(SANFLAGS)" scripts/test_install.sh
+	@WR_SANFLAGS="$(SANFLAGS)" tests/cli/test_install.sh
 
 check-vts: $(TOOL)
-	@scripts/test_vts.sh $(TOOL)
+	@tests/cli/test_vts.sh $(TOOL)
 
 # Under SANITIZE=1 the interpreter is not instrumented: the ASan runtime is
 # preloaded, leak detection (which would report the interpreter's own
@@ -235,14 +237,13 @@ PY_SANENV = $(if $(filter 1,$(SANITIZE)),LD_PRELOAD=$(shell $(CC) -print-file-na
 PY_ENV = PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/$(SOLINK) \
          WRINKLE_TOOL=$(CURDIR)/$(TOOL)
 check-python: build
-	@if [ -d python/tests ]; then \
-	    $(PY_SANENV) $(PY_ENV) $(PYTHON) -m pytest -q python/tests; fi
+	@$(PY_SANENV) $(PY_ENV) $(PYTHON) -m pytest -q tests/python
 
 # Slow checks, not part of `make check` (several minutes of CPU): the
 # `lowest` protocol from seed 1 must end at or below the imposed m = 34
 # state at tau 5, Bo 20, sqrt(Bo eps) 0.03 (docs/relax.md "Protocols").
 check-slow: build
-	$(PY_ENV) OMP_NUM_THREADS=1 $(PYTHON) scripts/protocol_states.py --check lowest
+	$(PY_ENV) OMP_NUM_THREADS=1 $(PYTHON) studies/protocol_states.py --check lowest
 
 # examples/*.ipynb run headless by Debian's nbconvert (jupyter-nbconvert,
 # python3-ipykernel: the python3 kernel is /usr/bin/python3); a failing cell
@@ -262,66 +263,66 @@ valgrind: $(TEST_BIN) $(TOOL)
 	    --errors-for-leak-kinds=definite,indirect -q $$t; done
 
 # ---- fuzzing (clang libFuzzer + ASan + UBSan) -------------------------------
-# `make fuzz` builds every fuzz/fuzz_<name>.c against an instrumented copy of
-# the library in fuzz/build/ and runs it FUZZ_SECONDS seconds on the seeds in
-# fuzz/corpus/<name>/ (new inputs go to fuzz/build/corpus/<name>/, crashes to
-# fuzz/build/artifacts/); extra libFuzzer flags of a target in
-# fuzz/<name>.options; FUZZ_RUNS caps the executions per target instead
-# (-1: none).  Summary: fuzz/build/summary.txt.  A target that
+# `make fuzz` builds every tests/fuzz/fuzz_<name>.c against an instrumented copy of
+# the library in build/fuzz/ and runs it FUZZ_SECONDS seconds on the seeds in
+# tests/fuzz/corpus/<name>/ (new inputs go to build/fuzz/corpus/<name>/, crashes to
+# build/fuzz/artifacts/); extra libFuzzer flags of a target in
+# tests/fuzz/<name>.options; FUZZ_RUNS caps the executions per target instead
+# (-1: none).  Summary: build/fuzz/summary.txt.  A target that
 # crashes is reported and the next one still runs; `make fuzz` fails at the
 # end if any did.  `make fuzz-regress` runs each committed input once.
 FUZZ_CC      ?= clang
 FUZZ_SECONDS ?= 30
 FUZZ_RUNS    ?= -1
 # (a long run: make fuzz FUZZ_SECONDS=0 FUZZ_RUNS=10000000 -- 0 s is no limit)
-FUZZ_SRC  := $(sort $(wildcard fuzz/fuzz_*.c))
-FUZZ_BIN  := $(patsubst fuzz/%.c,fuzz/build/%,$(FUZZ_SRC))
-FUZZ_OBJ  := $(patsubst src/%.c,fuzz/build/lib/%.o,$(LIB_SRC)) \
-             $(patsubst cli/%.c,fuzz/build/cli/%.o,$(filter-out cli/wrinkle.c,$(CLI_SRC)))
+FUZZ_SRC  := $(sort $(wildcard tests/fuzz/fuzz_*.c))
+FUZZ_BIN  := $(patsubst tests/fuzz/%.c,build/fuzz/%,$(FUZZ_SRC))
+FUZZ_OBJ  := $(patsubst src/%.c,build/fuzz/lib/%.o,$(LIB_SRC)) \
+             $(patsubst cli/%.c,build/fuzz/cli/%.o,$(filter-out cli/wrinkle.c,$(CLI_SRC)))
 FUZZ_SAN   = -fsanitize=address,undefined -fno-sanitize-recover=undefined
 FUZZ_CFLAGS = -std=c11 -g -O1 -MMD -MP -fopenmp -D_POSIX_C_SOURCE=200809L -Iinclude \
               '-DCMPLX(x,y)=__builtin_complex((double)(x),(double)(y))' \
-              -Isrc -Icli $(DEP_CFLAGS) $(FUZZ_SAN)
+              $(SRC_INC) -Icli $(DEP_CFLAGS) $(FUZZ_SAN)
 
-fuzz/build/lib/%.o: src/%.c
+build/fuzz/lib/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
-fuzz/build/cli/%.o: cli/%.c
+build/fuzz/cli/%.o: cli/%.c
 	@mkdir -p $(@D)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -c $< -o $@
-fuzz/build/fuzz_%: fuzz/fuzz_%.c fuzz/fuzz_common.h $(FUZZ_OBJ)
+build/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_common.h $(FUZZ_OBJ)
 	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -o $@ $< $(FUZZ_OBJ) $(DEP_LIBS)
 
 .PHONY: fuzz fuzz-build fuzz-regress
 .SECONDARY: $(FUZZ_OBJ)
 fuzz-build: $(FUZZ_BIN)
 fuzz: fuzz-build
-	@mkdir -p fuzz/build/artifacts; : > fuzz/build/summary.txt; failed=""; \
-	for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
-	    mkdir -p fuzz/build/corpus/$$n fuzz/corpus/$$n; echo "== fuzz $$n"; \
+	@mkdir -p build/fuzz/artifacts; : > build/fuzz/summary.txt; failed=""; \
+	for b in $(FUZZ_BIN); do n=$${b#build/fuzz/}; n=$${n#fuzz_}; \
+	    mkdir -p build/fuzz/corpus/$$n tests/fuzz/corpus/$$n; echo "== fuzz $$n"; \
 	    t0=$$(date +%s); \
 	    if $$b -max_total_time=$(FUZZ_SECONDS) -runs=$(FUZZ_RUNS) -print_final_stats=1 \
-	        $$(cat fuzz/$$n.options 2>/dev/null) \
-	        -artifact_prefix=fuzz/build/artifacts/$$n- \
-	        fuzz/build/corpus/$$n fuzz/corpus/$$n > fuzz/build/$$n.log 2>&1; \
-	    then res="no crash"; else res="CRASH (fuzz/build/$$n.log)"; \
-	        failed="$$failed $$n"; tail -40 fuzz/build/$$n.log; fi; \
-	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' fuzz/build/$$n.log); \
-	    rate=$$(sed -n 's/^stat::average_exec_per_sec: *//p' fuzz/build/$$n.log); \
-	    nc=$$(ls fuzz/build/corpus/$$n | wc -l); \
+	        $$(cat tests/fuzz/$$n.options 2>/dev/null) \
+	        -artifact_prefix=build/fuzz/artifacts/$$n- \
+	        build/fuzz/corpus/$$n tests/fuzz/corpus/$$n > build/fuzz/$$n.log 2>&1; \
+	    then res="no crash"; else res="CRASH (build/fuzz/$$n.log)"; \
+	        failed="$$failed $$n"; tail -40 build/fuzz/$$n.log; fi; \
+	    ex=$$(sed -n 's/^stat::number_of_executed_units: *//p' build/fuzz/$$n.log); \
+	    rate=$$(sed -n 's/^stat::average_exec_per_sec: *//p' build/fuzz/$$n.log); \
+	    nc=$$(ls build/fuzz/corpus/$$n | wc -l); \
 	    echo "$$n: $${ex:-?} executions in $$(( $$(date +%s) - t0 )) s" \
 	        "($${rate:-?}/s), $$res; working corpus $$nc inputs" \
-	        | tee -a fuzz/build/summary.txt; done; \
+	        | tee -a build/fuzz/summary.txt; done; \
 	if [ -n "$$failed" ]; then echo "make fuzz: crashes in:$$failed" \
-	    | tee -a fuzz/build/summary.txt; exit 1; fi
+	    | tee -a build/fuzz/summary.txt; exit 1; fi
 
-# Each committed seed and regression input (fuzz/corpus/<name>/) run once.
+# Each committed seed and regression input (tests/fuzz/corpus/<name>/) run once.
 fuzz-regress: fuzz-build
-	@failed=""; for b in $(FUZZ_BIN); do n=$${b#fuzz/build/}; n=$${n#fuzz_}; \
-	    if $$b $$(cat fuzz/$$n.options 2>/dev/null) fuzz/corpus/$$n/* \
-	        > fuzz/build/$$n.regress.log 2>&1; then \
-	        echo "fuzz-regress $$n: $$(ls fuzz/corpus/$$n | wc -l) inputs, no crash"; \
-	    else echo "fuzz-regress $$n: CRASH (fuzz/build/$$n.regress.log)"; \
+	@failed=""; for b in $(FUZZ_BIN); do n=$${b#build/fuzz/}; n=$${n#fuzz_}; \
+	    if $$b $$(cat tests/fuzz/$$n.options 2>/dev/null) tests/fuzz/corpus/$$n/* \
+	        > build/fuzz/$$n.regress.log 2>&1; then \
+	        echo "fuzz-regress $$n: $$(ls tests/fuzz/corpus/$$n | wc -l) inputs, no crash"; \
+	    else echo "fuzz-regress $$n: CRASH (build/fuzz/$$n.regress.log)"; \
 	        failed="$$failed $$n"; fi; done; [ -z "$$failed" ]
 
 # ---- demo and benchmarks ---------------------------------------------------

@@ -3,9 +3,9 @@
  * speed-up.
  *
  * One wr_gl_eval with gradient executes exactly four batched FFTs (all nr
- * rings at once, length ntheta, complex in place, src/gl_energy.c):
+ * rings at once, length ntheta, complex in place, src/gl/gl_energy.c):
  * forward + backward for D Psi, forward + backward for D^T T.  The floor
- * kernel executes the grid's own two plans (src/grid_private.h; made with
+ * kernel executes the grid's own two plans (src/core/grid_private.h; made with
  * FFTW_MEASURE, plan_measure = 1) twice on two scratch buffers of the same
  * alignment, nothing else, in the same process and interleaved with the
  * evaluation runs.  The value-only evaluation needs two of them.

@@ -28,7 +28,8 @@ import numpy as np
 import scipy
 import scipy.optimize
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
+# The independent NumPy functional is the tests' reference (tests/python/reference/).
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "python" / "reference"))
 import wrinkle  # noqa: E402
 from gl_numpy import from_binding  # noqa: E402
 

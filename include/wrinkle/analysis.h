@@ -132,7 +132,7 @@
  *     |cos n theta|; numbers from it are marked as such in the docs).
  * Zone widths need one buffer (N >= 1) and are NaN on a ring without any
  * (an unmodulated ring).
- * Known answers (tests/test_analysis.c): six sectors of duty d on m = 72
+ * Known answers (tests/c/test_analysis.c): six sectors of duty d on m = 72
  * give spacing 12, widths 12 d; cos(m theta) cos(n theta) gives spacing
  * m / (2 n), half-height width (2/3) m / (2 n); cos k1 theta + cos k2 theta
  * gives spacing (k1 + k2) / (2 (k2 - k1)).

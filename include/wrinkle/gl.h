@@ -69,7 +69,7 @@
  *      WR_GL_HOOP_NONLOCAL (default): E_in(W), the elastic energy of the in-plane
  *                 field that the hoop eigenstrain W = S/(4 r^2) - Phi^2
  *                 forces on the whole sheet [1, r_out] once relaxed
- *                 (src/inplane.h: u_r, u_theta minimise the plane-stress
+ *                 (src/relax/inplane.h: u_r, u_theta minimise the plane-stress
  *                 energy with e_tt = (d_theta u_theta + u_r)/r + W, free
  *                 edges; per azimuthal mode, banded in r).  W lives on the
  *                 cells of the grid (the mean of its two nodes); the sheet
@@ -140,7 +140,7 @@
  * Phi = 0 everywhere; used for defaults (eta, noise) and for scaling the
  * minimiser's variables.
  *
- * Evaluation: one fused pass over the rings (src/gl_energy.c): each ring
+ * Evaluation: one fused pass over the rings (src/gl/gl_energy.c): each ring
  * executes its own forward + backward FFT for D Psi, all terms in one
  * sweep over its points, and forward + backward for D^T T, in cache.
  * Threads: above 16384 grid points the ring loop runs OpenMP-parallel

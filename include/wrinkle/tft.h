@@ -72,7 +72,7 @@ WR_API wr_status wr_tft_extent(const wr_params *p, double *L);
  * R_out = INFINITY).  s = 0 is wr_tft_extent; s = 2 sqrt(B K) =
  * 2 sqrt(Bo eps) (units gamma_in / R_in) is Eq. 9's residual at m = m_bar.
  * s < 0 (any negative value) selects 2 sqrt(Bo eps) from p; s NaN or
- * infinite is WR_EINVAL.  Values (tests/test_tft.c, an independent
+ * infinite is WR_EINVAL.  Values (tests/c/test_tft.c, an independent
  * root-find of the matching conditions): tau = 6, R_out = 12: 3.2154
  * (s = 0), 2.8907 (sqrt(Bo eps) = 0.01), 2.4345 (0.03); tau = 5,
  * R_out = 10, sqrt(Bo eps) = 0.04: 2.0062.  WR_EDOMAIN if there is no
