@@ -19,7 +19,7 @@ int cmd_tft(int argc, char **argv);
 int cmd_gl(int argc, char **argv);
 /* `wrinkle gl --from RELAX_DIR` (cmd_gl_from.c), dispatched by cmd_gl. */
 int cmd_gl_from(int argc, char **argv);
-/* GL option helpers shared by both `wrinkle gl` forms (cmd_gl.c): pick
+/* GL option helpers shared by both `wrinkle gl` forms (gl_options.c): pick
  * the index of v in names (error message listing them, -1 if none); parse
  * one energy option (--hoop, --hoop-strain, --um, --msq, --shear,
  * --um-pref, --psi-pref, --prefactors) into o: 0 done, -1 bad value, 1

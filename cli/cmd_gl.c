@@ -6,25 +6,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "cli_options.h"
 
-void cli_gl_energy_usage(FILE *f)
+/* The minimiser's options are the library's (its table), with this
+ * command's budget: 2000 evaluations, 0 for none (no minimisation). */
+static void min_defaults(wr_gl_min_options *mo)
 {
-    char hoop[64], hs[64], um[64], msq[64], sh[64], ump[64], psip[64];
-    CLI_NAMES(hoop, gl_hoop, wr_gl_hoop);
-    CLI_NAMES(hs, gl_hoop_strain, wr_gl_hoop_strain);
-    CLI_NAMES(um, gl_um_form, wr_gl_um_form);
-    CLI_NAMES(msq, gl_msq, wr_gl_msq);
-    CLI_NAMES(sh, gl_shear, wr_gl_shear);
-    CLI_NAMES(ump, gl_um_prefactor, wr_gl_um_prefactor);
-    CLI_NAMES(psip, gl_psi_prefactor, wr_gl_psi_prefactor);
-    fprintf(f,
-"                  [--hoop %s] [--hoop-strain %s]\n"
-"                  [--um %s] [--msq %s] [--eta E]\n"
-"                  [--shear %s] [--um-pref %s] [--psi-pref %s]\n"
-"                  [--prefactors published|si]\n",
-            hoop, hs, um, msq, sh, ump, psip);
+    wr_gl_min_options_default(mo);
+    mo->maxeval = 2000;
 }
+
+static const cli_option_note min_notes[] = {
+    {"maxeval", "at most K L-BFGS evaluations (0: no minimisation)", NULL}};
 
 static void help(FILE *f)
 {
@@ -36,11 +29,8 @@ static void help(FILE *f)
 "                  [--poisson NU] --rmin R0 --rmax R1 --nr N --ntheta M\n"
 "                  [--sector K] [--carrier MA]\n"
 "                  [--init slaved|pure|random|local]\n"
-"                  [--in FILE.npy] [--noise A] [--seed S] [--max-evals K]\n"
-"                  [--max-seconds SEC] [--ftol X] [--xtol X]\n"
-"                  [--lbfgs-pairs N] [--precond linear|none]\n"
-"                  [--precond-every K] [--starts K] [--start-noise A]\n"
-"                  [--start-seed S]\n", f);
+"                  [--in FILE.npy] [--noise A] [--seed S]\n", f);
+    cli_option_usage(f, wr_gl_min_options_table(), "                  ");
     cli_gl_energy_usage(f);
     fprintf(f, "                  [--bc %s] [--gradcheck]\n", bc);
     fputs(
@@ -73,17 +63,8 @@ static void help(FILE *f)
 "U_psi prefactors; options after it override it;\n"
 "radial ends natural (default) or Dirichlet (held at the slaved amplitude,\n"
 "or at the --in field).\n"
-"--max-evals K bounds L-BFGS evaluations (default 2000; 0: no\n"
-"minimisation), --max-seconds its wall time (default none), --lbfgs-pairs\n"
-"the correction pairs L-BFGS keeps (default 10).  --precond linear\n"
-"(default) minimises over the preconditioned variables of docs/gl.md (the\n"
-"quadratic part of the energy per azimuthal mode, banded in r), none over\n"
-"Psi itself; --precond-every K rebuilds the preconditioner and restarts\n"
-"L-BFGS every K evaluations (default 0: never).  --starts K > 1 is the\n"
-"global strategy, a multistart: run 1 from the initial field, run k from\n"
-"it plus complex noise of amplitude A (--start-noise, default 0.1) times\n"
-"the slaved scale with seed S + k (--start-seed, default 1), the lowest\n"
-"final state kept (iterations, evaluations and seconds of all runs).\n"
+"--starts K > 1 is the global strategy (the counts are then those of all\n"
+"runs).\n"
 "--sqrt-bo-eps S gives\n"
 "eps = S^2/Bo.\n"
 "--gradcheck compares the exact gradient of a random field with central\n"
@@ -93,79 +74,28 @@ static void help(FILE *f)
 "--progress-every N.  Old spellings (--maxeval, --maxtime, --memory,\n"
 "--progress N) are accepted with a deprecation note.\n"
 "Exit status 0 if the run completed (status ok, maxiter, maxtime or\n"
-"roundoff, reported in the output), 1 on failure, 2 on bad usage.\n", f);
+"roundoff, reported in the output), 1 on failure, 2 on bad usage.\n"
+"\n"
+"Minimiser options (wr_gl_min_options, include/wrinkle/gl.h):\n", f);
+    wr_gl_min_options d;
+    min_defaults(&d);
+    cli_option_help(f, wr_gl_min_options_table(), &d, min_notes,
+                    sizeof min_notes / sizeof *min_notes);
 }
 
 struct opts {
     wr_params p;
     int have_tau, have_bo, have_eps, have_rmin, have_rmax, have_nr, have_nt;
-    double rmin, rmax, noise, ftol, xtol, maxtime, eta, sqrt_bo_eps;
+    double rmin, rmax, noise, eta, sqrt_bo_eps;
     int have_sbe, progress_tty;
     double last_progress;
-    long nr, nt, sector, carrier, seed, maxeval, memory, progress;
-    long precond_every, starts, start_seed;
-    double start_noise;
-    int precond; /* wr_gl_precond */
+    long nr, nt, sector, carrier, seed, progress;
     const char *init, *in, *out;
     wr_gl_options gl;
+    wr_gl_min_options mo;
     int gradcheck, json, progress_number_follows;
     wr_warnings warn;
 };
-
-/* Choose names[k] for v; error message listing the names and -1 if none
- * matches. */
-int cli_gl_pick(const char *opt, const char *v, const char *const *names,
-                int n, int *out)
-{
-    char list[256];
-    size_t used = 0;
-    for (int k = 0; k < n; k++)
-        if (!strcmp(v, names[k])) {
-            *out = k;
-            return 0;
-        }
-    list[0] = '\0';
-    for (int k = 0; k < n && used < sizeof list; k++)
-        used += (size_t)snprintf(list + used, sizeof list - used, "%s%s",
-                                 k ? ", " : "", names[k]);
-    cli_error("gl: %s: '%s' is not one of %s", opt, v, list);
-    return -1;
-}
-
-/* The energy options take the names of the library's tables (names.h);
- * --prefactors is a preset of three of them: published (eq10, eq16, eq15:
- * value 0 of each enum) or si (value 1 of each). */
-int cli_gl_energy_option(const char *a, const char *v, wr_gl_options *o)
-{
-    wr_status s;
-    if (!strcmp(a, "--hoop"))
-        s = wr_gl_hoop_from_name(v, &o->hoop);
-    else if (!strcmp(a, "--hoop-strain"))
-        s = wr_gl_hoop_strain_from_name(v, &o->hoop_strain);
-    else if (!strcmp(a, "--um"))
-        s = wr_gl_um_form_from_name(v, &o->um_form);
-    else if (!strcmp(a, "--msq"))
-        s = wr_gl_msq_from_name(v, &o->msq);
-    else if (!strcmp(a, "--shear"))
-        s = wr_gl_shear_from_name(v, &o->shear);
-    else if (!strcmp(a, "--um-pref"))
-        s = wr_gl_um_prefactor_from_name(v, &o->um_prefactor);
-    else if (!strcmp(a, "--psi-pref"))
-        s = wr_gl_psi_prefactor_from_name(v, &o->psi_prefactor);
-    else if (!strcmp(a, "--prefactors")) {
-        static const char *const pf[] = {"published", "si"};
-        int k = 0;
-        if (cli_gl_pick(a, v, pf, 2, &k))
-            return -1;
-        if (k == 0) /* the published forms: wr_gl_options_published */
-            return wr_gl_options_published(o) == WR_OK ? 0 : -1;
-        o->um_prefactor = WR_GL_UM_PREF_SI; /* the SI prefactors only */
-        o->psi_prefactor = WR_GL_PSI_PREF_SI;
-        return 0;
-    } else
-        return 1; /* not an energy option */
-    return cli_parse_name(a, s);
-}
 
 static int parse_choice(const char *a, const char *v, struct opts *o)
 {
@@ -214,29 +144,14 @@ static int parse_value(const char *a, const char *v, void *user)
     if (!strcmp(a, "--sector")) return cli_parse_long(a, v, 1, 1024, &o->sector);
     if (!strcmp(a, "--carrier")) return cli_parse_long(a, v, 1, 1L << 30, &o->carrier);
     if (!strcmp(a, "--seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->seed);
-    if (!strcmp(a, "--max-evals")) return cli_parse_long(a, v, 0, 2000000000L, &o->maxeval);
-    if (!strcmp(a, "--lbfgs-pairs")) return cli_parse_long(a, v, 0, 1000, &o->memory);
-    if (!strcmp(a, "--starts")) return cli_parse_long(a, v, 1, 1000000, &o->starts);
-    if (!strcmp(a, "--start-seed")) return cli_parse_long(a, v, 0, 2147483647L, &o->start_seed);
-    if (!strcmp(a, "--start-noise")) return cli_parse_double(a, v, &o->start_noise);
-    if (!strcmp(a, "--precond-every"))
-        return cli_parse_long(a, v, 0, 2000000000L, &o->precond_every);
-    if (!strcmp(a, "--precond")) {
-        wr_gl_precond pc;
-        int rc = cli_parse_name(a, wr_gl_precond_from_name(v, &pc));
-        if (rc == 0)
-            o->precond = (int)pc;
-        return rc;
-    }
     if (!strcmp(a, "--progress-every")) return cli_parse_long(a, v, 0, 1L << 30, &o->progress);
     if (!strcmp(a, "--noise")) return cli_parse_double(a, v, &o->noise);
-    if (!strcmp(a, "--max-seconds")) return cli_parse_double(a, v, &o->maxtime);
-    if (!strcmp(a, "--ftol")) return cli_parse_double(a, v, &o->ftol);
-    if (!strcmp(a, "--xtol")) return cli_parse_double(a, v, &o->xtol);
     if (!strcmp(a, "--eta")) return cli_parse_double(a, v, &o->eta);
     if (!strcmp(a, "--in")) { o->in = v; return 0; }
     if (!strcmp(a, "--out")) { o->out = v; return 0; }
-    return parse_choice(a, v, o);
+    int rc = cli_option_value("gl", wr_gl_min_options_table(), &o->mo, a, v,
+                              NULL);
+    return rc != 1 ? rc : parse_choice(a, v, o);
 }
 
 static int flag(const char *a, void *user);
@@ -260,16 +175,9 @@ static int parse(int argc, char **argv, struct opts *o)
 {
     wr_params_default(&o->p);
     wr_gl_options_default(&o->gl);
+    min_defaults(&o->mo);
     o->sector = 1;
-    o->maxeval = 2000;
-    o->memory = 10;
-    o->precond = WR_GL_PRECOND_LINEAR;
-    o->starts = 1;
-    o->start_noise = 0.1;
-    o->start_seed = 1;
     o->noise = -1;
-    o->ftol = 1e-12;
-    o->xtol = 1e-10;
     o->init = "slaved";
     for (int i = 1; i + 1 < argc; i++) /* the old --progress N */
         if (!strcmp(argv[i], "--progress") && argv[i + 1][0] >= '0' &&
@@ -488,9 +396,8 @@ static void print_json(const struct opts *o, const struct state *st,
     json_energy(f, &R->e0);
     fputs(", \"energy\": ", f);
     json_energy(f, &R->res.energy);
-    fprintf(f, ", \"precond\": \"%s\", \"starts\": %ld, \"iterations\": %ld, "
-            "\"evaluations\": %ld, \"status\": ",
-            wr_gl_precond_name((wr_gl_precond)o->precond), o->starts,
+    cli_option_json(f, wr_gl_min_options_table(), &o->mo);
+    fprintf(f, ", \"iterations\": %ld, \"evaluations\": %ld, \"status\": ",
             R->res.iterations, R->res.evaluations);
     json_string(f, status_name(R->res.status));
     fputs(", \"status_detail\": ", f);
@@ -612,19 +519,8 @@ static int run(struct opts *o, struct state *st, struct report *R)
     if (s != WR_OK)
         return cli_lib_error("gl: initial energy", s);
     R->msg[0] = '\0';
-    if (o->maxeval > 0) {
-        wr_gl_min_options mo;
-        wr_gl_min_options_default(&mo);
-        mo.maxeval = o->maxeval;
-        mo.maxtime = o->maxtime;
-        mo.ftol_rel = o->ftol;
-        mo.xtol_rel = o->xtol;
-        mo.memory = (int)o->memory;
-        mo.precond = o->precond;
-        mo.precond_every = o->precond_every;
-        mo.starts = (int)o->starts;
-        mo.start_noise = o->start_noise;
-        mo.start_seed = (unsigned long)o->start_seed;
+    if (o->mo.maxeval > 0) {
+        wr_gl_min_options mo = o->mo;
         mo.monitor = o->progress != 0 ? monitor : NULL;
         mo.user = o;
         o->last_progress = cli_now();

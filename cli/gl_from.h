@@ -1,7 +1,8 @@
 /* `wrinkle gl --from RELAX_DIR` and `wrinkle gl --response RELAX_DIR`: the
- * options and the loaded state they share (cmd_gl_from.c loads a relaxed
- * sheet and demodulates it; gl_response.c runs the quadratic-response test
- * on it).  Not installed. */
+ * options and the loaded state they share (gl_from_state.c loads a relaxed
+ * sheet and demodulates it; cmd_gl_from.c parses the options and reports
+ * its GL energy; gl_response.c runs the quadratic-response test on it).
+ * Not installed. */
 #ifndef WRINKLE_CLI_GL_FROM_H
 #define WRINKLE_CLI_GL_FROM_H
 

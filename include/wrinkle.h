@@ -5,6 +5,7 @@
 
 #include "wrinkle/version.h"
 #include "wrinkle/common.h"
+#include "wrinkle/options.h"
 #include "wrinkle/params.h"
 #include "wrinkle/tft.h"
 #include "wrinkle/residual.h"

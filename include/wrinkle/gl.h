@@ -160,6 +160,7 @@
 #define WRINKLE_GL_H
 
 #include "grid.h"
+#include "options.h"
 #include "params.h"
 #include "relax.h"
 
@@ -392,25 +393,29 @@ typedef enum wr_gl_precond {
                                  banded in r (docs/gl.md, gl_precond.c)     */
 } wr_gl_precond;
 
+/* Options of the minimiser.  Their defaults, bounds and one-line docs are
+ * the table wr_gl_min_options_table() (options.h; `wrinkle gl --help`
+ * lists it); fill with wr_gl_min_options_default(), set fields directly or
+ * by name with wr_gl_min_options_set(). */
 typedef struct wr_gl_min_options {
-    double ftol_rel;  /* >= 0, relative energy change (default 1e-12)    */
-    double xtol_rel;  /* >= 0, relative step (default 1e-10)             */
-    long maxeval;     /* >= 0, 0 = unlimited (default 20000)             */
-    double maxtime;   /* seconds >= 0, 0 = unlimited (default 0)         */
-    int memory;       /* L-BFGS pairs, 0 = NLopt default, <= 1000 (10)   */
-    wr_gl_monitor monitor; /* may be NULL                                */
+    double ftol_rel;  /* relative energy change to stop at (0: off)      */
+    double xtol_rel;  /* relative step to stop at (0: off)               */
+    long maxeval;     /* evaluations at most (0: unlimited)              */
+    double maxtime;   /* wall-clock seconds at most (0: unlimited)       */
+    int memory;       /* L-BFGS correction pairs (0: NLopt's default)    */
+    wr_gl_monitor monitor; /* may be NULL (not in the table)             */
     void *user;
-    int precond;      /* wr_gl_precond (default WR_GL_PRECOND_LINEAR)    */
-    long precond_every; /* >= 0: rebuild the preconditioner at the current
+    int precond;      /* wr_gl_precond                                   */
+    long precond_every; /* rebuild the preconditioner at the current
                            field and restart L-BFGS every this many
-                           evaluations (0: never; default 0)             */
-    int starts;         /* >= 1: multistart, the global strategy: run 1 is
+                           evaluations (0: never)                        */
+    int starts;         /* multistart, the global strategy: run 1 is
                            from psi, run k > 1 from psi plus complex
                            Gaussian noise of amplitude start_noise *
                            psi_scale (wr_gl_init_random, seed start_seed +
-                           k); the lowest final state is kept (default 1) */
-    double start_noise; /* >= 0, finite (default 0.1)                     */
-    unsigned long start_seed; /* (default 1)                              */
+                           k); the lowest final state is kept            */
+    double start_noise;
+    unsigned long start_seed;
 } wr_gl_min_options;
 
 typedef struct wr_gl_min_result {
@@ -425,6 +430,15 @@ typedef struct wr_gl_min_result {
 } wr_gl_min_result;
 
 WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
+/* The table of wr_gl_min_options (options.h: defaults, bounds, docs; the
+ * fields monitor and user are not in it), and a field set from text or read
+ * as text by name, as wr_option_set / wr_option_get with this table. */
+WR_API const wr_option_table *wr_gl_min_options_table(void);
+WR_API wr_status wr_gl_min_options_set(wr_gl_min_options *o, const char *name,
+                                       const char *value);
+WR_API wr_status wr_gl_min_options_get(const wr_gl_min_options *o,
+                                       const char *name, char *buf,
+                                       size_t size);
 
 /* Minimise the total energy over the free rings (all, minus Dirichlet
  * ends) with NLopt NLOPT_LD_LBFGS; variables (without the preconditioner)

@@ -11,55 +11,86 @@
 #include <nlopt.h>
 
 #include "gl_private.h"
+#include "option_table.h"
+
+/* ---- the options, described once (options.h) ------------------------- */
+
+static const char *precond_name(int v)
+{
+    return wr_gl_precond_name((wr_gl_precond)v);
+}
+
+#define MIN_FIELD(f, ty) WR_OPT_FIELD(wr_gl_min_options, f, ty, 1)
+static const wr_opt_entry min_entries[] = {
+    {.info = {MIN_FIELD(ftol_rel, WR_OPTION_DOUBLE), .alias = "ftol",
+              .symbol = "X", .def = 1e-12, .min = 0, .max = HUGE_VAL,
+              .doc = "stop when the energy changes by less than X relatively "
+                     "(0: off)"}},
+    {.info = {MIN_FIELD(xtol_rel, WR_OPTION_DOUBLE), .alias = "xtol",
+              .symbol = "X", .def = 1e-10, .min = 0, .max = HUGE_VAL,
+              .doc = "stop when a step changes the variables by less than X "
+                     "relatively (0: off)"}},
+    {.info = {MIN_FIELD(maxeval, WR_OPTION_LONG), .alias = "max_evals",
+              .symbol = "K", .def = 20000, .min = 0, .max = 2e9,
+              .doc = "at most K energy and gradient evaluations "
+                     "(0: unlimited)"}},
+    {.info = {MIN_FIELD(maxtime, WR_OPTION_DOUBLE), .alias = "max_seconds",
+              .symbol = "SEC", .def = 0, .min = 0, .max = HUGE_VAL,
+              .doc = "at most SEC seconds of wall time (0: unlimited)"}},
+    {.info = {MIN_FIELD(memory, WR_OPTION_INT), .alias = "lbfgs_pairs",
+              .symbol = "N", .def = 10, .min = 0, .max = 1000,
+              .doc = "correction pairs L-BFGS keeps (0: NLopt's default)"}},
+    {.info = {MIN_FIELD(precond, WR_OPTION_ENUM),
+              .def = WR_GL_PRECOND_LINEAR, .min = -HUGE_VAL, .max = HUGE_VAL,
+              .flags = WR_OPTION_REPORT, .value_name = precond_name,
+              .doc = "variables of L-BFGS: linear, the preconditioned ones of "
+                     "docs/gl.md; none, Psi itself"}},
+    {.info = {MIN_FIELD(precond_every, WR_OPTION_LONG), .symbol = "K",
+              .def = 0, .min = 0, .max = 2e9,
+              .doc = "rebuild the preconditioner and restart L-BFGS every K "
+                     "evaluations (0: never)"}},
+    {.info = {MIN_FIELD(starts, WR_OPTION_INT), .symbol = "K", .def = 1,
+              .min = 1, .max = 1e6, .flags = WR_OPTION_REPORT,
+              .doc = "multistart: K runs, the lowest final state kept"}},
+    {.info = {MIN_FIELD(start_noise, WR_OPTION_DOUBLE), .symbol = "A",
+              .def = 0.1, .min = 0, .max = HUGE_VAL,
+              .doc = "run k > 1 starts from the field plus complex noise of "
+                     "amplitude A psi_scale"}},
+    {.info = {MIN_FIELD(start_seed, WR_OPTION_ULONG), .symbol = "S",
+              .def = 1, .min = -HUGE_VAL, .max = HUGE_VAL,
+              .doc = "run k > 1's noise has the seed S + k"}},
+};
+static const wr_option_table min_table =
+    WR_OPT_TABLE(wr_gl_min_options, min_entries);
+
+const wr_option_table *wr_gl_min_options_table(void)
+{
+    return &min_table;
+}
 
 wr_status wr_gl_min_options_default(wr_gl_min_options *o)
 {
-    WR_TRY(wr_check_ptr(o, "wr_gl_min_options_default", "o"));
-    memset(o, 0, sizeof *o);
-    o->ftol_rel = 1e-12;
-    o->xtol_rel = 1e-10;
-    o->maxeval = 20000;
-    o->maxtime = 0.0;
-    o->memory = 10;
-    o->precond = WR_GL_PRECOND_LINEAR;
-    o->precond_every = 0;
-    o->starts = 1;
-    o->start_noise = 0.1;
-    o->start_seed = 1;
-    return WR_OK;
+    return wr_opt_defaults(&min_table, o, "wr_gl_min_options_default");
 }
 
+wr_status wr_gl_min_options_set(wr_gl_min_options *o, const char *name,
+                                const char *value)
+{
+    return wr_opt_set(&min_table, o, name, value, "wr_gl_min_options_set");
+}
+
+wr_status wr_gl_min_options_get(const wr_gl_min_options *o, const char *name,
+                                char *buf, size_t size)
+{
+    return wr_opt_get(&min_table, o, name, buf, size,
+                      "wr_gl_min_options_get");
+}
+
+/* The table's bounds, and one rule across fields. */
 static wr_status validate(const wr_gl_min_options *o)
 {
     static const char *f = "wr_gl_minimize";
-    WR_TRY(wr_check_ptr(o, f, "options"));
-    if (!isfinite(o->ftol_rel) || o->ftol_rel < 0)
-        return wr_fail(WR_EINVAL, "%s: ftol_rel = %g must be finite and >= 0",
-                       f, o->ftol_rel);
-    if (!isfinite(o->xtol_rel) || o->xtol_rel < 0)
-        return wr_fail(WR_EINVAL, "%s: xtol_rel = %g must be finite and >= 0",
-                       f, o->xtol_rel);
-    if (o->maxeval < 0 || o->maxeval > 2000000000L)
-        return wr_fail(WR_EINVAL, "%s: maxeval = %ld must be in [0, 2e9]", f,
-                       o->maxeval);
-    if (!isfinite(o->maxtime) || o->maxtime < 0)
-        return wr_fail(WR_EINVAL, "%s: maxtime = %g must be finite and >= 0",
-                       f, o->maxtime);
-    if (o->memory < 0 || o->memory > 1000)
-        return wr_fail(WR_EINVAL, "%s: memory = %d must be in [0, 1000]", f,
-                       o->memory);
-    if (o->precond != WR_GL_PRECOND_NONE && o->precond != WR_GL_PRECOND_LINEAR)
-        return wr_fail(WR_EINVAL, "%s: precond = %d is not a wr_gl_precond", f,
-                       o->precond);
-    if (o->precond_every < 0)
-        return wr_fail(WR_EINVAL, "%s: precond_every = %ld must be >= 0", f,
-                       o->precond_every);
-    if (o->starts < 1 || o->starts > 1000000)
-        return wr_fail(WR_EINVAL, "%s: starts = %d must be in [1, 1e6]", f,
-                       o->starts);
-    if (!isfinite(o->start_noise) || o->start_noise < 0)
-        return wr_fail(WR_EINVAL, "%s: start_noise = %g must be finite and "
-                       ">= 0", f, o->start_noise);
+    WR_TRY(wr_opt_check(&min_table, o, f));
     if (o->ftol_rel == 0 && o->xtol_rel == 0 && o->maxeval == 0 &&
         o->maxtime == 0)
         return wr_fail(WR_EINVAL, "%s: no stopping criterion (ftol_rel, "
