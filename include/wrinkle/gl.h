@@ -439,6 +439,11 @@ WR_API wr_status wr_gl_min_options_set(wr_gl_min_options *o, const char *name,
 WR_API wr_status wr_gl_min_options_get(const wr_gl_min_options *o,
                                        const char *name, char *buf,
                                        size_t size);
+/* o->monitor = monitor, o->user = user: for bindings that keep the struct
+ * opaque. */
+WR_API wr_status wr_gl_min_options_set_monitor(wr_gl_min_options *o,
+                                               wr_gl_monitor monitor,
+                                               void *user);
 
 /* Minimise the total energy over the free rings (all, minus Dirichlet
  * ends) with NLopt NLOPT_LD_LBFGS; variables (without the preconditioner)

@@ -187,6 +187,39 @@ def declare(name, argtypes, restype=c_int, status=True, errmsg=None,
     return fn
 
 
+# --- mirrors of the public structs ---------------------------------------
+# The value structs the binding still mirrors (parameters, results; the
+# options structs are set by name instead, options.py) are checked against
+# the library's sizeof (wr_struct_size, options.h) when they are defined.
+declare("wr_struct_size", [c_char_p], c_size_t, status=False)
+
+
+def mirror(cname):
+    """Class decorator of a ctypes.Structure mirroring the public struct
+    cname: ImportError unless its size is the library's sizeof(cname)."""
+    def check(cls):
+        want = lib.wr_struct_size(cname.encode())
+        if want != ctypes.sizeof(cls):
+            raise ImportError("wrinkle: the binding's mirror of %s has %d "
+                              "bytes, the library's (%s) %d: a stale build "
+                              "or a changed header" % (cname,
+                                                       ctypes.sizeof(cls),
+                                                       path, want))
+        return cls
+    return check
+
+
+def mirror_dtype(cname, dtype):
+    """A numpy structured dtype mirroring the public struct cname (its
+    arrays are the C arrays), checked as mirror() checks a Structure."""
+    want = lib.wr_struct_size(cname.encode())
+    if want != dtype.itemsize:
+        raise ImportError("wrinkle: the binding's dtype of %s has %d bytes, "
+                          "the library's (%s) %d" % (cname, dtype.itemsize,
+                                                     path, want))
+    return dtype
+
+
 # --- name tables of the C enums (names.h) --------------------------------
 # The binding's keyword strings are the library's own tables: NAMES["gl_shear"]
 # maps each name of wr_gl_shear_name() to its value.
@@ -267,11 +300,13 @@ def fspath(p):
 
 
 # --- value structs (private mirrors; the public API uses Python classes) --
+@mirror("wr_params")
 class CParams(ctypes.Structure):
     _fields_ = [("tau", c_double), ("bo", c_double), ("eps", c_double),
                 ("stretch", c_double), ("r_out", c_double), ("nu", c_double)]
 
 
+@mirror("wr_dimensional")
 class CDimensional(ctypes.Structure):
     _fields_ = [("thickness", c_double), ("young", c_double),
                 ("poisson", c_double), ("gamma_out", c_double),
@@ -279,29 +314,34 @@ class CDimensional(ctypes.Structure):
                 ("tau", c_double), ("gamma_in", c_double)]
 
 
+@mirror("wr_units")
 class CUnits(ctypes.Structure):
     _fields_ = [("length", c_double), ("tension", c_double),
                 ("energy", c_double), ("bending", c_double),
                 ("stretching", c_double)]
 
 
+@mirror("wr_tft_point")
 class CTftPoint(ctypes.Structure):
     _fields_ = [("zone", c_int), ("sigma_rr", c_double),
                 ("sigma_tt", c_double), ("u_r", c_double), ("phi2", c_double),
                 ("dphi2_dr", c_double)]
 
 
+@mirror("wr_lame_point")
 class CLamePoint(ctypes.Structure):
     _fields_ = [("sigma_rr", c_double), ("sigma_tt", c_double),
                 ("u_r", c_double)]
 
 
+@mirror("wr_tft_energies")
 class CTftEnergies(ctypes.Structure):
     _fields_ = [("u_lame", c_double), ("u_dom", c_double),
                 ("u_lame_exact", c_double), ("u_dom_exact", c_double),
                 ("u_dom_eq6", c_double)]
 
 
+@mirror("wr_pure_state")
 class CPureState(ctypes.Structure):
     _fields_ = [("c", c_double), ("d", c_double), ("kappa", c_double),
                 ("half_period", c_double), ("sigma_rr", c_double),
@@ -311,12 +351,14 @@ class CPureState(ctypes.Structure):
 RESIDUAL_M_FN = ctypes.CFUNCTYPE(c_int, c_double, P(c_double), c_void_p)
 
 
+@mirror("wr_residual_m")
 class CResidualM(ctypes.Structure):
     _fields_ = [("kind", c_int), ("m", c_double), ("s", c_double),
                 ("fn", RESIDUAL_M_FN), ("user", c_void_p), ("n", c_size_t),
                 ("r", P(c_double)), ("m_of_r", P(c_double))]
 
 
+@mirror("wr_residual_state")
 class CResidualState(ctypes.Structure):
     _fields_ = [(k, c_double) for k in (
         "L", "s_in", "s_L", "sigma_rr_L", "A", "C", "u_stretch",
@@ -335,6 +377,7 @@ wr_units_from_dimensional = declare("wr_units_from_dimensional",
                                     [P(CDimensional), P(CUnits)])
 
 
+@mirror("wr_warnings")
 class CWarnings(ctypes.Structure):
     _fields_ = [("count", c_size_t),
                 ("message", (ctypes.c_char * 192) * 12)]   # WR_MAX_WARNINGS

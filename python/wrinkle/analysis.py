@@ -36,6 +36,7 @@ from .image import (read_image, read_pgm, decode_pgm, write_pgm,  # noqa
 _AVAILABLE = _lib.has("wr_analysis_create")
 
 if _AVAILABLE:
+    @_lib.mirror("wr_analysis_params")
     class CAnalysisParams(ctypes.Structure):
         _fields_ = [("highpass_kmin", ctypes.c_size_t),
                     ("ring_amp_frac", ctypes.c_double),
@@ -51,10 +52,12 @@ if _AVAILABLE:
                     ("resolve_frac", ctypes.c_double),
                     ("resolve_snr", ctypes.c_double)]
 
+    @_lib.mirror("wr_fourier_peaks")
     class CFourierPeaks(ctypes.Structure):
         _fields_ = [("k1", ctypes.c_double), ("k2", ctypes.c_double),
                     ("ell_par_over_lambda", ctypes.c_double)]
 
+    @_lib.mirror("wr_analysis_summary")
     class CSummary(ctypes.Structure):
         _fields_ = [("n_wrinkled", ctypes.c_size_t),
                     ("n_defects", ctypes.c_size_t),
@@ -68,6 +71,7 @@ if _AVAILABLE:
                     ("pattern", ctypes.c_int),
                     ("n_buffer_defects", ctypes.c_size_t)]
 
+    @_lib.mirror("wr_wrinkle_extent")
     class CExtent(ctypes.Structure):
         _fields_ = [("L_measured", ctypes.c_double),
                     ("L_fit", ctypes.c_double),
@@ -78,18 +82,19 @@ if _AVAILABLE:
 
     # wr_defect {double r, theta; int sign; size_t ir, jt;} with C alignment:
     # a numpy structured array of this dtype is the C array itself.
-    DEFECT_DTYPE = np.dtype([("r", np.float64), ("theta", np.float64),
-                             ("sign", np.intc), ("ir", np.uintp),
-                             ("jt", np.uintp)], align=True)
-    FOURIER_DTYPE = np.dtype([("k1", np.float64), ("k2", np.float64),
-                              ("ell_par_over_lambda", np.float64)])
+    DEFECT_DTYPE = _lib.mirror_dtype("wr_defect", np.dtype(
+        [("r", np.float64), ("theta", np.float64), ("sign", np.intc),
+         ("ir", np.uintp), ("jt", np.uintp)], align=True))
+    FOURIER_DTYPE = _lib.mirror_dtype("wr_fourier_peaks", np.dtype(
+        [("k1", np.float64), ("k2", np.float64),
+         ("ell_par_over_lambda", np.float64)]))
     # wr_ring_zones {double ell_par, zone width, half-height width;
     # size_t n_buffers; int spacing_ok;} with C alignment
-    ZONES_DTYPE = np.dtype([("ell_par_over_lambda", np.float64),
-                            ("zone_width_over_lambda", np.float64),
-                            ("halfheight_width_over_lambda", np.float64),
-                            ("n_buffers", np.uintp),
-                            ("spacing_ok", np.intc)], align=True)
+    ZONES_DTYPE = _lib.mirror_dtype("wr_ring_zones", np.dtype(
+        [("ell_par_over_lambda", np.float64),
+         ("zone_width_over_lambda", np.float64),
+         ("halfheight_width_over_lambda", np.float64),
+         ("n_buffers", np.uintp), ("spacing_ok", np.intc)], align=True))
 
     _P = ctypes.POINTER
     _A = ctypes.c_void_p

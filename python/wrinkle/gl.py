@@ -23,6 +23,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import _lib, errors
+from . import options as _options
 from ._callback import Monitor
 from ._handle import Handle
 from .params import as_params
@@ -64,12 +65,14 @@ _P = ctypes.POINTER
 _V = ctypes.c_void_p
 
 if _AVAILABLE:
+    @_lib.mirror("wr_grid_params")
     class CGridParams(ctypes.Structure):
         _fields_ = [("nr", _c_size_t), ("ntheta", _c_size_t),
                     ("r_min", _c_double), ("r_max", _c_double),
                     ("radii", _P(_c_double)), ("sector", ctypes.c_uint),
                     ("plan_measure", _c_int)]
 
+    @_lib.mirror("wr_gl_options")
     class CGLOptions(ctypes.Structure):
         _fields_ = [("carrier", _c_int), ("um_form", _c_int),
                     ("msq", _c_int), ("hoop", _c_int),
@@ -79,13 +82,16 @@ if _AVAILABLE:
                     ("bc_inner", _c_int), ("bc_outer", _c_int),
                     ("um_prefactor", _c_int), ("psi_prefactor", _c_int)]
 
+    @_lib.mirror("wr_gl_demod_options")
     class CDemodOptions(ctypes.Structure):
         _fields_ = [("carrier", _c_int), ("band", _c_int)]
 
+    @_lib.mirror("wr_gl_demod_info")
     class CDemodInfo(ctypes.Structure):
         _fields_ = [("carrier", _c_int), ("band", _c_int),
                     ("captured", _c_double)]
 
+    @_lib.mirror("wr_gl_background")
     class CBackground(ctypes.Structure):
         _fields_ = [("B", _c_double), ("K", _c_double), ("Y", _c_double),
                     ("sigma_rr", _P(_c_double)), ("phi2", _P(_c_double)),
@@ -93,10 +99,12 @@ if _AVAILABLE:
                     ("m_bar", _P(_c_double)), ("dlogphi", _P(_c_double)),
                     ("nu", _c_double), ("r_out", _c_double)]
 
+    @_lib.mirror("wr_gl_energy")
     class CEnergy(ctypes.Structure):
         _fields_ = [("u_m", _c_double), ("u_psi", _c_double),
                     ("u_nonlin", _c_double), ("total", _c_double)]
 
+    @_lib.mirror("wr_gl_iter_info")
     class CIterInfo(ctypes.Structure):
         _fields_ = [("iteration", _c_long), ("evaluations", _c_long),
                     ("energy", _c_double), ("grad_inf", _c_double),
@@ -104,22 +112,16 @@ if _AVAILABLE:
 
     MONITOR = ctypes.CFUNCTYPE(_c_int, _P(CIterInfo), _V)
 
-    class CMinOptions(ctypes.Structure):
-        _fields_ = [("ftol_rel", _c_double), ("xtol_rel", _c_double),
-                    ("maxeval", _c_long), ("maxtime", _c_double),
-                    ("memory", _c_int), ("monitor", MONITOR), ("user", _V),
-                    ("precond", _c_int), ("precond_every", _c_long),
-                    ("starts", _c_int), ("start_noise", _c_double),
-                    ("start_seed", ctypes.c_ulong)]
-
+    @_lib.mirror("wr_gl_min_result")
     class CMinResult(ctypes.Structure):
         _fields_ = [("status", _c_int), ("nlopt_result", _c_int),
                     ("iterations", _c_long), ("evaluations", _c_long),
                     ("energy", CEnergy), ("grad_inf", _c_double),
                     ("seconds", _c_double)]
 
-    DEFECT_DTYPE = np.dtype([("r", np.float64), ("theta", np.float64),
-                             ("charge", np.intc)], align=True)
+    DEFECT_DTYPE = _lib.mirror_dtype("wr_gl_defect", np.dtype(
+        [("r", np.float64), ("theta", np.float64), ("charge", np.intc)],
+        align=True))
 
     D = _lib.declare
     F64, F64o, F64oo = _lib.F64, _lib.F64_OUT, _lib.F64_OUT_OPT
@@ -173,13 +175,12 @@ if _AVAILABLE:
     _gl_psi_write = D("wr_gl_psi_write", [_V, ctypes.c_char_p,
                                           ctypes.c_char_p, C128])
     _gl_psi_read = D("wr_gl_psi_read", [_V, ctypes.c_char_p, C128o])
-    _gl_min_options_default = D("wr_gl_min_options_default",
-                                [_P(CMinOptions)])
     _gl_minimize_memory_bytes = D("wr_gl_minimize_memory_bytes",
-                                  [_V, _P(CMinOptions), _P(_c_size_t)],
-                                  optional=True)
-    _gl_minimize = D("wr_gl_minimize", [_V, C128o, _P(CMinOptions),
-                                        _P(CMinResult)], status=False)
+                                  [_V, _V, _P(_c_size_t)], optional=True)
+    _gl_min_set_monitor = D("wr_gl_min_options_set_monitor",
+                            [_V, MONITOR, _V])
+    _gl_minimize = D("wr_gl_minimize", [_V, C128o, _V, _P(CMinResult)],
+                     status=False)
     _gl_winding = D("wr_gl_winding", [_V, C128,
                                       _lib.ndptr(np.intc, writeable=True)])
     _gl_defects = D("wr_gl_defects", [_V, C128,
@@ -631,73 +632,46 @@ class GL(Handle):
     def modulation_length(self, psi):
         return self.grid.modulation_length(psi)
 
-    def minimize(self, psi, ftol_rel=None, xtol_rel=None, max_evals=None,
-                 max_seconds=None, lbfgs_pairs=None, callback=None,
-                 record=False, copy=True, precond="linear",
-                 precond_every=0, starts=1, start_noise=0.1, start_seed=1,
-                 **renamed):
-        """L-BFGS (NLopt) from psi: at most max_evals evaluations (default
-        2000) and max_seconds, keeping lbfgs_pairs correction pairs (the
-        names of `wrinkle gl --max-evals --max-seconds --lbfgs-pairs`; the
-        old maxeval, maxtime, memory are accepted with a
-        DeprecationWarning).  precond: 'linear' (default: the per-mode
-        banded change of variables of docs/gl.md) or 'none';
-        precond_every=K > 0 rebuilds it at the current field and restarts
-        L-BFGS every K evaluations.  starts=K > 1: multistart (run 1 from
-        psi, run k from psi + start_noise * psi_scale complex noise of seed
-        start_seed + k), the lowest final state kept; the counts are those
-        of all runs.  ``callback(info)`` (an IterInfo) is
+    def minimize(self, psi, callback=None, record=False, copy=True,
+                 **options):
+        """L-BFGS (NLopt) from psi.  Options by name, the library's table
+        of wr_gl_min_options (options.table("gl_min"), listed below; the
+        names of `wrinkle gl` (max_evals, max_seconds, lbfgs_pairs, ftol,
+        xtol) or the fields' (ftol_rel, ...), with the library's defaults;
+        the old maxeval, maxtime, memory are accepted with a
+        DeprecationWarning).  ``callback(info)`` (an IterInfo) is
         called at each accepted step; a true return stops the run
         (status WR_ESTOPPED); an exception inside it stops the run and is
         re-raised here.  record=True keeps every IterInfo in
         result.history.  copy=False minimises psi in place (it must then
         be a C-contiguous complex128 array).  Returns a MinResult; limits,
         stops and round-off are reported in result.status (see
-        raise_for_status()), argument errors raise.  Ctrl-C stops the run
-        cleanly at the next iteration and raises KeyboardInterrupt; its
-        .result is the MinResult (result.psi: the last iterate)."""
+        raise_for_status()), argument errors raise (TypeError for an
+        unknown option).  Ctrl-C stops the run cleanly at the next
+        iteration and raises KeyboardInterrupt; its .result is the
+        MinResult (result.psi: the last iterate).
+
+        Options:
+"""
         for old, new in (("maxeval", "max_evals"), ("maxtime", "max_seconds"),
                          ("memory", "lbfgs_pairs")):
-            if old in renamed:
+            if old in options:
                 warnings.warn("GL.minimize: %s is deprecated; use %s"
                               % (old, new), DeprecationWarning, stacklevel=2)
-                v = renamed.pop(old)
-                if new == "max_evals":
-                    max_evals = v
-                elif new == "max_seconds":
-                    max_seconds = v
-                else:
-                    lbfgs_pairs = v
-        if renamed:
-            raise TypeError("GL.minimize: unknown argument %r"
-                            % sorted(renamed)[0])
+                options[new] = options.pop(old)
+        table = _options.table("gl_min")
+        o = table.update(table.new(), options, "GL.minimize")
         x = self.grid.check(psi)
         if copy or x is not psi:
             x = np.array(x, copy=True)
-        o = CMinOptions()
-        _gl_min_options_default(ctypes.byref(o))
-        for k, v in (("ftol_rel", ftol_rel), ("xtol_rel", xtol_rel),
-                     ("maxtime", max_seconds)):
-            if v is not None:
-                setattr(o, k, float(v))
-        if max_evals is not None:
-            o.maxeval = int(max_evals)
-        if lbfgs_pairs is not None:
-            o.memory = int(lbfgs_pairs)
-        o.precond = _lib.enum_value("gl_precond", precond, "precond")
-        o.precond_every = int(precond_every)
-        o.starts = int(starts)
-        o.start_noise = float(start_noise)
-        o.start_seed = int(start_seed)
         history = [] if record else None
         mon = Monitor(MONITOR, lambda c: IterInfo(
             c.iteration, c.evaluations, c.energy, c.grad_inf, c.seconds),
             callback, record=history)
-        o.monitor = mon.c_fn
+        _gl_min_set_monitor(o, mon.c_fn, None)
         res = CMinResult()
         with mon.sigint():
-            status = _gl_minimize(self._ptr(), x, ctypes.byref(o),
-                                  ctypes.byref(res))
+            status = _gl_minimize(self._ptr(), x, o, ctypes.byref(res))
         detail = _lib.last_error() if status else ""
         hard = status in (errors.EINVAL, errors.EDOMAIN, errors.ENOMEM)
         out = None
@@ -708,6 +682,10 @@ class GL(Handle):
         if hard:
             _lib.raise_status(status, "wr_gl_minimize", detail)
         return out
+
+
+if _AVAILABLE:
+    GL.minimize.__doc__ += _options.table("gl_min").doc(" " * 12)
 
 
 def demodulate(grid, zeta, r_in, carrier=0, band=0):

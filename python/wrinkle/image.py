@@ -25,6 +25,7 @@ _AVAILABLE = _lib.has("wr_pgm_read")
 PgmInfo = namedtuple("PgmInfo", "width height maxval plain")
 
 if _AVAILABLE:
+    @_lib.mirror("wr_pgm_info")
     class CPgmInfo(ctypes.Structure):
         _fields_ = [("width", ctypes.c_size_t), ("height", ctypes.c_size_t),
                     ("maxval", ctypes.c_uint), ("plain", ctypes.c_int)]

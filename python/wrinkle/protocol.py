@@ -33,11 +33,13 @@ _d, _u, _i, _sz, _u64 = (ctypes.c_double, ctypes.c_uint, ctypes.c_int,
 _V, _P = ctypes.c_void_p, ctypes.POINTER
 
 if _AVAILABLE:
+    @_lib.mirror("wr_protocol_options")
     class COptions(ctypes.Structure):
         _fields_ = [("kind", _i), ("steps", _u), ("start", _d),
                     ("starts", _u), ("kicks", _u), ("amp", _d),
                     ("decay", _d)]
 
+    @_lib.mirror("wr_protocol_stage")
     class CStage(ctypes.Structure):
         _fields_ = [("name", ctypes.c_char * 48), ("tau", _d),
                     ("energy", _d), ("steps", _u64), ("seconds", _d),

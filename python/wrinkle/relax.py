@@ -66,15 +66,18 @@ if _AVAILABLE:
                     ("mass_scale", _d * 3), ("precond", _i),
                     ("precond_every", _u64), ("bending", _i)]
 
+    @_lib.mirror("wr_relax_energy")
     class CEnergy(ctypes.Structure):
         _fields_ = [(k, _d) for k in RelaxEnergy._fields]
 
+    @_lib.mirror("wr_relax_info")
     class CInfo(ctypes.Structure):
         _fields_ = [("step", _u64), ("energy", _d), ("force_inf", _d),
                     ("energy_change", _d), ("dt", _d), ("elapsed", _d)]
 
     MONITOR = ctypes.CFUNCTYPE(_i, _P(CInfo), _V)
 
+    @_lib.mirror("wr_relax_run_options")
     class CRunOptions(ctypes.Structure):
         _fields_ = [("max_steps", _u64), ("max_seconds", _d), ("ftol", _d),
                     ("etol", _d), ("etol_window", _u64),
@@ -83,6 +86,7 @@ if _AVAILABLE:
                     ("monitor", MONITOR), ("user", _V),
                     ("require_both", _i)]
 
+    @_lib.mirror("wr_relax_result")
     class CResult(ctypes.Structure):
         _fields_ = [("stop", _i), ("steps", _u64), ("steps_run", _u64),
                     ("seconds", _d), ("energy", CEnergy),

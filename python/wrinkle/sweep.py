@@ -22,11 +22,13 @@ PAPER_EXPONENT, PAPER_EXPONENT_ERR, THEORY_EXPONENT = -3.4, 0.3, -4.0
 NONE = -1
 
 
+@_lib.mirror("wr_sweep_case")
 class _CCase(ctypes.Structure):
     _fields_ = [("id", c_size_t), ("tau", c_double), ("bo", c_double),
                 ("eps", c_double)]
 
 
+@_lib.mirror("wr_sweep_row")
 class _CRow(ctypes.Structure):
     _fields_ = [("id", c_size_t), ("tau", c_double), ("bo", c_double),
                 ("eps", c_double), ("status", c_int),
@@ -40,6 +42,7 @@ class _CRow(ctypes.Structure):
                 ("stop", c_int), ("protocol", ctypes.c_char * 96)]
 
 
+@_lib.mirror("wr_phase_point")
 class _CPoint(ctypes.Structure):
     _fields_ = [("tau", c_double), ("bo_c", c_double), ("bo_lo", c_double),
                 ("bo_hi", c_double), ("n_cases", c_size_t),
@@ -47,6 +50,7 @@ class _CPoint(ctypes.Structure):
                 ("n_unconverged", c_size_t)]
 
 
+@_lib.mirror("wr_phase_fit")
 class _CFit(ctypes.Structure):
     _fields_ = [("exponent", c_double), ("exponent_stderr", c_double),
                 ("log_prefactor", c_double),

@@ -86,6 +86,15 @@ wr_status wr_gl_min_options_get(const wr_gl_min_options *o, const char *name,
                       "wr_gl_min_options_get");
 }
 
+wr_status wr_gl_min_options_set_monitor(wr_gl_min_options *o,
+                                        wr_gl_monitor monitor, void *user)
+{
+    WR_TRY(wr_check_ptr(o, "wr_gl_min_options_set_monitor", "o"));
+    o->monitor = monitor;
+    o->user = user;
+    return WR_OK;
+}
+
 /* The table's bounds, and one rule across fields. */
 static wr_status validate(const wr_gl_min_options *o)
 {
