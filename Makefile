@@ -97,7 +97,7 @@ TOOL     := $(OUT)bin/wrinkle
 
 .PHONY: all build mpi deps deps-python deps-vtk deps-mpi check check-run check-c \
         check-python check-symbols check-install check-cli check-vts \
-        check-headers check-notebook check-slow demo \
+        check-headers check-notebook check-docs check-docs-slow check-slow demo \
         demo-run bench bench-run install uninstall clean valgrind
 .DELETE_ON_ERROR:
 
@@ -198,7 +198,7 @@ $(B)/bench/bench_%: bench/bench_%.c $(STATIC)
 # ---- tests -----------------------------------------------------------------
 # (The C tests write scratch files below build/tests/ in either flavour.)
 check-run: check-headers check-c check-symbols check-cli check-install \
-           check-python check-vts check-notebook
+           check-python check-vts check-notebook check-docs
 	@echo "make check: all tests passed"
 
 check-c: $(TEST_BIN) $(TOOL) $(if $(HAVE_MPI),$(MPI_TOOL))
@@ -238,6 +238,16 @@ PY_ENV = PYTHONPATH=$(CURDIR)/python WRINKLE_LIBRARY=$(CURDIR)/$(SOLINK) \
          WRINKLE_TOOL=$(CURDIR)/$(TOOL)
 check-python: build
 	@$(PY_SANENV) $(PY_ENV) $(PYTHON) -m pytest -q tests/python
+
+# The documentation test: every command shown in README.md and docs/ is run,
+# checked through its committed JSON or skipped with a reason, and the
+# numbers written beside it are compared with its output
+# (tests/docs/claims.py); check-docs-slow also re-runs the committed ones.
+check-docs: build
+	@$(PY_SANENV) $(PY_ENV) $(PYTHON) tests/docs/doccheck.py --tool $(CURDIR)/$(TOOL)
+	@$(PY_SANENV) $(PY_ENV) $(PYTHON) tests/docs/doccheck.py --tool $(CURDIR)/$(TOOL) --self-test
+check-docs-slow: build
+	@$(PY_ENV) $(PYTHON) tests/docs/doccheck.py --tool $(CURDIR)/$(TOOL) --slow
 
 # Slow checks, not part of `make check` (several minutes of CPU): the
 # `lowest` protocol from seed 1 must end at or below the imposed m = 34

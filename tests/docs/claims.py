@@ -1,0 +1,236 @@
+"""The registry of the documentation test (tests/docs/doccheck.py): every
+command shown in README.md and docs/*.md, how it is checked, and the numbers
+written beside it with where each comes from.
+
+An entry is one shown command (`match`: the start of the command as shown,
+continuation lines joined) of one doc, of kind
+- "run": run by the test (`command`, default the shown one), output JSON or text;
+- "json": checked through the committed JSON of its last run (`json`), re-run
+  by `make check-docs-slow` when `command` is given;
+- "skip": not run, with the reason.
+A claim is a regular expression whose group 1 is a number (or a word) written
+in the doc, unique in that doc, and a getter that takes the same quantity from
+the entry's output. Without `rel`, the doc must equal the output to the
+precision written; `scale` multiplies the output first (e.g. 100 for percent).
+Entries with `shown=False` are producers of claimed numbers whose command is
+not itself shown in the doc (a Python snippet, a JSON summary).
+"""
+import math
+from dataclasses import dataclass, field
+
+
+@dataclass
+class Claim:
+    doc: str
+    pattern: str
+    get: object
+    rel: float = None
+    scale: float = 1.0
+
+
+@dataclass
+class Entry:
+    doc: str
+    match: str
+    kind: str
+    command: str = None
+    json: str = None
+    reason: str = ""
+    before: tuple = ()
+    claims: list = field(default_factory=list)
+    shown: bool = True
+
+
+def claims(doc, *items):
+    """Claims of one doc: items are (pattern, getter[, rel[, scale]])."""
+    return [Claim(doc, *it) for it in items]
+
+
+def rings(d, key=1):
+    """The values of m_of_r ([r, m] pairs) of a relax JSON."""
+    return [p[key] for p in d["m_of_r"]]
+
+
+def point(d, tau):
+    return next(p for p in d["points"] if abs(p["tau"] - tau) < 1e-9)
+
+
+R = "README.md"
+SMALL = ("bin/wrinkle relax --tau 4 --bond 1 --eps 1e-4 --rout 8 --stretch 1e3 "
+         "--json --out run")
+PAPER_SKIP = "the paper's case takes 5 minutes to 1.4 hours; see docs/paper_case.md"
+
+ENTRIES = [
+    # ---- README -------------------------------------------------------------
+    Entry(R, "make demo", "skip",
+          reason="the demo itself (2-3 minutes); its printed numbers are "
+                 "checked by the docs/python.md and README demo entries"),
+    Entry(R, "make check", "skip", reason="this test is part of it"),
+    Entry(R, "bin/wrinkle gl --tau 6 --bond 27 --eps 3.7037037037e-6", "run",
+          command="bin/wrinkle gl --tau 6 --bond 27 --eps 3.7037037037e-6 "
+                  "--rmin 2.2 --rmax 2.6 --nr 64 --ntheta 512 --noise 0.1 "
+                  "--seed 1 --prefactors published --json"),
+    Entry(R, SMALL, "run", command=SMALL, claims=claims(
+        R,
+        (r"# (106) x 96, 1217 steps", lambda d: d["nr"]),
+        (r"# 106 x (96), 1217 steps", lambda d: d["ntheta"]),
+        (r"# 106 x 96, (1217) steps", lambda d: d["steps"]),
+        (r"class `(defect-free)`, `m = 14`", lambda d: d["class"]),
+        (r"`m = (14)` on every wrinkled ring", lambda d: (
+            rings(d)[0] if len(set(rings(d))) == 1 else math.nan)),
+        (r"`L_measured = (2\.5197)`", lambda d: d["L_measured"]),
+        (r"threshold-free `L_fit = (2\.3097)`", lambda d: d["L_fit"]),
+        (r"against the TFT (2\.1436) \(JSON", lambda d: d["L_tft"]),
+        (r"status `(converged)`, stop `force_and_energy`",
+         lambda d: d["status"]),
+        (r"status `converged`, stop `(force_and_energy)`",
+         lambda d: d["stop"]))),
+    Entry(R, "bin/wrinkle analyze run --json", "run",
+          command="bin/wrinkle analyze run --json"),
+    Entry(R, "bin/wrinkle analyze-image sheet.pgm", "skip",
+          reason="synopsis: sheet.pgm stands for the user's photograph "
+                 "(docs/experiments.md runs it on a synthetic one)"),
+    Entry(R, "bin/wrinkle sweep --taus 5,6,7,8 --bonds 0.5,1,2", "skip",
+          reason="a 12-case sweep of about 15 minutes; its figures are "
+                 "checked through docs/data/fig2i_phase.json below"),
+    Entry(R, "PYTHONPATH=python /usr/bin/python3 -c", "skip",
+          reason="its number is checked by the Python snippet entry below"),
+    # The paper's case (docs/paper_case.md runs), through the committed JSON.
+    Entry(R, "paper case, automatic grid", "json", shown=False,
+          json="docs/data/paper_case_auto.json", claims=claims(
+              R,
+              (r"automatic grid (251) x 729", lambda d: d["nr"]),
+              (r"automatic grid 251 x (729)", lambda d: d["ntheta"]),
+              (r"in (3901) steps and 299\.5 s", lambda d: d["steps"]),
+              (r"in 3901 steps and (299\.5) s", lambda d: d["seconds"]),
+              (r"`L_fit = (2\.879)` on both", lambda d: d["L_fit"]),
+              (r"residual-compression extent (2\.8907)",
+               lambda d: d["L_residual"]),
+              (r"\(`wr_tft_extent_residual`\) and the TFT (3\.2154)",
+               lambda d: d["L_tft"]))),
+    Entry(R, "paper case, 2x grid", "json", shown=False,
+          json="docs/data/paper_case_fine.json", claims=claims(
+              R,
+              (r"(501) x 1458 \(2\.2 million", lambda d: d["nr"]),
+              (r"501 x (1458) \(2\.2 million", lambda d: d["ntheta"]),
+              (r"in (2928) steps and 762 s", lambda d: d["steps"]),
+              (r"in 2928 steps and (762) s", lambda d: d["seconds"]))),
+    Entry(R, "paper case, 4x grid", "json", shown=False,
+          json="docs/data/paper_case_x4.json", claims=claims(
+              R,
+              (r"(1004) x 2916 \(8\.8 million", lambda d: d["nr"]),
+              (r"1004 x (2916) \(8\.8 million", lambda d: d["ntheta"]),
+              (r"in (3205) steps and 4891 s", lambda d: d["steps"]),
+              (r"in 3205 steps and (4891) s", lambda d: d["seconds"]))),
+    # The figures (docs/figures.md), through their committed JSON.
+    Entry(R, "Fig. 2I", "json", shown=False, json="docs/data/fig2i_phase.json",
+          claims=claims(
+              R,
+              (r"`Bo_c` is (1305), 286", lambda d: point(d, 3)["bo_c"]),
+              (r"`Bo_c` is 1305, (286),", lambda d: point(d, 3.5)["bo_c"]),
+              (r"1305, 286, (61\.3), 15\.3", lambda d: point(d, 4)["bo_c"]),
+              (r"61\.3, (15\.3), 6\.45", lambda d: point(d, 5)["bo_c"]),
+              (r"15\.3, (6\.45), 5\.55", lambda d: point(d, 6)["bo_c"]),
+              (r"6\.45, (5\.55) and 3\.21", lambda d: point(d, 7)["bo_c"]),
+              (r"5\.55 and (3\.21) at `tau`", lambda d: point(d, 8)["bo_c"]),
+              (r"`Bo_c = (948) \(tau", lambda d: math.exp(
+                  d["fit"]["log_prefactor"])),
+              (r"\(tau - 2\)\^\((-3\.37) \+- 0\.24\)",
+               lambda d: d["fit"]["exponent"]),
+              (r"\(tau - 2\)\^\(-3\.37 \+- (0\.24)\)",
+               lambda d: d["fit"]["exponent_stderr"]),
+              (r"bracket ratio of 1\.15 to (1\.29)", lambda d: max(
+                   p["bracket_ratio"] for p in d["points"])),
+              (r"bracket ratio of (1\.15) to 1\.29", lambda d: min(
+                  p["bracket_ratio"] for p in d["points"])))),
+    Entry(R, "Fig. 4E", "json", shown=False, json="docs/data/fig4e_ell_par.json",
+          claims=claims(
+              R,
+              (r"over (8) defect-rich cases", lambda d: len(d["cases"])),
+              (r"\((40)\s+points\)", lambda d: sum(
+                  len(c["r"]) for c in d["cases"])),
+              (r"\*\*median of (0\.655), quartiles",
+               lambda d: d["median_ratio"]),
+              (r"zone width, edge to edge of the smectic part: (0\.471)",
+               lambda d: d["median_ratio_zone_width"]))),
+    # The Python snippet of the README.
+    Entry(R, "python snippet", "run", shown=False,
+          command="/usr/bin/python3 -c \"import json, numpy as np, wrinkle; "
+                  "from wrinkle import scales; "
+                  "p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, r_out=12); "
+                  "e = scales.ell_par_over_lambda(p, np.array([1.5, 2.4])); "
+                  "print(json.dumps(dict(L=p.extent, lam=p.lambda_bar, "
+                  "e0=float(e[0]), e1=float(e[1]), v=wrinkle.__version__)))\"",
+          claims=claims(
+              R,
+              (r"p\.extent, p\.lambda_bar +# (3\.2154), 0\.12092",
+               lambda d: d["L"]),
+              (r"p\.extent, p\.lambda_bar +# 3\.2154, (0\.12092)",
+               lambda d: d["lam"]),
+              (r"# \[(4\.428), 6\.019\]", lambda d: d["e0"]),
+              (r"# \[4\.428, (6\.019)\]", lambda d: d["e1"]),
+              (r"print\(wrinkle\.__version__\)\"\s+# ([0-9.]+)",
+               lambda d: d["v"]))),
+]
+
+
+def _docs_entries():
+    """The commands of docs/*.md: each is checked through committed JSON or
+    skipped with its reason."""
+    G = "docs/gl.md"
+    long_gl = ("a GL minimisation of minutes; its numbers are in the committed "
+               "docs/data/gl_experiment_*.json")
+    out = [
+        Entry("docs/analysis.md", "mpirun -n 2 --oversubscribe bin/wrinkle-sweep-mpi",
+              "skip", reason="an MPI sweep (needs Open MPI); "
+              "tests/c/test_sweep.c compares MPI and serial tables"),
+        Entry("docs/figures.md", "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 3.5,4,5,6,7,8 "
+              "--bonds 0.5,1,2 --bonds-follow 450,-3 --sqrt-bo-eps 0.03 --rout 12 "
+              "--stretch 1e3 --co", "skip",
+              reason="the Fig. 2I sweep (hours); checked through "
+                     "docs/data/fig2i_phase.json"),
+        Entry("docs/figures.md", "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 3 ", "skip",
+              reason="the tau = 3 bracket of Fig. 2I (an hour); checked "
+                     "through docs/data/fig2i_phase.json"),
+        Entry("docs/figures.md", "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 3.5,4,5,6,7,8 "
+              "--bonds 0.5,1,2 --bonds-follow 450,-3 --sqrt-bo-eps 0.03 --rout 12 "
+              "--stretch 1e3 --ma", "skip",
+              reason="the Fig. 4E sweep (an hour); checked through "
+                     "docs/data/fig4e_ell_par.json"),
+        Entry("docs/figures.md", "PYTHONPATH=python /usr/bin/python3 examples/paper_figures.py",
+              "skip", reason="needs the sweeps above; writes the committed "
+              "docs/data/fig*.json checked by the README entries"),
+        Entry(G, "PYTHONPATH=python /usr/bin/python3 studies/gl_vs_fvk.py", "skip",
+              reason="needs relaxed run directories (studies/relax_states.py); "
+                     "writes docs/data/gl_vs_fvk_C.txt"),
+        Entry(G, "bin/wrinkle gl --tau T", "skip", reason="synopsis"),
+        Entry(G, "bin/wrinkle gl --from RELAX_DIR", "skip", reason="synopsis"),
+        Entry(G, "bin/wrinkle gl --response RELAX_DIR", "skip", reason="synopsis"),
+        Entry(G, "/usr/bin/python3 studies/gl_energy_residual.py", "skip",
+              reason="relaxes seven sheets (20 minutes); writes the committed "
+                     "docs/data/gl_energy_residual.*"),
+        Entry(G, "/usr/bin/python3 studies/gl_energy_test.py", "skip",
+              reason="needs relaxed run directories (studies/relax_states.py); "
+                     "writes docs/data/energy_test_*"),
+        Entry(G, "bin/wrinkle relax --tau 5 --bond 12", "skip",
+              reason="one of the energy test's relaxations (minutes)"),
+        Entry(G, "/usr/bin/python3 studies/relax_states.py", "skip",
+              reason="relaxes several states (tens of minutes)"),
+        Entry(G, "/usr/bin/python3 studies/gl_response.py", "skip",
+              reason="relaxes seven sheets (20 minutes); writes the committed "
+                     "docs/data/gl_response.*"),
+        Entry(G, "wrinkle gl ", "skip", reason=long_gl),
+        Entry("docs/paper_case.md", "/usr/bin/python3 examples/paper_case.py", "skip",
+              reason="needs the three relaxed grids (hours); their JSON is "
+                     "committed as docs/data/paper_case_*.json"),
+        Entry("docs/python.md", "make", "skip",
+              reason="the build; make check runs it"),
+        Entry("docs/python.md", "PYTHONPATH=python /usr/bin/python3", "skip",
+              reason="the examples are run by tests/python/test_examples.py"),
+        Entry("docs/scaling.md", "bin/wrinkle relax $P", "skip",
+              reason="synopsis of the scaling runs (docs/scaling.md tables)"),
+    ]
+    return out
+
+
+ENTRIES += _docs_entries()
