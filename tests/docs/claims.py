@@ -51,6 +51,12 @@ def rings(d, key=1):
     return [p[key] for p in d["m_of_r"]]
 
 
+def rx(pattern, cast=float):
+    """A getter for text output: group 1 of the first match of pattern."""
+    import re
+    return lambda text: cast(re.search(pattern, text).group(1))
+
+
 def point(d, tau):
     return next(p for p in d["points"] if abs(p["tau"] - tau) < 1e-9)
 
@@ -153,6 +159,15 @@ ENTRIES = [
                lambda d: d["median_ratio"]),
               (r"zone width, edge to edge of the smectic part: (0\.471)",
                lambda d: d["median_ratio_zone_width"]))),
+    # Defaults written in the docs against the tool's own help text.
+    Entry(R, "gl --help", "run", shown=False, command="bin/wrinkle gl --help",
+          claims=claims(
+              R, (r"no separate term \(`--shear (none)`\)",
+                  rx(r"shear term (\w+) \(default", str))) + claims(
+              "docs/theory.md", (r"already contains it, so the default is\s+`(none)`",
+                                 rx(r"shear term (\w+) \(default", str))) + claims(
+              "docs/gl.md", (r"\| shear prefactor \| (none) \(",
+                             rx(r"shear term (\w+) \(default", str)))),
     # The Python snippet of the README.
     Entry(R, "python snippet", "run", shown=False,
           command="/usr/bin/python3 -c \"import json, numpy as np, wrinkle; "
@@ -178,6 +193,7 @@ def _docs_entries():
     """The commands of docs/*.md: each is checked through committed JSON or
     skipped with its reason."""
     G = "docs/gl.md"
+    P = "docs/python.md"
     long_gl = ("a GL minimisation of minutes; its numbers are in the committed "
                "docs/data/gl_experiment_*.json")
     out = [
@@ -225,8 +241,51 @@ def _docs_entries():
                      "committed as docs/data/paper_case_*.json"),
         Entry("docs/python.md", "make", "skip",
               reason="the build; make check runs it"),
-        Entry("docs/python.md", "PYTHONPATH=python /usr/bin/python3", "skip",
-              reason="the examples are run by tests/python/test_examples.py"),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/tft_fields.py", "run",
+              command="/usr/bin/python3 examples/tft_fields.py --out ex",
+              claims=claims(
+                  P,
+                  (r"\| L = (3\.215390), lambda_bar", rx(r"L = ([0-9.]+)")),
+                  (r"lambda_bar = (0\.12092), ell_par/lambda from",
+                   rx(r"lambda_bar = ([0-9.]+)")),
+                  (r"ell_par/lambda from (2\.695) \(r = 1\)",
+                   rx(r"\n +1\.0000 +\S+ +\S+ +(\S+)")),
+                  (r"to (6\.03) \(r = 2\.38\)",
+                   rx(r"\n +2\.3846 +\S+ +\S+ +(\S+)")))),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/pure_state.py", "run",
+              command="/usr/bin/python3 examples/pure_state.py --out ex",
+              claims=claims(
+                  P, (r"`pi/d / Eq\. 17 = (1\.414213562373) \(sqrt",
+                      rx(r"Eq\. 17 = ([0-9.]+)")))),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/gl_annulus.py", "json",
+              json="docs/data/gl_annulus.txt",
+              command="/usr/bin/python3 examples/gl_annulus.py --out ex",
+              claims=claims(
+                  P,
+                  (r"from noise \(today's defaults\): E (1\.5526e-4)",
+                   rx(r"initial energy (\S+)")),
+                  (r"E 1\.5526e-4 -> (1\.1016e-8)", rx(r"-> (\S+) \(")),
+                  (r"\(`(WR_OK)`,\s+2392", rx(r"\((WR_\w+),", str)),
+                  (r"(2392) iterations, 2458", rx(r"(\d+) iterations")),
+                  (r"2392 iterations, (2458) evaluations", rx(r"(\d+) evals")),
+                  (r"unmodulated amplitude \(U_m (6\.60e-9)",
+                   rx(r"U_m ([^\s,]+)")),
+                  (r"U_psi (4\.02e-9), U_nonlin", rx(r"U_psi ([^\s,]+)")),
+                  (r"U_nonlin (3\.89e-10)\)", rx(r"U_nonlin (\S+)")))),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/relax_pattern.py", "skip",
+              reason="a relaxation of minutes; its case is the demo's"),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/phase_diagram.py", "run",
+              command="/usr/bin/python3 examples/phase_diagram.py "
+                      "--synthetic 20,-3.4 --out ex",
+              claims=claims(
+                  P,
+                  (r"fit `(17\.41) \(tau - 2\)", rx(r"Bo_c = ([0-9.]+) \(tau")),
+                  (r"\(tau - 2\)\^\((-3\.267) \+- 0\.108\)`",
+                   rx(r"\^\((\S+) \+-")),
+                  (r"\+- (0\.108)\)` over 4", rx(r"\+- ([0-9.]+)\) over")),
+                  (r"over (4) bracketed taus", rx(r"over (\d+) points")))),
+        Entry(P, "PYTHONPATH=python /usr/bin/python3 -c", "skip",
+              reason="prints the version, checked by the README entry"),
         Entry("docs/scaling.md", "bin/wrinkle relax $P", "skip",
               reason="synopsis of the scaling runs (docs/scaling.md tables)"),
     ]

@@ -107,7 +107,10 @@ def run_command(entry, tool, work):
     args = shlex.split(entry.command)
     if args[0] in ("bin/wrinkle", "wrinkle"):
         args[0] = tool
-    env = dict(os.environ, PYTHONPATH=str(ROOT / "python"))
+    # the repository's scripts by their paths from the root
+    args = [str(ROOT / a) if re.match(r"(examples|studies|scripts)/", a)
+            and (ROOT / a).is_file() else a for a in args]
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "python"), MPLBACKEND="Agg")
     for pre in entry.before:
         pre_args = shlex.split(pre)
         if pre_args[0] in ("bin/wrinkle", "wrinkle"):
@@ -127,7 +130,9 @@ def run_command(entry, tool, work):
 
 
 def load_json(entry):
-    return json.loads((ROOT / entry.json).read_text())
+    """The committed output of an entry: JSON, or text (a .txt file)."""
+    text = (ROOT / entry.json).read_text()
+    return text if entry.json.endswith(".txt") else json.loads(text)
 
 
 def check(texts, tool, slow=False, verbose=True):
