@@ -292,4 +292,35 @@ def _docs_entries():
     return out
 
 
-ENTRIES += _docs_entries()
+def _paper_case_entries():
+    """docs/paper_case.md: the printed block of examples/paper_case.py against
+    the committed JSON of each grid's run."""
+    doc = "docs/paper_case.md"
+    out = []
+    for tag, name in (("auto", "auto"), ("fine", "fine"), ("x4", "x4")):
+        head = tag + r": grid \d+ x \d+, \d+ steps, [0-9.]+ s, status \w+, "
+        out.append(Entry(doc, "paper case " + tag, "json", shown=False,
+                         json=f"docs/data/paper_case_{name}.json", claims=claims(
+            doc,
+            (tag + r": grid (\d+) x", lambda d: d["nr"]),
+            (tag + r": grid \d+ x (\d+),", lambda d: d["ntheta"]),
+            (tag + r": grid \d+ x \d+, (\d+) steps", lambda d: d["steps"]),
+            (tag + r": grid \d+ x \d+, \d+ steps, ([0-9.]+) s",
+             lambda d: d["seconds"]),
+            (head.replace(r"status \w+", r"status (\w+)"), lambda d: d["status"]),
+            (head + r"energy (-?[0-9.]+)", lambda d: d["energy"]["total"]),
+            (head + r"energy \S+ force_inf ([0-9.e-]+)", lambda d: d["force_inf"]),
+            (tag + r": grid [^\n]*\n  L_measured ([0-9.]+)",
+             lambda d: d["L_measured"]),
+            (tag + r": grid [^\n]*\n  L_measured \S+ L_fit ([0-9.]+)",
+             lambda d: d["L_fit"]),
+            (tag + r": grid [^\n]*\n  [^\n]*residual extent ([0-9.]+)",
+             lambda d: d["L_residual"]),
+            (tag + r": grid [^\n]*\n  [^\n]*TFT ([0-9.]+)\n",
+             lambda d: d["L_tft"]),
+            (tag + r": grid [^\n]*\n[^\n]*\n[^\n]*class ([\w-]+),",
+             lambda d: d["class"]))))
+    return out
+
+
+ENTRIES += _docs_entries() + _paper_case_entries()
