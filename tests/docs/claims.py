@@ -57,6 +57,17 @@ def rx(pattern, cast=float):
     return lambda text: cast(re.search(pattern, text).group(1))
 
 
+def listed(prefix, k, n, suffix=""):
+    """The pattern of item k of an n-item list "a, b, c" after prefix."""
+    return prefix + ", ".join(r"(\S+)" if i == k else r"\S+"
+                              for i in range(n)) + suffix
+
+
+def response(k, key):
+    """Mode k of the first sheet of a gl --response JSON list."""
+    return lambda d: d[0]["response"][k][key]
+
+
 def point(d, tau):
     return next(p for p in d["points"] if abs(p["tau"] - tau) < 1e-9)
 
@@ -159,6 +170,22 @@ ENTRIES = [
                lambda d: d["median_ratio"]),
               (r"zone width, edge to edge of the smectic part: (0\.471)",
                lambda d: d["median_ratio_zone_width"]))),
+    # The quadratic-response test (studies/gl_response.py's committed JSON).
+    Entry(R, "gl response", "json", shown=False, json="docs/data/gl_response.json",
+          claims=claims(
+              R,
+              (r"\*\*(0\.977)-1\.065 with the non-local", lambda d: min(
+                  x["ratio"] for sh in d for x in sh["response"])),
+              (r"\*\*0\.977-(1\.065) with the non-local", lambda d: max(
+                  x["ratio"] for sh in d for x in sh["response"])),
+              (r"On (seven) relaxed sheets at `sqrt\(Bo eps\) = 0\.01`",
+               lambda d: ["zero", "one", "two", "three", "four", "five", "six",
+                          "seven", "eight"][len({sh["response_of"] for sh in d
+                                                 if sh["rband"] is None})]),
+              ) + [Claim(R, listed(r"`c_fvk` = ", k, 5, " for"), response(k, "c_fvk"))
+                   for k in range(5)]
+            + [Claim(R, listed(r"ratios ", k, 5, r"\. The non-local"),
+                     response(k, "ratio")) for k in range(5)]),
     # Defaults written in the docs against the tool's own help text.
     Entry(R, "gl --help", "run", shown=False, command="bin/wrinkle gl --help",
           claims=claims(
