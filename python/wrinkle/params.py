@@ -173,24 +173,29 @@ class Params:
     def __reduce__(self):
         return (_rebuild, (self.as_dict(),))
 
-    # Convenience access to the most used derived quantities.
+    # Convenience access to the most used derived quantities, from the C
+    # library directly (params is the bottom of the Python modules: scales
+    # and tft build on it, it imports neither).
+    def _scalar(self, fn):
+        v = ctypes.c_double()
+        fn(self._ref, ctypes.byref(v))
+        return v.value
+
     @property
     def extent(self):
-        """TFT extent L of the wrinkled zone (wr_tft_extent)."""
-        from . import tft
-        return tft.extent(self)
+        """TFT extent L of the wrinkled zone (wr_tft_extent); ValueError if
+        there is none (tft.extent)."""
+        return self._scalar(_lib.wr_tft_extent)
 
     @property
     def lambda_bar(self):
         """Favoured wavelength 2 pi (B/K)^(1/4) (wr_lambda_bar)."""
-        from . import scales
-        return scales.lambda_bar(self)
+        return self._scalar(_lib.wr_lambda_bar)
 
     @property
     def tau_threshold(self):
         """tau_w = 2 + 4 sqrt(Bo eps) (wr_tft_threshold)."""
-        from . import tft
-        return tft.threshold(self)
+        return self._scalar(_lib.wr_tft_threshold)
 
 
 def _rebuild(d):

@@ -105,8 +105,7 @@ def ell_par_over_lambda_eq17(params, r, L=None):
     comparison printed beside it.  NaN at r >= L."""
     p = as_params(params)
     if L is None:
-        from .tft import extent
-        L = extent(p)
+        L = p.extent
     r = np.asarray(r, float)
     ok = (r >= 1.0) & (r < L)
     rr = np.where(ok, r, 1.0)

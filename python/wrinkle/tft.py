@@ -17,7 +17,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from . import _lib
+from . import _lib, scales
 from ._arrays import radii, shaped
 from .params import as_params
 
@@ -253,7 +253,6 @@ def report(params, r=None, residual_m=None):
     with the same keys (numbers as floats; NaN where undefined; ``points`` a
     list of dicts).  residual_m: the constant wrinkle number of the residual
     state (None: m_bar(r))."""
-    from . import scales
     p = as_params(params)
     try:
         L = extent(p)
