@@ -135,6 +135,16 @@ void cli_option_help(FILE *f, const wr_option_table *t, const void *defaults,
     }
 }
 
+void cli_option_keys(FILE *f, const wr_option_table *t)
+{
+    int first = 1;
+    for (size_t k = 0; k < wr_option_count(t); k++)
+        if (wr_option_at(t, k)->flags & WR_OPTION_REPORT) {
+            fprintf(f, "%s%s", first ? "" : ", ", wr_option_at(t, k)->name);
+            first = 0;
+        }
+}
+
 void cli_option_json(FILE *f, const wr_option_table *t, const void *opts)
 {
     for (size_t k = 0; k < wr_option_count(t); k++) {

@@ -34,6 +34,10 @@ typedef struct cli_option_note {
 void cli_option_help(FILE *f, const wr_option_table *t, const void *defaults,
                      const cli_option_note *notes, size_t n);
 
+/* "nr, ntheta, ...": the names of the WR_OPTION_REPORT entries of t (the
+ * keys cli_option_json writes), for help texts. */
+void cli_option_keys(FILE *f, const wr_option_table *t);
+
 /* ", \"name\": value" for every WR_OPTION_REPORT entry of t (enums by
  * name, numbers as json_number, integers exact). */
 void cli_option_json(FILE *f, const wr_option_table *t, const void *opts);

@@ -10,31 +10,35 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "cli_options.h"
+
+/* The relaxer's options are the library's (its table); this command's
+ * grid is the automatic one (wr_relax_resolution) unless given. */
+static void relax_defaults(wr_relax_options *o)
+{
+    wr_relax_options_default(o);
+    o->nr = o->ntheta = 0;
+}
+
+static const cli_option_note relax_notes[] = {
+    {"nr", "radial nodes", "automatic, see above"},
+    {"ntheta", "azimuthal nodes", "automatic"}};
 
 static void help(FILE *f)
 {
-    char integ[64], init[64], precond[64], bend[64];
-    CLI_NAMES(bend, relax_bending, wr_relax_bending);
-    CLI_NAMES(integ, relax_integrator, wr_relax_integrator);
-    CLI_NAMES(init, relax_init, wr_relax_init);
-    CLI_NAMES(precond, relax_precond, wr_relax_precond);
-    fprintf(f,
+    const wr_option_table *t = wr_relax_options_table();
+    fputs(
 "usage: wrinkle relax --tau T --bond BO (--eps E | --sqrt-bo-eps S)\n"
-"                     [--stretch Y] [--poisson NU]\n"
-"                     [--rout R] [--nr N] [--ntheta M] [--seed S]\n"
-"                     [--integrator %s] [--max-steps K] [--ftol F]\n"
-"                     [--etol F] [--max-seconds S] [--out DIR]\n"
+"                     [--stretch Y] [--poisson NU] [--rout R]\n"
+"                     [--max-steps K] [--ftol F] [--etol F] [--max-seconds S]\n"
+"                     [--converge either|both] [--out DIR]\n"
 "                     [--checkpoint-every K] [--progress] [--json] [--force]\n"
-"                     [--noise A] [--init %s] [--dt-max D]\n"
-"                     [--damping G] [--r-fine R] [--fine-fraction F]\n"
-"                     [--precond %s] [--precond-every K]\n"
-"                     [--dt-init D] [--multilevel L] [--converge either|both]\n"
-"                     [--bending %s] [--protocol NAME[:PARAMS] | help]\n"
+"                     [--multilevel L] [--protocol NAME[:PARAMS] | help]\n", f);
+    cli_option_usage(f, t, "                     ");
+    fputs(
 "       wrinkle relax --resume FILE [run options] [--out DIR]\n"
 "       wrinkle relax --start-from FILE [--nr N] [--ntheta M] [options]\n"
-"\n", integ, init, precond, bend);
-    fputs(
+"\n"
 "--protocol NAME[:PARAMS] (default seed): the path to the relaxed state\n"
 "(protocol.h, docs/relax.md \"Protocols\"): seed, ramp[:N], anneal[:K],\n"
 "multistart[:K], lowest[:K]; every stage is relaxed to the stopping rule,\n"
@@ -42,28 +46,28 @@ static void help(FILE *f)
 "them with their parameters.  Not with --multilevel or --start-from; a\n"
 "protocol's checkpoint (checkpoint.wrc with checkpoint.wrc.protocol and\n"
 "checkpoint.wrc.best) resumes it mid-way with --resume.\n"
-"--bending kirchhoff (the default): (B/2)(lap zeta)^2 - B (1 - nu)\n"
-"det(grad grad zeta), the Kirchhoff plate (its free edge is an ABAQUS\n"
-"shell's); laplacian: (B/2)(lap zeta)^2 alone (bending Poisson ratio 1).\n"
+"--bending kirchhoff: (B/2)(lap zeta)^2 - B (1 - nu) det(grad grad zeta),\n"
+"the Kirchhoff plate (its free edge is an ABAQUS shell's); laplacian:\n"
+"(B/2)(lap zeta)^2 alone (bending Poisson ratio 1).\n"
 "\n"
-"Explicit relaxation (--integrator auto, the default: damped velocity\n"
-"Verlet with the preconditioner, FIRE 2.0 with diagonal masses) of\n"
+"Explicit relaxation (--integrator auto: damped velocity Verlet with the\n"
+"preconditioner, FIRE 2.0 with diagonal masses) of\n"
 "the FvK energy of the annulus [1, R_out] pulled by gamma_in = 1 at r = 1\n"
 "and gamma_out = 1/tau at R_out, on a Winkler substrate K = Bo, bending\n"
 "B = eps, stretching Y (library units R_in = 1, gamma_in = 1).\n"
 "Defaults: those of the library (wr_params_default, as for wrinkle tft and\n"
 "wrinkle gl): --stretch 1e4, --poisson 0.3; the relaxer needs a finite\n"
-"sheet: --rout 10 (tft and gl: inf); --seed 1, --noise 1e-4,\n"
-"--init lame, --max-steps 200000, --ftol 1e-4, --etol 1e-6 (relative\n"
+"sheet: --rout 10 (tft and gl: inf); --max-steps 200000, --ftol 1e-4,\n"
+"--etol 1e-6 (relative\n"
 "energy change over the last 1000 steps; 0: no energy criterion),\n"
 "--converge both (converged when force_inf <= ftol and the energy change\n"
 "<= etol, so never before 1000 steps; either: when one of them holds, the\n"
 "old default, which stops on the force while the pattern still moves),\n"
-"--damping 0.2, --out relax-out, --precond linear (the\n"
+"--out relax-out; the relaxer's options below.  --precond linear uses the\n"
 "linearised discrete operator as the mass matrix, refreshed from the\n"
-"current state every --precond-every 100 steps; none: diagonal masses),\n"
-"--dt-init/--dt-max automatic (0.25/0.25 in P-time with the preconditioner,\n"
-"0.1/0.5 with diagonal masses).  --multilevel L (default 1) relaxes first\n"
+"current state every --precond-every steps.  The automatic --dt-init and\n"
+"--dt-max are 0.25/0.25 in P-time with the preconditioner, 0.1/0.5 with\n"
+"diagonal masses.  --multilevel L (default 1) relaxes first\n"
 "on grids coarser by 2, 4, .. 2^(L-1) in each direction and carries each\n"
 "result to the next grid (spectral in theta, cubic in r); steps and seconds\n"
 "then count all levels.  --nr and --ntheta\n"
@@ -92,14 +96,23 @@ static void help(FILE *f)
 "criteria that held: force, energy, force_and_energy; else steps, time,\n"
 "monitor),\n"
 "steps, seconds, energy, force_inf,\n"
-"energy_change, nr, ntheta, precond, precond_every, precond_refreshes,\n"
+"energy_change, the relaxer's options ", f);
+    cli_option_keys(f, t);
+    fputs(",\nprecond_refreshes, "
 "precond_seconds, L_measured, L_fit (wr_analysis_extent with the sheet's\n"
 "flat floor; null: no wrinkles), L_tft, L_residual\n"
 "(wr_tft_extent_residual), class (flat, defect-free, defect-rich), m_of_r\n"
 "([r, dominant mode] of the wrinkled rings r <= L_measured), zeta_max,\n"
-"warnings (plausibility, also on stderr), bending, protocol (its spec),\n"
+"warnings (plausibility, also on stderr), protocol (its spec),\n"
 "stages ([{name, tau, energy, steps, seconds, converged, stop}], one per\n"
-"stage; the seeded run is one stage).\n", f);
+"stage; the seeded run is one stage).\n"
+"\n"
+"Relaxer options (wr_relax_options, include/wrinkle/relax.h; not with\n"
+"--resume):\n", f);
+    wr_relax_options d;
+    relax_defaults(&d);
+    cli_option_help(f, t, &d, relax_notes,
+                    sizeof relax_notes / sizeof *relax_notes);
 }
 
 struct opts {
@@ -123,16 +136,6 @@ static void on_sigint(int sig)
 {
     (void)sig;
     interrupted = 1;
-}
-
-static int parse_size(const char *a, const char *v, long min, long max,
-                      size_t *out)
-{
-    long x;
-    if (cli_parse_long(a, v, min, max, &x))
-        return -1;
-    *out = (size_t)x;
-    return 0;
 }
 
 static int parse_u64(const char *a, const char *v, long min, uint64_t *out)
@@ -186,43 +189,21 @@ static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
         *rc = cli_parse_double(a, v, &o->p.nu);
     else if (!strcmp(a, "--rout"))
         *rc = cli_parse_double(a, v, &o->p.r_out);
-    else if (!strcmp(a, "--nr"))
-        *rc = parse_size(a, v, 8, 1000000, &o->o.nr);
-    else if (!strcmp(a, "--ntheta"))
-        *rc = parse_size(a, v, 4, 1000000, &o->o.ntheta);
-    else if (!strcmp(a, "--seed"))
-        *rc = parse_u64(a, v, 0, &o->o.seed);
-    else if (!strcmp(a, "--noise"))
-        *rc = cli_parse_double(a, v, &o->o.zeta_noise);
-    else if (!strcmp(a, "--dt-max"))
-        *rc = cli_parse_double(a, v, &o->o.dt_max);
-    else if (!strcmp(a, "--dt-init"))
-        *rc = cli_parse_double(a, v, &o->o.dt_init);
     else if (!strcmp(a, "--multilevel"))
         *rc = cli_parse_long(a, v, 1, 6, &o->levels);
-    else if (!strcmp(a, "--precond-every"))
-        *rc = parse_u64(a, v, 1, &o->o.precond_every);
-    else if (!strcmp(a, "--precond"))
-        *rc = cli_parse_name(a, wr_relax_precond_from_name(v, &o->o.precond));
-    else if (!strcmp(a, "--bending")) {
-        *rc = cli_parse_name(a, wr_relax_bending_from_name(v, &o->o.bending));
-        o->bending_given = 1;
-    }
-    else if (!strcmp(a, "--damping"))
-        *rc = cli_parse_double(a, v, &o->o.damping);
-    else if (!strcmp(a, "--r-fine"))
-        *rc = cli_parse_double(a, v, &o->o.r_fine);
-    else if (!strcmp(a, "--fine-fraction"))
-        *rc = cli_parse_double(a, v, &o->o.fine_fraction);
-    else if (!strcmp(a, "--integrator"))
-        *rc = cli_parse_name(a, wr_relax_integrator_from_name(v, &o->o.integrator));
-    else if (!strcmp(a, "--init"))
-        *rc = cli_parse_name(a, wr_relax_init_from_name(v, &o->o.init));
     else if (!strcmp(a, "--protocol"))
         *rc = parse_protocol(a, v, o);
-    else {
-        o->physics_given = 0;
-        return 0;
+    else { /* the relaxer's options (its table) */
+        const wr_option_table *t = wr_relax_options_table();
+        size_t which = 0;
+        *rc = cli_option_value("relax", t, &o->o, a, v, &which);
+        if (*rc == 1) {
+            *rc = 0;
+            o->physics_given = 0;
+            return 0;
+        }
+        if (!strcmp(wr_option_at(t, which)->name, "bending"))
+            o->bending_given = 1;
     }
     return 1;
 }
@@ -288,8 +269,7 @@ static int parse(int argc, char **argv, struct opts *o)
     static const cli_command cmd = {"relax", help, flag, value, 0};
     wr_params_default(&o->p);
     o->p.r_out = 10.0;
-    wr_relax_options_default(&o->o);
-    o->o.nr = o->o.ntheta = 0; /* auto */
+    relax_defaults(&o->o);
     wr_relax_run_options_default(&o->ro);
     o->levels = 1;
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
@@ -703,13 +683,8 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         json_number(f, res->energy_change);
         wr_relax_options ro;
         wr_relax_params(rx, NULL, &ro);
-        fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
-                "\"precond\": \"%s\", "
-                "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
-                "\"precond_seconds\": ", nr, nt,
-                wr_relax_bending_name(ro.bending),
-                wr_relax_precond_name(ro.precond),
-                (unsigned long long)ro.precond_every,
+        cli_option_json(f, wr_relax_options_table(), &ro);
+        fprintf(f, ", \"precond_refreshes\": %llu, \"precond_seconds\": ",
                 (unsigned long long)res->precond_refreshes);
         json_number(f, res->precond_seconds);
         fputs(", \"L_measured\": ", f);

@@ -78,6 +78,7 @@
 
 #include <stdint.h>
 
+#include "options.h"
 #include "params.h"
 
 #ifdef __cplusplus
@@ -117,28 +118,32 @@ typedef enum wr_relax_init {
 } wr_relax_init;
 
 /* Creation options: grid, initial state, integrator.  Everything here is
- * stored in a checkpoint.  Fill with wr_relax_options_default(). */
+ * stored in a checkpoint.  Their defaults, bounds and one-line docs are the
+ * table wr_relax_options_table() (options.h; `wrinkle relax --help` lists
+ * it); fill with wr_relax_options_default(), set fields directly or by
+ * name with wr_relax_options_set(). */
 typedef struct wr_relax_options {
-    size_t nr;            /* radial nodes, >= 8                               */
-    size_t ntheta;        /* azimuthal nodes, >= 4                            */
+    size_t nr;            /* radial nodes (0 for wr_relax_create_from: twice
+                             the source's)                                    */
+    size_t ntheta;        /* azimuthal nodes (0 likewise)                     */
     double r_fine;        /* end of the uniform fine part, 1 < r_fine <= R_out;
                              0: min(R_out, 1.25 L_tft) (or R_out if no L)     */
-    double fine_fraction; /* fraction of radial cells in [1, r_fine], (0, 1]   */
+    double fine_fraction; /* fraction of radial cells in [1, r_fine]           */
     wr_relax_init init;   /* initial displacement                              */
     uint64_t seed;        /* seed of the zeta perturbation                     */
     double zeta_noise;    /* amplitude of the uniform random zeta perturbation
                              in [-a, a] (0: none, an axisymmetric run)         */
     wr_relax_integrator integrator;
-    double dt_init;       /* initial step (scaled time), >= 0 (0: automatic) */
-    double dt_max;        /* step cap, >= dt_init, >= 0 (0: automatic)         */
+    double dt_init;       /* initial step (scaled time) (0: automatic)         */
+    double dt_max;        /* step cap, >= dt_init (0: automatic)               */
     double damping;       /* viscous damping rate (damped integrator, in the
-                             time of the metric), >= 0                         */
+                             time of the metric)                               */
     double mass_scale[3]; /* factors on the masses (or on the rows and columns
-                             of P, as sqrt) of u_r, u_theta, zeta, > 0       */
+                             of P, as sqrt) of u_r, u_theta, zeta             */
     wr_relax_precond precond; /* metric of the dynamics                       */
     uint64_t precond_every;   /* refresh P from the current state every k
-                                 steps, >= 1                                   */
-    wr_relax_bending bending; /* bending energy (default Kirchhoff)            */
+                                 steps                                         */
+    wr_relax_bending bending; /* bending energy                                */
 } wr_relax_options;
 
 /* Automatic steps with the preconditioner (P-time): the stiffest mode P
@@ -148,12 +153,9 @@ typedef struct wr_relax_options {
 #define WR_RELAX_PC_DT_INIT 0.25
 #define WR_RELAX_PC_DT_MAX 0.25
 
-/* Defaults: nr = 160, ntheta = 256, r_fine = 0 (auto), fine_fraction = 0.8,
- * init = Lamé, seed = 1, zeta_noise = 1e-4, integrator = auto (damped with
- * the preconditioner, FIRE without), dt_init = dt_max = 0 (automatic: 0.1
- * and 0.5 with diagonal masses; WR_RELAX_PC_DT_INIT and WR_RELAX_PC_DT_MAX
- * with the preconditioner), damping = 0.2, mass_scale = {1, 1, 1},
- * precond = linear, precond_every = 100, bending = Kirchhoff.
+/* Defaults: the table's (wr_relax_options_table); the automatic steps
+ * dt_init = dt_max = 0 are 0.1 and 0.5 with diagonal masses,
+ * WR_RELAX_PC_DT_INIT and WR_RELAX_PC_DT_MAX with the preconditioner.
  *
  * With precond = linear the dynamics is M dv/dt = F with M = P, the
  * Hessian of the discrete energy about an axisymmetric state carrying the
@@ -163,6 +165,15 @@ typedef struct wr_relax_options {
  * banded solve per azimuthal mode on top of the energy (the integrator
  * stays explicit).  Steps are in P-time. */
 WR_API wr_status wr_relax_options_default(wr_relax_options *o);
+/* The table of wr_relax_options (options.h: defaults, bounds, docs), and
+ * a field set from text or read as text by name, as wr_option_set /
+ * wr_option_get with this table. */
+WR_API const wr_option_table *wr_relax_options_table(void);
+WR_API wr_status wr_relax_options_set(wr_relax_options *o, const char *name,
+                                      const char *value);
+WR_API wr_status wr_relax_options_get(const wr_relax_options *o,
+                                      const char *name, char *buf,
+                                      size_t size);
 
 /* Per-term breakdown of the discrete energy (units gamma_in R_in^2). */
 typedef struct wr_relax_energy {

@@ -20,6 +20,7 @@
 #include <zlib.h>
 
 #include "fileio.h"
+#include "option_table.h"
 #include "relax_internal.h"
 
 #define CK_MAGIC "WRLXCKPT"
@@ -53,6 +54,27 @@ static void put_arr(ck_out *o, const double *a, size_t n)
         put(o, a + k, (n - k < chunk ? n - k : chunk) * sizeof(double));
 }
 
+/* The options block: the fields of the options table (relax_options.c)
+ * that the file stores (since > 0), in the table's order, doubles as f64,
+ * enums as u32, integers as u64. */
+static void put_options(ck_out *o, const wr_relax_options *op)
+{
+    const wr_option_table *t = wr_relax_options_table();
+    for (size_t k = 0; k < t->count; k++) {
+        const wr_option_info *e = &t->entry[k].info;
+        const char *p = (const char *)op + e->offset;
+        if (!t->entry[k].since)
+            continue;
+        for (size_t j = 0; j < e->count; j++)
+            if (e->type == WR_OPTION_DOUBLE)
+                put_f64(o, ((const double *)p)[j]);
+            else if (e->type == WR_OPTION_ENUM)
+                put_u32(o, (uint32_t)((const int *)p)[j]);
+            else /* the table's integers: uint64_t */
+                put_u64(o, ((const uint64_t *)p)[j]);
+    }
+}
+
 static void write_body(ck_out *o, const wr_relax *rx)
 {
     const wr_params *p = &rx->p;
@@ -68,20 +90,7 @@ static void write_body(ck_out *o, const wr_relax *rx)
     double pv[6] = {p->tau, p->bo, p->eps, p->stretch, p->r_out, p->nu};
     for (int k = 0; k < 6; k++)
         put_f64(o, pv[k]);
-    put_f64(o, op->r_fine);
-    put_f64(o, op->fine_fraction);
-    put_u32(o, (uint32_t)op->init);
-    put_u64(o, op->seed);
-    put_f64(o, op->zeta_noise);
-    put_u32(o, (uint32_t)op->integrator);
-    put_f64(o, op->dt_init);
-    put_f64(o, op->dt_max);
-    put_f64(o, op->damping);
-    for (int k = 0; k < 3; k++)
-        put_f64(o, op->mass_scale[k]);
-    put_u32(o, (uint32_t)op->precond);
-    put_u64(o, op->precond_every);
-    put_u32(o, (uint32_t)op->bending);
+    put_options(o, op);
     put_u64(o, rx->step);
     put_f64(o, rx->dt);
     put_f64(o, rx->alpha);
@@ -200,6 +209,19 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
     return WR_OK;
 }
 
+/* Bytes of the options block of a file of this version (get_options). */
+static uint64_t options_bytes(uint32_t version)
+{
+    const wr_option_table *t = wr_relax_options_table();
+    uint64_t n = 0;
+    for (size_t k = 0; k < t->count; k++) {
+        const wr_opt_entry *en = &t->entry[k];
+        if (en->since && en->since <= version)
+            n += en->info.count * (en->info.type == WR_OPTION_ENUM ? 4u : 8u);
+    }
+    return n;
+}
+
 /* Magic, version, tag and the sizes in the first HDR_BYTES bytes of a file
  * of file_bytes bytes: the sizes must be within the limits (so that no
  * product overflows) and the bytes they imply must be exactly the file's.
@@ -237,8 +259,8 @@ static wr_status check_sizes(const char *path, const unsigned char *hdr,
                        "file has %llu bytes)", f, path, (unsigned long long)nr,
                        (unsigned long long)nt, (unsigned long long)nh,
                        (unsigned long long)file_bytes);
-    const uint64_t scal = 6 * 8 + (8 + 8 + 4 + 8 + 8 + 4 + 8 * 6 + 4 + 8) +
-                          (ver >= 3u ? 4 : 0) + (8 + 8 + 8 + 8 + 8 + 8 + 8);
+    const uint64_t scal = 6 * 8 + options_bytes(ver) +
+                          (8 + 8 + 8 + 8 + 8 + 8 + 8);
     const uint64_t pcb = pc ? 16 + 8 * (2 * nr + 3 * nr * nt) : 0;
     const uint64_t want = HDR_BYTES + scal + pcb +
                           8 * (ew + nr + 6 * nr * nt + WR_RELAX_HCOLS * nh) + 4;
@@ -311,6 +333,29 @@ static wr_status parse_pc(const char *path, ck_in *in, wr_relax *rx)
     return WR_OK;
 }
 
+/* The options block of a file of this version (put_options); a field
+ * the version does not store has its value of those files (before). */
+static void get_options(ck_in *in, uint32_t version, wr_relax_options *op)
+{
+    const wr_option_table *t = wr_relax_options_table();
+    for (size_t k = 0; k < t->count; k++) {
+        const wr_opt_entry *en = &t->entry[k];
+        const wr_option_info *e = &en->info;
+        char *p = (char *)op + e->offset;
+        if (!en->since)
+            continue;
+        for (size_t j = 0; j < e->count; j++)
+            if (en->since > version)
+                ((int *)p)[j] = (int)en->before; /* the table's: enums */
+            else if (e->type == WR_OPTION_DOUBLE)
+                ((double *)p)[j] = get_f64(in);
+            else if (e->type == WR_OPTION_ENUM)
+                ((int *)p)[j] = (int)get_u32(in);
+            else
+                ((uint64_t *)p)[j] = get_u64(in);
+    }
+}
+
 static wr_status parse(const char *path, ck_in *in, const uint64_t dims[5],
                        uint32_t version, wr_relax *rx)
 {
@@ -322,22 +367,8 @@ static wr_status parse(const char *path, ck_in *in, const uint64_t dims[5],
     *p = (wr_params){pv[0], pv[1], pv[2], pv[3], pv[4], pv[5]};
     o->nr = rx->nr = (size_t)dims[0];
     o->ntheta = rx->nt = (size_t)dims[1];
-    o->r_fine = get_f64(in);
-    o->fine_fraction = get_f64(in);
-    o->init = (wr_relax_init)get_u32(in);
-    o->seed = get_u64(in);
-    o->zeta_noise = get_f64(in);
-    o->integrator = (wr_relax_integrator)get_u32(in);
+    get_options(in, version, o);
     o->integrator = wr_relax_integrator_of(o); /* files hold it resolved */
-    o->dt_init = get_f64(in);
-    o->dt_max = get_f64(in);
-    o->damping = get_f64(in);
-    for (int k = 0; k < 3; k++)
-        o->mass_scale[k] = get_f64(in);
-    o->precond = (wr_relax_precond)get_u32(in);
-    o->precond_every = get_u64(in);
-    o->bending = version >= 3u ? (wr_relax_bending)get_u32(in)
-                               : WR_RELAX_BENDING_LAPLACIAN;
     wr_status s = wr_params_validate(p);
     if (s == WR_OK)
         s = wr_relax_check_options(p, o);

@@ -1,0 +1,137 @@
+/* The options of the FvK relaxer (include/wrinkle/relax.h), described
+ * once: the table of wr_relax_options (options.h: name, type, default,
+ * bounds, one-line doc; the order of the checkpoint's options block,
+ * relax_checkpoint.c), its defaults and validation, and setting and
+ * reading fields by name.  No equations; the physics of the options is in
+ * docs/relax.md. */
+#include <string.h>
+
+#include "option_table.h"
+#include "relax_internal.h"
+
+static const char *init_name(int v)
+{
+    return wr_relax_init_name((wr_relax_init)v);
+}
+static const char *integrator_name(int v)
+{
+    return wr_relax_integrator_name((wr_relax_integrator)v);
+}
+static const char *precond_name(int v)
+{
+    return wr_relax_precond_name((wr_relax_precond)v);
+}
+static const char *bending_name(int v)
+{
+    return wr_relax_bending_name((wr_relax_bending)v);
+}
+
+#define FIELD(f, ty) WR_OPT_FIELD(wr_relax_options, f, ty, 1)
+#define ANY .min = -HUGE_VAL, .max = HUGE_VAL
+#define NONNEG .min = 0, .max = HUGE_VAL
+/* since: the checkpoint version that first stores the field (nr and
+ * ntheta are in its header, since 0: not in the options block). */
+static const wr_opt_entry entries[] = {
+    {.info = {FIELD(nr, WR_OPTION_SIZE), .symbol = "N", .def = 160,
+              .min = 8, .max = 1e6, .flags = WR_OPTION_ZERO | WR_OPTION_REPORT,
+              .doc = "radial nodes (0: automatic, where offered)"}},
+    {.info = {FIELD(ntheta, WR_OPTION_SIZE), .symbol = "M", .def = 256,
+              .min = 4, .max = 1e6, .flags = WR_OPTION_ZERO | WR_OPTION_REPORT,
+              .doc = "azimuthal nodes (0: automatic, where offered)"}},
+    {.info = {FIELD(r_fine, WR_OPTION_DOUBLE), .symbol = "R", .def = 0,
+              .min = 1, .max = HUGE_VAL,
+              .flags = WR_OPTION_MIN_OPEN | WR_OPTION_ZERO,
+              .doc = "end of the uniform fine part of the radii, <= R_out "
+                     "(0: min(R_out, 1.25 L_tft))"}, .since = 1},
+    {.info = {FIELD(fine_fraction, WR_OPTION_DOUBLE), .symbol = "F",
+              .def = 0.8, .min = 0, .max = 1, .flags = WR_OPTION_MIN_OPEN,
+              .doc = "fraction of the radial cells in [1, R]"}, .since = 1},
+    {.info = {FIELD(init, WR_OPTION_ENUM), .def = WR_RELAX_INIT_LAME, ANY,
+              .value_name = init_name,
+              .doc = "initial displacement: lame, the exact axisymmetric "
+                     "one; zero, none"}, .since = 1},
+    {.info = {FIELD(seed, WR_OPTION_UINT64), .symbol = "S", .def = 1, ANY,
+              .doc = "seed of the zeta perturbation"}, .since = 1},
+    {.info = {FIELD(zeta_noise, WR_OPTION_DOUBLE), .alias = "noise",
+              .symbol = "A", .def = 1e-4, NONNEG,
+              .doc = "amplitude of the uniform random zeta perturbation in "
+                     "[-A, A] (0: none, an axisymmetric run)"}, .since = 1},
+    {.info = {FIELD(integrator, WR_OPTION_ENUM), .def = WR_RELAX_AUTO, ANY,
+              .value_name = integrator_name,
+              .doc = "fire, FIRE 2.0; damped, damped velocity Verlet; auto, "
+                     "damped with the preconditioner, fire without"},
+     .since = 1},
+    {.info = {FIELD(dt_init, WR_OPTION_DOUBLE), .symbol = "D", .def = 0,
+              NONNEG, .doc = "initial step, in the time of the metric "
+                             "(0: automatic)"}, .since = 1},
+    {.info = {FIELD(dt_max, WR_OPTION_DOUBLE), .symbol = "D", .def = 0,
+              NONNEG, .doc = "step cap, >= the initial step (0: automatic)"},
+     .since = 1},
+    {.info = {FIELD(damping, WR_OPTION_DOUBLE), .symbol = "G", .def = 0.2,
+              NONNEG, .doc = "viscous damping rate of the damped integrator"},
+     .since = 1},
+    {.info = {WR_OPT_FIELD(wr_relax_options, mass_scale, WR_OPTION_DOUBLE, 3),
+              .symbol = "S", .def = 1, .min = 0, .max = HUGE_VAL,
+              .flags = WR_OPTION_MIN_OPEN,
+              .doc = "factors on the masses of u_r, u_theta, zeta"},
+     .since = 1},
+    {.info = {FIELD(precond, WR_OPTION_ENUM), .def = WR_RELAX_PRECOND_LINEAR,
+              ANY, .flags = WR_OPTION_REPORT, .value_name = precond_name,
+              .doc = "metric of the dynamics: linear, the linearised discrete "
+                     "operator; none, diagonal masses"}, .since = 1},
+    {.info = {FIELD(precond_every, WR_OPTION_UINT64), .symbol = "K",
+              .def = 100, .min = 1, .max = HUGE_VAL,
+              .flags = WR_OPTION_REPORT,
+              .doc = "refresh the preconditioner from the current state "
+                     "every K steps"}, .since = 1},
+    {.info = {FIELD(bending, WR_OPTION_ENUM),
+              .def = WR_RELAX_BENDING_KIRCHHOFF, ANY,
+              .flags = WR_OPTION_REPORT, .value_name = bending_name,
+              .doc = "bending energy: kirchhoff, the Kirchhoff plate; "
+                     "laplacian, (B/2) (lap zeta)^2 alone"},
+     .since = 3, .before = WR_RELAX_BENDING_LAPLACIAN},
+};
+static const wr_option_table table = WR_OPT_TABLE(wr_relax_options, entries);
+
+const wr_option_table *wr_relax_options_table(void)
+{
+    return &table;
+}
+
+wr_status wr_relax_options_default(wr_relax_options *o)
+{
+    return wr_opt_defaults(&table, o, "wr_relax_options_default");
+}
+
+wr_status wr_relax_options_set(wr_relax_options *o, const char *name,
+                               const char *value)
+{
+    return wr_opt_set(&table, o, name, value, "wr_relax_options_set");
+}
+
+wr_status wr_relax_options_get(const wr_relax_options *o, const char *name,
+                               char *buf, size_t size)
+{
+    return wr_opt_get(&table, o, name, buf, size, "wr_relax_options_get");
+}
+
+/* The table's bounds, then the rules across fields and parameters. */
+wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
+{
+    static const char *f = "wr_relax_create";
+    WR_TRY(wr_opt_check(&table, o, f));
+    if (o->nr == 0 || o->ntheta == 0)
+        return wr_fail(WR_EINVAL, "%s: nr = %zu and ntheta = %zu must be given "
+                       "(0, automatic, is for wr_relax_create_from)", f, o->nr,
+                       o->ntheta);
+    if (o->nr * o->ntheta > (size_t)50000000)
+        return wr_fail(WR_ENOMEM, "%s: grid %zu x %zu exceeds the budget of 5e7 "
+                       "nodes", f, o->nr, o->ntheta);
+    if (o->r_fine != 0.0 && !(o->r_fine <= p->r_out))
+        return wr_fail(WR_EINVAL, "%s: r_fine = %g must be 0 (auto) or lie in "
+                       "(1, r_out = %g]", f, o->r_fine, p->r_out);
+    if (o->dt_max > 0.0 && o->dt_max < o->dt_init)
+        return wr_fail(WR_EINVAL, "%s: dt_max = %g must be >= dt_init = %g", f,
+                       o->dt_max, o->dt_init);
+    return WR_OK;
+}
