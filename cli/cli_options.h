@@ -3,7 +3,8 @@
  * names, their parsing and bounds (wr_option_set), their usage and help
  * lines, and the JSON keys of the reported ones.  An entry is spelt "--"
  * and its alias, else its name, with '-' for '_' (maxeval, alias
- * max_evals: --max-evals; precond_every: --precond-every).  Not installed. */
+ * max_evals: --max-evals; zeta_noise, alias noise: --noise).  Not
+ * installed. */
 #ifndef WRINKLE_CLI_OPTIONS_H
 #define WRINKLE_CLI_OPTIONS_H
 

@@ -10,7 +10,7 @@
  *
  *   wr_relax_options o;
  *   wr_relax_options_default(&o);
- *   wr_relax_options_set(&o, "precond_every", "50");
+ *   wr_relax_options_set(&o, "damping", "0.5");
  *   wr_relax_options_set(&o, "integrator", "fire");
  *
  * Names: the field's name, or its alias (another spelling, the one of the
@@ -55,11 +55,11 @@ typedef enum wr_option_type {
 
 /* One field of an options struct. */
 typedef struct wr_option_info {
-    const char *name;   /* the field's name, e.g. "precond_every"          */
+    const char *name;   /* the field's name, e.g. "fine_fraction"          */
     const char *alias;  /* another accepted name, the command line's
                            spelling, or NULL                               */
-    const char *symbol; /* the value's symbol in doc and --help ("K"); for
-                           an enum the names joined by '|'                 */
+    const char *symbol; /* the value's symbol in doc and --help ("K");
+                           NULL for an enum (value_name names its values) */
     const char *doc;    /* one line, in terms of symbol                    */
     wr_option_type type;
     size_t offset;      /* offsetof(struct, field)                         */

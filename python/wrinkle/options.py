@@ -10,8 +10,8 @@ the struct field by field.  Defaults, bounds, messages and the names
     >>> t = options.table("relax")
     >>> [o.name for o in t][:3]
     ['nr', 'ntheta', 'r_fine']
-    >>> buf = t.new(); t.set(buf, "precond_every", 50); t.get(buf, "precond_every")
-    50
+    >>> buf = t.new(); t.set(buf, "damping", 0.5); t.get(buf, "damping")
+    0.5
 """
 import ctypes
 import operator

@@ -51,8 +51,7 @@ if _AVAILABLE:
     _parse = D("wr_protocol_parse", [ctypes.c_char_p, _P(COptions)])
     _format = D("wr_protocol_format",
                 [_P(COptions), ctypes.c_char_p, _sz])
-    _create = D("wr_protocol_create", [_lib.PP, _P(_relax.COptions),
-                                       _P(COptions), _P(_V)])
+    _create = D("wr_protocol_create", [_lib.PP, _V, _P(COptions), _P(_V)])
     _destroy = D("wr_protocol_destroy", [_V], None, status=False)
     _run = D("wr_protocol_run", [_V, _P(_relax.CRunOptions),
                                  _P(_relax.CResult)], status=False)
@@ -122,9 +121,9 @@ class Protocol(Handle):
         if not isinstance(spec, str):
             raise ValueError("Protocol: spec must be a str, not %r" % (spec,))
         _parse(spec.encode(), ctypes.byref(po))
-        c = _relax.options_struct(p, options)
+        c = _relax.options_buffer(p, options, "Protocol")
         h = ctypes.c_void_p()
-        _create(p._ref, ctypes.byref(c), ctypes.byref(po), ctypes.byref(h))
+        _create(p._ref, c, ctypes.byref(po), ctypes.byref(h))
         self._set_handle(h)
 
     @classmethod

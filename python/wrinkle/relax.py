@@ -28,6 +28,7 @@ from collections import namedtuple
 import numpy as np
 
 from . import _lib, errors
+from . import options as _options
 from ._callback import Monitor
 from ._handle import Handle
 from .params import KEYWORDS as _PARAM_KEYWORDS, Params, as_params
@@ -58,14 +59,6 @@ _P = ctypes.POINTER
 _V = ctypes.c_void_p
 
 if _AVAILABLE:
-    class COptions(ctypes.Structure):
-        _fields_ = [("nr", _sz), ("ntheta", _sz), ("r_fine", _d),
-                    ("fine_fraction", _d), ("init", _i), ("seed", _u64),
-                    ("zeta_noise", _d), ("integrator", _i),
-                    ("dt_init", _d), ("dt_max", _d), ("damping", _d),
-                    ("mass_scale", _d * 3), ("precond", _i),
-                    ("precond_every", _u64), ("bending", _i)]
-
     @_lib.mirror("wr_relax_energy")
     class CEnergy(ctypes.Structure):
         _fields_ = [(k, _d) for k in RelaxEnergy._fields]
@@ -95,20 +88,19 @@ if _AVAILABLE:
 
     D = _lib.declare
     F64, F64o, F64oo = _lib.F64, _lib.F64_OUT, _lib.F64_OUT_OPT
-    _options_default = D("wr_relax_options_default", [_P(COptions)])
     _memory_bytes = D("wr_relax_memory_bytes",
-                      [_P(COptions), _P(ctypes.c_size_t)], optional=True)
+                      [_V, _P(ctypes.c_size_t)], optional=True)
     _run_options_default = D("wr_relax_run_options_default",
                              [_P(CRunOptions)])
-    _create = D("wr_relax_create", [_lib.PP, _P(COptions), _P(_V)])
-    _create_from = D("wr_relax_create_from", [_V, _P(COptions), _P(_V)])
+    _create = D("wr_relax_create", [_lib.PP, _V, _P(_V)])
+    _create_from = D("wr_relax_create_from", [_V, _V, _P(_V)])
     _destroy = D("wr_relax_destroy", [_V], None, status=False)
     _run = D("wr_relax_run", [_V, _P(CRunOptions), _P(CResult)],
              status=False)
     _stop_converged = D("wr_relax_stop_converged", [_i], _i, status=False)
     _shape = D("wr_relax_shape", [_V, _P(_sz), _P(_sz)])
     _radii = D("wr_relax_radii", [_V, F64o])
-    _params = D("wr_relax_params", [_V, _lib.PP, _P(COptions)])
+    _params = D("wr_relax_params", [_V, _lib.PP, _V])
     _get_state = D("wr_relax_get_state", [_V, F64oo, F64oo, F64oo])
     _set_state = D("wr_relax_set_state", [_V, F64, F64, F64])
     _energy_eval = D("wr_relax_energy_eval",
@@ -135,9 +127,7 @@ def resolution(params, r_fine=0.0, fine_fraction=None):
     ntheta is not given."""
     _need()
     if fine_fraction is None:
-        c = COptions()
-        _options_default(ctypes.byref(c))
-        fine_fraction = c.fine_fraction
+        fine_fraction = _table().option("fine_fraction").default
     nr, nt = _sz(), _sz()
     _resolution(as_params(params)._ref, float(r_fine), float(fine_fraction),
                 ctypes.byref(nr), ctypes.byref(nt))
@@ -166,22 +156,15 @@ def _need():
                                   "relaxer" % _lib.path)
 
 
+def _table():
+    """The library's table of wr_relax_options (options.py)."""
+    return _options.table("relax")
+
+
 def default_options():
-    """wr_relax_options_default as a dict."""
+    """wr_relax_options_default as a dict (the library's table)."""
     _need()
-    c = COptions()
-    _options_default(ctypes.byref(c))
-    return _options_dict(c)
-
-
-def _options_dict(c):
-    d = {k: getattr(c, k) for k, _ in COptions._fields_}
-    d["mass_scale"] = tuple(c.mass_scale)
-    d["init"] = _lib.enum_name("relax_init", c.init)
-    d["integrator"] = _lib.enum_name("relax_integrator", c.integrator)
-    d["precond"] = _lib.enum_name("relax_precond", c.precond)
-    d["bending"] = _lib.enum_name("relax_bending", c.bending)
-    return d
+    return _table().as_dict(_table().new())
 
 
 def radii_default(r_out, r_fine, fine_fraction, nr):
@@ -269,39 +252,20 @@ class _Progress:
             self.stream.flush()
 
 
-def options_struct(p, options):
-    """The wr_relax_options of Relaxer's keyword options for params p
-    (the automatic grid where nr or ntheta is not given)."""
-    c = COptions()
-    _options_default(ctypes.byref(c))
-    for k, v in options.items():
-        if k == "integrator":
-            c.integrator = _lib.enum_value("relax_integrator", v, k)
-        elif k == "init":
-            c.init = _lib.enum_value("relax_init", v, k)
-        elif k == "precond":
-            c.precond = _lib.enum_value("relax_precond", v, k)
-        elif k == "bending":
-            c.bending = _lib.enum_value("relax_bending", v, k)
-        elif k == "mass_scale":
-            c.mass_scale = (_d * 3)(*map(float, v))
-        elif k == "precond_every":
-            if int(v) < 1:
-                raise ValueError("Relaxer: precond_every must be >= 1, "
-                                 "not %r" % (v,))
-            c.precond_every = int(v)
-        elif k in ("nr", "ntheta", "seed"):
-            setattr(c, k, int(v))
-        elif k in ("r_fine", "fine_fraction", "zeta_noise", "dt_init",
-                   "dt_max", "damping"):
-            setattr(c, k, float(v))
-        else:
-            raise TypeError("Relaxer: unknown option %r" % k)
-    if "nr" not in options or "ntheta" not in options:
-        nr, nt = resolution(p, c.r_fine, c.fine_fraction)
-        c.nr = int(options.get("nr", nr))
-        c.ntheta = int(options.get("ntheta", nt))
-    return c
+def options_buffer(p, options, who="Relaxer"):
+    """The wr_relax_options (an opaque buffer, options.py) of Relaxer's
+    keyword options for params p, set by name through the library's
+    table; the automatic grid where nr or ntheta is not given."""
+    t = _table()
+    buf = t.update(t.new(), options, who)
+    given = {t.option(k.split("[")[0]).name for k in options}
+    if "nr" not in given or "ntheta" not in given:
+        nr, nt = resolution(p, t.get(buf, "r_fine"),
+                            t.get(buf, "fine_fraction"))
+        for k, v in (("nr", nr), ("ntheta", nt)):
+            if k not in given:
+                t.set(buf, k, v)
+    return buf
 
 
 def run_options_struct(max_steps=None, max_seconds=None, ftol=None,
@@ -334,17 +298,17 @@ def run_options_struct(max_steps=None, max_seconds=None, ftol=None,
 
 
 class Relaxer(Handle):
-    """A wr_relax handle for params (finite r_out).  Keyword options as
-    wr_relax_options (see default_options()) under the names of `wrinkle
-    relax`'s options: nr, ntheta (default: the automatic grid of
-    resolution(), as `wrinkle relax`), r_fine, fine_fraction, init
-    (INITS), seed, noise (alias zeta_noise), integrator (INTEGRATORS),
-    precond (PRECONDS; default linear), precond_every, dt_init, dt_max (0:
-    automatic), damping, mass_scale, bending (BENDINGS: "kirchhoff", the
-    default, or "laplacian").  Without params, the sheet may be given by
-    Params' keywords (tau, bond, eps or sqrt_bo_eps, stretch, r_out or
-    rout, poisson; bo and nu as aliases), with r_out 10 when not given,
-    as `wrinkle relax`."""
+    """A wr_relax handle for params (finite r_out).  Keyword options: the
+    library's table of wr_relax_options (listed below; default_options()),
+    by the fields' names or their aliases, the names of `wrinkle relax`'s
+    options (noise for zeta_noise); nr and ntheta default to the automatic
+    grid of resolution(), as `wrinkle relax`.  Without params, the sheet
+    may be given by Params' keywords (tau, bond, eps or sqrt_bo_eps,
+    stretch, r_out or rout, poisson; bo and nu as aliases), with r_out 10
+    when not given, as `wrinkle relax`.
+
+    Options:
+"""
 
     _destroy_fn = staticmethod(lambda h: _destroy(h))
 
@@ -357,15 +321,11 @@ class Relaxer(Handle):
                             "(%s), not both" % ", ".join(sorted(sheet)))
         if sheet and "r_out" not in sheet and "rout" not in sheet:
             sheet["r_out"] = 10.0  # `wrinkle relax --rout`'s default
-        if "noise" in options:
-            if "zeta_noise" in options:
-                raise TypeError("Relaxer: give noise or zeta_noise, not both")
-            options["zeta_noise"] = options.pop("noise")
         super().__init__()
         p = Params(**sheet) if sheet else as_params(params)
-        c = options_struct(p, options)
+        c = options_buffer(p, options)
         h = ctypes.c_void_p()
-        _create(p._ref, ctypes.byref(c), ctypes.byref(h))
+        _create(p._ref, c, ctypes.byref(h))
         self._set_handle(h)
         self._init_shape()
 
@@ -379,12 +339,13 @@ class Relaxer(Handle):
         """A new Relaxer for the same sheet on an nr x ntheta grid (default
         twice this one in each direction), started from this state
         (wr_relax_create_from: spectral in theta, cubic spline in r)."""
-        c = COptions()
-        _params(self._ptr(), None, ctypes.byref(c))
-        c.nr = int(nr) if nr else 0  # 0: twice this grid (the library's rule)
-        c.ntheta = int(ntheta) if ntheta else 0
+        t = _table()
+        c = t.new()
+        _params(self._ptr(), None, c)
+        t.set(c, "nr", nr or 0)  # 0: twice this grid (the library's rule)
+        t.set(c, "ntheta", ntheta or 0)
         h = ctypes.c_void_p()
-        _create_from(self._ptr(), ctypes.byref(c), ctypes.byref(h))
+        _create_from(self._ptr(), c, ctypes.byref(h))
         new = Relaxer.__new__(Relaxer)
         Handle.__init__(new)
         new._set_handle(h)
@@ -425,8 +386,8 @@ class Relaxer(Handle):
         return 2 * np.pi * np.arange(self.ntheta) / self.ntheta
 
     def _params_options(self):
-        cp, co = _lib.CParams(), COptions()
-        _params(self._ptr(), ctypes.byref(cp), ctypes.byref(co))
+        cp, co = _lib.CParams(), _table().new()
+        _params(self._ptr(), ctypes.byref(cp), co)
         return cp, co
 
     @property
@@ -435,7 +396,8 @@ class Relaxer(Handle):
 
     @property
     def options(self):
-        return _options_dict(self._params_options()[1])
+        """The handle's wr_relax_options as a dict (enums by name)."""
+        return _table().as_dict(self._params_options()[1])
 
     def state(self):
         """Copies of the current u_r, u_theta, zeta ([nr][ntheta])."""
@@ -637,3 +599,7 @@ class Relaxer(Handle):
             return "Relaxer(closed)"
         return "Relaxer(%r, nr=%d, ntheta=%d)" % (self.params, self.nr,
                                                   self.ntheta)
+
+
+if _AVAILABLE:
+    Relaxer.__doc__ += _table().doc(" " * 8)

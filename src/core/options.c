@@ -172,7 +172,8 @@ static void enum_names(const wr_option_info *e, const char *sep, char *buf,
         add(buf, n, u, "%s%s", k ? sep : "", e->value_name(k));
 }
 
-/* "finite and >= 0", "in [8, 1000000]", "0 or > 1", "one of none, linear". */
+/* "finite and >= 0", "in [8, 1000000]", "0 or finite and > 1", "one of
+ * none, linear". */
 static void bounds_text(const wr_option_info *e, char *buf, size_t n)
 {
     size_t u = 0;
@@ -185,7 +186,7 @@ static void bounds_text(const wr_option_info *e, char *buf, size_t n)
     }
     if (e->flags & WR_OPTION_ZERO)
         add(buf, n, &u, "0 or ");
-    else if (e->type == WR_OPTION_DOUBLE)
+    if (e->type == WR_OPTION_DOUBLE)
         add(buf, n, &u, lo || hi ? "finite and " : "finite");
     if (lo && hi)
         add(buf, n, &u, "in %c%.15g, %.15g%c",

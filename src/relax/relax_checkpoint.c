@@ -24,7 +24,7 @@
 #include "relax_internal.h"
 
 #define CK_MAGIC "WRLXCKPT"
-#define CK_VERSION 3u /* 3: u32 bending after precond_every; 2 is read
+#define CK_VERSION 3u /* 3: u32 bending ends the options block; 2 is read
                          * too (bending laplacian, its only form) */
 #define CK_ENDIAN 0x01020304u
 

@@ -135,6 +135,118 @@ static void test_gl_min_table(void **state)
     check_bounds(t, &d);
 }
 
+static void test_relax_table(void **state)
+{
+    (void)state;
+    const wr_option_table *t = wr_relax_options_table();
+    static const pinned pin[] = {
+        {"nr", 160}, {"ntheta", 256}, {"r_fine", 0}, {"fine_fraction", 0.8},
+        {"init", WR_RELAX_INIT_LAME}, {"seed", 1}, {"zeta_noise", 1e-4},
+        {"integrator", WR_RELAX_AUTO}, {"dt_init", 0}, {"dt_max", 0},
+        {"damping", 0.2}, {"mass_scale", 1},
+        {"precond", WR_RELAX_PRECOND_LINEAR}, {"precond_every", 100},
+        {"bending", WR_RELAX_BENDING_KIRCHHOFF}};
+    wr_relax_options d, o;
+    char buf[96];
+    assert_ok(wr_relax_options_default(&d));
+    assert_string_equal(wr_option_table_name(t), "wr_relax_options");
+    assert_int_equal(wr_option_table_size(t), sizeof d);
+    assert_int_equal(wr_option_count(t), 15); /* every field */
+    check_defaults(t, &d, pin, sizeof pin / sizeof *pin);
+    check_bounds(t, &d);
+    /* an array: all elements, one, or one value for all */
+    o = d;
+    assert_ok(wr_relax_options_set(&o, "mass_scale", "1,2,3.5"));
+    assert_true(o.mass_scale[0] == 1 && o.mass_scale[1] == 2 &&
+                o.mass_scale[2] == 3.5);
+    assert_ok(wr_relax_options_get(&o, "mass_scale", buf, sizeof buf));
+    assert_string_equal(buf, "1,2,3.5");
+    assert_ok(wr_relax_options_set(&o, "mass_scale[1]", "4"));
+    assert_true(o.mass_scale[1] == 4 && o.mass_scale[2] == 3.5);
+    assert_ok(wr_relax_options_get(&o, "mass_scale[2]", buf, sizeof buf));
+    assert_string_equal(buf, "3.5");
+    assert_ok(wr_relax_options_set(&o, "mass_scale", "0.5"));
+    assert_true(o.mass_scale[0] == 0.5 && o.mass_scale[2] == 0.5);
+    assert_status(wr_relax_options_set(&o, "mass_scale", "1,2"), WR_EINVAL);
+    assert_status(wr_relax_options_set(&o, "mass_scale", "1,0,1"), WR_EINVAL);
+    assert_non_null(strstr(wr_last_error(), "mass_scale[1] = 0 must be finite "
+                                            "and > 0"));
+    assert_true(o.mass_scale[1] == 0.5);
+    assert_status(wr_relax_options_set(&o, "mass_scale[3]", "1"), WR_EINVAL);
+    /* the alias, the 0 of the automatic grid, uint64_t to its maximum */
+    assert_ok(wr_relax_options_set(&o, "noise", "0"));
+    assert_true(o.zeta_noise == 0);
+    assert_ok(wr_relax_options_set(&o, "nr", "0"));
+    assert_int_equal(o.nr, 0);
+    assert_status(wr_relax_options_set(&o, "nr", "7"), WR_EINVAL);
+    assert_non_null(strstr(wr_last_error(), "nr = 7 must be 0 or in [8, "
+                                            "1000000]"));
+    assert_ok(wr_relax_options_set(&o, "seed", "18446744073709551615"));
+    assert_true(o.seed == UINT64_MAX);
+    assert_ok(wr_relax_options_set(&o, "integrator", "Damped"));
+    assert_int_equal(o.integrator, WR_RELAX_DAMPED);
+    assert_status(wr_relax_options_set(&o, "precond_every", "0"), WR_EINVAL);
+    assert_non_null(strstr(wr_last_error(), "precond_every = 0 must be >= 1"));
+    assert_status(wr_relax_options_set(&o, "precond_evry", "5"), WR_EINVAL);
+    assert_non_null(strstr(wr_last_error(), "did you mean precond_every?"));
+    /* the create refuses the automatic grid and what crosses fields */
+    wr_params p;
+    wr_relax *rx = NULL;
+    assert_ok(wr_params_default(&p));
+    p.tau = 4;
+    p.bo = 1;
+    p.eps = 1e-4;
+    p.r_out = 8;
+    o = d;
+    o.nr = 0;
+    assert_status(wr_relax_create(&p, &o, &rx), WR_EINVAL);
+    assert_null(rx);
+    o = d;
+    o.r_fine = 9;
+    assert_status(wr_relax_create(&p, &o, &rx), WR_EINVAL);
+    assert_non_null(strstr(wr_last_error(), "r_out = 8"));
+}
+
+/* A checkpoint written before the tables (by the tool of commit 3126b52:
+ * `wrinkle relax --tau 4 --bond 1 --eps 1e-4 --rout 8 --stretch 1e3 --nr 8
+ * --ntheta 4 --max-steps 5 --precond-every 7 --damping 0.3 --seed 5
+ * --noise 0.01 --integrator fire`) loads with those options and is written
+ * back byte for byte: the options block is the same layout. */
+static void test_old_checkpoint(void **state)
+{
+    (void)state;
+    static const char *in = "tests/c/data/checkpoint_v3.wrc";
+    const char *out = "build/tests/options_checkpoint.wrc";
+    FILE *f = fopen(in, "rb");
+    if (!f)
+        skip(); /* run from the source tree */
+    static unsigned char a[1 << 16], b[1 << 16];
+    size_t na = fread(a, 1, sizeof a, f);
+    fclose(f);
+    wr_relax *rx = NULL;
+    wr_relax_options o;
+    wr_params p;
+    size_t nr, nt;
+    assert_ok(wr_relax_checkpoint_read(in, &rx));
+    assert_ok(wr_relax_params(rx, &p, &o));
+    assert_ok(wr_relax_shape(rx, &nr, &nt));
+    assert_true(nr == 8 && nt == 4 && o.nr == 8 && o.ntheta == 4);
+    assert_true(o.precond_every == 7 && o.damping == 0.3 && o.seed == 5);
+    assert_true(o.zeta_noise == 0.01 && o.integrator == WR_RELAX_FIRE);
+    assert_true(o.precond == WR_RELAX_PRECOND_LINEAR);
+    assert_true(o.bending == WR_RELAX_BENDING_KIRCHHOFF);
+    assert_true(o.fine_fraction == 0.8 && o.mass_scale[2] == 1.0);
+    assert_true(p.tau == 4 && p.r_out == 8 && p.stretch == 1e3);
+    assert_ok(wr_relax_checkpoint_write(rx, out));
+    wr_relax_destroy(rx);
+    f = fopen(out, "rb");
+    assert_non_null(f);
+    size_t nb = fread(b, 1, sizeof b, f);
+    fclose(f);
+    assert_int_equal(na, nb);
+    assert_memory_equal(a, b, na);
+}
+
 /* By name and alias, as text and as numbers; exact integers; refusals. */
 static void test_set_get(void **state)
 {
@@ -282,6 +394,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_gl_min_table),
+        cmocka_unit_test(test_relax_table),
+        cmocka_unit_test(test_old_checkpoint),
         cmocka_unit_test(test_set_get),
         cmocka_unit_test(test_unknown_names),
         cmocka_unit_test(test_struct_sizes),
