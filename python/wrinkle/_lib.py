@@ -205,6 +205,7 @@ def mirror(cname):
                               "or a changed header" % (cname,
                                                        ctypes.sizeof(cls),
                                                        path, want))
+        cls._c_name = cname
         return cls
     return check
 
