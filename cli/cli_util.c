@@ -83,31 +83,6 @@ static void names_collect(const cli_command *c, names *L)
     free(buf);
 }
 
-/* Optimal string alignment distance (edits, and swaps of neighbours). */
-static size_t edit_distance(const char *a, const char *b)
-{
-    size_t la = strlen(a), lb = strlen(b);
-    if (la > 64 || lb > 64)
-        return 99;
-    size_t d[65][65];
-    for (size_t i = 0; i <= la; i++)
-        d[i][0] = i;
-    for (size_t j = 0; j <= lb; j++)
-        d[0][j] = j;
-    for (size_t i = 1; i <= la; i++)
-        for (size_t j = 1; j <= lb; j++) {
-            size_t x = d[i - 1][j] + 1, y = d[i][j - 1] + 1,
-                   z = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
-            x = x < y ? x : y;
-            x = x < z ? x : z;
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
-                d[i - 2][j - 2] + 1 < x)
-                x = d[i - 2][j - 2] + 1;
-            d[i][j] = x;
-        }
-    return d[la][lb];
-}
-
 /* "wrinkle: CMD: unknown option '--x'[; did you mean --y?] (see ...)": the
  * closest names within 1 + len/4 edits. */
 static void unknown_option(const cli_command *c, const names *L, const char *a)
@@ -116,7 +91,7 @@ static void unknown_option(const cli_command *c, const names *L, const char *a)
     size_t best = 1 + strlen(a + 2) / 4, used = 0;
     for (int pass = 0; pass < 2; pass++)
         for (size_t k = 0; k < L->n; k++) {
-            size_t d = edit_distance(a + 2, L->v[k] + 2);
+            size_t d = wr_name_distance(a + 2, L->v[k] + 2);
             if (d == 0)
                 continue;
             if (pass == 0 && d < best)

@@ -430,15 +430,12 @@ typedef struct wr_gl_min_result {
 } wr_gl_min_result;
 
 WR_API wr_status wr_gl_min_options_default(wr_gl_min_options *o);
-/* The table of wr_gl_min_options (options.h: defaults, bounds, docs; the
- * fields monitor and user are not in it), and a field set from text or read
- * as text by name, as wr_option_set / wr_option_get with this table. */
+/* The table of wr_gl_min_options (options.h: defaults, bounds, docs; not
+ * monitor and user), and one field set by name from text (wr_option_set
+ * with this table; read one by name with wr_option_get). */
 WR_API const wr_option_table *wr_gl_min_options_table(void);
 WR_API wr_status wr_gl_min_options_set(wr_gl_min_options *o, const char *name,
                                        const char *value);
-WR_API wr_status wr_gl_min_options_get(const wr_gl_min_options *o,
-                                       const char *name, char *buf,
-                                       size_t size);
 /* o->monitor = monitor, o->user = user: for bindings that keep the struct
  * opaque. */
 WR_API wr_status wr_gl_min_options_set_monitor(wr_gl_min_options *o,

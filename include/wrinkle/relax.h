@@ -165,15 +165,10 @@ typedef struct wr_relax_options {
  * banded solve per azimuthal mode on top of the energy (the integrator
  * stays explicit).  Steps are in P-time. */
 WR_API wr_status wr_relax_options_default(wr_relax_options *o);
-/* The table of wr_relax_options (options.h: defaults, bounds, docs), and
- * a field set from text or read as text by name, as wr_option_set /
- * wr_option_get with this table. */
+/* Its table and set by name: as for wr_gl_min_options (gl.h). */
 WR_API const wr_option_table *wr_relax_options_table(void);
 WR_API wr_status wr_relax_options_set(wr_relax_options *o, const char *name,
                                       const char *value);
-WR_API wr_status wr_relax_options_get(const wr_relax_options *o,
-                                      const char *name, char *buf,
-                                      size_t size);
 
 /* Per-term breakdown of the discrete energy (units gamma_in R_in^2). */
 typedef struct wr_relax_energy {

@@ -55,12 +55,11 @@ _get = D("wr_option_get", [_V, _V, _c, _c, _sz])
 D("wr_option_set_number", [_V, _V, _c, ctypes.c_double])
 D("wr_option_get_number", [_V, _V, _c, _P(ctypes.c_double)])
 _distance = D("wr_name_distance", [_c, _c], _sz, status=False)
-# each struct's own _default, _set and _get (the binding goes through the
-# table functions above; these are the same for C callers)
+# each struct's own _default and _set (the binding goes through the table
+# functions above; these are the same for C callers)
 for _s in ("gl_min_options", "relax_options"):
     D("wr_%s_default" % _s, [_V])
     D("wr_%s_set" % _s, [_V, _c, _c])
-    D("wr_%s_get" % _s, [_V, _c, _c, _sz])
 
 
 def distance(a, b):

@@ -38,6 +38,19 @@ struct wr_option_table {
 #define WR_OPT_TABLE(S, entries)                                             \
     {#S, sizeof(S), sizeof(entries) / sizeof((entries)[0]), (entries)}
 
+/* The functions of options struct S with table T (options.h; e.g.
+ * wr_relax_options_table, _default and _set of wr_relax_options). */
+#define WR_OPT_FUNCTIONS(S, T)                                               \
+    const wr_option_table *S##_table(void) { return &(T); }                 \
+    wr_status S##_default(S *o)                                              \
+    {                                                                        \
+        return wr_opt_defaults(&(T), o, #S "_default");                      \
+    }                                                                        \
+    wr_status S##_set(S *o, const char *name, const char *value)             \
+    {                                                                        \
+        return wr_opt_set(&(T), o, name, value, #S "_set");                  \
+    }
+
 /* What the public functions of options.h do, with func naming the caller
  * in messages. */
 wr_status wr_opt_defaults(const wr_option_table *t, void *opts,

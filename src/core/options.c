@@ -327,6 +327,17 @@ static wr_status find(const wr_option_table *t, const char *name,
                    t->name, hint);
 }
 
+/* t, opts and name given, and the entry of name (find). */
+static wr_status lookup(const wr_option_table *t, const void *opts,
+                        const char *name, const wr_opt_entry **en,
+                        size_t *index, const char *func)
+{
+    WR_TRY(wr_check_ptr(t, func, "t"));
+    WR_TRY(wr_check_ptr(opts, func, "o"));
+    WR_TRY(wr_check_ptr(name, func, "name"));
+    return find(t, name, en, index, func);
+}
+
 /* ---- parsing text ------------------------------------------------------- */
 
 static wr_status parse_int(const wr_option_info *e, const char *s, num *v,
@@ -480,6 +491,20 @@ static wr_status parse_list(const wr_option_info *e, const char *s,
     return WR_OK;
 }
 
+/* The elements index names (all: SIZE_MAX): first and how many, at most
+ * WR_OPT_MAX_COUNT. */
+#define WR_OPT_MAX_COUNT 16
+static wr_status elements(const wr_option_info *e, size_t index,
+                          size_t *first, size_t *n, const char *func)
+{
+    *first = index == SIZE_MAX ? 0 : index;
+    *n = index == SIZE_MAX ? e->count : 1;
+    if (*n > WR_OPT_MAX_COUNT)
+        return wr_fail(WR_EINVAL, "%s: %s has too many elements", func,
+                       e->name);
+    return WR_OK;
+}
+
 /* Check v[0 .. n) against e's bounds and store them from element first. */
 static wr_status put_values(const wr_option_info *e, void *opts, size_t first,
                             const num *v, size_t n, const char *func)
@@ -499,18 +524,13 @@ wr_status wr_opt_set(const wr_option_table *t, void *opts, const char *name,
                      const char *value, const char *func)
 {
     const wr_opt_entry *en = NULL;
-    size_t idx;
-    WR_TRY(wr_check_ptr(opts, func, "o"));
-    WR_TRY(wr_check_ptr(name, func, "name"));
+    size_t idx, first, n;
+    num v[WR_OPT_MAX_COUNT];
+    WR_TRY(lookup(t, opts, name, &en, &idx, func));
     WR_TRY(wr_check_ptr(value, func, "value"));
-    WR_TRY(find(t, name, &en, &idx, func));
-    const wr_option_info *e = &en->info;
-    size_t n = idx == SIZE_MAX ? e->count : 1;
-    num v[16];
-    if (n > sizeof v / sizeof *v)
-        return wr_fail(WR_EINVAL, "%s: %s has too many elements", func, name);
-    WR_TRY(parse_list(e, value, n, v, func));
-    return put_values(e, opts, idx == SIZE_MAX ? 0 : idx, v, n, func);
+    WR_TRY(elements(&en->info, idx, &first, &n, func));
+    WR_TRY(parse_list(&en->info, value, n, v, func));
+    return put_values(&en->info, opts, first, v, n, func);
 }
 
 wr_status wr_opt_get(const wr_option_table *t, const void *opts,
@@ -518,21 +538,18 @@ wr_status wr_opt_get(const wr_option_table *t, const void *opts,
                      const char *func)
 {
     const wr_opt_entry *en = NULL;
-    size_t idx, u = 0;
-    WR_TRY(wr_check_ptr(opts, func, "o"));
-    WR_TRY(wr_check_ptr(name, func, "name"));
-    WR_TRY(wr_check_ptr(buf, func, "buf"));
-    WR_TRY(find(t, name, &en, &idx, func));
-    const wr_option_info *e = &en->info;
+    size_t idx, first, n, u = 0;
     char one[64];
+    WR_TRY(lookup(t, opts, name, &en, &idx, func));
+    WR_TRY(wr_check_ptr(buf, func, "buf"));
+    WR_TRY(elements(&en->info, idx, &first, &n, func));
     if (size == 0)
         return wr_fail(WR_EINVAL, "%s: buffer of 0 bytes", func);
     buf[0] = '\0';
-    for (size_t j = 0; j < e->count; j++)
-        if (idx == SIZE_MAX || idx == j) {
-            value_text(e, load(e, opts, j), 1, one, sizeof one);
-            add(buf, size, &u, "%s%s", u ? "," : "", one);
-        }
+    for (size_t j = first; j < first + n; j++) {
+        value_text(&en->info, load(&en->info, opts, j), 1, one, sizeof one);
+        add(buf, size, &u, "%s%s", u ? "," : "", one);
+    }
     if (u >= size) {
         buf[0] = '\0';
         return wr_fail(WR_EINVAL, "%s: %s needs a buffer of %zu bytes, not "
@@ -597,7 +614,6 @@ wr_status wr_option_check(const wr_option_table *t, const void *opts)
 wr_status wr_option_set(const wr_option_table *t, void *opts, const char *name,
                         const char *value)
 {
-    WR_TRY(check_table(t, "wr_option_set"));
     return wr_opt_set(t, opts, name, value, "wr_option_set");
 }
 
@@ -606,41 +622,32 @@ wr_status wr_option_set_number(const wr_option_table *t, void *opts,
 {
     static const char *f = "wr_option_set_number";
     const wr_opt_entry *en = NULL;
-    size_t idx;
-    WR_TRY(check_table(t, f));
-    WR_TRY(wr_check_ptr(opts, f, "opts"));
-    WR_TRY(wr_check_ptr(name, f, "name"));
-    WR_TRY(find(t, name, &en, &idx, f));
-    const wr_option_info *e = &en->info;
-    num v = {0, 0, 0, value}, all[16];
-    if (is_integer_type(e->type))
-        WR_TRY(integral(e, value, &v, f));
-    size_t n = idx == SIZE_MAX ? e->count : 1;
-    if (n > sizeof all / sizeof *all)
-        return wr_fail(WR_EINVAL, "%s: %s has too many elements", f, name);
+    size_t idx, first, n;
+    num v = {0, 0, 0, value}, all[WR_OPT_MAX_COUNT];
+    WR_TRY(lookup(t, opts, name, &en, &idx, f));
+    WR_TRY(elements(&en->info, idx, &first, &n, f));
+    if (is_integer_type(en->info.type))
+        WR_TRY(integral(&en->info, value, &v, f));
     for (size_t j = 0; j < n; j++)
         all[j] = v;
-    return put_values(e, opts, idx == SIZE_MAX ? 0 : idx, all, n, f);
+    return put_values(&en->info, opts, first, all, n, f);
 }
 
 wr_status wr_option_get(const wr_option_table *t, const void *opts,
                         const char *name, char *buf, size_t size)
 {
-    WR_TRY(check_table(t, "wr_option_get"));
     return wr_opt_get(t, opts, name, buf, size, "wr_option_get");
 }
 
-wr_status wr_option_get_number(const wr_option_table *t, const void *opts,
-                               const char *name, double *value)
+wr_status wr_option_get_number(const wr_option_table *t,
+                               const void *opts, const char *name,
+                               double *value)
 {
     static const char *f = "wr_option_get_number";
     const wr_opt_entry *en = NULL;
     size_t idx;
-    WR_TRY(check_table(t, f));
-    WR_TRY(wr_check_ptr(opts, f, "opts"));
-    WR_TRY(wr_check_ptr(name, f, "name"));
+    WR_TRY(lookup(t, opts, name, &en, &idx, f));
     WR_TRY(wr_check_ptr(value, f, "value"));
-    WR_TRY(find(t, name, &en, &idx, f));
     if (idx == SIZE_MAX && en->info.count > 1)
         return wr_fail(WR_EINVAL, "%s: %s has %zu elements: give %s[i]", f,
                        name, en->info.count, en->info.name);

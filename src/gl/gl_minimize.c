@@ -63,28 +63,8 @@ static const wr_opt_entry min_entries[] = {
 static const wr_option_table min_table =
     WR_OPT_TABLE(wr_gl_min_options, min_entries);
 
-const wr_option_table *wr_gl_min_options_table(void)
-{
-    return &min_table;
-}
-
-wr_status wr_gl_min_options_default(wr_gl_min_options *o)
-{
-    return wr_opt_defaults(&min_table, o, "wr_gl_min_options_default");
-}
-
-wr_status wr_gl_min_options_set(wr_gl_min_options *o, const char *name,
-                                const char *value)
-{
-    return wr_opt_set(&min_table, o, name, value, "wr_gl_min_options_set");
-}
-
-wr_status wr_gl_min_options_get(const wr_gl_min_options *o, const char *name,
-                                char *buf, size_t size)
-{
-    return wr_opt_get(&min_table, o, name, buf, size,
-                      "wr_gl_min_options_get");
-}
+/* wr_gl_min_options_table, _default, _set */
+WR_OPT_FUNCTIONS(wr_gl_min_options, min_table)
 
 wr_status wr_gl_min_options_set_monitor(wr_gl_min_options *o,
                                         wr_gl_monitor monitor, void *user)

@@ -93,27 +93,8 @@ static const wr_opt_entry entries[] = {
 };
 static const wr_option_table table = WR_OPT_TABLE(wr_relax_options, entries);
 
-const wr_option_table *wr_relax_options_table(void)
-{
-    return &table;
-}
-
-wr_status wr_relax_options_default(wr_relax_options *o)
-{
-    return wr_opt_defaults(&table, o, "wr_relax_options_default");
-}
-
-wr_status wr_relax_options_set(wr_relax_options *o, const char *name,
-                               const char *value)
-{
-    return wr_opt_set(&table, o, name, value, "wr_relax_options_set");
-}
-
-wr_status wr_relax_options_get(const wr_relax_options *o, const char *name,
-                               char *buf, size_t size)
-{
-    return wr_opt_get(&table, o, name, buf, size, "wr_relax_options_get");
-}
+/* wr_relax_options_table, _default, _set */
+WR_OPT_FUNCTIONS(wr_relax_options, table)
 
 /* The table's bounds, then the rules across fields and parameters. */
 wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)

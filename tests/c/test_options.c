@@ -159,11 +159,11 @@ static void test_relax_table(void **state)
     assert_ok(wr_relax_options_set(&o, "mass_scale", "1,2,3.5"));
     assert_true(o.mass_scale[0] == 1 && o.mass_scale[1] == 2 &&
                 o.mass_scale[2] == 3.5);
-    assert_ok(wr_relax_options_get(&o, "mass_scale", buf, sizeof buf));
+    assert_ok(wr_option_get(t, &o, "mass_scale", buf, sizeof buf));
     assert_string_equal(buf, "1,2,3.5");
     assert_ok(wr_relax_options_set(&o, "mass_scale[1]", "4"));
     assert_true(o.mass_scale[1] == 4 && o.mass_scale[2] == 3.5);
-    assert_ok(wr_relax_options_get(&o, "mass_scale[2]", buf, sizeof buf));
+    assert_ok(wr_option_get(t, &o, "mass_scale[2]", buf, sizeof buf));
     assert_string_equal(buf, "3.5");
     assert_ok(wr_relax_options_set(&o, "mass_scale", "0.5"));
     assert_true(o.mass_scale[0] == 0.5 && o.mass_scale[2] == 0.5);
@@ -262,19 +262,19 @@ static void test_set_get(void **state)
     assert_int_equal(o.maxeval, 77);
     assert_ok(wr_gl_min_options_set(&o, "precond", "NONE"));
     assert_int_equal(o.precond, WR_GL_PRECOND_NONE);
-    assert_ok(wr_gl_min_options_get(&o, "precond", buf, sizeof buf));
+    assert_ok(wr_option_get(t, &o, "precond", buf, sizeof buf));
     assert_string_equal(buf, "none");
     assert_ok(wr_gl_min_options_set(&o, "precond", "1")); /* by value */
     assert_int_equal(o.precond, WR_GL_PRECOND_LINEAR);
     assert_ok(wr_gl_min_options_set(&o, "start_noise", "0.1"));
     assert_true(o.start_noise == 0.1);
-    assert_ok(wr_gl_min_options_get(&o, "start_noise", buf, sizeof buf));
+    assert_ok(wr_option_get(t, &o, "start_noise", buf, sizeof buf));
     assert_string_equal(buf, "0.10000000000000001"); /* %.17g */
     assert_true(strtod(buf, NULL) == 0.1);
     /* unsigned long: exact to its maximum; negative and fractional refused */
     assert_ok(wr_gl_min_options_set(&o, "start_seed", "18446744073709551615"));
     assert_true(o.start_seed == 18446744073709551615ul);
-    assert_ok(wr_gl_min_options_get(&o, "start_seed", buf, sizeof buf));
+    assert_ok(wr_option_get(t, &o, "start_seed", buf, sizeof buf));
     assert_string_equal(buf, "18446744073709551615");
     assert_status(wr_gl_min_options_set(&o, "start_seed", "18446744073709551616"),
                   WR_EINVAL);
@@ -300,7 +300,7 @@ static void test_set_get(void **state)
     assert_status(wr_option_set_number(t, &o, "ftol_rel", INFINITY), WR_EINVAL);
     assert_int_equal(o.memory, 7);
     /* a buffer too small is refused, and so are NULL arguments */
-    assert_status(wr_gl_min_options_get(&o, "start_seed", buf, 5), WR_EINVAL);
+    assert_status(wr_option_get(t, &o, "start_seed", buf, 5), WR_EINVAL);
     assert_status(wr_gl_min_options_set(NULL, "starts", "1"), WR_EINVAL);
     assert_status(wr_gl_min_options_set(&o, NULL, "1"), WR_EINVAL);
     assert_status(wr_gl_min_options_set(&o, "starts", NULL), WR_EINVAL);
