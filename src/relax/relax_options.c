@@ -100,14 +100,16 @@ WR_OPT_FUNCTIONS(wr_relax_options, table)
 wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
 {
     static const char *f = "wr_relax_create";
+    /* a grid beyond the table's bounds is over the budget (WR_ENOMEM) */
+    if (o->nr > 1000000 || o->ntheta > 1000000 ||
+        o->nr * o->ntheta > (size_t)50000000)
+        return wr_fail(WR_ENOMEM, "%s: grid %zu x %zu exceeds the budget of 5e7 "
+                       "nodes", f, o->nr, o->ntheta);
     WR_TRY(wr_opt_check(&table, o, f));
     if (o->nr == 0 || o->ntheta == 0)
         return wr_fail(WR_EINVAL, "%s: nr = %zu and ntheta = %zu must be given "
                        "(0, automatic, is for wr_relax_create_from)", f, o->nr,
                        o->ntheta);
-    if (o->nr * o->ntheta > (size_t)50000000)
-        return wr_fail(WR_ENOMEM, "%s: grid %zu x %zu exceeds the budget of 5e7 "
-                       "nodes", f, o->nr, o->ntheta);
     if (o->r_fine != 0.0 && !(o->r_fine <= p->r_out))
         return wr_fail(WR_EINVAL, "%s: r_fine = %g must be 0 (auto) or lie in "
                        "(1, r_out = %g]", f, o->r_fine, p->r_out);
