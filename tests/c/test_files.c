@@ -79,11 +79,11 @@ static int writes_directly(const char *line)
     return 0;
 }
 
-/* Audit one module folder src/DIR; returns the number of .c files read. */
-static int audit_module(const char *dir, int *bad)
+/* Audit one module folder src/MODULE; returns the number of .c files read. */
+static int audit_module(const char *module, int *bad)
 {
     char d[256];
-    snprintf(d, sizeof d, "src/%s", dir);
+    snprintf(d, sizeof d, "src/%s", module);
     DIR *dp = opendir(d);
     if (!dp)
         return 0;
@@ -111,7 +111,8 @@ static int audit_module(const char *dir, int *bad)
     return files;
 }
 
-/* Every library source (src/<module>/*.c) writes files through fileio.h. */
+/* Every library source (the .c files of each src/ module) writes files
+ * through fileio.h. */
 static void test_audit_sources(void **state)
 {
     (void)state;
