@@ -145,6 +145,12 @@ void json_params(FILE *f, const wr_params *p);
  * 0 or -1 (message printed); read: 1 if read into *p, 0 if DIR has none,
  * -1 if it is malformed (message printed). */
 int cli_write_sheet_json(const char *dir, const wr_params *p);
+/* The same with extra(f, ctx) writing more keys (", \"key\": ...") before
+ * the closing brace (extra may be NULL); written to a temporary name and
+ * renamed. */
+int cli_write_sheet_json_extra(const char *dir, const wr_params *p,
+                               void (*extra)(FILE *f, const void *ctx),
+                               const void *ctx);
 int cli_read_sheet_json(const char *dir, wr_params *p);
 
 #endif

@@ -602,11 +602,14 @@ void json_warnings(FILE *f, const wr_warnings *w)
 static const char *const sheet_keys[6] = {"tau", "Bo", "eps", "stretch",
                                           "r_out", "nu"};
 
-int cli_write_sheet_json(const char *dir, const wr_params *p)
+int cli_write_sheet_json_extra(const char *dir, const wr_params *p,
+                               void (*extra)(FILE *f, const void *ctx),
+                               const void *ctx)
 {
-    char path[4096];
+    char path[4096], tmp[4200];
     snprintf(path, sizeof path, "%s/sheet.json", dir);
-    FILE *f = fopen(path, "w");
+    snprintf(tmp, sizeof tmp, "%s.tmp%ld", path, (long)getpid());
+    FILE *f = fopen(tmp, "w");
     if (!f) {
         cli_error("cannot write '%s': %s", path, strerror(errno));
         return -1;
@@ -619,12 +622,20 @@ int cli_write_sheet_json(const char *dir, const wr_params *p)
         else
             fprintf(f, "%.17g", v[k]);
     }
+    if (extra)
+        extra(f, ctx);
     fputs("}\n", f);
-    if (fclose(f) != 0) {
-        cli_error("cannot write '%s'", path);
+    if (fclose(f) != 0 || rename(tmp, path) != 0) {
+        cli_error("cannot write '%s': %s", path, strerror(errno));
+        remove(tmp);
         return -1;
     }
     return 0;
+}
+
+int cli_write_sheet_json(const char *dir, const wr_params *p)
+{
+    return cli_write_sheet_json_extra(dir, p, NULL, NULL);
 }
 
 int cli_read_sheet_json(const char *dir, wr_params *p)

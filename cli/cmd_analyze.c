@@ -263,12 +263,16 @@ int cmd_analyze(int argc, char **argv)
         return CLI_EXIT_USAGE;
     struct field fl = {NULL, NULL, 0, 0};
     struct stat st;
+    cli_si si; /* the run's SI input, if its sheet.json has one */
+    cli_si_init(&si);
     int isdir = stat(o.path, &st) == 0 && S_ISDIR(st.st_mode);
     int have_window = isdir && o.have_rmin;
     if (isdir && !o.have_sheet && o.p.amp_floor == 0) { /* --amp-floor wins */
         wr_params sp;
         int k = cli_read_sheet_json(o.path, &sp);
         if (k < 0 || (k > 0 && set_sheet(&o.p, &sp)))
+            return CLI_EXIT_FAIL;
+        if (k > 0 && cli_si_read_sheet(o.path, &sp, &si) < 0)
             return CLI_EXIT_FAIL;
     }
     if (have_window)
@@ -289,8 +293,8 @@ int cmd_analyze(int argc, char **argv)
             }
         }
         if (rc == CLI_EXIT_OK)
-            rc = report_analysis("analyze", fl.f + i0 * fl.nt, fl.r + i0, n,
-                                 fl.nt, &o.p, o.format);
+            rc = report_analysis_si("analyze", fl.f + i0 * fl.nt, fl.r + i0,
+                                    n, fl.nt, &o.p, o.format, &si);
     }
     free(fl.f);
     free(fl.r);

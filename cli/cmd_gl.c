@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "si_options.h"
 
 void cli_gl_energy_usage(FILE *f)
 {
@@ -45,6 +45,9 @@ static void help(FILE *f)
     fprintf(f, "                  [--bc %s] [--gradcheck]\n", bc);
     fputs(
 "                  [--progress] [--progress-every N] [--out psi.npy] [--json]\n"
+"       wrinkle gl --thickness M --young PA --gamma-out N/M --rho-g N/M3\n"
+"                  --rin M [--rout-m M] [--poisson NU]\n"
+"                  (--tau T | --gamma-in N/M) --rmin R0 --rmax R1 [...]\n"
 "       wrinkle gl --from RELAX_DIR [...]   (GL energy of a relaxed sheet;\n"
 "                  see wrinkle gl --from X --help)\n"
 "       wrinkle gl --response RELAX_DIR [--modes 1,2,3,6] [...]\n"
@@ -94,6 +97,12 @@ static void help(FILE *f)
 "--progress N) are accepted with a deprecation note.\n"
 "Exit status 0 if the run completed (status ok, maxiter, maxtime or\n"
 "roundoff, reported in the output), 1 on failure, 2 on bad usage.\n", f);
+    cli_si_help(f);
+    fputs(
+"gl: --rmin, --rmax (and the radii of the output) stay in units of R_in;\n"
+"without --rout-m the sheet is unbounded (as --rout inf).  The JSON's \"si\"\n"
+"has R_in, R_out, rmin, rmax, L (TFT), L_residual, lambda (lambda_bar) in m\n"
+"and initial_energy, energy {U_m, U_psi, U_nonlin, total} in J.\n", f);
 }
 
 struct opts {
@@ -110,6 +119,8 @@ struct opts {
     wr_gl_options gl;
     int gradcheck, json, progress_number_follows;
     wr_warnings warn;
+    cli_si si;       /* SI input (si_options.h) */
+    int exit_status; /* of a refused parse: CLI_EXIT_USAGE if 0 */
 };
 
 /* Choose names[k] for v; error message listing the names and -1 if none
@@ -197,6 +208,9 @@ static int parse_value(const char *a, const char *v, void *user)
 {
     struct opts *o = user;
     a = cli_renamed("gl", a, renames, sizeof renames / sizeof *renames);
+    int si = cli_si_value(&o->si, a, v);
+    if (si != 1)
+        return si;
     if (!strcmp(a, "--sqrt-bo-eps")) {
         o->have_sbe = 1;
         return cli_parse_double(a, v, &o->sqrt_bo_eps);
@@ -275,8 +289,15 @@ static int parse(int argc, char **argv, struct opts *o)
         if (!strcmp(argv[i], "--progress") && argv[i + 1][0] >= '0' &&
             argv[i + 1][0] <= '9')
             o->progress_number_follows = 1;
+    cli_si_init(&o->si);
     if (cli_parse_args(&gl_cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
+    int si = cli_si_resolve("gl", &o->si, o->p.tau, o->have_tau, o->p.nu,
+                            INFINITY, 0, &o->p, &o->exit_status);
+    if (si < 0)
+        return -1;
+    if (si)
+        o->have_tau = o->have_bo = o->have_eps = 1;
     if (cli_sqrt_bo_eps("gl", &o->p, o->sqrt_bo_eps, o->have_sbe, &o->have_eps))
         return -1;
     if (!o->have_tau || !o->have_bo || !o->have_eps) {
@@ -324,7 +345,7 @@ static int monitor(const wr_gl_iter_info *it, void *user)
 static int setup(struct opts *o, struct state *st)
 {
     wr_status s;
-    if ((s = wr_params_warnings(&o->p, &o->warn)) != WR_OK)
+    if ((s = cli_si_warnings(&o->si, &o->p, &o->warn)) != WR_OK)
         return cli_lib_error("gl", s);
     cli_warnings("gl", &o->warn);
     if (o->gl.carrier == 0 && o->carrier == 0) {
@@ -472,6 +493,37 @@ struct report {
     int *wind;
 };
 
+/* JSON "si": lengths (units of R_in) in m, energies in J. */
+static void json_si(FILE *f, const struct opts *o, const struct report *R)
+{
+    double L = NAN, Lres = NAN, lb = NAN;
+    if (!o->si.given)
+        return;
+    if (wr_tft_extent(&o->p, &L) != WR_OK)
+        L = NAN;
+    if (wr_tft_extent_residual(&o->p, -1.0, &Lres) != WR_OK)
+        Lres = NAN;
+    if (wr_lambda_bar(&o->p, &lb) != WR_OK)
+        lb = NAN;
+    const cli_si *si = &o->si;
+    cli_si_json_begin(f, si);
+    cli_si_json_length(f, si, "R_in", 1.0);
+    cli_si_json_length(f, si, "R_out", o->p.r_out);
+    cli_si_json_length(f, si, "rmin", o->rmin);
+    cli_si_json_length(f, si, "rmax", o->rmax);
+    cli_si_json_length(f, si, "L", L);
+    cli_si_json_length(f, si, "L_residual", Lres);
+    cli_si_json_length(f, si, "lambda", lb);
+    const char *k[] = {"U_m", "U_psi", "U_nonlin", "total"};
+    const wr_gl_energy *e[2] = {&R->e0, &R->res.energy};
+    const char *name[2] = {"initial_energy", "energy"};
+    for (int i = 0; i < 2; i++) {
+        double v[] = {e[i]->u_m, e[i]->u_psi, e[i]->u_nonlin, e[i]->total};
+        cli_si_json_energies(f, si, name[i], k, v, 4);
+    }
+    cli_si_json_end(f, si);
+}
+
 static void print_json(const struct opts *o, const struct state *st,
                        const struct report *R)
 {
@@ -521,6 +573,7 @@ static void print_json(const struct opts *o, const struct state *st,
         json_number(f, R->gc);
     }
     json_warnings(f, &o->warn);
+    json_si(f, o, R);
     fputs("}\n", f);
 }
 
@@ -534,11 +587,18 @@ static void print_text(const struct opts *o, const struct state *st,
            o->gl.carrier, o->in ? o->in : o->init);
     if (o->gradcheck)
         printf("gradcheck max rel err %.3e (256 components)\n", R->gc);
-    printf("initial  U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g\n",
-           R->e0.u_m, R->e0.u_psi, R->e0.u_nonlin, R->e0.total);
-    printf("final    U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g\n",
+    char b[2][40];
+    cli_si_text_units(stdout, &o->si);
+    if (o->si.given)
+        printf("SI: radii [%.6g, %.6g] R_in = [%.6g, %.6g] mm\n", o->rmin,
+               o->rmax, 1e3 * o->rmin * o->si.u.length,
+               1e3 * o->rmax * o->si.u.length);
+    printf("initial  U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g%s\n",
+           R->e0.u_m, R->e0.u_psi, R->e0.u_nonlin, R->e0.total,
+           cli_si_joule(&o->si, R->e0.total, b[0]));
+    printf("final    U_m %.10g  U_psi %.10g  U_nonlin %.10g  total %.10g%s\n",
            R->res.energy.u_m, R->res.energy.u_psi, R->res.energy.u_nonlin,
-           R->res.energy.total);
+           R->res.energy.total, cli_si_joule(&o->si, R->res.energy.total, b[1]));
     printf("status %s (%s), nlopt %d, %ld iterations, %ld evaluations, "
            "grad_inf %.3g, %.2f s\n", status_name(R->res.status), R->msg,
            R->res.nlopt_result, R->res.iterations, R->res.evaluations,
@@ -673,9 +733,12 @@ int cmd_gl(int argc, char **argv)
     memset(&o, 0, sizeof o);
     memset(&st, 0, sizeof st);
     memset(&R, 0, sizeof R);
-    if (parse(argc, argv, &o) != 0)
-        return CLI_EXIT_USAGE;
+    if (parse(argc, argv, &o) != 0) {
+        cli_si_free(&o.si);
+        return o.exit_status ? o.exit_status : CLI_EXIT_USAGE;
+    }
     int rc = run(&o, &st, &R);
+    cli_si_free(&o.si);
     free(R.def);
     free(R.ell);
     free(R.e17);

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "gl_from.h"
+#include "si_options.h"
 
 static void help(FILE *f)
 {
@@ -365,6 +366,10 @@ static int report(const struct fopts *o, struct fstate *st)
     double udx = st->have_tft ? st->tft.u_dom_exact : NAN;
     const wr_relax_energy *f = &st->fvk;
     FILE *out = stdout;
+    cli_si si; /* the run's SI input, if its sheet.json has one */
+    cli_si_init(&si);
+    if (cli_si_read_sheet(o->dir, &st->p, &si) < 0)
+        return CLI_EXIT_FAIL;
     if (o->json) {
         fputs("{\"from\": ", out);
         json_string(out, o->dir);
@@ -421,7 +426,25 @@ static int report(const struct fopts *o, struct fstate *st)
             json_energy(out, &var[v]);
             fputc('}', out);
         }
-        fputs("]}\n", out);
+        fputc(']', out);
+        if (si.given) { /* the run's SI input (sheet.json) */
+            const char *ek[] = {"U_m", "U_psi", "U_nonlin", "total"};
+            const double ev[] = {e.u_m, e.u_psi, e.u_nonlin, e.total};
+            const char *fk[] = {"stretch", "bend", "substrate", "boundary",
+                                "total"};
+            const double fv[] = {f->stretch, f->bend, f->substrate,
+                                 f->boundary, f->total};
+            cli_si_json_begin(out, &si);
+            cli_si_json_length(out, &si, "R_in", 1.0);
+            cli_si_json_length(out, &si, "rmin", r[0]);
+            cli_si_json_length(out, &si, "rmax", r[st->nr - 1]);
+            cli_si_json_energies(out, &si, "energy", ek, ev, 4);
+            cli_si_json_energies(out, &si, "fvk", fk, fv, 5);
+            cli_si_json_energy(out, &si, "u_dom", udom);
+            cli_si_json_energy(out, &si, "u_dom_exact", udx);
+            cli_si_json_end(out, &si);
+        }
+        fputs("}\n", out);
     } else {
         printf("GL of %s: grid %zu x %zu on [%g, %g] (relaxer %zu x %zu), "
                "carrier %d, band %d (%.4f of the power), background %s\n",
@@ -438,6 +461,12 @@ static int report(const struct fopts *o, struct fstate *st)
                f->substrate, f->boundary);
         printf("U_dom %.12g, exact %.12g, E_FvK - U_dom_exact %.6g\n", udom,
                udx, f->total - udx);
+        if (si.given) {
+            double J = si.u.energy;
+            cli_si_text_units(stdout, &si);
+            printf("SI: GL total %.6g J, FvK total %.6g J, U_dom_exact %.6g J\n",
+                   e.total * J, f->total * J, udx * J);
+        }
     }
     return fflush(stdout) == 0 ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 }

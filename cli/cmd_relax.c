@@ -10,7 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli.h"
+#include "si_options.h"
 
 static void help(FILE *f)
 {
@@ -31,6 +31,9 @@ static void help(FILE *f)
 "                     [--precond %s] [--precond-every K]\n"
 "                     [--dt-init D] [--multilevel L] [--converge either|both]\n"
 "                     [--bending %s] [--protocol NAME[:PARAMS] | help]\n"
+"       wrinkle relax --thickness M --young PA --gamma-out N/M --rho-g N/M3\n"
+"                     --rin M [--rout-m M] [--poisson NU]\n"
+"                     (--tau T | --gamma-in N/M) [grid and run options]\n"
 "       wrinkle relax --resume FILE [run options] [--out DIR]\n"
 "       wrinkle relax --start-from FILE [--nr N] [--ntheta M] [options]\n"
 "\n", integ, init, precond, bend);
@@ -100,6 +103,13 @@ static void help(FILE *f)
 "warnings (plausibility, also on stderr), bending, protocol (its spec),\n"
 "stages ([{name, tau, energy, steps, seconds, converged, stop}], one per\n"
 "stage; the seeded run is one stage).\n", f);
+    cli_si_help(f);
+    fputs(
+"relax: without --rout-m, R_out = 10 R_in (as --rout 10).  The JSON's \"si\"\n"
+"has R_in, R_out, L_measured, L_fit, L_tft, L_residual, lambda (lambda_bar),\n"
+"zeta_max in m and energy {stretch, bend, substrate, boundary, total} in J;\n"
+"sheet.json keeps the SI input, so that --resume, --start-from and\n"
+"wrinkle analyze DIR report in SI too.\n", f);
 }
 
 struct opts {
@@ -116,6 +126,8 @@ struct opts {
     int protocol_help;
     wr_protocol_options po;
     wr_warnings warn;
+    cli_si si;       /* SI input (si_options.h), or the run's sheet.json */
+    int exit_status; /* of a refused parse: CLI_EXIT_USAGE if 0 */
 };
 
 static volatile sig_atomic_t interrupted = 0;
@@ -275,7 +287,11 @@ static int flag(const char *a, void *user)
 static int value(const char *a, const char *v, void *user)
 {
     struct opts *o = user;
-    int rc;
+    int rc = cli_si_value(&o->si, a, v);
+    if (rc != 1) { /* an SI option: it shapes the physics */
+        o->physics_any = 1;
+        return rc;
+    }
     if (parse_physics(a, v, o, &rc))
         o->physics_any = 1;
     else if (!parse_run(a, v, o, &rc))
@@ -292,8 +308,16 @@ static int parse(int argc, char **argv, struct opts *o)
     o->o.nr = o->o.ntheta = 0; /* auto */
     wr_relax_run_options_default(&o->ro);
     o->levels = 1;
+    cli_si_init(&o->si);
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
+    /* SI input (R_out = 10 R_in without --rout-m, as --rout 10) */
+    int si = cli_si_resolve("relax", &o->si, o->p.tau, o->have_tau, o->p.nu,
+                            10.0, 0, &o->p, &o->exit_status);
+    if (si < 0)
+        return -1;
+    if (si)
+        o->have_tau = o->have_bo = o->have_eps = 1;
     if (o->protocol_help)
         return 0;
     if (!o->out && o->resume) { /* in place: next to the checkpoint */
@@ -335,7 +359,7 @@ static int parse(int argc, char **argv, struct opts *o)
 static int auto_resolution(struct opts *o)
 {
     size_t nr, nt;
-    wr_status s = wr_params_warnings(&o->p, &o->warn);
+    wr_status s = cli_si_warnings(&o->si, &o->p, &o->warn);
     if (s == WR_OK)
         s = wr_relax_resolution(&o->p, o->o.r_fine, o->o.fine_fraction, &nr,
                                 &nt);
@@ -431,7 +455,7 @@ static int make_dir(const char *d)
     return 0;
 }
 
-static int write_outputs(wr_relax *rx, const char *dir)
+static int write_outputs(wr_relax *rx, const char *dir, const cli_si *si)
 {
     size_t nr, nt;
     wr_relax_shape(rx, &nr, &nt);
@@ -469,7 +493,7 @@ static int write_outputs(wr_relax *rx, const char *dir)
     if (!rc) {
         wr_params p;
         wr_relax_params(rx, &p, NULL);
-        rc = cli_write_sheet_json(dir, &p);
+        rc = cli_si_write_sheet(dir, &p, si);
     }
     free(a);
     free(r);
@@ -652,8 +676,34 @@ static void text_stages(const struct stages *sg)
                                    : wr_relax_stop_name(sg->st[k].stop));
 }
 
+/* JSON "si": the lengths (units of R_in) in m, the energies in J. */
+static void json_si(FILE *f, const cli_si *si, const wr_params *p,
+                    const struct measures *q, double Lt, double Lres,
+                    const wr_relax_energy *e)
+{
+    double lb = NAN;
+    if (!si->given)
+        return;
+    if (wr_lambda_bar(p, &lb) != WR_OK)
+        lb = NAN;
+    cli_si_json_begin(f, si);
+    cli_si_json_length(f, si, "R_in", 1.0);
+    cli_si_json_length(f, si, "R_out", p->r_out);
+    cli_si_json_length(f, si, "L_measured", q->ext.L_measured);
+    cli_si_json_length(f, si, "L_fit", q->ext.L_fit);
+    cli_si_json_length(f, si, "L_tft", Lt);
+    cli_si_json_length(f, si, "L_residual", Lres);
+    cli_si_json_length(f, si, "lambda", lb);
+    cli_si_json_length(f, si, "zeta_max", q->zmax);
+    const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
+    double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
+    cli_si_json_energies(f, si, "energy", k, v, 5);
+    cli_si_json_end(f, si);
+}
+
 static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
-                   int json, const wr_warnings *warn, const struct stages *sg)
+                   int json, const wr_warnings *warn, const struct stages *sg,
+                   const cli_si *si)
 {
     wr_params p;
     size_t nr, nt;
@@ -737,15 +787,18 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         json_number(f, q.zmax);
         json_warnings(f, warn);
         json_stages(f, sg);
+        json_si(f, si, &p, &q, Lt, Lres, e);
         fputs("}\n", f);
     } else {
         printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
                "%.2f s, grid %zu x %zu\n", status_name(s),
                wr_relax_stop_name(res->stop), (unsigned long long)res->steps,
                (unsigned long long)res->steps_run, res->seconds, nr, nt);
-        printf("energy: total %.12g = stretch %.12g + bend %.12g + substrate %.12g "
-               "+ boundary %.12g\n", e->total, e->stretch, e->bend, e->substrate,
-               e->boundary);
+        char b[5][40];
+        cli_si_text_units(stdout, si);
+        printf("energy: total %.12g%s = stretch %.12g + bend %.12g + substrate %.12g "
+               "+ boundary %.12g\n", e->total, cli_si_joule(si, e->total, b[0]),
+               e->stretch, e->bend, e->substrate, e->boundary);
         printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
                res->force_inf, res->energy_change, res->dt);
         text_stages(sg);
@@ -754,13 +807,17 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
                    (unsigned long long)res->precond_refreshes,
                    res->precond_seconds);
         if (isfinite(Lm))
-            printf("L_measured %.5g, L_fit %.5g, L_tft %.5g, L_residual %.5g, "
-                   "zeta_max %.4g, class %s\n", Lm, q.ext.L_fit, Lt, Lres,
-                   q.zmax, cls);
+            printf("L_measured %.5g%s, L_fit %.5g%s, L_tft %.5g%s, L_residual "
+                   "%.5g%s, zeta_max %.4g%s, class %s\n", Lm,
+                   cli_si_mm(si, Lm, b[0]), q.ext.L_fit,
+                   cli_si_mm(si, q.ext.L_fit, b[1]), Lt, cli_si_mm(si, Lt, b[2]),
+                   Lres, cli_si_mm(si, Lres, b[3]), q.zmax,
+                   cli_si_mm(si, q.zmax, b[4]), cls);
         else
             printf("no wrinkles (every ring flat against the sheet's scale): "
-                   "L_tft %.5g, L_residual %.5g, zeta_max %.4g, class %s\n",
-                   Lt, Lres, q.zmax, cls);
+                   "L_tft %.5g%s, L_residual %.5g%s, zeta_max %.4g%s, class %s\n",
+                   Lt, cli_si_mm(si, Lt, b[0]), Lres, cli_si_mm(si, Lres, b[1]),
+                   q.zmax, cli_si_mm(si, q.zmax, b[2]), cls);
         printf("%8s %8s %10s\n", "r", "m", "amplitude");
         size_t stride = nr > 40 ? nr / 40 : 1;
         for (size_t i = 0; i < nr && isfinite(Lm); i += stride)
@@ -835,6 +892,20 @@ static int protocol_stages(const wr_protocol *pr, struct stages *sg)
     return 0;
 }
 
+/* --resume / --start-from FILE: the SI input kept in sheet.json beside
+ * FILE, if it describes this sheet (cli_si_read_sheet). */
+static void sheet_si(struct opts *o, wr_relax *rx)
+{
+    const char *in = o->resume ? o->resume : o->start_from;
+    wr_params p;
+    char *dir;
+    if (!in || !(dir = cli_dirname(in)))
+        return;
+    if (wr_relax_params(rx, &p, NULL) == WR_OK)
+        cli_si_read_sheet(dir, &p, &o->si);
+    free(dir);
+}
+
 /* A plain checkpoint must not leave a protocol's side files beside it. */
 static void remove_side_files(const char *ck)
 {
@@ -854,7 +925,7 @@ int cmd_relax(int argc, char **argv)
     memset(&o, 0, sizeof o);
     if (parse(argc, argv, &o) != 0) {
         free(o.out_alloc);
-        return CLI_EXIT_USAGE;
+        return o.exit_status ? o.exit_status : CLI_EXIT_USAGE;
     }
     if (o.protocol_help) {
         protocol_help();
@@ -959,15 +1030,18 @@ int cmd_relax(int argc, char **argv)
     } else {
         seed_stage(rx, s, &res, &sg);
     }
-    if (write_outputs(rx, o.out) != 0)
+    if (!o.si.given) /* --resume / --start-from: the run's SI input */
+        sheet_si(&o, rx);
+    if (write_outputs(rx, o.out, &o.si) != 0)
         goto done;
-    report(rx, s, &res, o.json, &o.warn, &sg);
+    report(rx, s, &res, o.json, &o.warn, &sg, &o.si);
     rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
     if (sg.st != &seed_rec)
         free(sg.st);
     free(ck);
     free(o.out_alloc);
+    cli_si_free(&o.si);
     wr_protocol_destroy(pr);
     wr_relax_destroy(rx);
     return rc;

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
+#include "si_options.h"
 
 static void help(FILE *f)
 {
@@ -25,7 +25,9 @@ static void help(FILE *f)
 "wrinkle length --wrinkle-length are in units of R_in; the latter infers\n"
 "tau from the measured extent of the wrinkles.  Dimensional input is in SI\n"
 "units.  Output: lengths in units of R_in, stresses in units of gamma_in,\n"
-"energies in units of gamma_in R_in^2.\n"
+"energies in units of gamma_in R_in^2.  With SI input the JSON's \"si\" has\n"
+"R_in, R_out, L, L_residual, lambda (lambda_bar) in m and the E_residual*,\n"
+"U_* energies in J.\n"
 "\n"
 "Residual tension-field state (wr_residual_eval, include/wrinkle/residual.h,\n"
 "docs/theory.md Sec. 8.1): hoop stress -s(r) = -(eps m^2/r^2 + Bo r^2/m^2)\n"
@@ -36,37 +38,31 @@ static void help(FILE *f)
 "E_residual_boundary (-W), E_residual_slaved, and residual_m (null: m_bar);\n"
 "null where there is no such state (and the energies for R_out = inf).\n"
 "s_residual is 2 sqrt(Bo eps).\n", f);
+    cli_si_help(f);
 }
 
 struct opts {
     wr_params p;
     int have_tau, have_bo, have_eps, json, dimensional;
-    const char *dimensionless_given; /* last of --bond/--eps/--rout/--stretch */
+    cli_si si; /* SI input (si_options.h) */
     wr_warnings warn;
     double sqrt_bo_eps;
     int have_sbe;
     double lw; /* wrinkle length, 0 if not given */
     double residual_m; /* --residual-m, NAN: m_bar(r) */
-    wr_dimensional d;
     double *r;
     size_t nr;
 };
 
-/* Options of the dimensionless mode only (they mean nothing with SI input:
- * R_out in SI is --rout-m, and Bo, eps, Y/gamma_in follow from it). */
-static const char *const dimensionless_only[] = {"--bond", "--eps", "--rout",
-                                                 "--stretch", "--sqrt-bo-eps"};
-
 static int value(const char *a, const char *v, void *user)
 {
     struct opts *o = user;
-    int rc = 0;
-    for (size_t k = 0; k < sizeof dimensionless_only / sizeof *dimensionless_only; k++)
-        if (!strcmp(a, dimensionless_only[k]))
-            o->dimensionless_given = dimensionless_only[k];
+    int rc = cli_si_value(&o->si, a, v);
+    if (rc != 1)
+        return rc;
+    rc = 0;
     if (!strcmp(a, "--tau")) {
         rc = cli_parse_double(a, v, &o->p.tau);
-        o->d.tau = o->p.tau;
         o->have_tau = 1;
     } else if (!strcmp(a, "--bond")) {
         rc = cli_parse_double(a, v, &o->p.bo);
@@ -83,7 +79,6 @@ static int value(const char *a, const char *v, void *user)
         rc = cli_parse_double(a, v, &o->p.stretch);
     } else if (!strcmp(a, "--poisson")) {
         rc = cli_parse_double(a, v, &o->p.nu);
-        o->d.poisson = o->p.nu;
     } else if (!strcmp(a, "--r")) {
         free(o->r);
         o->r = NULL;
@@ -96,27 +91,6 @@ static int value(const char *a, const char *v, void *user)
         }
     } else if (!strcmp(a, "--wrinkle-length")) {
         rc = cli_parse_double(a, v, &o->lw);
-    } else if (!strcmp(a, "--thickness")) {
-        rc = cli_parse_double(a, v, &o->d.thickness);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--young")) {
-        rc = cli_parse_double(a, v, &o->d.young);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--gamma-out")) {
-        rc = cli_parse_double(a, v, &o->d.gamma_out);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--gamma-in")) {
-        rc = cli_parse_double(a, v, &o->d.gamma_in);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--rho-g")) {
-        rc = cli_parse_double(a, v, &o->d.rho_g);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--rin")) {
-        rc = cli_parse_double(a, v, &o->d.r_in);
-        o->dimensional = 1;
-    } else if (!strcmp(a, "--rout-m")) {
-        rc = cli_parse_double_inf(a, v, &o->d.r_out);
-        o->dimensional = 1;
     } else {
         return 1;
     }
@@ -129,22 +103,13 @@ static int parse(int argc, char **argv, struct opts *o)
     wr_params_default(&o->p);
     o->p.r_out = INFINITY;
     o->residual_m = NAN;
-    memset(&o->d, 0, sizeof o->d);
-    o->d.poisson = 0.3;
-    o->d.r_out = INFINITY;
+    cli_si_init(&o->si);
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
+    o->dimensional = o->si.given;
     if (!o->dimensional &&
         cli_sqrt_bo_eps("tft", &o->p, o->sqrt_bo_eps, o->have_sbe, &o->have_eps))
         return -1;
-    if (o->dimensional && o->dimensionless_given) {
-        cli_error("tft: %s is an option of the dimensionless mode; with SI "
-                  "input (--thickness, --young, ...) give %s", o->dimensionless_given,
-                  !strcmp(o->dimensionless_given, "--rout")
-                      ? "the outer radius in metres as --rout-m"
-                      : "the SI quantities it follows from");
-        return -1;
-    }
     return 0;
 }
 
@@ -152,16 +117,21 @@ static int parse(int argc, char **argv, struct opts *o)
 static int resolve(struct opts *o)
 {
     wr_status s;
-    if (o->lw != 0 && (o->have_tau || o->d.gamma_in > 0)) {
+    int rc;
+    if (o->lw != 0 && (o->have_tau || (o->si.have & CLI_SI_HAVE_GAMMA_IN))) {
         cli_error("tft: give either --tau/--gamma-in or --wrinkle-length");
         return CLI_EXIT_USAGE;
     }
     if (o->dimensional) {
-        if (o->lw != 0)
-            o->d.tau = 1.0; /* placeholder, replaced below */
-        s = wr_params_from_dimensional(&o->d, &o->p);
-        if (s != WR_OK && !(o->lw != 0 && s == WR_EDOMAIN))
-            return cli_lib_error("tft: dimensional input", s);
+        if (cli_si_resolve("tft", &o->si, o->p.tau, o->have_tau, o->p.nu,
+                           INFINITY, o->lw != 0, &o->p, &rc) < 0)
+            return rc;
+        if (o->lw != 0) {
+            o->si.d.tau = 1.0; /* placeholder, replaced below */
+            s = wr_params_from_dimensional(&o->si.d, &o->p);
+            if (s != WR_OK && s != WR_EDOMAIN)
+                return cli_lib_error("tft: SI input", s);
+        }
     } else {
         if (!o->have_bo || !o->have_eps) {
             cli_error("tft: --bond and --eps (or --sqrt-bo-eps) are required");
@@ -180,11 +150,12 @@ static int resolve(struct opts *o)
             return cli_lib_error("tft: --wrinkle-length", s);
         if (o->dimensional) {
             /* gamma_in = tau gamma_out changes eps, Bo and Y/gamma_in. */
-            double g_old = o->d.tau * o->d.gamma_out;
-            double g_new = tau * o->d.gamma_out;
+            double g_old = o->si.d.tau * o->si.d.gamma_out;
+            double g_new = tau * o->si.d.gamma_out;
             bo *= g_old / g_new;
             eps *= g_old / g_new;
             Y *= g_old / g_new;
+            o->si.d.tau = tau; /* the SI input with the inferred tau */
         }
         o->p.tau = tau;
         o->p.bo = bo;
@@ -192,18 +163,13 @@ static int resolve(struct opts *o)
         o->p.stretch = Y;
     }
     s = wr_params_validate(&o->p);
+    if (s == WR_OK && o->dimensional)
+        s = wr_units_from_dimensional(&o->si.d, &o->si.u);
     if (s != WR_OK)
         return cli_lib_error("tft", s);
     /* Plausibility: of the SI input (with the final tau) or of the
      * dimensionless parameters. */
-    wr_dimensional d = o->d;
-    if (o->lw != 0) {
-        d.tau = o->p.tau;
-        d.gamma_in = 0;
-    }
-    s = o->dimensional ? wr_dimensional_warnings(&d, &o->warn)
-                       : wr_params_warnings(&o->p, &o->warn);
-    if (s != WR_OK)
+    if ((s = cli_si_warnings(&o->si, &o->p, &o->warn)) != WR_OK)
         return cli_lib_error("tft", s);
     cli_warnings("tft", &o->warn);
     return CLI_EXIT_OK;
@@ -332,6 +298,20 @@ static void print_json(const struct opts *o, double L,
     }
     fputc(']', f);
     json_warnings(f, &o->warn);
+    cli_si_json_begin(f, &o->si);
+    cli_si_json_length(f, &o->si, "R_in", 1.0);
+    cli_si_json_length(f, &o->si, "R_out", o->p.r_out);
+    cli_si_json_length(f, &o->si, "L", L);
+    cli_si_json_length(f, &o->si, "L_residual", res->L);
+    cli_si_json_length(f, &o->si, "lambda", lb);
+    for (int j = 0; j < 4; j++)
+        cli_si_json_energy(f, &o->si, rk[j], rv[j]);
+    const char *ek[] = {"U_dom", "U_lame", "U_dom_exact", "U_lame_exact"};
+    double ev[] = {e->u_dom, e->u_lame, e->u_dom_exact, e->u_lame_exact};
+    for (int j = 0; j < 4; j++)
+        cli_si_json_energy(f, &o->si, ek[j], have_e ? ev[j] : NAN);
+    cli_si_json_energy(f, &o->si, "U_dom_eq6", eq6);
+    cli_si_json_end(f, &o->si);
     fputs("}\n", f);
 }
 
@@ -344,8 +324,10 @@ static void print_table(const struct opts *o, double L, int wrinkled,
            "Y/gamma_in = %.4g, R_out/R_in = %.6g, nu = %.3g\n",
            o->p.tau, o->p.bo, o->p.eps, 1.0 / o->p.eps, o->p.stretch,
            o->p.r_out, o->p.nu);
+    char b1[40], b2[40], b3[40];
+    cli_si_text_units(stdout, &o->si);
     if (wrinkled)
-        printf("wrinkled zone    1 < r < L = %.6f\n", L);
+        printf("wrinkled zone    1 < r < L = %.6f%s\n", L, cli_si_mm(&o->si, L, b1));
     else
         printf("wrinkled zone    none (tau below onset)\n");
     char mdesc[64];
@@ -355,26 +337,29 @@ static void print_table(const struct opts *o, double L, int wrinkled,
     else
         snprintf(mdesc, sizeof mdesc, "m = %.6g", o->residual_m);
     if (isfinite(res->L))
-        printf("residual extent  L_res = %.6f (hoop stress -s(r) in the zone, "
-               "%s; docs/theory.md Sec. 8.1)\n", res->L, mdesc);
+        printf("residual extent  L_res = %.6f%s (hoop stress -s(r) in the zone, "
+               "%s; docs/theory.md Sec. 8.1)\n", res->L,
+               cli_si_mm(&o->si, res->L, b1), mdesc);
     else
         printf("residual extent  none (no wrinkled zone with hoop stress "
                "-s(r), %s)\n", mdesc);
     if (isfinite(res->energy))
-        printf("residual energy  E_res = %.10g = stretch %.8g + boundary "
+        printf("residual energy  E_res = %.10g%s = stretch %.8g + boundary "
                "%.8g + slaved wrinkles %.6g; E_res - U_dom_exact = %.6g\n",
-               res->energy, res->u_stretch, res->e_boundary, res->e_slaved,
+               res->energy, cli_si_joule(&o->si, res->energy, b1), res->u_stretch, res->e_boundary, res->e_slaved,
                have_e ? res->energy - e->u_dom_exact : NAN);
     printf("threshold        tau_w = 2 + 4 sqrt(Bo eps) = %.6f%s\n", tau_w,
            o->p.tau > tau_w ? "" : "  (tau below threshold!)");
-    printf("wavelength       lambda_bar = %.6g, sqrt(Bo eps) = %.4g\n", lb,
-           sqrt(o->p.bo * o->p.eps));
+    printf("wavelength       lambda_bar = %.6g%s, sqrt(Bo eps) = %.4g\n", lb,
+           cli_si_mm(&o->si, lb, b1), sqrt(o->p.bo * o->p.eps));
     if (have_e)
-        printf("energies         U_lame = %.8g (exact %.8g), U_dom = %.8g "
-               "(exact %.8g)\n", e->u_lame, e->u_lame_exact, e->u_dom,
-               e->u_dom_exact);
+        printf("energies         U_lame = %.8g (exact %.8g)%s, U_dom = %.8g "
+               "(exact %.8g)%s\n", e->u_lame, e->u_lame_exact,
+               cli_si_joule(&o->si, e->u_lame_exact, b2), e->u_dom,
+               e->u_dom_exact, cli_si_joule(&o->si, e->u_dom_exact, b3));
     if (isfinite(eq6))
-        printf("Eq. 6            U_dom = %.8g (R_out-independent part)\n", eq6);
+        printf("Eq. 6            U_dom = %.8g%s (R_out-independent part)\n", eq6,
+               cli_si_joule(&o->si, eq6, b1));
     printf("\n%8s %-8s %11s %11s %12s %11s %8s %9s %9s %9s %9s %9s\n", "r",
            "zone", "sigma_rr", "sigma_tt", "u_r", "Phi^2", "m_bar", "Bo_a",
            "ell_bc", "ell_bend", "ell_par", "ell/lam");
@@ -438,5 +423,6 @@ int cmd_tft(int argc, char **argv)
 done:
     free(rows);
     free(o.r);
+    cli_si_free(&o.si);
     return rc;
 }

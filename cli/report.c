@@ -169,7 +169,7 @@ static void print_zones(FILE *o, const double *r, size_t nr,
 }
 
 static void print_json(FILE *o, const double *r, size_t nr,
-                       const struct results *x)
+                       const struct results *x, const cli_si *si)
 {
     fputs("{\"class\": ", o);
     json_string(o, wr_pattern_class_name(x->s.pattern));
@@ -218,7 +218,15 @@ static void print_json(FILE *o, const double *r, size_t nr,
         fputc('}', o);
         first = 0;
     }
-    fputs("]}\n", o);
+    fputc(']', o);
+    if (si) { /* the run's SI input (sheet.json): lengths in m */
+        cli_si_json_begin(o, si);
+        cli_si_json_length(o, si, "R_in", 1.0);
+        cli_si_json_length(o, si, "L_measured", x->ext.L_measured);
+        cli_si_json_length(o, si, "L_fit", x->ext.L_fit);
+        cli_si_json_end(o, si);
+    }
+    fputs("}\n", o);
 }
 
 /* CSV number: %.17g, or "nan" where there is no value. */
@@ -263,7 +271,7 @@ static void tab_number(FILE *o, int w, int prec, double v)
 }
 
 static void print_table(FILE *o, const double *r, size_t nr, size_t nt,
-                        const struct results *x)
+                        const struct results *x, const cli_si *si)
 {
     fprintf(o, "# %zu rings x %zu angles, %zu wrinkled\n", nr, nt,
             x->s.n_wrinkled);
@@ -300,6 +308,12 @@ static void print_table(FILE *o, const double *r, size_t nr, size_t nt,
     tab_number(o, 0, 5, x->ext.L_measured);
     fprintf(o, ", L_fit");
     tab_number(o, 0, 5, x->ext.L_fit);
+    if (si) {
+        char b[2][40];
+        fprintf(o, " (SI: L_measured %s, L_fit %s)",
+                cli_si_mm_value(si, x->ext.L_measured, b[0]),
+                cli_si_mm_value(si, x->ext.L_fit, b[1]));
+    }
     fputc('\n', o);
     fprintf(o, "class: %s\n", wr_pattern_class_name(x->s.pattern));
 }
@@ -308,6 +322,15 @@ int report_analysis(const char *cmd, const double *f, const double *r,
                     size_t nr, size_t nt, const wr_analysis_params *p,
                     int format)
 {
+    return report_analysis_si(cmd, f, r, nr, nt, p, format, NULL);
+}
+
+int report_analysis_si(const char *cmd, const double *f, const double *r,
+                       size_t nr, size_t nt, const wr_analysis_params *p,
+                       int format, const cli_si *si)
+{
+    if (si && !si->given)
+        si = NULL;
     wr_analysis *a;
     wr_status s = wr_analysis_create(nr, nt, r, p, &a);
     if (s)
@@ -317,11 +340,11 @@ int report_analysis(const char *cmd, const double *f, const double *r,
     int rc = run(cmd, a, f, nr, &x);
     if (rc == CLI_EXIT_OK) {
         if (format == REPORT_JSON)
-            print_json(stdout, r, nr, &x);
+            print_json(stdout, r, nr, &x, si);
         else if (format == REPORT_CSV)
             print_csv(stdout, r, nr, &x);
         else
-            print_table(stdout, r, nr, nt, &x);
+            print_table(stdout, r, nr, nt, &x, si);
     }
     free_results(&x);
     wr_analysis_destroy(a);

@@ -4,7 +4,7 @@
 #ifndef WRINKLE_CLI_REPORT_H
 #define WRINKLE_CLI_REPORT_H
 
-#include "cli.h"
+#include "si_options.h"
 
 /* Common analysis options (--kmin, --threshold, --split, --amp-floor,
  * --noise) for the value callback of cli_parse_args(): 0 if `a` was one of
@@ -21,5 +21,11 @@ enum { REPORT_TABLE = 0, REPORT_JSON = 1, REPORT_CSV = 2 };
 int report_analysis(const char *cmd, const double *f, const double *r,
                     size_t nr, size_t nt, const wr_analysis_params *p,
                     int format);
+/* The same with the run's SI input (sheet.json, si_options.h; NULL or not
+ * given: none): the JSON gains "si" (R_in, L_measured, L_fit in m), the
+ * table mm beside L_measured and L_fit. */
+int report_analysis_si(const char *cmd, const double *f, const double *r,
+                       size_t nr, size_t nt, const wr_analysis_params *p,
+                       int format, const cli_si *si);
 
 #endif

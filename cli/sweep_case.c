@@ -107,9 +107,25 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
     return rc ? -1 : 1;
 }
 
-static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
-                       wr_params *p, wr_relax_options *ro)
+wr_status sweep_case_params(const sweep_case_opts *o, const wr_sweep_case *c,
+                            wr_params *p, cli_si *case_si)
 {
+    if (o->si) {
+        cli_si t = *o->si;
+        t.rin = NULL; /* the copy owns no list */
+        t.nrin = 0;
+        t.d.r_in = o->si->rin[c->id % o->si->nrin];
+        t.d.tau = c->tau;
+        t.d.gamma_in = 0;
+        t.d.poisson = o->nu;
+        if (!t.have_rout)
+            t.d.r_out = o->r_out * t.d.r_in;
+        TRY(wr_params_from_dimensional(&t.d, p));
+        TRY(wr_units_from_dimensional(&t.d, &t.u));
+        if (case_si)
+            *case_si = t;
+        return WR_OK;
+    }
     wr_params_default(p);
     p->tau = c->tau;
     p->bo = c->bo;
@@ -117,7 +133,15 @@ static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
     p->stretch = o->stretch;
     p->nu = o->nu;
     p->r_out = o->r_out;
-    TRY(wr_params_validate(p));
+    if (case_si)
+        cli_si_init(case_si);
+    return wr_params_validate(p);
+}
+
+static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
+                       wr_params *p, wr_relax_options *ro)
+{
+    TRY(sweep_case_params(o, c, p, NULL));
     TRY(wr_relax_options_default(ro));
     size_t nr, nt;
     TRY(wr_relax_resolution(p, ro->r_fine, ro->fine_fraction, &nr, &nt));
@@ -128,10 +152,16 @@ static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
     return WR_OK;
 }
 
-static void save_fields(const char *dir, size_t id, const wr_params *p,
-                        const double *z, const double *r, size_t nr,
-                        size_t nt)
+static void save_fields(const sweep_case_opts *o, const wr_sweep_case *c,
+                        const wr_params *p, const double *z, const double *r,
+                        size_t nr, size_t nt)
 {
+    const char *dir = o->save_dir;
+    size_t id = c->id;
+    cli_si cs;
+    wr_params q;
+    if (sweep_case_params(o, c, &q, &cs) != WR_OK)
+        cli_si_init(&cs);
     char d[1024], f[1100];
     snprintf(d, sizeof d, "%s/case-%zu", dir, id);
     mkdir(d, 0777);
@@ -140,7 +170,7 @@ static void save_fields(const char *dir, size_t id, const wr_params *p,
     wr_npy_write(f, WR_DTYPE_FLOAT64, 2, sh, z);
     snprintf(f, sizeof f, "%s/radii.npy", d);
     wr_npy_write(f, WR_DTYPE_FLOAT64, 1, s1, r);
-    cli_write_sheet_json(d, p);
+    cli_si_write_sheet(d, p, &cs);
 }
 
 /* Measure and classify zeta with the sheet's analysis parameters
@@ -239,7 +269,7 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
         if (!sa)
             sa = wr_relax_radii(rx, r);
         if (!sa && o->save_dir)
-            save_fields(o->save_dir, c->id, &p, z, r, nr, nt);
+            save_fields(o, c, &p, z, r, nr, nt);
         if (!sa)
             sa = classify(&p, z, r, nr, nt, w);
     }

@@ -22,6 +22,10 @@ static void help(FILE *f)
 "                     [--include-unconverged] [--refine F]\n"
 "                     [--refine-extend X] [--refine-rounds K]\n"
 "                     [--bonds-follow A,B] [--json]\n"
+"       wrinkle sweep --taus T1,T2,... --rin R1,R2,... --out DIR\n"
+"                     --thickness M --young PA --gamma-out N/M --rho-g N/M3\n"
+"                     [--rout-m M] [--poisson NU] [relax options]\n"
+"                     [--max-cases K] [--include-unconverged] [--json]\n"
 "\n"
 "Phase-diagram sweep over the grid taus x bonds (case id = itau * nbo + ibo),\n"
 "with sqrt(Bo eps) = S fixed (eps = S^2 / Bo; the paper used S = 0.01) or a\n"
@@ -52,6 +56,20 @@ static void help(FILE *f)
 "rounds (--refine-rounds, 8).  A rerun resumes: the rounds are recomputed\n"
 "from the table.\n", f);
     sweep_case_help(f);
+    fputs(
+"SI input (all in SI units): the film and the bath fixed (--thickness t,\n"
+"--young E, --poisson nu, --gamma-out, --rho-g K = rho g; water 9.8e3\n"
+"N/m^3, not the density 1000), the grid taus x R_in (--rin R1,R2,...\n"
+"in m, the drop radii, instead of --bonds): case (tau, R_in) has\n"
+"gamma_in = tau gamma_out, Bo = K R_in^2/gamma_in, eps = B/(gamma_in\n"
+"R_in^2) (so sqrt(Bo eps) = sqrt(K B)/gamma_in at each tau),\n"
+"Y/gamma_in = E t/gamma_in and R_out/R_in = --rout-m/R_in (default 10);\n"
+"case id = itau * nrin + irin.  --bonds, --eps, --sqrt-bo-eps, --stretch,\n"
+"--rout, --bonds-follow, --gamma-in and --refine are refused with it.  The\n"
+"table keeps tau, Bo, eps (lengths in units of each case's R_in); the\n"
+"summary adds R_in_c, the drop radius at Bo_c (sqrt(Bo_c gamma_in/K),\n"
+"in mm; JSON \"si\": input and boundary [{tau, R_in_c, R_in_lo, R_in_hi}]\n"
+"in m).  Plausibility warnings of the cases go to stderr.\n", f);
 }
 
 typedef struct sweep_opts {
@@ -67,6 +85,7 @@ typedef struct sweep_opts {
     double follow_a, follow_b;
     long refine_rounds;
     sweep_case_opts rc;
+    cli_si si; /* SI input (si_options.h), --rin a list */
 } sweep_opts;
 
 static int parse_synthetic(const char *v, sweep_opts *o)
@@ -90,6 +109,9 @@ static int parse_synthetic(const char *v, sweep_opts *o)
 static int parse_value(const char *a, const char *v, void *user)
 {
     sweep_opts *o = user;
+    int si = cli_si_value(&o->si, a, v);
+    if (si != 1)
+        return si;
     if (!strcmp(a, "--taus")) {
         free(o->taus);
         o->taus = NULL;
@@ -153,6 +175,43 @@ static int parse_flag(const char *a, void *user)
     return 1;
 }
 
+/* The SI form: --taus x --rin with the material fixed (sweep_case_params);
+ * 0 or -1 (message printed). */
+static int parse_si(sweep_opts *o)
+{
+    cli_si *s = &o->si;
+    int exit_status;
+    wr_params p;
+    if (!o->taus || !s->rin || !o->out) {
+        cli_error("sweep: SI input needs --taus, --rin R1,R2,... and --out");
+        return -1;
+    }
+    if (s->have & CLI_SI_HAVE_GAMMA_IN) {
+        cli_error("sweep: give the inner tensions as --taus (gamma_in/gamma_out), "
+                  "not --gamma-in");
+        return -1;
+    }
+    if (o->refine > 0) {
+        cli_error("sweep: --refine bisects in Bo at a fixed sqrt(Bo eps) or "
+                  "eps; it does not take SI input");
+        return -1;
+    }
+    if (cli_si_resolve("sweep", s, o->taus[0], 1, o->rc.nu, o->rc.r_out, 0, &p,
+                       &exit_status) < 0)
+        return -1;
+    for (size_t i = 0; i < s->nrin; i++)
+        for (size_t k = 0; k < i; k++)
+            if (s->rin[i] == s->rin[k]) {
+                cli_error("sweep: --rin lists %g twice", s->rin[i]);
+                return -1;
+            }
+    free(o->bos);
+    o->bos = NULL;
+    o->nbo = s->nrin;
+    o->rc.si = s;
+    return 0;
+}
+
 /* Returns 0, 1 (help printed) or -1 (usage error). */
 static int parse(int argc, char **argv, sweep_opts *o, int rank)
 {
@@ -162,11 +221,14 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
     sweep_case_defaults(&o->rc);
     o->refine_extend = 3;
     o->refine_rounds = 8;
+    cli_si_init(&o->si);
+    o->si.list_rin = 1;
     int rc = cli_parse_args(&cmd, argc, argv, o, &o->json, NULL);
     if (rc)
         return rc;
-    if (!o->taus || !o->bos || !o->out) {
-        cli_error("sweep: --taus, --bonds and --out are required");
+    if (o->si.given ? parse_si(o) != 0 : (!o->taus || !o->bos || !o->out)) {
+        if (!o->si.given)
+            cli_error("sweep: --taus, --bonds and --out are required");
         return -1;
     }
     struct stat st;
@@ -178,7 +240,8 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
         cli_error("sweep: --save-fields '%s' does not exist", o->rc.save_dir);
         return -1;
     }
-    if ((o->sqrt_bo_eps > 0) == (o->eps > 0) || o->sqrt_bo_eps < 0 || o->eps < 0) {
+    if (!o->si.given &&
+        ((o->sqrt_bo_eps > 0) == (o->eps > 0) || o->sqrt_bo_eps < 0 || o->eps < 0)) {
         cli_error("sweep: give exactly one of --sqrt-bo-eps S > 0 and --eps E > 0");
         return -1;
     }
@@ -189,6 +252,36 @@ static int parse(int argc, char **argv, sweep_opts *o, int rank)
             return -1;
         }
     return 0;
+}
+
+/* Rank 0: the plausibility warnings of the cases' sheets on stderr (of
+ * the SI input with SI, cli_si_warnings), at most 12 lines. */
+static void case_warnings(const sweep_opts *o, const wr_sweep_case *cases,
+                          size_t n)
+{
+    size_t shown = 0, more = 0;
+    for (size_t k = 0; k < n; k++) {
+        wr_params p;
+        cli_si cs;
+        wr_warnings w;
+        if (sweep_case_params(&o->rc, &cases[k], &p, &cs) != WR_OK ||
+            cli_si_warnings(&cs, &p, &w) != WR_OK)
+            continue; /* the case fails with its own status */
+        for (size_t j = 0; j < w.count; j++) {
+            if (shown++ >= 12) {
+                more++;
+                continue;
+            }
+            char rin[48] = "";
+            if (cs.given)
+                snprintf(rin, sizeof rin, ", R_in %.4g mm", 1e3 * cs.d.r_in);
+            cli_error("sweep: warning: case %zu (tau %g, Bo %g%s): %s",
+                      cases[k].id, cases[k].tau, cases[k].bo, rin,
+                      w.message[j]);
+        }
+    }
+    if (more)
+        cli_error("sweep: warning: %zu more warning(s) for other cases", more);
 }
 
 static void synthetic_case(const sweep_opts *o, const wr_sweep_case *c,
@@ -316,6 +409,51 @@ static int work(const sweep_opts *o, const sweep_comm *cm,
     return rc;
 }
 
+/* SI: the drop radius of Bo at tau, sqrt(Bo gamma_in / K), gamma_in =
+ * tau gamma_out (Bo = K R_in^2 / gamma_in, Eq. 1). */
+static double rin_of_bo(const sweep_opts *o, double tau, double bo)
+{
+    return sqrt(bo * tau * o->si.d.gamma_out / o->si.d.rho_g);
+}
+
+/* JSON "si" of the sweep: the material, the R_in list and the boundary
+ * as drop radii (m). */
+static void json_phase_si(const sweep_opts *o, const wr_phase_point *p,
+                          size_t n)
+{
+    const wr_dimensional *d = &o->si.d;
+    FILE *f = stdout;
+    const char *k[] = {"thickness", "young", "poisson", "gamma_out", "rho_g"};
+    double v[] = {d->thickness, d->young, o->rc.nu, d->gamma_out, d->rho_g};
+    fputs(", \"si\": {\"input\": {", f);
+    for (int i = 0; i < 5; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
+        json_number(f, v[i]);
+    }
+    fputs(", \"r_in\": [", f);
+    for (size_t i = 0; i < o->si.nrin; i++) {
+        fputs(i ? ", " : "", f);
+        json_number(f, o->si.rin[i]);
+    }
+    fputs("], \"r_out\": ", f);
+    json_number(f, o->si.have_rout ? d->r_out : NAN);
+    fputs(", \"r_out_over_r_in\": ", f);
+    json_number(f, o->si.have_rout ? NAN : o->rc.r_out);
+    fputs("}, \"boundary\": [", f);
+    for (size_t i = 0; i < n; i++) {
+        fputs(i ? ", {\"tau\": " : "{\"tau\": ", f);
+        json_number(f, p[i].tau);
+        const char *bk[] = {"R_in_c", "R_in_lo", "R_in_hi"};
+        double bv[] = {p[i].bo_c, p[i].bo_lo, p[i].bo_hi};
+        for (int j = 0; j < 3; j++) {
+            fprintf(f, ", \"%s\": ", bk[j]);
+            json_number(f, rin_of_bo(o, p[i].tau, bv[j]));
+        }
+        fputc('}', f);
+    }
+    fputs("]}", f);
+}
+
 static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
                         const wr_phase_fit *fit, int have_fit, size_t nrows,
                         size_t ncases)
@@ -326,8 +464,11 @@ static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
         fputs(", \"exponent_stderr\": ", stdout);
         json_number(stdout, have_fit ? fit->exponent_stderr : NAN);
         printf(", \"npoints\": %zu, \"paper_exponent\": -3.4, "
-               "\"paper_exponent_err\": 0.3, \"theory_exponent\": -4}\n",
+               "\"paper_exponent_err\": 0.3, \"theory_exponent\": -4",
                have_fit ? fit->npoints : 0);
+        if (o->si.given)
+            json_phase_si(o, p, n);
+        fputs("}\n", stdout);
         return;
     }
     if (nrows > ncases)
@@ -335,8 +476,9 @@ static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
                nrows, ncases, nrows - ncases);
     else
         printf("cases: %zu finished of %zu\n", nrows, ncases);
-    printf("# %8s %12s %12s %12s %6s %6s %11s\n", "tau", "Bo_c", "Bo_lo",
-           "Bo_hi", "cases", "wrong", "unconverged");
+    printf("# %8s %12s %12s %12s %6s %6s %11s%s\n", "tau", "Bo_c", "Bo_lo",
+           "Bo_hi", "cases", "wrong", "unconverged",
+           o->si.given ? "  R_in_c [mm]" : "");
     for (size_t i = 0; i < n; i++) {
         printf("  %8.4g", p[i].tau);
         const double v[3] = {p[i].bo_c, p[i].bo_lo, p[i].bo_hi};
@@ -346,8 +488,13 @@ static void print_phase(const sweep_opts *o, const wr_phase_point *p, size_t n,
             else
                 printf(" %12s", "-");
         }
-        printf(" %6zu %6zu %11zu%s\n", p[i].n_cases, p[i].n_misclassified,
-               p[i].n_unconverged, p[i].bracketed ? "" : "  (not bracketed)");
+        printf(" %6zu %6zu %11zu", p[i].n_cases, p[i].n_misclassified,
+               p[i].n_unconverged);
+        if (o->si.given && isfinite(p[i].bo_c))
+            printf("  %11.5g", 1e3 * rin_of_bo(o, p[i].tau, p[i].bo_c));
+        else if (o->si.given)
+            printf("  %11s", "-");
+        printf("%s\n", p[i].bracketed ? "" : "  (not bracketed)");
     }
     if (have_fit)
         printf("Bo_c ~ (tau - 2)^b: b = %.4f +- %.4f (%zu points); paper "
@@ -471,6 +618,20 @@ static int bcast_int(const sweep_comm *cm, int v)
  * tau > 2).  b: nbo doubles of scratch. */
 static wr_status make_grid(const sweep_opts *o, double *b, wr_sweep_case *cases)
 {
+    if (o->si.given) { /* case (tau_i, R_in_k): sweep_case_params */
+        for (size_t i = 0; i < o->ntau; i++)
+            for (size_t k = 0; k < o->nbo; k++) {
+                wr_sweep_case *c = &cases[i * o->nbo + k];
+                wr_params p;
+                *c = (wr_sweep_case){.id = i * o->nbo + k, .tau = o->taus[i]};
+                wr_status s = sweep_case_params(&o->rc, c, &p, NULL);
+                if (s != WR_OK)
+                    return s;
+                c->bo = p.bo;
+                c->eps = p.eps;
+            }
+        return WR_OK;
+    }
     if (!o->follow)
         return wr_sweep_grid(o->taus, o->ntau, o->bos, o->nbo, o->sqrt_bo_eps,
                              o->eps, cases);
@@ -515,6 +676,8 @@ int sweep_main(int argc, char **argv, const sweep_comm *cm)
         goto out;
     }
     if (cm->rank == 0)
+        case_warnings(&o, cases, n);
+    if (cm->rank == 0)
         rc = prepare(&o, cases, n, table, pending, &np);
     if ((rc = bcast_int(cm, rc)) != CLI_EXIT_OK)
         goto out;
@@ -530,6 +693,7 @@ int sweep_main(int argc, char **argv, const sweep_comm *cm)
         rc = finish(&o, table, n);
     rc = bcast_int(cm, rc);
 out:
+    cli_si_free(&o.si);
     free(o.taus);
     free(o.bos);
     free(cases);

@@ -121,6 +121,12 @@ wr_status wr_dimensional_warnings(const wr_dimensional *d, wr_warnings *w)
                    "SI input is in N/m" : NULL);
     warn_range(w, "rho_g", d->rho_g, 10.0, 1e6, "N/m^3", "water: 9.8e3 N/m^3",
                NULL);
+    /* A liquid's density rho (water 1000 kg/m^3) given for rho g: K and Bo
+     * come out g = 9.81 times too small. */
+    if (d->rho_g >= 500.0 && d->rho_g <= 2000.0)
+        warn(w, "rho_g = %g N/m^3 looks like a density rho in kg/m^3, not "
+             "rho g (water: rho g = 9.8e3 N/m^3): if so, Bo = %g is 9.81 "
+             "times too small", d->rho_g, p.bo);
     WR_TRY(wr_params_warnings(&p, &pw));
     for (size_t k = 0; k < pw.count; k++)
         warn(w, "%s", pw.message[k]);

@@ -71,7 +71,9 @@ WR_API wr_status wr_params_warnings(const wr_params *p, wr_warnings *w);
  * nm?"), radii outside [1 um, 1 m] (1.4-44 mm; "in mm?"), Young's modulus
  * outside [1e5, 1e12] Pa (polystyrene 3.4e9 Pa; "in GPa?"), tensions
  * outside [1e-4, 1] N/m (water 0.072 N/m; "in mN/m?"), rho_g outside
- * [10, 1e6] N/m^3 (water 9.8e3). */
+ * [10, 1e6] N/m^3 (water 9.8e3), and rho_g in [500, 2000] N/m^3: a
+ * density rho in kg/m^3 (water 1000) given for rho g ("looks like a
+ * density"; Bo then 9.81 times too small). */
 WR_API wr_status wr_dimensional_warnings(const wr_dimensional *d,
                                          wr_warnings *w);
 
