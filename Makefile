@@ -220,6 +220,7 @@ check-symbols: $(SOLINK)
 check-cli: $(TOOL)
 	@scripts/test_cli.sh $(TOOL)
 	@scripts/test_gl_from.sh $(TOOL)
+	@scripts/test_si.sh $(TOOL)
 
 check-install: build
 	@WR_SANFLAGS="$(SANFLAGS)" scripts/test_install.sh
