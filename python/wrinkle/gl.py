@@ -25,7 +25,7 @@ import numpy as np
 from . import _lib, errors
 from ._callback import Monitor
 from ._handle import Handle
-from .params import as_params
+from .params import KEYWORDS as _PARAM_KEYWORDS, Params, as_params, warn_all
 
 _AVAILABLE = _lib.has("wr_gl_create_lame") and _lib.has("wr_grid_create")
 
@@ -449,6 +449,14 @@ class GL(Handle):
     psi_prefactor (names: UM_FORM, MSQ, HOOP, HOOP_STRAIN, SHEAR, UM_PREF,
     PSI_PREF, the library's tables), eta, weight_m, weight_psi,
     weight_nonlin, bc_inner / bc_outer (BC).
+
+    Without params the sheet may be given by Params' keywords, the
+    dimensionless ones (tau, bond, eps or sqrt_bo_eps, stretch, rout,
+    poisson) or the SI ones (thickness, young, poisson, gamma_out, rho_g,
+    rin, rout_m, tau or gamma_in; `wrinkle gl`'s options); grid radii stay
+    in units of R_in.  The plausibility warnings of the sheet go through
+    warnings.warn (PlausibilityWarning), as `wrinkle gl` prints them; with
+    SI input ``units`` (params.units) turns energies into joules.
     """
 
     _destroy_fn = staticmethod(lambda h: _gl_destroy(h))
@@ -456,6 +464,13 @@ class GL(Handle):
     def __init__(self, grid, params=None, carrier=None, background=None,
                  **options):
         _need()
+        sheet = {k: options.pop(k) for k in list(options)
+                 if k in _PARAM_KEYWORDS}
+        if sheet and params is not None:
+            raise TypeError("GL: give params or the sheet's keywords (%s), "
+                            "not both" % ", ".join(sorted(sheet)))
+        if sheet:
+            params = Params(**sheet)
         super().__init__()
         if not isinstance(grid, Grid):
             raise TypeError("GL needs a wrinkle.Grid")
@@ -464,6 +479,8 @@ class GL(Handle):
         h = ctypes.c_void_p()
         if background is None:
             self.params = as_params(params)
+            if self.params.dimensional is None:  # SI input warned already
+                warn_all(self.params.warnings())
             _gl_create_lame(grid._ptr(), self.params._ref, ctypes.byref(c),
                             ctypes.byref(h))
         else:
@@ -475,6 +492,12 @@ class GL(Handle):
         self._set_handle(h)
         self._keep = [grid]        # the grid must outlive the functional
         grid._attach(self)
+
+    @property
+    def units(self):
+        """The SI scales of the library units for SI input (Units: length
+        R_in [m], energy gamma_in R_in^2 [J], ...), else None."""
+        return None if self.params is None else self.params.units
 
     @staticmethod
     def _options(carrier, options):

@@ -30,7 +30,8 @@ import numpy as np
 from . import _lib, errors
 from ._callback import Monitor
 from ._handle import Handle
-from .params import KEYWORDS as _PARAM_KEYWORDS, Params, as_params
+from .params import (KEYWORDS as _PARAM_KEYWORDS, Params, as_params,
+                     si_json, warn_all)
 
 _AVAILABLE = _lib.has("wr_relax_create")
 
@@ -340,7 +341,12 @@ class Relaxer(Handle):
     default, or "laplacian").  Without params, the sheet may be given by
     Params' keywords (tau, bond, eps or sqrt_bo_eps, stretch, r_out or
     rout, poisson; bo and nu as aliases), with r_out 10 when not given,
-    as `wrinkle relax`."""
+    as `wrinkle relax`, or by the SI keywords (thickness, young, poisson,
+    gamma_out, rho_g, rin, rout_m, tau or gamma_in: Params' SI input), with
+    rout_m = 10 rin when not given.  The plausibility warnings of the sheet
+    go through warnings.warn (PlausibilityWarning), as `wrinkle relax`
+    prints them; with SI input si() gives the JSON's "si" object (metres
+    and joules) and units the scales."""
 
     _destroy_fn = staticmethod(lambda h: _destroy(h))
 
@@ -351,7 +357,14 @@ class Relaxer(Handle):
         if sheet and params is not None:
             raise TypeError("Relaxer: give params or the sheet's keywords "
                             "(%s), not both" % ", ".join(sorted(sheet)))
-        if sheet and "r_out" not in sheet and "rout" not in sheet:
+        si = any(k in sheet for k in ("thickness", "young", "gamma_out",
+                                      "rho_g", "rin", "r_in", "rout_m",
+                                      "r_out_m", "gamma_in"))
+        if si and "rout_m" not in sheet and "r_out_m" not in sheet:
+            rin = sheet.get("rin", sheet.get("r_in"))
+            if rin is not None:  # R_out = 10 R_in, as `wrinkle relax`
+                sheet["rout_m"] = 10.0 * float(rin)
+        elif sheet and not si and "r_out" not in sheet and "rout" not in sheet:
             sheet["r_out"] = 10.0  # `wrinkle relax --rout`'s default
         if "noise" in options:
             if "zeta_noise" in options:
@@ -359,6 +372,9 @@ class Relaxer(Handle):
             options["zeta_noise"] = options.pop("noise")
         super().__init__()
         p = Params(**sheet) if sheet else as_params(params)
+        if p.dimensional is None:  # SI input warned when it was given
+            warn_all(p.warnings())
+        self._sheet = p
         c = options_struct(p, options)
         h = ctypes.c_void_p()
         _create(p._ref, ctypes.byref(c), ctypes.byref(h))
@@ -385,6 +401,7 @@ class Relaxer(Handle):
         Handle.__init__(new)
         new._set_handle(h)
         new._init_shape()
+        new._sheet = getattr(self, "_sheet", None)
         return new
 
     @classmethod
@@ -432,6 +449,46 @@ class Relaxer(Handle):
     @property
     def options(self):
         return _options_dict(self._params_options()[1])
+
+    @property
+    def dimensional(self):
+        """The SI input of the sheet (a Dimensional), or None."""
+        p = getattr(self, "_sheet", None)
+        return None if p is None else p.dimensional
+
+    @property
+    def units(self):
+        """The SI scales of the library units (Units: length R_in, energy
+        gamma_in R_in^2, ...) for SI input, else None."""
+        p = getattr(self, "_sheet", None)
+        return None if p is None else p.units
+
+    def si(self, result=None):
+        """`wrinkle relax --json`'s "si" object for SI input (None
+        otherwise): input, units, R_in, R_out, L_measured, L_fit, L_tft,
+        L_residual, lambda (lambda_bar), zeta_max in m, and energy {stretch,
+        bend, substrate, boundary, total} in J, of result (a RelaxResult;
+        default: the current state's energy)."""
+        from . import scales, tft
+        p = getattr(self, "_sheet", None)
+        if p is None or p.dimensional is None:
+            return None
+        ext = self.extent()
+
+        def maybe(f):
+            try:
+                return f(p)
+            except ValueError:
+                return math.nan
+        e = (result.energy if result is not None else self.energy())._asdict()
+        return si_json(
+            p, [("R_in", 1.0), ("R_out", p.r_out),
+                ("L_measured", ext.L_measured), ("L_fit", ext.L_fit),
+                ("L_tft", maybe(tft.extent)),
+                ("L_residual", maybe(tft.extent_residual)),
+                ("lambda", scales.lambda_bar(p)),
+                ("zeta_max", float(np.max(np.abs(self.zeta))))],
+            [("energy", e)])
 
     def state(self):
         """Copies of the current u_r, u_theta, zeta ([nr][ntheta])."""

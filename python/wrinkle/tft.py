@@ -251,8 +251,10 @@ def default_radii(params):
 def report(params, r=None, residual_m=None):
     """Everything `wrinkle tft --json [--residual-m M]` prints, as a dict
     with the same keys (numbers as floats; NaN where undefined; ``points`` a
-    list of dicts).  residual_m: the constant wrinkle number of the residual
-    state (None: m_bar(r))."""
+    list of dicts; for Params made from SI input also ``si``, lengths in m
+    and energies in J as `wrinkle tft --thickness ... --json`).
+    residual_m: the constant wrinkle number of the residual state (None:
+    m_bar(r))."""
     from . import scales
     p = as_params(params)
     try:
@@ -302,4 +304,13 @@ def report(params, r=None, residual_m=None):
         pts.append({k: (float(v) if not isinstance(v, str) else v)
                     for k, v in d.items()})
     out["points"] = pts
+    if p.dimensional is not None:  # SI input: `wrinkle tft`'s "si" object
+        from .params import si_json
+        ek = ("E_residual", "E_residual_stretch", "E_residual_boundary",
+              "E_residual_slaved", "U_dom", "U_lame", "U_dom_exact",
+              "U_lame_exact", "U_dom_eq6")
+        out["si"] = si_json(
+            p, [("R_in", 1.0), ("R_out", p.r_out), ("L", L),
+                ("L_residual", rs.L), ("lambda", out["lambda_bar"])],
+            [(k, out[k]) for k in ek])
     return out
