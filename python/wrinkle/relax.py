@@ -27,7 +27,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from . import _lib, errors
+from . import _lib, errors, scales, tft
 from ._callback import Monitor
 from ._handle import Handle
 from .params import (KEYWORDS as _PARAM_KEYWORDS, Params, as_params,
@@ -469,7 +469,6 @@ class Relaxer(Handle):
         L_residual, lambda (lambda_bar), zeta_max in m, and energy {stretch,
         bend, substrate, boundary, total} in J, of result (a RelaxResult;
         default: the current state's energy)."""
-        from . import scales, tft
         p = getattr(self, "_sheet", None)
         if p is None or p.dimensional is None:
             return None
