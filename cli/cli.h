@@ -148,6 +148,18 @@ int cli_write_sheet_json(const char *dir, const wr_params *p);
 /* The same with extra(f, ctx) writing more keys (", \"key\": ...") before
  * the closing brace (extra may be NULL); written to a temporary name and
  * renamed. */
+/* The sheet.json form of numbers: '"k[0]": v[0], ...' (%.17g, INFINITY as
+ * "inf").  cli_sheet_text: DIR/sheet.json into buf (its path into path):
+ * 1, or 0 if there is none.  cli_sheet_read_numbers: v[i] = the number after
+ * the first "k[i]": in text ("inf" is INFINITY): 0, or -1 with "'PATH' is
+ * malformed (no number for PREFIX KEY)" printed. */
+void cli_sheet_write_numbers(FILE *f, const char *const *k, const double *v,
+                             int n);
+int cli_sheet_text(const char *dir, char *path, size_t psize, char *buf,
+                   size_t size);
+int cli_sheet_read_numbers(const char *path, const char *text,
+                           const char *prefix, const char *const *k, int n,
+                           double *v);
 int cli_write_sheet_json_extra(const char *dir, const wr_params *p,
                                void (*extra)(FILE *f, const void *ctx),
                                const void *ctx);

@@ -602,6 +602,54 @@ void json_warnings(FILE *f, const wr_warnings *w)
 static const char *const sheet_keys[6] = {"tau", "Bo", "eps", "stretch",
                                           "r_out", "nu"};
 
+void cli_sheet_write_numbers(FILE *f, const char *const *k, const double *v,
+                             int n)
+{
+    for (int i = 0; i < n; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
+        if (isinf(v[i]))
+            fputs("\"inf\"", f);
+        else
+            fprintf(f, "%.17g", v[i]);
+    }
+}
+
+int cli_sheet_text(const char *dir, char *path, size_t psize, char *buf,
+                   size_t size)
+{
+    snprintf(path, psize, "%s/sheet.json", dir);
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    size_t n = fread(buf, 1, size - 1, f);
+    fclose(f);
+    buf[n] = '\0';
+    return 1;
+}
+
+int cli_sheet_read_numbers(const char *path, const char *text,
+                           const char *prefix, const char *const *k, int n,
+                           double *v)
+{
+    for (int i = 0; i < n; i++) {
+        char key[64];
+        snprintf(key, sizeof key, "\"%s\": ", k[i]);
+        const char *q = strstr(text, key);
+        char *end = NULL;
+        if (q && !strncmp(q + strlen(key), "\"inf\"", 5)) {
+            v[i] = INFINITY;
+            continue;
+        }
+        v[i] = q ? strtod(q + strlen(key), &end) : NAN;
+        if (!q || end == q + strlen(key)) {
+            cli_error("'%s' is malformed (no number for %s%s)", path, prefix,
+                      k[i]);
+            return -1;
+        }
+    }
+    return 0;
+}
+
 int cli_write_sheet_json_extra(const char *dir, const wr_params *p,
                                void (*extra)(FILE *f, const void *ctx),
                                const void *ctx)
@@ -615,13 +663,8 @@ int cli_write_sheet_json_extra(const char *dir, const wr_params *p,
         return -1;
     }
     const double v[6] = {p->tau, p->bo, p->eps, p->stretch, p->r_out, p->nu};
-    for (int k = 0; k < 6; k++) {
-        fprintf(f, "%s\"%s\": ", k ? ", " : "{", sheet_keys[k]);
-        if (isinf(v[k]))
-            fputs("\"inf\"", f);
-        else
-            fprintf(f, "%.17g", v[k]);
-    }
+    fputc('{', f);
+    cli_sheet_write_numbers(f, sheet_keys, v, 6);
     if (extra)
         extra(f, ctx);
     fputs("}\n", f);
@@ -641,30 +684,11 @@ int cli_write_sheet_json(const char *dir, const wr_params *p)
 int cli_read_sheet_json(const char *dir, wr_params *p)
 {
     char path[4096], buf[1024];
-    snprintf(path, sizeof path, "%s/sheet.json", dir);
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return 0;
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
     double v[6];
-    for (int k = 0; k < 6; k++) {
-        char key[32];
-        snprintf(key, sizeof key, "\"%s\": ", sheet_keys[k]);
-        const char *q = strstr(buf, key);
-        char *end;
-        if (q && !strncmp(q + strlen(key), "\"inf\"", 5)) {
-            v[k] = INFINITY;
-            continue;
-        }
-        v[k] = q ? strtod(q + strlen(key), &end) : NAN;
-        if (!q || end == q + strlen(key)) {
-            cli_error("'%s' is malformed (no number for %s)", path,
-                      sheet_keys[k]);
-            return -1;
-        }
-    }
+    if (!cli_sheet_text(dir, path, sizeof path, buf, sizeof buf))
+        return 0;
+    if (cli_sheet_read_numbers(path, buf, "", sheet_keys, 6, v))
+        return -1;
     wr_params_default(p);
     p->tau = v[0];
     p->bo = v[1];

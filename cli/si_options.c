@@ -274,13 +274,7 @@ static void write_si(FILE *f, const void *ctx)
     double v[9];
     sheet_si_values(&s->d, v);
     fputs(", \"si\": {", f);
-    for (int k = 0; k < 9; k++) {
-        fprintf(f, "%s\"%s\": ", k ? ", " : "", sheet_si_keys[k]);
-        if (isinf(v[k]))
-            fputs("\"inf\"", f);
-        else
-            fprintf(f, "%.17g", v[k]);
-    }
+    cli_sheet_write_numbers(f, sheet_si_keys, v, 9);
     fputc('}', f);
 }
 
@@ -304,33 +298,14 @@ static int same_sheet(const wr_params *a, const wr_params *b)
 int cli_si_read_sheet(const char *dir, const wr_params *p, cli_si *s)
 {
     char path[4096], buf[2048];
-    snprintf(path, sizeof path, "%s/sheet.json", dir);
-    FILE *f = fopen(path, "r");
-    if (!f)
+    double v[9];
+    if (!cli_sheet_text(dir, path, sizeof path, buf, sizeof buf))
         return 0;
-    size_t n = fread(buf, 1, sizeof buf - 1, f);
-    fclose(f);
-    buf[n] = '\0';
     const char *o = strstr(buf, "\"si\": {");
     if (!o)
         return 0;
-    double v[9];
-    for (int k = 0; k < 9; k++) {
-        char key[32];
-        snprintf(key, sizeof key, "\"%s\": ", sheet_si_keys[k]);
-        const char *q = strstr(o, key);
-        char *end = NULL;
-        if (q && !strncmp(q + strlen(key), "\"inf\"", 5)) {
-            v[k] = INFINITY;
-            continue;
-        }
-        v[k] = q ? strtod(q + strlen(key), &end) : NAN;
-        if (!q || end == q + strlen(key)) {
-            cli_error("'%s' is malformed (no number for si.%s)", path,
-                      sheet_si_keys[k]);
-            return -1;
-        }
-    }
+    if (cli_sheet_read_numbers(path, o, "si.", sheet_si_keys, 9, v))
+        return -1;
     cli_si t;
     cli_si_init(&t);
     t.d = (wr_dimensional){.thickness = v[0], .young = v[1], .poisson = v[2],

@@ -41,15 +41,22 @@ static const char *const film[] = {
     "--rho-g", "9800", "--rin", "2e-3", "--rout-m", "20e-3"};
 #define NFILM (sizeof film / sizeof *film)
 
+/* s, p: the polystyrene film with tau 6, nu 0.33, R_out = 10 R_in default. */
+static void polystyrene(cli_si *s, wr_params *p)
+{
+    int ex;
+    cli_si_init(s);
+    feed(s, film, NFILM);
+    assert_int_equal(cli_si_resolve("t", s, 6.0, 1, 0.33, 10.0, 0, p, &ex), 1);
+}
+
 static void test_polystyrene(void **state)
 {
     (void)state;
     cli_si s;
     wr_params p;
     int ex;
-    cli_si_init(&s);
-    feed(&s, film, NFILM);
-    assert_int_equal(cli_si_resolve("t", &s, 6.0, 1, 0.33, 10.0, 0, &p, &ex), 1);
+    polystyrene(&s, &p);
     assert_close(p.tau, 6.0, 1e-15, 0);
     assert_close(p.eps, 1.840041e-7, 1e-6, 0);
     assert_close(p.bo, 0.0907407, 1e-6, 0);
@@ -92,9 +99,7 @@ static void test_energy_unit(void **state)
     cli_si s;
     wr_params p;
     int ex;
-    cli_si_init(&s);
-    feed(&s, film, NFILM);
-    assert_int_equal(cli_si_resolve("t", &s, 6.0, 1, 0.33, 10.0, 0, &p, &ex), 1);
+    polystyrene(&s, &p);
     wr_tft_energies e;
     assert_ok(wr_tft_energies_eval(&p, &e));
     const double E = 3.4e9, t = 100e-9, nu = 0.33, gin = 0.432, gout = 0.072;

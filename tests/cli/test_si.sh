@@ -11,24 +11,7 @@
 # only their units are checked.
 set -u
 tool=${1:-bin/wrinkle}
-py=/usr/bin/python3
-fails=0
-tmp=$(mktemp -d /tmp/wrinkle-si.XXXXXX)
-trap 'rm -rf "$tmp"' EXIT
-
 . "$(dirname "$0")/cli_check.sh"
-
-# runx CODE ARGS...: run the tool, check the exit status only (a relax run
-# that stops at --max-steps exits 1 with its report on stdout).
-runx() {
-    want=$1; shift
-    "$tool" "$@" >"$tmp/out" 2>"$tmp/err"
-    got=$?
-    if [ "$got" -ne "$want" ]; then
-        echo "FAIL: wrinkle $* -> exit $got, expected $want"; cat "$tmp/err"
-        fails=$((fails + 1))
-    fi
-}
 
 # pyok 'python statements over j (the parsed JSON) that set ok'; rel(a, b):
 # relative difference <= 1e-12; E = gamma_in R_in^2 = 6 x 0.072 x (2 mm)^2.

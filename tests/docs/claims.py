@@ -353,74 +353,84 @@ def _paper_case_entries():
 def _units_entries():
     """docs/units.md and the README's "SI in and out": the polystyrene film's
     `wrinkle tft` (run here) and `wrinkle relax` (through its committed
-    JSON), and the rho-for-rho-g warning."""
+    JSON), and the rho-for-rho-g warning.  Each table row is (doc, pattern,
+    getter or key path into the JSON[, rel[, scale]])."""
     import re
     U = "docs/units.md"
     film = ("--thickness 100e-9 --young 3.4e9 --poisson 0.33 --gamma-out 0.072 "
             "--rho-g 9800 --rin 2e-3 --rout-m 20e-3 --tau 6")
+    L_mm = rx(r"L = [0-9.]+ \(([0-9.]+) mm")
+    lam = rx(r"lambda_bar = ([0-9.]+)")
+    lam_mm = rx(r"lambda_bar = \S+ \(([0-9.]+) mm")
+    u_lame = rx(r"\(exact \S+\) \((\S+) J\)")
     tft_text = [
-        (r"1 < r < L = (3\.333333) \(6\.667 mm\)\n", rx(r"L = ([0-9.]+) \(")),
-        (r"L = 3\.333333 \((6\.667) mm\)\n", rx(r"L = [0-9.]+ \(([0-9.]+) mm")),
-        (r"L_res = (3\.327961) \(6\.656", rx(r"L_res = ([0-9.]+)")),
-        (r"L_res = 3\.327961 \((6\.656) mm", rx(r"L_res = \S+ \(([0-9.]+) mm")),
-        (r"lambda_bar = (0\.237103) \(0\.4742 mm\), sqrt",
-         rx(r"lambda_bar = ([0-9.]+)")),
-        (r"lambda_bar = 0\.237103 \((0\.4742) mm\), sqrt",
-         rx(r"lambda_bar = \S+ \(([0-9.]+) mm")),
-        (r"energies x gamma_in R_in\^2 = (1\.728e-06) J\n",
+        (U, r"1 < r < L = (3\.333333) \(6\.667 mm\)\n", rx(r"L = ([0-9.]+) \(")),
+        (U, r"L = 3\.333333 \((6\.667) mm\)\n", L_mm),
+        (U, r"L_res = (3\.327961) \(6\.656", rx(r"L_res = ([0-9.]+)")),
+        (U, r"L_res = 3\.327961 \((6\.656) mm", rx(r"L_res = \S+ \(([0-9.]+) mm")),
+        (U, r"lambda_bar = (0\.237103) \(0\.4742 mm\), sqrt", lam),
+        (U, r"lambda_bar = 0\.237103 \((0\.4742) mm\), sqrt", lam_mm),
+        (U, r"energies x gamma_in R_in\^2 = (1\.728e-06) J\n",
          rx(r"gamma_in R_in\^2 = (\S+) J")),
-        (r"\(exact -0\.01035451\) \((-1\.78926e-08) J\)",
-         rx(r"\(exact \S+\) \((\S+) J\)")),
-        (r"is (-1\.78926e-8) J by its closed form",
-         rx(r"\(exact \S+\) \((\S+) J\)")),
-        (r"\(exact -0\.011334462\) \((-1\.9586e-08) J\)",
-         rx(r"\(exact -0\.011\S+\) \((\S+) J\)"))]
+        (U, r"\(exact -0\.01035451\) \((-1\.78926e-08) J\)", u_lame),
+        (U, r"is (-1\.78926e-8) J by its closed form", u_lame),
+        (U, r"\(exact -0\.011334462\) \((-1\.9586e-08) J\)",
+         rx(r"\(exact -0\.011\S+\) \((\S+) J\)")),
+        (R, r"L =\s+3\.333333 \((6\.667) mm\)`", L_mm),
+        (R, r"prints `1 < r < L =\s+(3\.333333) \(", rx(r"L = ([0-9.]+) \(")),
+        (R, r"`lambda_bar = (0\.237103) \(0\.4742 mm\)`", lam),
+        (R, r"`lambda_bar = 0\.237103 \((0\.4742) mm\)`", lam_mm)]
+    one_m = (lambda d: rings(d)[0] if len(set(rings(d))) == 1 else math.nan)
+    unit_check = (lambda d: d["si"]["energy"]["total"] /
+                  (d["energy"]["total"] * 6 * 0.072 * 4e-6) - 1)
     relax_json = [
-        (r"load of about 9\): (converged) \(force", lambda d: d["status"]),
-        (r"--json --out run`, (200) x 384 nodes", lambda d: d["nr"]),
-        (r"--json --out run`, 200 x (384) nodes", lambda d: d["ntheta"]),
-        (r"\(force and energy\) after (3896) steps", lambda d: d["steps"]),
-        (r"after 3896 steps in (272) s", lambda d: d["seconds"], 0.5),
-        (r"pattern of m = (54) wrinkles", lambda d: (
-            rings(d)[0] if len(set(rings(d))) == 1 else math.nan)),
-        (r"54 on all\n(128) wrinkled rings", lambda d: len(d["m_of_r"])),
-        (r"to r = (3\.53) \(`m_of_r`", lambda d: d["L_measured"]),
-        (r"\| `L_measured` \| (3\.530160970632108) \|", lambda d: d["L_measured"]),
-        (r"\| (0\.007060321941264216) \(7\.06 mm\)",
-         lambda d: d["si"]["L_measured"]),
-        (r"\| 0\.007060321941264216 \((7\.06) mm\)",
-         lambda d: d["si"]["L_measured"], None, 1e3),
-        (r"\| `L_fit` \| (3\.4079538817041617) \| (?:\S+) \|", lambda d: d["L_fit"]),
-        (r"\| 3\.4079538817041617 \| (0\.006815907763408324) \|",
-         lambda d: d["si"]["L_fit"]),
-        (r"\| `L_tft` \| 3\.3333333333333335 \| (0\.006666666666666667) \|",
-         lambda d: d["si"]["L_tft"]),
-        (r"\| `L_residual` \| 3\.327960500028547 \| (0\.0066559210000570945) \|",
-         lambda d: d["si"]["L_residual"]),
-        (r"\| (0\.00047420502993479103) \|", lambda d: d["si"]["lambda"]),
-        (r"\| `zeta_max` \| (0\.0015003419031995205) \|", lambda d: d["zeta_max"]),
-        (r"\| 0\.0015003419031995205 \| (3\.000683806399041e-06) \|",
-         lambda d: d["si"]["zeta_max"]),
-        (r"\| `energy\.total` \| (-0\.011329359550962745) \|",
-         lambda d: d["energy"]["total"]),
-        (r"\| -0\.011329359550962745 \| (-1\.9577133304063622e-08) \|",
-         lambda d: d["si"]["energy"]["total"]),
-        (r"`0\.0\n(2\.220446049250313e-16)`", lambda d: (
-            d["si"]["energy"]["total"] / (d["energy"]["total"] * 6 * 0.072 * 4e-6)
-            - 1), 1e-9)]
-    readme_json = [
-        (r"\((200) x 384 nodes, 3896 steps", lambda d: d["nr"]),
-        (r"\(200 x (384) nodes, 3896 steps", lambda d: d["ntheta"]),
-        (r"\(200 x 384 nodes, (3896) steps", lambda d: d["steps"]),
-        (r"384 nodes, 3896 steps, (272) s\)", lambda d: d["seconds"], 0.5),
-        (r"relaxes to m = (54) defect-free", lambda d: (
-            rings(d)[0] if len(set(rings(d))) == 1 else math.nan)),
-        (r"relaxes to m = 54 (defect-free) wrinkles", lambda d: d["class"]),
-        (r'`"si": \{"L_measured": (0\.007060321941264216), \.\.\.\}`',
-         lambda d: d["si"]["L_measured"]),
-        (r"i\.e\. (3\.530) `R_in` = 7\.06 mm", lambda d: d["L_measured"]),
-        (r"i\.e\. 3\.530 `R_in` = (7\.06) mm", lambda d: d["si"]["L_measured"],
-         None, 1e3)]
+        (U, r"load of about 9\): (converged) \(force", ("status",)),
+        (U, r"--json --out run`, (200) x 384 nodes", ("nr",)),
+        (U, r"--json --out run`, 200 x (384) nodes", ("ntheta",)),
+        (U, r"\(force and energy\) after (3896) steps", ("steps",)),
+        (U, r"after 3896 steps in (272) s", ("seconds",), 0.5),
+        (U, r"pattern of m = (54) wrinkles", one_m),
+        (U, r"54 on all\n(128) wrinkled rings", lambda d: len(d["m_of_r"])),
+        (U, r"to r = (3\.53) \(`m_of_r`", ("L_measured",)),
+        (U, r"\| `L_measured` \| (3\.530160970632108) \|", ("L_measured",)),
+        (U, r"\| (0\.007060321941264216) \(7\.06 mm\)", ("si", "L_measured")),
+        (U, r"\| 0\.007060321941264216 \((7\.06) mm\)", ("si", "L_measured"),
+         None, 1e3),
+        (U, r"\| `L_fit` \| (3\.4079538817041617) \| (?:\S+) \|", ("L_fit",)),
+        (U, r"\| 3\.4079538817041617 \| (0\.006815907763408324) \|",
+         ("si", "L_fit")),
+        (U, r"\| `L_tft` \| 3\.3333333333333335 \| (0\.006666666666666667) \|",
+         ("si", "L_tft")),
+        (U, r"\| `L_residual` \| 3\.327960500028547 \| (0\.0066559210000570945) \|",
+         ("si", "L_residual")),
+        (U, r"\| (0\.00047420502993479103) \|", ("si", "lambda")),
+        (U, r"\| `zeta_max` \| (0\.0015003419031995205) \|", ("zeta_max",)),
+        (U, r"\| 0\.0015003419031995205 \| (3\.000683806399041e-06) \|",
+         ("si", "zeta_max")),
+        (U, r"\| `energy\.total` \| (-0\.011329359550962745) \|",
+         ("energy", "total")),
+        (U, r"\| -0\.011329359550962745 \| (-1\.9577133304063622e-08) \|",
+         ("si", "energy", "total")),
+        (U, r"`0\.0\n(2\.220446049250313e-16)`", unit_check, 1e-9),
+        (R, r"\((200) x 384 nodes, 3896 steps", ("nr",)),
+        (R, r"\(200 x (384) nodes, 3896 steps", ("ntheta",)),
+        (R, r"\(200 x 384 nodes, (3896) steps", ("steps",)),
+        (R, r"384 nodes, 3896 steps, (272) s\)", ("seconds",), 0.5),
+        (R, r"relaxes to m = (54) defect-free", one_m),
+        (R, r"relaxes to m = 54 (defect-free) wrinkles", ("class",)),
+        (R, r'`"si": \{"L_measured": (0\.007060321941264216), \.\.\.\}`',
+         ("si", "L_measured")),
+        (R, r"i\.e\. (3\.530) `R_in` = 7\.06 mm", ("L_measured",)),
+        (R, r"i\.e\. 3\.530 `R_in` = (7\.06) mm", ("si", "L_measured"), None,
+         1e3)]
+
+    def table(rows):
+        out = []
+        for doc, pattern, get, *rest in rows:
+            if isinstance(get, tuple):
+                get = (lambda path: lambda d: _dig(d, path))(get)
+            out.append(Claim(doc, pattern, get, *rest))
+        return out
     warning = lambda d: float(re.search(r"Bo = (\S+) is", d["warnings"][0]).group(1))
     return [
         Entry(U, "bin/wrinkle tft --thickness 100e-9 --young 3.4e9 --gamma-out 0.072 "
@@ -430,23 +440,19 @@ def _units_entries():
               claims=claims(U, (r"if so, Bo = (0\.00925926) is 9\.81", warning))),
         Entry(U, "bin/wrinkle tft $PS --r 1,2,3", "run",
               command="bin/wrinkle tft " + film + " --r 1,2,3",
-              claims=claims(U, *tft_text)),
+              claims=table(tft_text)),
         Entry(U, "polystyrene relax", "json", shown=False,
               json="docs/data/si_polystyrene_relax.json",
               command="bin/wrinkle relax " + film + " --max-seconds 600 --json "
                       "--out run",
-              claims=claims(U, *relax_json) + claims(R, *readme_json)),
-        Entry(R, "polystyrene tft", "run", shown=False,
-              command="bin/wrinkle tft " + film,
-              claims=claims(
-                  R,
-                  (r"L =\s+3\.333333 \((6\.667) mm\)`",
-                   rx(r"L = [0-9.]+ \(([0-9.]+) mm")),
-                  (r"prints `1 < r < L =\s+(3\.333333) \(", rx(r"L = ([0-9.]+) \(")),
-                  (r"`lambda_bar = (0\.237103) \(0\.4742 mm\)`",
-                   rx(r"lambda_bar = ([0-9.]+)")),
-                  (r"`lambda_bar = 0\.237103 \((0\.4742) mm\)`",
-                   rx(r"lambda_bar = \S+ \(([0-9.]+) mm"))))]
+              claims=table(relax_json))]
+
+
+def _dig(d, path):
+    """d[path[0]][path[1]]..."""
+    for k in path:
+        d = d[k]
+    return d
 
 
 ENTRIES += _docs_entries() + _paper_case_entries() + _units_entries()
