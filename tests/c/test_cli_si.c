@@ -98,7 +98,6 @@ static void test_energy_unit(void **state)
     (void)state;
     cli_si s;
     wr_params p;
-    int ex;
     polystyrene(&s, &p);
     wr_tft_energies e;
     assert_ok(wr_tft_energies_eval(&p, &e));
