@@ -11,16 +11,17 @@
  *   u32 CRC32 (zlib) of all preceding bytes.
  * pc is 1 for a run with the preconditioner: its P is rebuilt from the
  * stored reference stresses, bit-identical to the one of the writing run.
- * Written with src/io/fileio.h (temporary file, fsync, rename).  The reader
+ * Written with src/io/fileio.h (temporary file, fsync, rename); a run
+ * calls the writer through the handle's hook (relax_state.h).  The reader
  * checks the sizes in the header against limits and the file's length
- * before it reads the file whole or allocates a handle. */
+ * before it reads the file whole or allocates a handle (relax_state.c). */
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <zlib.h>
 
 #include "fileio.h"
-#include "relax_internal.h"
+#include "relax_state.h"
 
 #define CK_MAGIC "WRLXCKPT"
 #define CK_VERSION 3u /* 3: u32 bending after precond_every; 2 is read
@@ -417,6 +418,7 @@ wr_status wr_relax_checkpoint_read(const char *path, wr_relax **out)
         wr_relax_destroy(rx);
         return s;
     }
+    rx->checkpoint_write = wr_relax_checkpoint_write;
     *out = rx;
     return WR_OK;
 }

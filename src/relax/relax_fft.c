@@ -11,7 +11,7 @@
  * D^T = -D.  D2 (multiplier -k^2, Nyquist kept) is symmetric.  The adjoint
  * routine applies -D and D2, which makes the gradient the exact transpose
  * of the discrete energy's operators. */
-#include "relax_internal.h"
+#include "relax_state.h"
 
 /* Spectrum buffer `which` (0 or 1) of ring i, as interleaved (re, im)
  * doubles (works whether or not <complex.h> preceded <fftw3.h>). */

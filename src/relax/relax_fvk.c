@@ -12,7 +12,7 @@
  * each node, differences -> +-1/h, D -> -D, D2 -> D2 (relax_fft.c). */
 #include <string.h>
 
-#include "relax_internal.h"
+#include "relax_state.h"
 
 enum { G_URM, G_DUR, G_URR, G_UTM, G_DUT, G_UTR, G_ZR, G_DZ, G_N };
 

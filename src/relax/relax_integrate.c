@@ -8,11 +8,13 @@
  * With P the momentum p = P v is carried along (every update of v is
  * linear in v and P^-1 F, so p follows with F), recomputed as P v when P
  * is refreshed, and stored in checkpoints; the run loop, stopping rules and
- * step guards are in this file too. */
+ * step guards are in this file too.  Checkpoints are written through the
+ * handle's hook rx->checkpoint_write (relax_checkpoint.c's writer, set
+ * where the handle is made). */
 #include <stdlib.h>
 #include <string.h>
 
-#include "relax_internal.h"
+#include "relax_state.h"
 
 /* FIRE 2.0 constants (the paper's defaults). */
 #define FIRE_FINC 1.1
@@ -412,29 +414,6 @@ int wr_relax_stop_converged(wr_relax_stop stop)
            stop == WR_RELAX_STOP_BOTH;
 }
 
-static wr_status check_run_options(const wr_relax_run_options *ro)
-{
-    static const char *f = "wr_relax_run";
-    if (!(isfinite(ro->max_seconds) && ro->max_seconds >= 0.0))
-        return wr_fail(WR_EINVAL, "%s: max_seconds = %g must be finite and >= 0",
-                       f, ro->max_seconds);
-    if (!(isfinite(ro->ftol) && ro->ftol >= 0.0))
-        return wr_fail(WR_EINVAL, "%s: ftol = %g must be finite and >= 0", f,
-                       ro->ftol);
-    if (!(isfinite(ro->etol) && ro->etol >= 0.0))
-        return wr_fail(WR_EINVAL, "%s: etol = %g must be finite and >= 0", f,
-                       ro->etol);
-    if (ro->etol_window < 1 || ro->etol_window > WR_RELAX_EWIN)
-        return wr_fail(WR_EINVAL, "%s: etol_window = %llu must lie in 1..%d", f,
-                       (unsigned long long)ro->etol_window, WR_RELAX_EWIN);
-    if (ro->history_every < 1)
-        return wr_fail(WR_EINVAL, "%s: history_every must be >= 1", f);
-    if (ro->checkpoint_every > 0 && !ro->checkpoint_path)
-        return wr_fail(WR_EINVAL, "%s: checkpoint_every > 0 needs a "
-                       "checkpoint_path", f);
-    return WR_OK;
-}
-
 static void fill_result(const wr_relax *rx, wr_relax_result *res,
                         wr_relax_stop stop, uint64_t step0, double t0,
                         uint64_t w)
@@ -531,7 +510,7 @@ static wr_status advance(wr_relax *rx, const wr_relax_run_options *ro,
     if (rx->step % ro->history_every == 0)
         WR_TRY(wr_relax_hist_push(rx));
     if (ro->checkpoint_every && rx->step % ro->checkpoint_every == 0)
-        WR_TRY(wr_relax_checkpoint_write(rx, ro->checkpoint_path));
+        WR_TRY(rx->checkpoint_write(rx, ro->checkpoint_path));
     return WR_OK;
 }
 
@@ -541,7 +520,7 @@ wr_status wr_relax_run(wr_relax *rx, const wr_relax_run_options *ro,
     static const char *f = "wr_relax_run";
     WR_TRY(wr_check_ptr(rx, f, "rx"));
     WR_TRY(wr_check_ptr(ro, f, "ro"));
-    WR_TRY(check_run_options(ro));
+    WR_TRY(wr_relax_check_run_options(ro));
     const double t0 = wr_seconds();
     const uint64_t step0 = rx->step, w = ro->etol_window;
     /* backup of the last good step */

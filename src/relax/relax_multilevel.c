@@ -16,7 +16,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_spline.h>
 
-#include "relax_internal.h"
+#include "relax_state.h"
 
 /* Resample field fld of src in theta onto nt_f points: out[nr_c][nt_f]. */
 static wr_status theta_resample(const wr_relax *src, size_t fld, size_t nt_f,

@@ -7,7 +7,7 @@
 #include <string.h>
 
 #include "fileio.h"
-#include "relax_internal.h"
+#include "relax_state.h"
 
 wr_status wr_relax_history(const wr_relax *rx, size_t *n, double *rows,
                            size_t cap)

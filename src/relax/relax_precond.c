@@ -43,10 +43,10 @@
 
 #include "band.h"
 #include "inplane.h"
-#include "relax_internal.h"
+#include "relax_state.h"
 
-#define PC_BU WR_INPLANE_BW /* band columns (half bandwidth + 1), in-plane */
-#define PC_BZ 3 /* band columns, zeta */
+#define PC_BU WR_RELAX_PC_BU /* band columns (half bandwidth + 1), in-plane */
+#define PC_BZ WR_RELAX_PC_BZ /* band columns, zeta */
 /* Zero-mode shift, relative to C per unit area: the softest physical
  * in-plane mode costs about C / R_out^2 per unit area. */
 #define PC_SHIFT 1e-6
@@ -60,11 +60,6 @@ static double *pc_bu(const wr_relax *rx, size_t q)
 static double *pc_bz(const wr_relax *rx, size_t q)
 {
     return pc_bu(rx, q) + 2 * rx->nr * PC_BU;
-}
-
-size_t wr_relax_pc_fac_len(size_t nr, size_t nk)
-{
-    return nk * nr * (2 * PC_BU + PC_BZ);
 }
 
 static double k_odd(const wr_relax *rx, size_t q)

@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "relax_internal.h"
+#include "relax_state.h"
 #include "testutil.h"
 
 static const double B = 2e-3, NU = 0.3, R = 2.5;

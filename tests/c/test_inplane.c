@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "inplane.h"
-#include "relax_internal.h"
+#include "relax_state.h"
 #include "testutil.h"
 
 static const double Y = 100.0, NU = 0.3;

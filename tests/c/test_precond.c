@@ -14,7 +14,7 @@
 
 #include <gsl/gsl_integration.h>
 
-#include "relax_internal.h"
+#include "relax_state.h"
 #include "testutil.h"
 
 static uint64_t rng = 987654321;

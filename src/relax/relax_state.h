@@ -1,17 +1,24 @@
-/* Private layout of the FvK relaxer handle (include/wrinkle/relax.h) and
- * the functions its source files share.  Not installed.
+/* State of the FvK relaxer: the private layout of the handle
+ * (include/wrinkle/relax.h), its constants and inline helpers, and the
+ * functions its source files share.  Not installed.  The files, bottom to
+ * top (each calls only files below it):
+ *   relax_options.c    option defaults, validation, automatic values
+ *   relax_state.c      handle arrays, radial grid, stencils, masses
  *   relax_fvk.c        discrete FvK energy and its exact gradient (Sec. 6)
  *   relax_fft.c        private azimuthal spectral derivatives (FFTW)
- *   relax.c            handle, grid, masses, initial state, accessors
- *   relax_integrate.c  FIRE 2.0 / damped Verlet, plain or preconditioned
  *   relax_precond.c    the preconditioner P (linearised discrete operator)
+ *   relax_integrate.c  FIRE 2.0 / damped Verlet, plain or preconditioned;
+ *                      writes checkpoints through the handle's hook
  *   relax_checkpoint.c checkpoint file
- *   relax_output.c     history CSV, VTS writer, pattern measures */
-#ifndef WRINKLE_RELAX_INTERNAL_H
-#define WRINKLE_RELAX_INTERNAL_H
+ *   relax.c            creation, initial state, accessors (sets the hook)
+ *   relax_output.c     history CSV, VTS writer, pattern measures
+ *   relax_multilevel.c coarse-to-fine start */
+#ifndef WRINKLE_RELAX_STATE_H
+#define WRINKLE_RELAX_STATE_H
 
 #include <fftw3.h>
 
+#include "inplane.h"
 #include "internal.h"
 #include "wrinkle/relax.h"
 
@@ -27,7 +34,7 @@ struct wr_relax {
     size_t nr, nt, n, nk; /* n = nr*nt, nk = nt/2 + 1 */
     double dth;
     /* Arrays: every double array of the handle is listed once in the table
-     * of relax.c (relax_arrays), which drives allocation, freeing and the
+     * of relax_state.c (relax_arrays), which drives allocation, freeing and the
      * memory estimate. */
     double *r;   /* [nr] radii */
     double *h;   /* [nr-1] spacings */
@@ -78,6 +85,10 @@ struct wr_relax {
     /* history */
     double *hist;
     size_t nhist, hcap;
+    /* Checkpoint writer of a run (checkpoint_every > 0): the integrator
+     * calls it; set to wr_relax_checkpoint_write where a handle is made
+     * (wr_relax_create, wr_relax_checkpoint_read). */
+    wr_status (*checkpoint_write)(const wr_relax *rx, const char *path);
 };
 
 /* First node of the Laplacian stencil of node i (i - 1 inside; the three
@@ -91,13 +102,40 @@ static inline size_t wr_relax_lbase(const wr_relax *rx, size_t i)
     return i - 1;
 }
 
+/* Band columns (half bandwidth + 1) of the preconditioner's per-mode
+ * factors (relax_precond.c): in-plane, then zeta. */
+#define WR_RELAX_PC_BU WR_INPLANE_BW
+#define WR_RELAX_PC_BZ 3
+
+/* Doubles of the preconditioner's factor storage for nr rings and nk
+ * modes. */
+static inline size_t wr_relax_pc_fac_len(size_t nr, size_t nk)
+{
+    return nk * nr * (2 * WR_RELAX_PC_BU + WR_RELAX_PC_BZ);
+}
+
+/* Options (relax_options.c). */
+/* Validate creation options against parameters (message names the field). */
+wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o);
+/* Validate run options (message names the field). */
+wr_status wr_relax_check_run_options(const wr_relax_run_options *ro);
+/* The integrator o resolves to (WR_RELAX_AUTO: damped with P, FIRE
+ * with diagonal masses). */
+wr_relax_integrator wr_relax_integrator_of(const wr_relax_options *o);
+/* Integrator defaults of the handle's preconditioner (dt_init, dt_max
+ * given as 0 in the options). */
+double wr_relax_dt_init(const wr_relax *rx);
+double wr_relax_dt_max(const wr_relax *rx);
+
+/* Handle (relax_state.c). */
 /* Allocate every array of a handle whose p, o, nr, nt are set and whose
  * radii are given; computes the grid tables and masses, plans FFTW. */
 wr_status wr_relax_alloc(wr_relax *rx, const double *radii);
+/* Bytes of the handle's arrays and the handle for options o (saturating
+ * at SIZE_MAX). */
+size_t wr_relax_bytes(const wr_relax_options *o);
 
-/* Validate creation options against parameters (message names the field). */
-wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o);
-
+/* Energy (relax_fvk.c; spectral derivatives in relax_fft.c). */
 /* Energy and gradient (grad may be NULL) of state x ([3][n]). */
 void wr_fvk_energy(wr_relax *rx, const double *x, wr_relax_energy *e,
                    double *grad);
@@ -115,32 +153,23 @@ void wr_fvk_stresses(wr_relax *rx, const double *x, double *srr, double *stt);
 /* Force max-norm (functional derivative) of a force/gradient array. */
 double wr_fvk_force_inf(const wr_relax *rx, const double *f);
 
-/* Append a history row for the current state. */
-wr_status wr_relax_hist_push(wr_relax *rx);
-
-/* The integrator options o resolve to (WR_RELAX_AUTO: damped with P, FIRE
- * with diagonal masses). */
-wr_relax_integrator wr_relax_integrator_of(const wr_relax_options *o);
-
-/* Integrator defaults of the handle's preconditioner (dt_init, dt_max
- * given as 0 in the options). */
-double wr_relax_dt_init(const wr_relax *rx);
-double wr_relax_dt_max(const wr_relax *rx);
-/* Reset velocities and the integrator scalars. */
-void wr_relax_reset_integrator(wr_relax *rx);
-/* Number of [3][n] arrays a run keeps to undo a step. */
-size_t wr_relax_backup_fields(const wr_relax_options *o);
-
 /* Preconditioner (relax_precond.c).  pc_build assembles and factors P from
  * the stored reference stresses; pc_refresh stores those of the current
  * state first.  pc_solve: g = P^-1 F; pc_apply: out = P v (from the
  * factors); part selects the fields (the other fields of g are left as
- * they are).  Doubles of the factor storage for nr rings and nk modes. */
-size_t wr_relax_pc_fac_len(size_t nr, size_t nk);
+ * they are). */
 wr_status wr_relax_pc_build(wr_relax *rx);
 wr_status wr_relax_pc_refresh(wr_relax *rx);
 enum { WR_PC_INPLANE = 1, WR_PC_ZETA = 2, WR_PC_ALL = 3 };
 void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part);
 wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out);
+
+/* Integrator (relax_integrate.c). */
+/* Append a history row for the current state. */
+wr_status wr_relax_hist_push(wr_relax *rx);
+/* Reset velocities and the integrator scalars. */
+void wr_relax_reset_integrator(wr_relax *rx);
+/* Number of [3][n] arrays a run keeps to undo a step. */
+size_t wr_relax_backup_fields(const wr_relax_options *o);
 
 #endif
