@@ -1,6 +1,7 @@
 /* Private layout of a relaxation protocol (include/wrinkle/protocol.h),
- * shared by relax_protocol.c (specs, plan, stages) and
- * relax_protocol_checkpoint.c (side files).  Not installed. */
+ * shared by relax_protocol.c (specs, plan, accessors),
+ * relax_protocol_checkpoint.c (side files) and relax_protocol_run.c
+ * (stages), in this order from the bottom.  Not installed. */
 #ifndef WRINKLE_RELAX_PROTOCOL_INTERNAL_H
 #define WRINKLE_RELAX_PROTOCOL_INTERNAL_H
 
