@@ -1,5 +1,6 @@
 /* Tests of the relaxer's preconditioner (src/relax/relax_precond.c) and of the
- * second-order bending quadrature (src/relax/relax.c, src/relax/relax_fvk.c):
+ * second-order bending quadrature (src/relax/relax_state.c,
+ * src/relax/relax_fvk.c):
  *   - P v equals the Hessian-vector product of the discrete energy at an
  *     axisymmetric reference state (central differences of the exact
  *     gradient), and P^-1 (P v) = v;

@@ -263,11 +263,14 @@ static void assert_same_state(wr_relax *a, wr_relax *b)
 }
 
 /* Done-when 6: a run interrupted by a checkpoint and resumed from the file
- * ends bit-identically to an uninterrupted run (both integrators). */
+ * ends bit-identically to an uninterrupted run (both integrators).  The
+ * resumed handle (made by the reader) writes checkpoints too: its file at
+ * step 400 holds the uninterrupted run's state. */
 static void test_checkpoint_resume(void **state)
 {
     (void)state;
     const char *ck = "build/tests/relax_ck.wrc";
+    const char *ck2 = "build/tests/relax_ck2.wrc";
     for (int integ = 0; integ < 2; integ++) {
         wr_relax *a = wrinkly((wr_relax_integrator)integ, 24, 32);
         wr_relax_run_options ro = steps_only(400);
@@ -282,17 +285,26 @@ static void test_checkpoint_resume(void **state)
         assert_status(wr_relax_run(b, &r1, &rb), WR_EMAXITER);
         wr_relax_destroy(b);
         assert_ok(wr_relax_checkpoint_read(ck, &b));
-        assert_status(wr_relax_run(b, &ro, &rb), WR_EMAXITER);
+        wr_relax_run_options r2 = ro;
+        r2.checkpoint_every = 400;
+        r2.checkpoint_path = ck2;
+        remove(ck2);
+        assert_status(wr_relax_run(b, &r2, &rb), WR_EMAXITER);
         assert_int_equal(rb.steps, 400);
         assert_int_equal(rb.steps_run, 230);
         assert_memory_equal(&ra.energy, &rb.energy, sizeof ra.energy);
         assert_same_state(a, b);
+        wr_relax *c = NULL;
+        assert_ok(wr_relax_checkpoint_read(ck2, &c));
+        assert_same_state(a, c);
         printf("%s: resumed at 170, E(400) = %.17g in both runs\n",
                integ ? "damped" : "FIRE", rb.energy.total);
         wr_relax_destroy(a);
         wr_relax_destroy(b);
+        wr_relax_destroy(c);
     }
     remove(ck);
+    remove(ck2);
 }
 
 static long file_size(const char *path)

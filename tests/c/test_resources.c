@@ -176,8 +176,8 @@ static void test_relax_estimate_and_budget(void **state)
     size_t est;
     assert_ok(wr_relax_memory_bytes(&o, &est));
     /* with the preconditioner (default): 16 nr + 30 n + 27 nr nk doubles
-     * of arrays (relax.c); the damped run (default with P) backs up x, v,
-     * the momentum, F and P^-1 F (15 n) */
+     * of arrays (relax_state.c); the damped run (default with P) backs up
+     * x, v, the momentum, F and P^-1 F (15 n) */
     size_t n = 64 * 128, nk = 128 / 2 + 1, run = 15 * n * sizeof(double);
     assert_true(est >= (16 * 64 + 30 * n + 27 * 64 * nk) * sizeof(double) + run);
     wr_relax_options od = o;
