@@ -81,7 +81,7 @@ static double cell_energy(wr_relax *rx, const double *x, size_t c, int grad)
 /* Bending and substrate energy of ring i; bending cotangents into rx->lam
  * (and rx->lamk for the Kirchhoff form).
  * lap zeta at node i is sum_s lc[3i+s] zeta_{base(i)+s} + D2 zeta / r_i^2
- * (relax_internal.h: conservative three-point form inside, one-sided
+ * (relax_state.c: conservative three-point form inside, one-sided
  * three-point form at the two edge nodes, whose half cells are kept).
  * Kirchhoff: H_rr = sum_s lrr[3i+s] zeta_{base+s}, H_tt = lap - H_rr,
  * H_rt = sum_s (lc - lrr)[3i+s] (D zeta)_{base+s} - (D zeta)_i / r_i^2, and
