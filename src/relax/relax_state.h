@@ -1,11 +1,11 @@
 /* State of the FvK relaxer: the private layout of the handle
  * (include/wrinkle/relax.h), its constants and inline helpers, and the
  * functions its source files share.  Not installed.  The files, bottom to
- * top (each calls only files below it):
- *   relax_options.c    option defaults, validation, automatic values
+ * top (each calls only files listed before it):
  *   relax_state.c      handle arrays, radial grid, stencils, masses
- *   relax_fvk.c        discrete FvK energy and its exact gradient (Sec. 6)
+ *   relax_options.c    option defaults, validation, automatic values
  *   relax_fft.c        private azimuthal spectral derivatives (FFTW)
+ *   relax_fvk.c        discrete FvK energy and its exact gradient (Sec. 6)
  *   relax_precond.c    the preconditioner P (linearised discrete operator)
  *   relax_integrate.c  FIRE 2.0 / damped Verlet, plain or preconditioned;
  *                      writes checkpoints through the handle's hook
@@ -34,8 +34,8 @@ struct wr_relax {
     size_t nr, nt, n, nk; /* n = nr*nt, nk = nt/2 + 1 */
     double dth;
     /* Arrays: every double array of the handle is listed once in the table
-     * of relax_state.c (relax_arrays), which drives allocation, freeing and the
-     * memory estimate. */
+     * of relax_state.c (relax_arrays), which drives allocation, freeing and
+     * the memory estimate. */
     double *r;   /* [nr] radii */
     double *h;   /* [nr-1] spacings */
     double *rm;  /* [nr-1] midpoints */
