@@ -222,6 +222,7 @@ check-symbols: $(SOLINK)
 check-cli: $(TOOL)
 	@tests/cli/test_cli.sh $(TOOL)
 	@tests/cli/test_gl_from.sh $(TOOL)
+	@tests/cli/test_si.sh $(TOOL)
 
 check-install: build
 	@WR_SANFLAGS="$(SANFLAGS)" tests/cli/test_install.sh
