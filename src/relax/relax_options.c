@@ -1,13 +1,20 @@
-/* The options of the FvK relaxer (include/wrinkle/relax.h), described
- * once: the table of wr_relax_options (options.h: name, type, default,
+/* Options of the FvK relaxer (include/wrinkle/relax.h): the table of
+ * wr_relax_options, described once (options.h: name, type, default,
  * bounds, one-line doc; the order of the checkpoint's options block,
- * relax_checkpoint.c), its defaults and validation, and setting and
- * reading fields by name.  No equations; the physics of the options is in
- * docs/relax.md. */
+ * relax_checkpoint.c) with its defaults, validation and setting by name;
+ * the defaults and validation of wr_relax_run_options (messages name the
+ * field); and what the automatic values resolve to: the integrator
+ * (WR_RELAX_AUTO) and the step sizes (dt_init = dt_max = 0).  No
+ * equations; the physics of the options is in docs/relax.md. */
 #include <string.h>
 
 #include "option_table.h"
-#include "relax_internal.h"
+#include "relax_state.h"
+
+/* Automatic steps (options dt_init = dt_max = 0), in the time of the
+ * metric: diagonal masses, or P. */
+#define DT_INIT_DIAG 0.1
+#define DT_MAX_DIAG 0.5
 
 static const char *init_name(int v)
 {
@@ -96,6 +103,20 @@ static const wr_option_table table = WR_OPT_TABLE(wr_relax_options, entries);
 /* wr_relax_options_table, _default, _set */
 WR_OPT_FUNCTIONS(wr_relax_options, table)
 
+wr_status wr_relax_run_options_default(wr_relax_run_options *o)
+{
+    WR_TRY(wr_check_ptr(o, "wr_relax_run_options_default", "o"));
+    memset(o, 0, sizeof *o);
+    o->max_steps = 200000;
+    o->max_seconds = 0.0;
+    o->ftol = 1e-4;
+    o->etol = 1e-6;
+    o->etol_window = 1000;
+    o->history_every = 100;
+    o->require_both = 1;
+    return WR_OK;
+}
+
 /* The table's bounds, then the rules across fields and parameters. */
 wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
 {
@@ -117,4 +138,51 @@ wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
         return wr_fail(WR_EINVAL, "%s: dt_max = %g must be >= dt_init = %g", f,
                        o->dt_max, o->dt_init);
     return WR_OK;
+}
+
+wr_status wr_relax_check_run_options(const wr_relax_run_options *ro)
+{
+    static const char *f = "wr_relax_run";
+    if (!(isfinite(ro->max_seconds) && ro->max_seconds >= 0.0))
+        return wr_fail(WR_EINVAL, "%s: max_seconds = %g must be finite and >= 0",
+                       f, ro->max_seconds);
+    if (!(isfinite(ro->ftol) && ro->ftol >= 0.0))
+        return wr_fail(WR_EINVAL, "%s: ftol = %g must be finite and >= 0", f,
+                       ro->ftol);
+    if (!(isfinite(ro->etol) && ro->etol >= 0.0))
+        return wr_fail(WR_EINVAL, "%s: etol = %g must be finite and >= 0", f,
+                       ro->etol);
+    if (ro->etol_window < 1 || ro->etol_window > WR_RELAX_EWIN)
+        return wr_fail(WR_EINVAL, "%s: etol_window = %llu must lie in 1..%d", f,
+                       (unsigned long long)ro->etol_window, WR_RELAX_EWIN);
+    if (ro->history_every < 1)
+        return wr_fail(WR_EINVAL, "%s: history_every must be >= 1", f);
+    if (ro->checkpoint_every > 0 && !ro->checkpoint_path)
+        return wr_fail(WR_EINVAL, "%s: checkpoint_every > 0 needs a "
+                       "checkpoint_path", f);
+    return WR_OK;
+}
+
+wr_relax_integrator wr_relax_integrator_of(const wr_relax_options *o)
+{
+    if (o->integrator != WR_RELAX_AUTO)
+        return o->integrator;
+    return o->precond == WR_RELAX_PRECOND_NONE ? WR_RELAX_FIRE : WR_RELAX_DAMPED;
+}
+
+double wr_relax_dt_init(const wr_relax *rx)
+{
+    if (rx->o.dt_init > 0.0)
+        return rx->o.dt_init;
+    return rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_INIT_DIAG
+                                                  : WR_RELAX_PC_DT_INIT;
+}
+
+double wr_relax_dt_max(const wr_relax *rx)
+{
+    if (rx->o.dt_max > 0.0)
+        return fmax(rx->o.dt_max, wr_relax_dt_init(rx));
+    double d = rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_MAX_DIAG
+                                                      : WR_RELAX_PC_DT_MAX;
+    return fmax(d, wr_relax_dt_init(rx));
 }
