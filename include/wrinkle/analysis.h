@@ -162,10 +162,24 @@
  * 0.1 - 1 for the paper's wrinkled zones.  The raw plaquette count is never
  * used.
  *
+ * Analyse once, measure many.  wr_analysis_create makes the plan of a grid
+ * (radii, ntheta, parameters, FFTW plans); wr_field_analysis_create
+ * analyses one field with it, once (as FFTW executes a plan made once):
+ * the spectra and power of every ring, the flat tests, k_dom, k_c, m_acf,
+ * the noise and the two peaks; the analytic signals, envelopes, automatic
+ * carrier and the defect search are made by the first measure that needs
+ * them and kept.  Each measure has two forms giving identical results: the
+ * wr_field_analysis_* one reads the analysed field; the wr_analysis_* one
+ * takes the field and analyses it into a temporary object first (one
+ * measure of a field: no difference; several: analyse once).
+ *
  * Thread safety: wr_analysis_create and _destroy call the FFTW planner and
  * must not run concurrently with any other FFTW planning in the process.
- * Every other call uses the object's own scratch memory: calls on distinct
- * objects may run concurrently, calls on one object may not.
+ * An analysed field has its own scratch memory and only reads its plan:
+ * wr_field_analysis_* calls on distinct analysed fields (of one plan or
+ * not) may run concurrently, calls on one may not.  The wr_analysis_*
+ * measures record their failures on the plan: calls on one plan may not
+ * run concurrently.
  */
 #ifndef WRINKLE_ANALYSIS_H
 #define WRINKLE_ANALYSIS_H
@@ -214,6 +228,22 @@ WR_API void wr_analysis_destroy(wr_analysis *a);
 /* Detail message of the object's last failure ("" if none; never NULL). */
 WR_API const char *wr_analysis_errmsg(const wr_analysis *a);
 
+/* An analysed field (see "Analyse once, measure many" above). */
+typedef struct wr_field_analysis wr_field_analysis;
+
+/* Analyse the field f[nr][ntheta] (finite; WR_EINVAL names the first bad
+ * sample) with the plan a.  f is not kept (it may change afterwards); a
+ * must outlive *out and is not changed.  Failures here go to
+ * wr_last_error(); those of the measures on *out also to
+ * wr_field_analysis_errmsg(*out). */
+WR_API wr_status wr_field_analysis_create(const wr_analysis *a,
+                                          const double *f,
+                                          wr_field_analysis **out);
+WR_API void wr_field_analysis_destroy(wr_field_analysis *fa);
+/* Detail message of the analysed field's last failure ("" if none; never
+ * NULL). */
+WR_API const char *wr_field_analysis_errmsg(const wr_field_analysis *fa);
+
 /* Per-ring wrinkle numbers; each output array has nr entries and may be NULL.
  * m_acf: the paper's autocorrelation estimate; m_dom: dominant mode k_dom;
  * m_carrier: the band centroid k_c.  Flat rings give NaN (also m_acf where
@@ -222,12 +252,18 @@ WR_API const char *wr_analysis_errmsg(const wr_analysis *a);
 WR_API wr_status wr_analysis_wrinkle_number(wr_analysis *a, const double *f,
                                             double *m_acf, double *m_dom,
                                             double *m_carrier);
+WR_API wr_status wr_field_analysis_wrinkle_number(wr_field_analysis *fa,
+                                                  double *m_acf, double *m_dom,
+                                                  double *m_carrier);
 
 /* Per-ring rms amplitude of the high-passed field (amp[nr], any ring) and
  * the wrinkled flag (wrinkled[nr], 1 or 0; may be NULL). */
 WR_API wr_status wr_analysis_ring_amplitude(wr_analysis *a, const double *f,
                                             double *amp,
                                             unsigned char *wrinkled);
+WR_API wr_status wr_field_analysis_ring_amplitude(wr_field_analysis *fa,
+                                                  double *amp,
+                                                  unsigned char *wrinkled);
 
 typedef struct wr_fourier_peaks {
     double k1, k2;               /* the two dominant modes, k1 < k2 (or NaN) */
@@ -247,6 +283,8 @@ WR_API wr_status wr_fourier_ell_par_over_lambda(double k1, double k2,
  * of the stronger, or no second peak). */
 WR_API wr_status wr_analysis_fourier_peaks(wr_analysis *a, const double *f,
                                            wr_fourier_peaks *out);
+WR_API wr_status wr_field_analysis_fourier_peaks(wr_field_analysis *fa,
+                                                 wr_fourier_peaks *out);
 
 /* Complex amplitude Psi (interleaved re, im; psi[2 * nr * ntheta]).
  * m_carrier > 0 is used as m_a; m_carrier == 0 chooses the dominant mode of
@@ -255,6 +293,9 @@ WR_API wr_status wr_analysis_fourier_peaks(wr_analysis *a, const double *f,
 WR_API wr_status wr_analysis_demodulate(wr_analysis *a, const double *f,
                                         long m_carrier, double *psi,
                                         long *m_used);
+WR_API wr_status wr_field_analysis_demodulate(wr_field_analysis *fa,
+                                              long m_carrier, double *psi,
+                                              long *m_used);
 
 typedef struct wr_defect {
     double r, theta;  /* position (theta in [0, 2 pi)), see above        */
@@ -269,6 +310,9 @@ typedef struct wr_defect {
 WR_API wr_status wr_analysis_defects(wr_analysis *a, const double *f,
                                      wr_defect *out, size_t cap,
                                      size_t *count);
+WR_API wr_status wr_field_analysis_defects(wr_field_analysis *fa,
+                                           wr_defect *out, size_t cap,
+                                           size_t *count);
 
 #define WR_MIN_BUFFERS 6        /* buffers a ring needs for ell_par       */
 #define WR_ZONE_EDGE_FRAC 0.5   /* zone edge / median zone peak           */
@@ -291,6 +335,8 @@ typedef struct wr_ring_zones {
  * envelope" (n = pi r / ell_par). */
 WR_API wr_status wr_analysis_zones(wr_analysis *a, const double *f,
                                    wr_ring_zones *out);
+WR_API wr_status wr_field_analysis_zones(wr_field_analysis *fa,
+                                         wr_ring_zones *out);
 
 /* ell_par / lambda per ring, the buffer spacing of wr_analysis_zones (NaN
  * where the ring has fewer than WR_MIN_BUFFERS buffers); n_buffers[nr]
@@ -299,6 +345,9 @@ WR_API wr_status wr_analysis_zones(wr_analysis *a, const double *f,
 WR_API wr_status wr_analysis_ell_par(wr_analysis *a, const double *f,
                                      double *ell_over_lambda,
                                      size_t *n_buffers);
+WR_API wr_status wr_field_analysis_ell_par(wr_field_analysis *fa,
+                                           double *ell_over_lambda,
+                                           size_t *n_buffers);
 
 typedef enum wr_pattern_class {
     WR_PATTERN_DEFECT_FREE = 0,
@@ -326,6 +375,8 @@ typedef struct wr_analysis_summary {
 /* Classification and the numbers it rests on. */
 WR_API wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
                                        wr_analysis_summary *s);
+WR_API wr_status wr_field_analysis_summarize(wr_field_analysis *fa,
+                                             wr_analysis_summary *s);
 
 /* "defect-free" / "defect-rich" / "flat" ("unknown" for other values;
  * never NULL; the table and its inverse wr_pattern_class_from_name:
@@ -388,6 +439,8 @@ WR_API wr_status wr_wrinkle_extent_measure(size_t nr, const double *r,
  * (`wrinkle relax`, `wrinkle analyze`, the sweeps, wrinkle.analysis). */
 WR_API wr_status wr_analysis_extent(wr_analysis *a, const double *f,
                                     wr_wrinkle_extent *out);
+WR_API wr_status wr_field_analysis_extent(wr_field_analysis *fa,
+                                          wr_wrinkle_extent *out);
 
 #ifdef __cplusplus
 }

@@ -1,4 +1,4 @@
-/* Pattern analysis, part 4 (analysis.h; docs/theory.md Sec. 8.4, docs/analysis.md
+/* Pattern analysis, defects in buffers (analysis.h; docs/theory.md Sec. 8.4, docs/analysis.md
  * "defects in buffers"; paper main text on defect-rich zones): wrinkle
  * dislocations that sit inside an amplitude-suppressed buffer crossing the
  * wrinkled zone.  Such a buffer is an unresolved region touching the first
@@ -57,10 +57,10 @@ static int is_open_gap(const wr_an_regions *rg, size_t q)
 
 /* Gaps of ring i (bounded by resolved nodes, in open regions, at most
  * WR_SLIP_MAX_GAP local wavelengths wide) into g[]; returns their number. */
-static size_t ring_gaps(const wr_analysis *a, const double complex *psi,
+static size_t ring_gaps(const wr_field_analysis *F, const double complex *psi,
                         long ma, const wr_an_regions *rg, size_t i, gap *g)
 {
-    const size_t nt = a->nt;
+    const size_t nt = F->nt;
     const size_t *lab = rg->lab + i * nt;
     size_t j0 = nt;
     for (size_t j = 0; j < nt; j++)
@@ -68,10 +68,10 @@ static size_t ring_gaps(const wr_analysis *a, const double complex *psi,
             j0 = j;
             break;
         }
-    if (j0 == nt || a->flat[i])
+    if (j0 == nt || F->flat[i])
         return 0; /* no resolved node: nothing to bridge */
     const double dth = 2 * M_PI / (double)nt;
-    const double maxw = WR_SLIP_MAX_GAP * 2 * M_PI / a->kc[i];
+    const double maxw = WR_SLIP_MAX_GAP * 2 * M_PI / F->kc[i];
     size_t ng = 0;
     for (size_t k = 0; k < nt;) {
         size_t jl = (j0 + k) % nt, len = 0;
@@ -86,7 +86,7 @@ static size_t ring_gaps(const wr_analysis *a, const double complex *psi,
             continue;
         const double complex *p = psi + i * nt;
         double meas = carg(p[jr] * conj(p[jl]));
-        double pred = (a->kc[i] - (double)ma) * w;
+        double pred = (F->kc[i] - (double)ma) * w;
         gap *G = &g[ng++];
         G->jl = jl;
         G->jr = jr;
@@ -131,7 +131,7 @@ static const gap *continued(const gap *cur, const gap *prev, size_t np,
 
 /* Continue the track of p (ring i - 1) with c (ring i); a state change is
  * a defect, appended to L. */
-static int advance(const wr_analysis *a, const gap *p, gap *c, size_t i,
+static int advance(const wr_field_analysis *F, const gap *p, gap *c, size_t i,
                    wr_an_defects *L, size_t *found)
 {
     c->S = p->S + wrap(c->s - p->s);
@@ -156,17 +156,19 @@ static int advance(const wr_analysis *a, const gap *p, gap *c, size_t i,
     if (!sign || !c->crossed)
         return 0;
     size_t ir = c->cross_ir;
-    size_t jt = (size_t)lround(c->cross_th / (2 * M_PI) * (double)a->nt) % a->nt;
+    size_t jt = (size_t)lround(c->cross_th / (2 * M_PI) * (double)F->nt) % F->nt;
     (*found)++;
-    return wr_an_push_defect(L, 0.5 * (a->r[ir] + a->r[ir + 1]), c->cross_th,
+    const double *r = F->a->r;
+    return wr_an_push_defect(L, 0.5 * (r[ir] + r[ir + 1]), c->cross_th,
                              sign, ir, jt);
 }
 
-wr_status wr_an_buffer_defects(wr_analysis *a, const double complex *psi,
-                               long ma, const wr_an_regions *rg,
-                               wr_an_defects *L, size_t *found)
+wr_status wr_an_buffer_defects(const wr_field_analysis *F,
+                               const double complex *psi, long ma,
+                               const wr_an_regions *rg, wr_an_defects *L,
+                               size_t *found)
 {
-    const size_t nt = a->nt;
+    const size_t nt = F->nt;
     gap *prev = malloc(nt * sizeof *prev), *cur = malloc(nt * sizeof *cur);
     wr_status st = WR_OK;
     *found = 0;
@@ -175,12 +177,12 @@ wr_status wr_an_buffer_defects(wr_analysis *a, const double complex *psi,
         goto done;
     }
     size_t np = 0;
-    for (size_t i = 0; i < a->nr; i++) {
-        size_t nc = ring_gaps(a, psi, ma, rg, i, cur);
+    for (size_t i = 0; i < F->nr; i++) {
+        size_t nc = ring_gaps(F, psi, ma, rg, i, cur);
         for (size_t k = 0; k < nc; k++) {
             const gap *p = i > 0 ? continued(&cur[k], prev, np, cur, nc, nt)
                                  : NULL;
-            if (p && advance(a, p, &cur[k], i, L, found)) {
+            if (p && advance(F, p, &cur[k], i, L, found)) {
                 st = wr_fail(WR_ENOMEM, "wr_analysis_defects: out of memory");
                 goto done;
             }

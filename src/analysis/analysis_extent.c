@@ -112,19 +112,38 @@ wr_status wr_wrinkle_extent_measure(size_t nr, const double *r,
 #undef AMP
 }
 
+/* The extent of the analysed field (out checked). */
+static wr_status extent(const wr_field_analysis *F, wr_wrinkle_extent *out,
+                        const char *fn)
+{
+    unsigned char *w = malloc(F->nr);
+    if (!w)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", fn);
+    for (size_t i = 0; i < F->nr; i++)
+        w[i] = !F->flat[i];
+    const wr_analysis *a = F->a;
+    wr_status s = wr_wrinkle_extent_measure(F->nr, a->r, F->rms, F->kc, w,
+                                            &a->p, out);
+    free(w);
+    return s;
+}
+
+wr_status wr_field_analysis_extent(wr_field_analysis *F,
+                                   wr_wrinkle_extent *out)
+{
+    const char *fn = "wr_field_analysis_extent";
+    WR_TRY(wr_an_field_check(F, out, "out", fn));
+    wr_status s = extent(F, out, fn);
+    return s ? wr_an_field_fail(F, s) : WR_OK;
+}
+
 wr_status wr_analysis_extent(wr_analysis *a, const double *f,
                              wr_wrinkle_extent *out)
 {
     const char *fn = "wr_analysis_extent";
-    WR_TRY(wr_an_prepare(a, f, out, "out", fn));
-    unsigned char *w = malloc(a->nr);
-    if (!w) {
-        wr_fail(WR_ENOMEM, "%s: out of memory", fn);
-        return wr_an_fail(a, WR_ENOMEM);
-    }
-    for (size_t i = 0; i < a->nr; i++)
-        w[i] = !a->flat[i];
-    wr_status s = wr_wrinkle_extent_measure(a->nr, a->r, a->rms, a->kc, w, &a->p, out);
-    free(w);
+    wr_field_analysis *F;
+    WR_TRY(wr_an_prepare(a, f, out, "out", fn, &F));
+    wr_status s = extent(F, out, fn);
+    wr_field_analysis_destroy(F);
     return s ? wr_an_fail(a, s) : WR_OK;
 }

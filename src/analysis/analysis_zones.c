@@ -1,4 +1,4 @@
-/* Pattern analysis, part 3 (analysis.h; docs/theory.md Sec. 8.5; paper SI
+/* Pattern analysis, buffers and zones (analysis.h; docs/theory.md Sec. 8.5; paper SI
  * Sec. 7 and the pure state after S24): the envelope |Psi| of a ring, its
  * amplitude-suppressed buffers (envelope nodes) and the smectic zones
  * between them, and from them
@@ -11,44 +11,14 @@
  *     at least WR_ZONE_EDGE_FRAC of the median peak of the ring's zones);
  *   - the half-height width of each zone about its own peak (the measure
  *     this library called ell_par before; 2/3 of the spacing for
- *     |cos n theta|). */
+ *     |cos n theta|).
+ * The envelopes are the analysed field's (analysis_field.c). */
 #include <stdlib.h>
 #include <string.h>
 
 #include "analysis_internal.h"
 
 #include <complex.h>
-
-/* Circular moving average of x[n] over w samples (odd) into y. */
-static void smooth_circular(const double *x, double *y, size_t n, size_t w)
-{
-    size_t h = w / 2;
-    if (2 * h + 1 > n)
-        h = (n - 1) / 2;
-    double s = 0;
-    for (size_t k = 0; k < 2 * h + 1; k++)
-        s += x[(n - h + k) % n];
-    for (size_t j = 0; j < n; j++) {
-        y[j] = s / (double)(2 * h + 1);
-        s += x[(j + h + 1) % n] - x[(j + n - h) % n];
-    }
-}
-
-double wr_an_ring_envelope(wr_analysis *a, size_t i, double *y)
-{
-    const double complex *z = (const double complex *)a->cbuf;
-    for (size_t j = 0; j < a->nt; j++)
-        a->env[j] = cabs(z[j]);
-    /* one local wavelength, at most a quarter of the two-peak spacing: a
-     * spacing of two wavelengths (the paper's 55 / 92) keeps its nodes
-     * (one wavelength filled them to 0.41 of the maximum) */
-    size_t w = (size_t)lround(a->swin[i]) | 1u;
-    smooth_circular(a->env, y, a->nt, w);
-    double m = 0;
-    for (size_t j = 0; j < a->nt; j++)
-        m = fmax(m, y[j]);
-    return m;
-}
 
 /* Buffer minima of the envelope e[n] by hysteresis (a buffer starts below
  * lo E_max, a zone above hi E_max), in walking order from the envelope's
@@ -187,25 +157,22 @@ static size_t ring_zones(const double *e, size_t n, double lo, double hi,
     return nb;
 }
 
-wr_status wr_analysis_zones(wr_analysis *a, const double *f, wr_ring_zones *out)
+/* Buffers and zones of every ring of F into out[nr]. */
+static wr_status zones(wr_field_analysis *F, wr_ring_zones *out,
+                       const char *fn)
 {
-    const char *fn = "wr_analysis_zones";
-    WR_TRY(wr_an_prepare(a, f, out, "out", fn));
-    for (size_t i = 0; i < a->nr; i++) {
+    const wr_analysis *a = F->a;
+    WR_TRY(wr_an_field_analytic(F, fn));
+    for (size_t i = 0; i < F->nr; i++) {
         wr_ring_zones z = {NAN, NAN, NAN, 0, 0};
-        if (!a->flat[i]) {
-            wr_an_ring_spectrum(a, f, i);
-            wr_an_ring_analytic(a, i);
-            wr_an_ring_envelope(a, i, a->rbuf);
+        if (!F->flat[i]) {
             double hh, ew;
-            size_t nb = ring_zones(a->rbuf, a->nt, a->p.envelope_lo,
+            size_t nb = ring_zones(F->env + i * F->nt, F->nt, a->p.envelope_lo,
                                    a->p.envelope_hi, &hh, &ew);
-            if (nb == (size_t)-1) {
-                wr_fail(WR_ENOMEM, "%s: out of memory", fn);
-                return wr_an_fail(a, WR_ENOMEM);
-            }
+            if (nb == (size_t)-1)
+                return wr_fail(WR_ENOMEM, "%s: out of memory", fn);
             /* samples -> local wavelengths: lambda = nt / k_c samples */
-            double per = a->kc[i] / (double)a->nt;
+            double per = F->kc[i] / (double)F->nt;
             z.n_buffers = nb;
             z.spacing_ok = nb >= WR_MIN_BUFFERS;
             if (nb > 0) {
@@ -215,11 +182,56 @@ wr_status wr_analysis_zones(wr_analysis *a, const double *f, wr_ring_zones *out)
             /* mean of the N consecutive centre-to-centre distances round
              * the ring: 2 pi / N exactly, i.e. k_c / N wavelengths */
             if (z.spacing_ok)
-                z.ell_par_over_lambda = a->kc[i] / (double)nb;
+                z.ell_par_over_lambda = F->kc[i] / (double)nb;
         }
         out[i] = z;
     }
     return WR_OK;
+}
+
+wr_status wr_field_analysis_zones(wr_field_analysis *F, wr_ring_zones *out)
+{
+    const char *fn = "wr_field_analysis_zones";
+    WR_TRY(wr_an_field_check(F, out, "out", fn));
+    wr_status s = zones(F, out, fn);
+    return s ? wr_an_field_fail(F, s) : WR_OK;
+}
+
+wr_status wr_analysis_zones(wr_analysis *a, const double *f, wr_ring_zones *out)
+{
+    const char *fn = "wr_analysis_zones";
+    wr_field_analysis *F;
+    WR_TRY(wr_an_prepare(a, f, out, "out", fn, &F));
+    wr_status s = zones(F, out, fn);
+    wr_field_analysis_destroy(F);
+    return s ? wr_an_fail(a, s) : WR_OK;
+}
+
+/* ell_par / lambda and N per ring from zones computed into z[nr]. */
+static void ell_par(size_t nr, const wr_ring_zones *z,
+                    double *ell_over_lambda, size_t *n_buffers)
+{
+    for (size_t i = 0; i < nr; i++) {
+        ell_over_lambda[i] = z[i].ell_par_over_lambda;
+        if (n_buffers)
+            n_buffers[i] = z[i].n_buffers;
+    }
+}
+
+wr_status wr_field_analysis_ell_par(wr_field_analysis *F,
+                                    double *ell_over_lambda,
+                                    size_t *n_buffers)
+{
+    const char *fn = "wr_field_analysis_ell_par";
+    WR_TRY(wr_an_field_check(F, ell_over_lambda, "ell_over_lambda", fn));
+    wr_ring_zones *z = malloc(F->nr * sizeof *z);
+    wr_status s = z ? zones(F, z, fn)
+                    : wr_fail(WR_ENOMEM, "%s: out of memory for %zu rings", fn,
+                              F->nr);
+    if (!s)
+        ell_par(F->nr, z, ell_over_lambda, n_buffers);
+    free(z);
+    return s ? wr_an_field_fail(F, s) : WR_OK;
 }
 
 wr_status wr_analysis_ell_par(wr_analysis *a, const double *f,
@@ -235,11 +247,8 @@ wr_status wr_analysis_ell_par(wr_analysis *a, const double *f,
         return wr_an_fail(a, WR_ENOMEM);
     }
     wr_status s = wr_analysis_zones(a, f, z);
-    for (size_t i = 0; s == WR_OK && i < a->nr; i++) {
-        ell_over_lambda[i] = z[i].ell_par_over_lambda;
-        if (n_buffers)
-            n_buffers[i] = z[i].n_buffers;
-    }
+    if (!s)
+        ell_par(a->nr, z, ell_over_lambda, n_buffers);
     free(z);
     return s;
 }
