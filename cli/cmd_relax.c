@@ -581,12 +581,16 @@ static wr_status measure(wr_relax *rx, const wr_params *p, size_t nr,
         s = wr_analysis_params_for_sheet(p, &ap);
     if (!s)
         s = wr_analysis_create(nr, nt, q->r, &ap, &a);
+    wr_field_analysis *fa = NULL;
     if (!s)
-        s = wr_analysis_ring_amplitude(a, z, q->amp, q->wr);
+        s = wr_field_analysis_create(a, z, &fa);
     if (!s)
-        s = wr_analysis_wrinkle_number(a, z, NULL, q->m, NULL);
+        s = wr_field_analysis_ring_amplitude(fa, q->amp, q->wr);
     if (!s)
-        s = wr_analysis_extent(a, z, &q->ext);
+        s = wr_field_analysis_wrinkle_number(fa, NULL, q->m, NULL);
+    if (!s)
+        s = wr_field_analysis_extent(fa, &q->ext);
+    wr_field_analysis_destroy(fa);
     wr_analysis_destroy(a);
     a = NULL;
     q->zmax = 0;

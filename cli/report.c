@@ -4,7 +4,8 @@
  * buffers (SI: "the size of a smectic region corresponds to a
  * half-wavelength of the modulation envelope"), the zone and half-height
  * widths, the buffer count per ring, defects and the defect-free /
- * defect-rich class (analysis.h; docs/theory.md Sec. 7, docs/analysis.md). */
+ * defect-rich class (analysis.h; docs/theory.md Sec. 7, docs/analysis.md),
+ * all read from one analysed field (wr_field_analysis). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -76,8 +77,9 @@ static void free_results(struct results *x)
     free(x->d);
 }
 
-static int run(const char *cmd, wr_analysis *a, const double *f, size_t nr,
-               struct results *x)
+/* Every measure of the field f, analysed once with the plan a. */
+static int run(const char *cmd, const wr_analysis *a, const double *f,
+               size_t nr, struct results *x)
 {
     wr_status s;
     x->macf = malloc(nr * sizeof *x->macf);
@@ -92,23 +94,31 @@ static int run(const char *cmd, wr_analysis *a, const double *f, size_t nr,
         cli_error("%s: out of memory", cmd);
         return CLI_EXIT_FAIL;
     }
-    if ((s = wr_analysis_wrinkle_number(a, f, x->macf, x->mdom, x->mc)) ||
-        (s = wr_analysis_ring_amplitude(a, f, x->amp, x->wr)) ||
-        (s = wr_analysis_fourier_peaks(a, f, x->fp)) ||
-        (s = wr_analysis_zones(a, f, x->z)) ||
-        (s = wr_analysis_summarize(a, f, &x->s)) ||
-        (s = wr_analysis_defects(a, f, NULL, 0, &x->nd)) ||
-        (s = wr_analysis_extent(a, f, &x->ext)))
+    wr_field_analysis *fa;
+    if ((s = wr_field_analysis_create(a, f, &fa)))
         return cli_lib_error(cmd, s);
+    size_t n2;
+    if ((s = wr_field_analysis_wrinkle_number(fa, x->macf, x->mdom, x->mc)) ||
+        (s = wr_field_analysis_ring_amplitude(fa, x->amp, x->wr)) ||
+        (s = wr_field_analysis_fourier_peaks(fa, x->fp)) ||
+        (s = wr_field_analysis_zones(fa, x->z)) ||
+        (s = wr_field_analysis_summarize(fa, &x->s)) ||
+        (s = wr_field_analysis_defects(fa, NULL, 0, &x->nd)) ||
+        (s = wr_field_analysis_extent(fa, &x->ext)))
+        goto fail;
     x->d = malloc((x->nd ? x->nd : 1) * sizeof *x->d);
     if (!x->d) {
+        wr_field_analysis_destroy(fa);
         cli_error("%s: out of memory", cmd);
         return CLI_EXIT_FAIL;
     }
-    size_t n2;
-    if ((s = wr_analysis_defects(a, f, x->d, x->nd, &n2)))
-        return cli_lib_error(cmd, s);
+    if ((s = wr_field_analysis_defects(fa, x->d, x->nd, &n2)))
+        goto fail;
+    wr_field_analysis_destroy(fa);
     return CLI_EXIT_OK;
+fail:
+    wr_field_analysis_destroy(fa);
+    return cli_lib_error(cmd, s);
 }
 
 static void print_pair(FILE *o, double a, double b)
