@@ -12,6 +12,8 @@ classification.  "No value" is NaN.
     ...     m = a.wrinkle_number(zeta).m_acf
     ...     d = a.defects(zeta)      # record array: d.r, d.theta, d.sign, d[0].sign
     ...     s = a.summarize(zeta)    # s.pattern == "defect-rich"
+    >>> with a.field(zeta) as fa:       # analysed once, measured many times
+    ...     s, d = fa.summarize(), fa.defects()
     >>> res = wrinkle.analysis.analyze(zeta, r)   # everything at once
     >>> wrinkle.analysis.fourier_ell_par_over_lambda(55, 92)   # 1.986...
 
@@ -95,9 +97,8 @@ if _AVAILABLE:
     _A = ctypes.c_void_p
     _ERR = _lib.declare("wr_analysis_errmsg", [_A], ctypes.c_char_p,
                         status=False)
-
-    def _m(name, args):
-        return _lib.declare(name, [_A] + args, errmsg=_ERR)
+    _FERR = _lib.declare("wr_field_analysis_errmsg", [_A], ctypes.c_char_p,
+                         status=False)
 
     _params_default = _lib.declare("wr_analysis_params_default",
                                    [_P(CAnalysisParams)], None, status=False)
@@ -105,32 +106,37 @@ if _AVAILABLE:
                            [ctypes.c_size_t, ctypes.c_size_t, _lib.F64,
                             _P(CAnalysisParams), _P(_A)])
     _destroy = _lib.declare("wr_analysis_destroy", [_A], None, status=False)
-    _wrinkle_number = _m("wr_analysis_wrinkle_number",
-                         [_lib.F64] + [_lib.F64_OUT_OPT] * 3)
+    _field_create = _lib.declare("wr_field_analysis_create",
+                                 [_A, _lib.F64, _P(_A)])
+    _field_destroy = _lib.declare("wr_field_analysis_destroy", [_A], None,
+                                  status=False)
     _fourier_one = _lib.declare("wr_fourier_ell_par_over_lambda",
                                 [ctypes.c_double, ctypes.c_double,
                                  _P(ctypes.c_double)])
-    _fourier_peaks = _m("wr_analysis_fourier_peaks",
-                        [_lib.F64, _lib.ndptr(FOURIER_DTYPE,
-                                              writeable=True)])
-    _demodulate = _m("wr_analysis_demodulate",
-                     [_lib.F64, ctypes.c_long, _lib.C128_OUT,
-                      _P(ctypes.c_long)])
-    _defects = _m("wr_analysis_defects",
-                  [_lib.F64, _lib.ndptr(DEFECT_DTYPE, writeable=True,
-                                        nullable=True),
-                   ctypes.c_size_t, _P(ctypes.c_size_t)])
-    _ell_par = _m("wr_analysis_ell_par",
-                  [_lib.F64, _lib.F64_OUT_OPT,
-                   _lib.ndptr(np.uintp, writeable=True, nullable=True)])
-    _summarize = _m("wr_analysis_summarize",
-                    [_lib.F64, _P(CSummary)])
-    _zones = _m("wr_analysis_zones",
-                [_lib.F64, _lib.ndptr(ZONES_DTYPE, writeable=True)])
-    _ring_amp = _m("wr_analysis_ring_amplitude",
-                   [_lib.F64, _lib.F64_OUT_OPT,
-                    _lib.ndptr(np.uint8, writeable=True, nullable=True)])
-    _extent = _m("wr_analysis_extent", [_lib.F64, _P(CExtent)])
+    # Each measure's arguments after the object (and, for wr_analysis_*,
+    # the field): wr_analysis_<name>(a, f, ...) and
+    # wr_field_analysis_<name>(fa, ...).
+    _MEASURE_ARGS = {
+        "wrinkle_number": [_lib.F64_OUT_OPT] * 3,
+        "fourier_peaks": [_lib.ndptr(FOURIER_DTYPE, writeable=True)],
+        "demodulate": [ctypes.c_long, _lib.C128_OUT, _P(ctypes.c_long)],
+        "defects": [_lib.ndptr(DEFECT_DTYPE, writeable=True, nullable=True),
+                    ctypes.c_size_t, _P(ctypes.c_size_t)],
+        "ell_par": [_lib.F64_OUT_OPT,
+                    _lib.ndptr(np.uintp, writeable=True, nullable=True)],
+        "summarize": [_P(CSummary)],
+        "zones": [_lib.ndptr(ZONES_DTYPE, writeable=True)],
+        "ring_amplitude": [_lib.F64_OUT_OPT,
+                           _lib.ndptr(np.uint8, writeable=True,
+                                      nullable=True)],
+        "extent": [_P(CExtent)],
+    }
+    _PLAIN = {k: _lib.declare("wr_analysis_" + k, [_A, _lib.F64] + v,
+                              errmsg=_ERR)
+              for k, v in _MEASURE_ARGS.items()}
+    _FIELD = {k: _lib.declare("wr_field_analysis_" + k, [_A] + v,
+                              errmsg=_FERR)
+              for k, v in _MEASURE_ARGS.items()}
     _extent_measure = _lib.declare(
         "wr_wrinkle_extent_measure",
         [ctypes.c_size_t, _lib.F64, _lib.F64, _lib.ndptr(np.float64,
@@ -281,10 +287,85 @@ def pattern_class_name(c):
 PATTERN_CLASSES = _lib.NAMES["pattern_class"]
 
 
+# The measures, each from call(name, *args), which runs the C measure
+# `name` on an analysed field (FieldAnalysis) or on a plan and a field
+# (Analysis) with the outputs args.
+
+def _wrinkle_number(nr, call):
+    outs = [np.empty(nr) for _ in range(3)]
+    call("wrinkle_number", *outs)
+    return WrinkleNumber(*outs)
+
+
+def _fourier_peaks(nr, call):
+    out = np.zeros(nr, dtype=FOURIER_DTYPE)
+    call("fourier_peaks", out)
+    return FourierPeaks(*(out[k].copy() for k in FOURIER_DTYPE.names))
+
+
+def _demodulate(shape, call, m_carrier):
+    psi = np.empty(shape, dtype=np.complex128)
+    used = ctypes.c_long()
+    call("demodulate", int(m_carrier), psi, ctypes.byref(used))
+    return psi, used.value
+
+
+def _defects(call):
+    count = ctypes.c_size_t()
+    call("defects", None, 0, ctypes.byref(count))
+    out = np.zeros(count.value, dtype=DEFECT_DTYPE)
+    if count.value:
+        call("defects", out, out.size, ctypes.byref(count))
+    return out[:count.value].view(np.recarray)
+
+
+def _zones(nr, call):
+    out = np.zeros(nr, dtype=ZONES_DTYPE)
+    call("zones", out)
+    return Zones(out["ell_par_over_lambda"].copy(),
+                 out["zone_width_over_lambda"].copy(),
+                 out["halfheight_width_over_lambda"].copy(),
+                 out["n_buffers"].copy(), out["spacing_ok"] != 0)
+
+
+def _ring_amplitude(nr, call):
+    amp = np.empty(nr)
+    w = np.empty(nr, dtype=np.uint8)
+    call("ring_amplitude", amp, w)
+    return RingAmplitude(amp, w.astype(bool))
+
+
+def _extent(call):
+    e = CExtent()
+    call("extent", ctypes.byref(e))
+    return Extent(e.L_measured, e.L_fit, e.fit_slope, e.fit_rings,
+                  e.amp_max, e.threshold)
+
+
+def _ell_par(nr, call):
+    out = np.empty(nr)
+    ns = np.empty(nr, dtype=np.uintp)
+    call("ell_par", out, ns)
+    return EllPar(out, ns)
+
+
+def _summarize(call):
+    s = CSummary()
+    call("summarize", ctypes.byref(s))
+    return Summary(s.n_wrinkled, s.n_defects, s.net_charge,
+                   s.n_open_regions, s.m_mean, s.m_inner, s.m_outer,
+                   s.dm if s.n_wrinkled else None,
+                   s.defects_per_wrinkle, pattern_class_name(s.pattern),
+                   s.n_buffer_defects)
+
+
 class Analysis(Handle):
-    """A wr_analysis object for fields of shape (len(r), ntheta).
+    """A wr_analysis object (the plan) for fields of shape (len(r), ntheta).
 
     Keyword parameters override the defaults (see default_params()).
+    Each measure method takes a field and analyses it anew; for several
+    measures of one field, analyse it once with field(f) (FieldAnalysis)
+    or take everything with analyze(f).
     Create/close call the FFTW planner (not thread-safe); the methods use
     the object's own scratch: one thread at a time per object.
     """
@@ -322,44 +403,38 @@ class Analysis(Handle):
                              % (a.shape, self.nr, self.ntheta))
         return a
 
+    def _plain(self, f):
+        """call(name, *args): wr_analysis_<name>(a, f, *args)."""
+        a = self._field(f)
+        h = self._ptr()
+        return lambda name, *args: _PLAIN[name](h, a, *args)
+
+    def field(self, f):
+        """The field f analysed once (FieldAnalysis), for several measures."""
+        return FieldAnalysis(self, f)
+
     def wrinkle_number(self, f):
         """m(r) by the paper's autocorrelation method, the dominant mode
         and the carrier (wr_analysis_wrinkle_number)."""
-        a = self._field(f)
-        outs = [np.empty(self.nr) for _ in range(3)]
-        _wrinkle_number(self._ptr(), a, *outs)
-        return WrinkleNumber(*outs)
+        return _wrinkle_number(self.nr, self._plain(f))
 
     def fourier_peaks(self, f):
         """Two-peak estimate per ring (FourierPeaks of arrays k1, k2,
         ell_par_over_lambda = (k1 + k2) / (2 (k2 - k1)); SI: "the size of a
         smectic region corresponds to a half-wavelength of the modulation
         envelope"; NaN where the spectrum has no two dominant peaks)."""
-        a = self._field(f)
-        out = np.zeros(self.nr, dtype=FOURIER_DTYPE)
-        _fourier_peaks(self._ptr(), a, out)
-        return FourierPeaks(*(out[k].copy() for k in FOURIER_DTYPE.names))
+        return _fourier_peaks(self.nr, self._plain(f))
 
     def demodulate(self, f, m_carrier=0):
         """Complex amplitude Psi [nr][ntheta] (Eq. 12) and the carrier used
         (m_carrier = 0: the dominant mode of the ring-summed spectrum)."""
-        a = self._field(f)
-        psi = np.empty((self.nr, self.ntheta), dtype=np.complex128)
-        used = ctypes.c_long()
-        _demodulate(self._ptr(), a, int(m_carrier), psi, ctypes.byref(used))
-        return psi, used.value
+        return _demodulate((self.nr, self.ntheta), self._plain(f), m_carrier)
 
     def defects(self, f):
         """Defects as a numpy record array with fields r, theta, sign, ir,
         jt, ordered by ring, then angle (d.sign, d["sign"], d[0].sign);
         the C array is filled in place, no per-defect Python objects."""
-        a = self._field(f)
-        count = ctypes.c_size_t()
-        _defects(self._ptr(), a, None, 0, ctypes.byref(count))
-        out = np.zeros(count.value, dtype=DEFECT_DTYPE)
-        if count.value:
-            _defects(self._ptr(), a, out, out.size, ctypes.byref(count))
-        return out[:count.value].view(np.recarray)
+        return _defects(self._plain(f))
 
     def zones(self, f):
         """Buffers and zones per ring (Zones): ell_par/lambda as the buffer
@@ -367,29 +442,15 @@ class Analysis(Handle):
         half-wavelength of the modulation envelope"; NaN where the ring has
         fewer than 6 buffers), zone and half-height widths, buffer count,
         spacing_ok."""
-        a = self._field(f)
-        out = np.zeros(self.nr, dtype=ZONES_DTYPE)
-        _zones(self._ptr(), a, out)
-        return Zones(out["ell_par_over_lambda"].copy(),
-                     out["zone_width_over_lambda"].copy(),
-                     out["halfheight_width_over_lambda"].copy(),
-                     out["n_buffers"].copy(), out["spacing_ok"] != 0)
+        return _zones(self.nr, self._plain(f))
 
     def ring_amplitude(self, f):
         """High-passed rms per ring and the wrinkled flags (booleans)."""
-        a = self._field(f)
-        amp = np.empty(self.nr)
-        w = np.empty(self.nr, dtype=np.uint8)
-        _ring_amp(self._ptr(), a, amp, w)
-        return RingAmplitude(amp, w.astype(bool))
+        return _ring_amplitude(self.nr, self._plain(f))
 
     def extent(self, f):
         """L_measured and L_fit of the field (wr_analysis_extent)."""
-        a = self._field(f)
-        e = CExtent()
-        _extent(self._ptr(), a, ctypes.byref(e))
-        return Extent(e.L_measured, e.L_fit, e.fit_slope, e.fit_rings,
-                      e.amp_max, e.threshold)
+        return _extent(self._plain(f))
 
     def ell_par(self, f):
         """ell_par/lambda per ring: the mean distance between consecutive
@@ -397,33 +458,102 @@ class Analysis(Handle):
         region corresponds to a half-wavelength of the modulation
         envelope"; NaN on rings with fewer than 6 buffers), and the number
         of buffers per ring (EllPar)."""
-        a = self._field(f)
-        out = np.empty(self.nr)
-        ns = np.empty(self.nr, dtype=np.uintp)
-        _ell_par(self._ptr(), a, out, ns)
-        return EllPar(out, ns)
+        return _ell_par(self.nr, self._plain(f))
 
     def summarize(self, f):
         """Classification and the numbers it rests on; pattern is the
         class name (one of PATTERN_CLASSES; flat if no ring is wrinkled);
         dm is None for a flat field."""
-        a = self._field(f)
-        s = CSummary()
-        _summarize(self._ptr(), a, ctypes.byref(s))
-        return Summary(s.n_wrinkled, s.n_defects, s.net_charge,
-                       s.n_open_regions, s.m_mean, s.m_inner, s.m_outer,
-                       s.dm if s.n_wrinkled else None,
-                       s.defects_per_wrinkle, pattern_class_name(s.pattern),
-                       s.n_buffer_defects)
+        return _summarize(self._plain(f))
 
     def analyze(self, f, m_carrier=0):
-        """Every measurement of this object on one field (Result)."""
-        a = self._field(f)
-        psi, used = self.demodulate(a, m_carrier)
-        return Result(self.r.copy(), self.wrinkle_number(a),
-                      self.fourier_peaks(a), psi, used, self.defects(a),
-                      self.ell_par(a), self.zones(a), self.extent(a),
-                      self.summarize(a))
+        """Every measurement of this object on one field (Result), from
+        the field analysed once."""
+        with self.field(f) as fa:
+            return fa.analyze(m_carrier)
+
+
+class FieldAnalysis(Handle):
+    """One field analysed once (wr_field_analysis): the spectra, carriers
+    and flat tests of every ring at creation; the analytic signals,
+    envelopes and the defect search on the first measure that needs them,
+    then kept.  The measure methods take no field and give exactly what
+    the Analysis method of the same name gives for it.  The field is not
+    kept (it may change afterwards); the Analysis stays open while this
+    is.  One thread at a time per FieldAnalysis; distinct ones (of one
+    Analysis too) may run in parallel.
+
+    >>> with wrinkle.analysis.Analysis(r, ntheta) as a, a.field(zeta) as fa:
+    ...     m = fa.wrinkle_number().m_acf
+    ...     s = fa.summarize()          # the defect search runs here, once
+    ...     d = fa.defects()            # ... and is read here
+    """
+
+    _destroy_fn = staticmethod(lambda p: _field_destroy(p))
+
+    def __init__(self, analysis, f):
+        _need()
+        super().__init__()
+        a = analysis._field(f)
+        h = ctypes.c_void_p()
+        _field_create(analysis._ptr(), a, ctypes.byref(h))
+        self._set_handle(h)
+        self._keep = [analysis]
+        analysis._attach(self)
+        self.r = analysis.r
+        self.nr = analysis.nr
+        self.ntheta = analysis.ntheta
+
+    def errmsg(self):
+        """The object's last detail message (wr_field_analysis_errmsg)."""
+        return _FERR(self._ptr()).decode()
+
+    def _call(self, name, *args):
+        _FIELD[name](self._ptr(), *args)
+
+    def wrinkle_number(self):
+        """WrinkleNumber: m_acf, m_dom, m_carrier per ring."""
+        return _wrinkle_number(self.nr, self._call)
+
+    def fourier_peaks(self):
+        """FourierPeaks: the two-peak estimate per ring."""
+        return _fourier_peaks(self.nr, self._call)
+
+    def demodulate(self, m_carrier=0):
+        """Psi [nr][ntheta] and the carrier used (0: automatic)."""
+        return _demodulate((self.nr, self.ntheta), self._call, m_carrier)
+
+    def defects(self):
+        """Defects as a record array (r, theta, sign, ir, jt)."""
+        return _defects(self._call)
+
+    def zones(self):
+        """Zones: buffers and zones per ring."""
+        return _zones(self.nr, self._call)
+
+    def ring_amplitude(self):
+        """RingAmplitude: high-passed rms per ring and wrinkled flags."""
+        return _ring_amplitude(self.nr, self._call)
+
+    def extent(self):
+        """Extent: L_measured and L_fit."""
+        return _extent(self._call)
+
+    def ell_par(self):
+        """EllPar: buffer spacing per ring and the buffer count."""
+        return _ell_par(self.nr, self._call)
+
+    def summarize(self):
+        """Summary: the classification and the numbers it rests on."""
+        return _summarize(self._call)
+
+    def analyze(self, m_carrier=0):
+        """Every measurement (Result)."""
+        psi, used = self.demodulate(m_carrier)
+        return Result(self.r.copy(), self.wrinkle_number(),
+                      self.fourier_peaks(), psi, used, self.defects(),
+                      self.ell_par(), self.zones(), self.extent(),
+                      self.summarize())
 
 
 def analyze(f, r, m_carrier=0, **params):

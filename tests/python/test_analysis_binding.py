@@ -337,3 +337,65 @@ def test_extent_one_definition_and_fit():
     assert analysis.params_for_sheet(p)["amp_floor"] == pytest.approx(0.05 * s)
     with pytest.raises(ValueError):
         analysis.wrinkle_extent(r, -amp)
+
+
+def _same(x, y):
+    """Equal field by field, NaN where NaN (bit for bit for floats)."""
+    if isinstance(x, tuple):
+        assert type(x) is type(y)
+        for u, v in zip(x, y):
+            _same(u, v)
+    elif isinstance(x, np.ndarray) and x.dtype.names:
+        for k in x.dtype.names:
+            _same(x[k], y[k])
+    else:
+        np.testing.assert_array_equal(x, y)
+
+
+def test_field_analysis_is_the_plain_measures():
+    """Analysed once (a.field(f)), every measure equals the field-taking
+    one, asked in any order; the field is not kept; known answers of the
+    dislocation (one +1 defect at r = 1.5, m 40 -> 41)."""
+    f = np.ascontiguousarray(_dislocation())
+    names = ("wrinkle_number", "fourier_peaks", "defects", "zones",
+             "ring_amplitude", "extent", "ell_par", "summarize")
+    with analysis.Analysis(R, NT) as a:
+        want = {k: getattr(a, k)(f) for k in names}
+        want["demodulate"] = a.demodulate(f, 41)
+        g = f.copy()
+        with a.field(g) as fa:
+            g[:] = 0.0                      # not read again
+            got = {k: getattr(fa, k)() for k in reversed(names)}
+            got["demodulate"] = fa.demodulate(41)
+            assert fa.errmsg() == ""
+            with pytest.raises(wrinkle.WrinkleValueError, match="m_carrier"):
+                fa.demodulate(NT)
+            assert "m_carrier" in fa.errmsg()
+            res = fa.analyze()
+        for k in want:
+            _same(want[k], got[k])
+        _same(res, a.analyze(f))
+    assert res.summary.n_defects == 1 and res.defects.sign[0] == 1
+    assert abs(res.defects.r[0] - 1.5) <= R[1] - R[0]
+    np.testing.assert_array_equal(res.wrinkle_number.m_dom,
+                                  np.where(R < 1.5, 40, 41))
+
+
+def test_field_analysis_keeps_its_plan_and_rejects():
+    a = analysis.Analysis(R, NT)
+    fa = a.field(_modulated())
+    a.close()                               # deferred: fa uses the plan
+    assert not a.closed
+    assert fa.summarize().pattern == "defect-free"
+    fa.close()
+    assert a.closed
+    with pytest.raises(ValueError, match="closed"):
+        fa.zones()
+    with analysis.Analysis(R, NT) as b:
+        with pytest.raises(ValueError, match="expected"):
+            b.field(np.zeros((3, NT)))
+        bad = _modulated()
+        bad[4, 9] = math.inf
+        with pytest.raises(wrinkle.WrinkleValueError,
+                           match=r"field\[4\]\[9\]"):
+            b.field(bad)
