@@ -306,9 +306,9 @@ wr_status wr_analysis_defects(wr_analysis *a, const double *f, wr_defect *out,
 }
 
 /* Classification and the numbers it rests on (s checked). */
-static wr_status summarize(wr_field_analysis *F, wr_analysis_summary *s,
-                           const char *fn)
+static wr_status summarize(wr_field_analysis *F, void *out, const char *fn)
 {
+    wr_analysis_summary *s = out;
     memset(s, 0, sizeof *s);
     s->m_inner = s->m_outer = s->m_mean = s->defects_per_wrinkle = NAN;
     double msum = 0;
@@ -345,10 +345,8 @@ static wr_status summarize(wr_field_analysis *F, wr_analysis_summary *s,
 wr_status wr_field_analysis_summarize(wr_field_analysis *F,
                                       wr_analysis_summary *s)
 {
-    const char *fn = "wr_field_analysis_summarize";
-    WR_TRY(wr_an_field_check(F, s, "s", fn));
-    wr_status st = summarize(F, s, fn);
-    return st ? wr_an_field_fail(F, st) : WR_OK;
+    return wr_an_measure_field(F, summarize, s, "s",
+                               "wr_field_analysis_summarize");
 }
 
 wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
@@ -356,11 +354,7 @@ wr_status wr_analysis_summarize(wr_analysis *a, const double *f,
 {
     const char *fn = "wr_analysis_summarize";
     WR_TRY(wr_check_ptr(a, fn, "a"));
-    if (wr_check_ptr(s, fn, "s"))
+    if (wr_check_ptr(s, fn, "s")) /* before f, as it always was */
         return wr_an_fail(a, WR_EINVAL);
-    wr_field_analysis *F;
-    WR_TRY(wr_an_prepare(a, f, NULL, NULL, fn, &F));
-    wr_status st = summarize(F, s, fn);
-    wr_field_analysis_destroy(F);
-    return st ? wr_an_fail(a, st) : WR_OK;
+    return wr_an_measure_plain(a, f, summarize, s, "s", fn);
 }

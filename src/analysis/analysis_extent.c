@@ -113,8 +113,7 @@ wr_status wr_wrinkle_extent_measure(size_t nr, const double *r,
 }
 
 /* The extent of the analysed field (out checked). */
-static wr_status extent(const wr_field_analysis *F, wr_wrinkle_extent *out,
-                        const char *fn)
+static wr_status extent(wr_field_analysis *F, void *out, const char *fn)
 {
     unsigned char *w = malloc(F->nr);
     if (!w)
@@ -131,19 +130,12 @@ static wr_status extent(const wr_field_analysis *F, wr_wrinkle_extent *out,
 wr_status wr_field_analysis_extent(wr_field_analysis *F,
                                    wr_wrinkle_extent *out)
 {
-    const char *fn = "wr_field_analysis_extent";
-    WR_TRY(wr_an_field_check(F, out, "out", fn));
-    wr_status s = extent(F, out, fn);
-    return s ? wr_an_field_fail(F, s) : WR_OK;
+    return wr_an_measure_field(F, extent, out, "out",
+                               "wr_field_analysis_extent");
 }
 
 wr_status wr_analysis_extent(wr_analysis *a, const double *f,
                              wr_wrinkle_extent *out)
 {
-    const char *fn = "wr_analysis_extent";
-    wr_field_analysis *F;
-    WR_TRY(wr_an_prepare(a, f, out, "out", fn, &F));
-    wr_status s = extent(F, out, fn);
-    wr_field_analysis_destroy(F);
-    return s ? wr_an_fail(a, s) : WR_OK;
+    return wr_an_measure_plain(a, f, extent, out, "out", "wr_analysis_extent");
 }

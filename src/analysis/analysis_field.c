@@ -145,6 +145,25 @@ wr_status wr_an_field_check(wr_field_analysis *F, const void *out,
     return WR_OK;
 }
 
+wr_status wr_an_measure_field(wr_field_analysis *F, wr_an_measure m,
+                              void *out, const char *outname, const char *fn)
+{
+    WR_TRY(wr_an_field_check(F, out, outname, fn));
+    wr_status s = m(F, out, fn);
+    return s ? wr_an_field_fail(F, s) : WR_OK;
+}
+
+wr_status wr_an_measure_plain(wr_analysis *a, const double *f,
+                              wr_an_measure m, void *out,
+                              const char *outname, const char *fn)
+{
+    wr_field_analysis *F;
+    WR_TRY(wr_an_prepare(a, f, out, outname, fn, &F));
+    wr_status s = m(F, out, fn);
+    wr_field_analysis_destroy(F);
+    return s ? wr_an_fail(a, s) : WR_OK;
+}
+
 wr_status wr_an_field_analytic(wr_field_analysis *F, const char *fn)
 {
     if (F->have_analytic)
@@ -283,27 +302,26 @@ wr_status wr_analysis_wrinkle_number(wr_analysis *a, const double *f,
     return WR_OK;
 }
 
-static void fourier_peaks(const wr_field_analysis *F, wr_fourier_peaks *out)
+static wr_status fourier_peaks(wr_field_analysis *F, void *out,
+                               const char *fn)
 {
+    (void)fn;
+    wr_fourier_peaks *o = out;
     for (size_t i = 0; i < F->nr; i++)
-        out[i] = F->tp[i]; /* NaN on flat rings */
+        o[i] = F->tp[i]; /* NaN on flat rings */
+    return WR_OK;
 }
 
 wr_status wr_field_analysis_fourier_peaks(wr_field_analysis *F,
                                           wr_fourier_peaks *out)
 {
-    WR_TRY(wr_an_field_check(F, out, "out",
-                             "wr_field_analysis_fourier_peaks"));
-    fourier_peaks(F, out);
-    return WR_OK;
+    return wr_an_measure_field(F, fourier_peaks, out, "out",
+                               "wr_field_analysis_fourier_peaks");
 }
 
 wr_status wr_analysis_fourier_peaks(wr_analysis *a, const double *f,
                                     wr_fourier_peaks *out)
 {
-    wr_field_analysis *F;
-    WR_TRY(wr_an_prepare(a, f, out, "out", "wr_analysis_fourier_peaks", &F));
-    fourier_peaks(F, out);
-    wr_field_analysis_destroy(F);
-    return WR_OK;
+    return wr_an_measure_plain(a, f, fourier_peaks, out, "out",
+                               "wr_analysis_fourier_peaks");
 }

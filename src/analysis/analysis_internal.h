@@ -121,6 +121,20 @@ wr_status wr_an_prepare(wr_analysis *a, const double *f, const void *out,
 wr_status wr_an_field_check(wr_field_analysis *F, const void *out,
                             const char *outname, const char *fn);
 
+/* A measure with one output: fills out from F (failures named after fn). */
+typedef wr_status (*wr_an_measure)(wr_field_analysis *F, void *out,
+                                   const char *fn);
+
+/* The two forms of a measure m with one output, named outname: on an
+ * analysed field (wr_an_field_check, m, failures recorded on F) and on a
+ * plan and a field (wr_an_prepare, m on the temporary object, failures
+ * recorded on a). */
+wr_status wr_an_measure_field(wr_field_analysis *F, wr_an_measure m,
+                              void *out, const char *outname, const char *fn);
+wr_status wr_an_measure_plain(wr_analysis *a, const double *f,
+                              wr_an_measure m, void *out,
+                              const char *outname, const char *fn);
+
 /* Analytic signals and envelopes of every ring (once); failures named
  * after fn. */
 wr_status wr_an_field_analytic(wr_field_analysis *F, const char *fn);

@@ -158,9 +158,9 @@ static size_t ring_zones(const double *e, size_t n, double lo, double hi,
 }
 
 /* Buffers and zones of every ring of F into out[nr]. */
-static wr_status zones(wr_field_analysis *F, wr_ring_zones *out,
-                       const char *fn)
+static wr_status zones(wr_field_analysis *F, void *zout, const char *fn)
 {
+    wr_ring_zones *out = zout;
     const wr_analysis *a = F->a;
     WR_TRY(wr_an_field_analytic(F, fn));
     for (size_t i = 0; i < F->nr; i++) {
@@ -191,20 +191,12 @@ static wr_status zones(wr_field_analysis *F, wr_ring_zones *out,
 
 wr_status wr_field_analysis_zones(wr_field_analysis *F, wr_ring_zones *out)
 {
-    const char *fn = "wr_field_analysis_zones";
-    WR_TRY(wr_an_field_check(F, out, "out", fn));
-    wr_status s = zones(F, out, fn);
-    return s ? wr_an_field_fail(F, s) : WR_OK;
+    return wr_an_measure_field(F, zones, out, "out", "wr_field_analysis_zones");
 }
 
 wr_status wr_analysis_zones(wr_analysis *a, const double *f, wr_ring_zones *out)
 {
-    const char *fn = "wr_analysis_zones";
-    wr_field_analysis *F;
-    WR_TRY(wr_an_prepare(a, f, out, "out", fn, &F));
-    wr_status s = zones(F, out, fn);
-    wr_field_analysis_destroy(F);
-    return s ? wr_an_fail(a, s) : WR_OK;
+    return wr_an_measure_plain(a, f, zones, out, "out", "wr_analysis_zones");
 }
 
 /* ell_par / lambda and N per ring from zones computed into z[nr]. */
