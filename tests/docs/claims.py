@@ -315,6 +315,15 @@ def _docs_entries():
               reason="prints the version, checked by the README entry"),
         Entry("docs/scaling.md", "bin/wrinkle relax $P", "skip",
               reason="synopsis of the scaling runs (docs/scaling.md tables)"),
+        Entry("docs/analysis.md", "bin/wrinkle relax --tau 6 --bond 27 "
+              "--eps 3.7037037037037037e-06 --rout 12 --out /tmp/paperrun",
+              "skip", reason=PAPER_SKIP),
+        Entry("docs/analysis.md", "bin/wrinkle analyze /tmp/paperrun --json",
+              "json", json="docs/data/analyze_paper_case.json",
+              claims=claims(
+                  "docs/analysis.md",
+                  (r"x 729 angles, (128) wrinkled", lambda d: d["wrinkled_rings"]),
+                  (r"wrinkled, (59) defects,", lambda d: d["defects"]))),
     ]
     return out
 
