@@ -1,5 +1,5 @@
-/* Pattern analysis, defects in buffers (analysis.h; docs/theory.md Sec. 8.4, docs/analysis.md
- * "defects in buffers"; paper main text on defect-rich zones): wrinkle
+/* Pattern analysis, defects in buffers (analysis.h; docs/theory.md Sec.
+ * 8.4, docs/analysis.md "defects in buffers"; paper main text on defect-rich zones): wrinkle
  * dislocations that sit inside an amplitude-suppressed buffer crossing the
  * wrinkled zone.  Such a buffer is an unresolved region touching the first
  * or last ring (or a flat ring), so the loop around it is not closed in the

@@ -1,6 +1,6 @@
-/* Pattern analysis, demodulation, defects, classification (analysis.h; docs/theory.md Secs. 4, 7; paper
- * Eq. 12, SI Sec. 7D): demodulation of a real field to the complex
- * amplitude Psi (band-limited analytic signal along theta times
+/* Pattern analysis, demodulation, defects, classification (analysis.h;
+ * docs/theory.md Secs. 4, 7; paper Eq. 12, SI Sec. 7D): demodulation of a
+ * real field to the complex amplitude Psi (band-limited analytic signal along theta times
  * exp(-i m_a theta)), wrinkle dislocations as plaquettes with net phase
  * winding +-2 pi counted only where the amplitude is resolved (docs/theory.md
  * Sec. 8.4: resolved plaquettes and the loops around closed unresolved
@@ -54,6 +54,7 @@ wr_status wr_analysis_demodulate(wr_analysis *a, const double *f,
     wr_field_analysis_destroy(F);
     return s ? wr_an_fail(a, s) : WR_OK;
 }
+
 /* Phase difference arg(q / p) in (-pi, pi]. */
 static double dphase(double complex p, double complex q)
 {

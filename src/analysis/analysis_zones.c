@@ -1,5 +1,5 @@
-/* Pattern analysis, buffers and zones (analysis.h; docs/theory.md Sec. 8.5; paper SI
- * Sec. 7 and the pure state after S24): the envelope |Psi| of a ring, its
+/* Pattern analysis, buffers and zones (analysis.h; docs/theory.md Sec. 8.5;
+ * paper SI Sec. 7 and the pure state after S24): the envelope |Psi| of a ring, its
  * amplitude-suppressed buffers (envelope nodes) and the smectic zones
  * between them, and from them
  *   - ell_par / lambda, the mean distance between consecutive buffer
