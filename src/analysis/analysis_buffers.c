@@ -1,7 +1,7 @@
 /* Pattern analysis, defects in buffers (analysis.h; docs/theory.md Sec.
- * 8.4, docs/analysis.md "defects in buffers"; paper main text on defect-rich zones): wrinkle
- * dislocations that sit inside an amplitude-suppressed buffer crossing the
- * wrinkled zone.  Such a buffer is an unresolved region touching the first
+ * 8.4, docs/analysis.md "defects in buffers"; paper main text on
+ * defect-rich zones): wrinkle dislocations that sit inside an
+ * amplitude-suppressed buffer crossing the wrinkled zone.  Such a buffer is an unresolved region touching the first
  * or last ring (or a flat ring), so the loop around it is not closed in the
  * data and the plaquette rule of analysis_defects.c cannot count its
  * charge.  Instead, on every ring, the gap of unresolved nodes between two

@@ -1,15 +1,15 @@
 /* Pattern analysis, demodulation, defects, classification (analysis.h;
  * docs/theory.md Secs. 4, 7; paper Eq. 12, SI Sec. 7D): demodulation of a
- * real field to the complex amplitude Psi (band-limited analytic signal along theta times
- * exp(-i m_a theta)), wrinkle dislocations as plaquettes with net phase
- * winding +-2 pi counted only where the amplitude is resolved (docs/theory.md
- * Sec. 8.4: resolved plaquettes and the loops around closed unresolved
- * regions; open regions, buffers crossing the zone, in analysis_buffers.c),
- * and the flat / defect-free / defect-rich classification from the change
- * of wrinkle number and the resolved defects.  All of it reads the analysed
- * field (analysis_field.c: the rings' analytic signals and envelopes, the
- * automatic carrier); the defect search runs once per field and is kept
- * for the count, the list and the summary. */
+ * real field to the complex amplitude Psi (band-limited analytic signal
+ * along theta times exp(-i m_a theta)), wrinkle dislocations as plaquettes
+ * with net phase winding +-2 pi counted only where the amplitude is resolved
+ * (docs/theory.md Sec. 8.4: resolved plaquettes and the loops around closed
+ * unresolved regions; open regions, buffers crossing the zone, in
+ * analysis_buffers.c), and the flat / defect-free / defect-rich
+ * classification from the change of wrinkle number and the resolved defects.
+ * All of it reads the analysed field (analysis_field.c: the rings' analytic
+ * signals and envelopes, the automatic carrier); the defect search runs once
+ * per field and is kept for the count, the list and the summary. */
 #include <stdlib.h>
 #include <string.h>
 

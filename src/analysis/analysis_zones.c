@@ -1,7 +1,7 @@
 /* Pattern analysis, buffers and zones (analysis.h; docs/theory.md Sec. 8.5;
- * paper SI Sec. 7 and the pure state after S24): the envelope |Psi| of a ring, its
- * amplitude-suppressed buffers (envelope nodes) and the smectic zones
- * between them, and from them
+ * paper SI Sec. 7 and the pure state after S24): the envelope |Psi| of a
+ * ring, its amplitude-suppressed buffers (envelope nodes) and the smectic
+ * zones between them, and from them
  *   - ell_par / lambda, the mean distance between consecutive buffer
  *     centres in local wavelengths (k_c / N for N buffers round the ring),
  *     the quantity of Eq. 17 (the SI's n = pi r / ell_par: "the size of a
