@@ -1,10 +1,10 @@
 /* Pattern analysis, defects in buffers (analysis.h; docs/theory.md Sec.
  * 8.4, docs/analysis.md "defects in buffers"; paper main text on
  * defect-rich zones): wrinkle dislocations that sit inside an
- * amplitude-suppressed buffer crossing the wrinkled zone.  Such a buffer is an unresolved region touching the first
- * or last ring (or a flat ring), so the loop around it is not closed in the
- * data and the plaquette rule of analysis_defects.c cannot count its
- * charge.  Instead, on every ring, the gap of unresolved nodes between two
+ * amplitude-suppressed buffer crossing the wrinkled zone.  Such a buffer is
+ * an unresolved region touching the first or last ring (or a flat ring), so
+ * the loop around it is not closed in the data and the plaquette rule of
+ * analysis_defects.c cannot count its charge.  Instead, on every ring, the gap of unresolved nodes between two
  * resolved nodes L (before) and R (after) is bridged by the carrier:
  *   slip s = wrap(arg Psi(R) - arg Psi(L) - (k_c - m_a) dtheta),
  * the measured phase difference across the gap against the carrier phase
