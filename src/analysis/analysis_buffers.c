@@ -4,8 +4,9 @@
  * amplitude-suppressed buffer crossing the wrinkled zone.  Such a buffer is
  * an unresolved region touching the first or last ring (or a flat ring), so
  * the loop around it is not closed in the data and the plaquette rule of
- * analysis_defects.c cannot count its charge.  Instead, on every ring, the gap of unresolved nodes between two
- * resolved nodes L (before) and R (after) is bridged by the carrier:
+ * analysis_defects.c cannot count its charge.  Instead, on every ring, the
+ * gap of unresolved nodes between two resolved nodes L (before) and R
+ * (after) is bridged by the carrier:
  *   slip s = wrap(arg Psi(R) - arg Psi(L) - (k_c - m_a) dtheta),
  * the measured phase difference across the gap against the carrier phase
  * advance over the gap's width dtheta = theta_R - theta_L (Psi carries
