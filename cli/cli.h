@@ -32,6 +32,8 @@ int cmd_relax(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_analyze_image(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
+/* `wrinkle plot` (cmd_plot.c): hands over to the Python package. */
+int cmd_plot(int argc, char **argv);
 
 /* The argument loop of every subcommand (argv[0] is the subcommand), with
  * getopt_long's conventions: "--opt VALUE" or "--opt=VALUE"; an
@@ -125,6 +127,14 @@ int cli_sqrt_bo_eps(const char *cmd, wr_params *p, double s, int have_s,
 
 /* "dir/name" (malloc'd; NULL if out of memory). */
 char *cli_join(const char *dir, const char *name);
+
+/* A file written through a temporary name in its directory:
+ * cli_tmp_open opens "PATH.tmpPID" for writing (NULL after printing
+ * "wrinkle: <cmd>: cannot write ..."; *tmp is the malloc'd name);
+ * cli_tmp_commit flushes, syncs and closes f and renames *tmp over PATH
+ * (0), or removes it after printing the error (-1); it frees *tmp. */
+FILE *cli_tmp_open(const char *cmd, const char *path, char **tmp);
+int cli_tmp_commit(const char *cmd, FILE *f, char **tmp, const char *path);
 
 /* Monotonic wall-clock seconds (CLOCK_MONOTONIC). */
 double cli_now(void);

@@ -409,6 +409,43 @@ char *cli_join(const char *dir, const char *name)
     return s;
 }
 
+FILE *cli_tmp_open(const char *cmd, const char *path, char **tmp)
+{
+    size_t n = strlen(path) + 32;
+    FILE *f = NULL;
+    *tmp = malloc(n);
+    if (*tmp) {
+        snprintf(*tmp, n, "%s.tmp%ld", path, (long)getpid());
+        f = fopen(*tmp, "w");
+    }
+    if (!f) {
+        cli_error("%s: cannot write '%s': %s", cmd, path,
+                  *tmp ? strerror(errno) : "out of memory");
+        free(*tmp);
+        *tmp = NULL;
+    }
+    return f;
+}
+
+int cli_tmp_commit(const char *cmd, FILE *f, char **tmp, const char *path)
+{
+    int err = 0;
+    errno = 0;
+    if (fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0)
+        err = errno ? errno : EIO;
+    if (fclose(f) != 0 && !err)
+        err = errno ? errno : EIO;
+    if (!err && rename(*tmp, path) != 0)
+        err = errno;
+    if (err) {
+        cli_error("%s: cannot write '%s': %s", cmd, path, strerror(err));
+        remove(*tmp);
+    }
+    free(*tmp);
+    *tmp = NULL;
+    return err ? -1 : 0;
+}
+
 double cli_now(void)
 {
     struct timespec t;

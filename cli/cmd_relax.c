@@ -79,7 +79,8 @@ static void help(FILE *f)
     fputs(
 "Outputs in DIR: zeta.npy, u_r.npy, u_theta.npy ([nr][ntheta]),\n"
 "radii.npy, sheet.vts, energy.csv, sheet.json (the parameters, read by\n"
-"wrinkle analyze DIR), checkpoint.wrc (written at the end,\n"
+"wrinkle analyze DIR and wrinkle plot DIR), run.json (the JSON report\n"
+"below, also without --json), checkpoint.wrc (written at the end,\n"
 "every K steps with --checkpoint-every, and on SIGINT).  Progress goes to\n"
 "stderr at most once a second (if stderr is a terminal, or --progress).\n"
 "DIR is checked before any work: a file that is not a directory is\n"
@@ -376,7 +377,7 @@ static int monitor(const wr_relax_info *in, void *user)
 static const char *const out_names[] = {"u_r.npy", "u_theta.npy", "zeta.npy",
                                         "radii.npy", "sheet.vts", "energy.csv",
                                         "checkpoint.wrc", "sheet.json",
-                                        "checkpoint.wrc.protocol",
+                                        "run.json", "checkpoint.wrc.protocol",
                                         "checkpoint.wrc.best"};
 
 /* Before any work: the --resume or --start-from file can be read (named
@@ -563,7 +564,7 @@ struct measures {
     wr_wrinkle_extent ext;
     wr_analysis_summary sm;
     int have_sm;
-    double zmax;
+    double zmax, L_tft, L_residual; /* NaN where there is none */
 };
 
 static wr_status measure(wr_relax *rx, const wr_params *p, size_t nr,
@@ -652,9 +653,78 @@ static void text_stages(const struct stages *sg)
                                    : wr_relax_stop_name(sg->st[k].stop));
 }
 
-static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
-                   int json, const wr_warnings *warn, const struct stages *sg)
+/* The JSON report (--json on stdout, and DIR/run.json). */
+static void print_json(FILE *f, wr_relax *rx, wr_status s,
+                       const wr_relax_result *res, const struct measures *q,
+                       const char *cls, const wr_warnings *warn,
+                       const struct stages *sg)
 {
+    size_t nr, nt;
+    wr_relax_shape(rx, &nr, &nt);
+    const wr_relax_energy *e = &res->energy;
+    fputs("{\"status\": ", f);
+    json_string(f, status_name(s));
+    fputs(", \"stop\": ", f);
+    json_string(f, wr_relax_stop_name(res->stop));
+    fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
+    json_number(f, res->seconds);
+    const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
+    double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
+    fputs(", \"energy\": {", f);
+    for (int i = 0; i < 5; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
+        json_number(f, v[i]);
+    }
+    fputs("}, \"force_inf\": ", f);
+    json_number(f, res->force_inf);
+    fputs(", \"energy_change\": ", f);
+    json_number(f, res->energy_change);
+    wr_relax_options ro;
+    wr_relax_params(rx, NULL, &ro);
+    fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
+            "\"precond\": \"%s\", "
+            "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
+            "\"precond_seconds\": ", nr, nt,
+            wr_relax_bending_name(ro.bending),
+            wr_relax_precond_name(ro.precond),
+            (unsigned long long)ro.precond_every,
+            (unsigned long long)res->precond_refreshes);
+    json_number(f, res->precond_seconds);
+    fputs(", \"L_measured\": ", f);
+    json_number(f, q->ext.L_measured);
+    fputs(", \"L_fit\": ", f);
+    json_number(f, q->ext.L_fit);
+    fputs(", \"L_tft\": ", f);
+    json_number(f, q->L_tft);
+    fputs(", \"L_residual\": ", f);
+    json_number(f, q->L_residual);
+    fputs(", \"class\": ", f);
+    json_string(f, cls);
+    fputs(", \"m_of_r\": [", f);
+    int first = 1;
+    for (size_t i = 0; i < nr && isfinite(q->ext.L_measured); i++)
+        if (q->wr[i] && q->r[i] <= q->ext.L_measured) {
+            fputs(first ? "[" : ", [", f);
+            json_number(f, q->r[i]);
+            fputs(", ", f);
+            json_number(f, q->m[i]);
+            fputc(']', f);
+            first = 0;
+        }
+    fputs("], \"zeta_max\": ", f);
+    json_number(f, q->zmax);
+    json_warnings(f, warn);
+    json_stages(f, sg);
+    fputs("}\n", f);
+}
+
+/* Measure the pattern, print the report (text, or JSON with --json) and
+ * write the JSON to DIR/run.json; 0, or -1 after an error message. */
+static int report(wr_relax *rx, const char *dir, wr_status s,
+                  const wr_relax_result *res, int json,
+                  const wr_warnings *warn, const struct stages *sg)
+{
+    int rc = -1;
     wr_params p;
     size_t nr, nt;
     wr_relax_params(rx, &p, NULL);
@@ -679,65 +749,22 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         Lt = NAN;
     if (wr_tft_extent_residual(&p, -1.0, &Lres) != WR_OK)
         Lres = NAN;
+    q.L_tft = Lt;
+    q.L_residual = Lres;
     const char *cls = q.have_sm ? wr_pattern_class_name(q.sm.pattern)
                                 : wr_pattern_class_name(WR_PATTERN_FLAT);
     const wr_relax_energy *e = &res->energy;
-    FILE *f = stdout;
+    char *path = cli_join(dir, "run.json"), *tmp = NULL;
+    FILE *rf = path ? cli_tmp_open("relax", path, &tmp) : NULL;
+    if (!path)
+        cli_error("relax: out of memory");
+    if (rf) {
+        print_json(rf, rx, s, res, &q, cls, warn, sg);
+        rc = cli_tmp_commit("relax", rf, &tmp, path);
+    }
+    free(path);
     if (json) {
-        fputs("{\"status\": ", f);
-        json_string(f, status_name(s));
-        fputs(", \"stop\": ", f);
-        json_string(f, wr_relax_stop_name(res->stop));
-        fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
-        json_number(f, res->seconds);
-        const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
-        double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
-        fputs(", \"energy\": {", f);
-        for (int i = 0; i < 5; i++) {
-            fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
-            json_number(f, v[i]);
-        }
-        fputs("}, \"force_inf\": ", f);
-        json_number(f, res->force_inf);
-        fputs(", \"energy_change\": ", f);
-        json_number(f, res->energy_change);
-        wr_relax_options ro;
-        wr_relax_params(rx, NULL, &ro);
-        fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
-                "\"precond\": \"%s\", "
-                "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
-                "\"precond_seconds\": ", nr, nt,
-                wr_relax_bending_name(ro.bending),
-                wr_relax_precond_name(ro.precond),
-                (unsigned long long)ro.precond_every,
-                (unsigned long long)res->precond_refreshes);
-        json_number(f, res->precond_seconds);
-        fputs(", \"L_measured\": ", f);
-        json_number(f, Lm);
-        fputs(", \"L_fit\": ", f);
-        json_number(f, q.ext.L_fit);
-        fputs(", \"L_tft\": ", f);
-        json_number(f, Lt);
-        fputs(", \"L_residual\": ", f);
-        json_number(f, Lres);
-        fputs(", \"class\": ", f);
-        json_string(f, cls);
-        fputs(", \"m_of_r\": [", f);
-        int first = 1;
-        for (size_t i = 0; i < nr && isfinite(Lm); i++)
-            if (q.wr[i] && q.r[i] <= Lm) {
-                fputs(first ? "[" : ", [", f);
-                json_number(f, q.r[i]);
-                fputs(", ", f);
-                json_number(f, q.m[i]);
-                fputc(']', f);
-                first = 0;
-            }
-        fputs("], \"zeta_max\": ", f);
-        json_number(f, q.zmax);
-        json_warnings(f, warn);
-        json_stages(f, sg);
-        fputs("}\n", f);
+        print_json(stdout, rx, s, res, &q, cls, warn, sg);
     } else {
         printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
                "%.2f s, grid %zu x %zu\n", status_name(s),
@@ -772,6 +799,7 @@ out:
     free(q.m);
     free(q.r);
     free(q.wr);
+    return rc;
 }
 
 /* --start-from FILE: the checkpoint's sheet and state carried to the grid
@@ -961,7 +989,8 @@ int cmd_relax(int argc, char **argv)
     }
     if (write_outputs(rx, o.out) != 0)
         goto done;
-    report(rx, s, &res, o.json, &o.warn, &sg);
+    if (report(rx, o.out, s, &res, o.json, &o.warn, &sg) != 0)
+        goto done;
     rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
     if (sg.st != &seed_rec)

@@ -17,6 +17,7 @@ static const struct {
     {"analyze", cmd_analyze, "measure wrinkle number, defects, modulation length"},
     {"analyze-image", cmd_analyze_image, "analyse a photograph (PGM) of a sheet"},
     {"sweep", cmd_sweep, "phase-diagram sweep over (tau, Bo)"},
+    {"plot", cmd_plot, "draw the figure of a relax output directory (Python)"},
 };
 
 static void usage(FILE *f)

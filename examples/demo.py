@@ -117,15 +117,14 @@ def _stats(x):
 
 
 def convergence_title(res):
-    """The energy panel's title of a RelaxResult: "converged" exactly when
-    the run met its stopping rule (res.converged, status WR_OK), with the
-    criteria that held; else "NOT converged" and what ended the run."""
-    if res.converged:
-        what = "converged (%s)" % res.stop.replace("_", " ")
-    else:
-        what = "NOT converged (%s)" % res.run_status
-    return "%s after %d steps (force_inf %.2g, dE/E %.2g)" % (
-        what, res.steps, res.force_inf, res.energy_change)
+    """The energy panel's title of a RelaxResult (plot.status_title, as
+    `wrinkle plot` titles it): "converged" exactly when the run met its
+    stopping rule (res.converged, status WR_OK), with the criteria that
+    held; else "NOT converged" and what ended the run."""
+    from wrinkle.rundir import RunStatus
+    return plot.status_title(RunStatus(
+        True, res.converged, res.run_status, res.stop, res.steps,
+        res.force_inf, res.energy_change, ""))
 
 
 def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
@@ -241,7 +240,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     # the figure
     fig, axs = plot.new_figure((16, 9.5), 2, 3)
     zoom = r <= 1.25 * L
-    plot.pattern(zeta[zoom], r[zoom], params=q, ax=axs[0, 0],
+    plot.pattern(zeta[zoom], r[zoom], params=q, ax=axs[0, 0], r_max=None,
                  title="relaxed zeta (tau %g, Bo %g)" % (q.tau, q.bo))
     plot.wrinkle_number(rw[wn.m_acf > 0], wn.m_acf[wn.m_acf > 0], q,
                         ax=axs[0, 1], label="m(r), autocorrelation")

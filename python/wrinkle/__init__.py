@@ -13,6 +13,7 @@ A pure-ctypes binding over the C library (no compiled extension).  Modules:
   wrinkle.analysis pattern analysis: m(r), defects, ell_par, classification
   wrinkle.image    PGM/PNG images, background removal, polar resampling
   wrinkle.sweep    phase-diagram sweeps: results table, Bo_c, fitted exponent
+  wrinkle.rundir   a run directory (wrinkle relax --out DIR): files, sheet.json
   wrinkle.plot     matplotlib figures (imported on demand; Agg-safe)
 
 Errors raise wrinkle.WrinkleError (ValueError/MemoryError/OSError
@@ -33,6 +34,7 @@ from .relax import Relaxer
 from . import protocol
 from .protocol import Protocol, run_protocol
 from . import sweep
+from . import rundir
 
 library_path = _lib.path
 
@@ -55,7 +57,7 @@ def __getattr__(name):
 __all__ = ["__version__", "Params", "Dimensional", "Units",
            "units_from_dimensional", "tft", "scales", "npy", "analysis",
            "image", "gl", "Grid", "GL", "relax", "Relaxer", "protocol",
-           "Protocol", "run_protocol", "sweep",
+           "Protocol", "run_protocol", "sweep", "rundir",
            "errors", "WrinkleError", "WrinkleValueError",
            "WrinkleMemoryError", "WrinkleIOError", "WrinkleFormatError",
            "WrinkleNumericError", "WrinkleStopped", "strerror", "last_error",

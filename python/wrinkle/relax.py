@@ -343,6 +343,10 @@ class Relaxer(Handle):
     as `wrinkle relax`."""
 
     _destroy_fn = staticmethod(lambda h: _destroy(h))
+    # The RelaxResult of the last run() while the state is the one it
+    # ended in (None after set_state / eliminate_inplane): the status that
+    # report() and save()'s run.json give.
+    _last = None
 
     def __init__(self, params=None, **options):
         _need()
@@ -456,6 +460,7 @@ class Relaxer(Handle):
         """Replace the state (resets velocities and integrator)."""
         _set_state(self._ptr(), self._field(u_r, "u_r"),
                    self._field(u_theta, "u_theta"), self._field(zeta, "zeta"))
+        self._last = None
 
     def energy(self, state=None, gradient=False):
         """Discrete energy (RelaxEnergy) of a State (default: the current
@@ -477,6 +482,7 @@ class Relaxer(Handle):
         integrator.  The tool of the quadratic-response test: perturb zeta
         (set_state), eliminate, read energy()."""
         r = _d()
+        self._last = None
         _eliminate(self._ptr(), ctypes.byref(r))
         return r.value
 
@@ -537,16 +543,75 @@ class Relaxer(Handle):
 
     # The files of a run (`wrinkle relax --out DIR`'s list).
     OUTPUTS = ("u_r.npy", "u_theta.npy", "zeta.npy", "radii.npy",
-               "sheet.vts", "energy.csv", "checkpoint.wrc", "sheet.json")
+               "sheet.vts", "energy.csv", "checkpoint.wrc", "sheet.json",
+               "run.json")
+
+    def report(self, result=None):
+        """The object `wrinkle relax --json` prints, for the current state
+        and result (a RelaxResult; default: that of the last run(), if the
+        state has not been set since): status, stop, steps, seconds,
+        energy, force_inf, energy_change (None without a result), nr,
+        ntheta, bending, precond, precond_every, precond_refreshes,
+        precond_seconds, L_measured, L_fit (extent()), L_tft, L_residual,
+        class (over the rings r <= L_measured), m_of_r ([r, dominant mode]
+        of the wrinkled rings r <= L_measured), zeta_max.  Non-finite
+        numbers are NaN here (null in the JSON)."""
+        from . import tft
+        res = self._last if result is None else result
+        p, o, r = self.params, self.options, self.radii
+        z = np.ascontiguousarray(self.zeta)
+        with self.analysis() as a:
+            ext = a.extent(z)
+            wr = a.ring_amplitude(z).wrinkled
+            mdom = a.wrinkle_number(z).m_dom
+        cls = "flat"
+        inside = r <= ext.L_measured          # all False for NaN
+        if inside.any():
+            n = max(int(np.count_nonzero(inside)), min(2, self.nr))
+            from . import analysis
+            with analysis.Analysis(r[:n], self.ntheta,
+                                   **analysis.params_for_sheet(p)) as a:
+                cls = a.summarize(np.ascontiguousarray(z[:n])).pattern
+
+        def nan_if_refused(fn):
+            try:
+                return fn(p)
+            except ValueError:
+                return math.nan
+        e = None if res is None else res.energy._asdict()
+        get = (lambda k: None) if res is None else \
+            (lambda k: getattr(res, k))
+        return {"status": None if res is None else res.run_status,
+                "stop": get("stop"), "steps": get("steps"),
+                "seconds": get("seconds"), "energy": e,
+                "force_inf": get("force_inf"),
+                "energy_change": get("energy_change"),
+                "nr": self.nr, "ntheta": self.ntheta,
+                "bending": o["bending"], "precond": o["precond"],
+                "precond_every": o["precond_every"],
+                "precond_refreshes": get("precond_refreshes"),
+                "precond_seconds": get("precond_seconds"),
+                "L_measured": ext.L_measured, "L_fit": ext.L_fit,
+                "L_tft": nan_if_refused(tft.extent),
+                "L_residual": nan_if_refused(tft.extent_residual),
+                "class": cls,
+                "m_of_r": [[float(r[i]), float(mdom[i])]
+                           for i in range(self.nr) if wr[i] and inside[i]],
+                "zeta_max": float(np.max(np.abs(z)))}
 
     def save(self, directory, overwrite=False):
         """The files `wrinkle relax --out DIR` writes: zeta.npy, u_r.npy,
-        u_theta.npy, radii.npy, sheet.vts, energy.csv, checkpoint.wrc.
+        u_theta.npy, radii.npy, sheet.vts, energy.csv, checkpoint.wrc,
+        sheet.json (the sheet, read by `wrinkle analyze DIR` and `wrinkle
+        plot DIR`: wrinkle.rundir.write_sheet_json) and run.json
+        (report(): how the last run() ended; written only if the state is
+        that run's, i.e. not set since, else removed so that no stale
+        status stays beside the files).
         A directory that already holds a run's outputs (OUTPUTS) is
         refused with FileExistsError unless overwrite=True, as `wrinkle
         relax` refuses it without --force; a file that is not a directory
         raises NotADirectoryError.  Returns directory."""
-        from . import npy
+        from . import npy, rundir
         d = os.fspath(directory)
         if os.path.exists(d) and not os.path.isdir(d):
             raise NotADirectoryError("Relaxer.save: %r exists and is not a "
@@ -566,6 +631,12 @@ class Relaxer(Handle):
         self.write_vts(os.path.join(directory, "sheet.vts"))
         self.write_history_csv(os.path.join(directory, "energy.csv"))
         self.checkpoint(os.path.join(directory, "checkpoint.wrc"))
+        rundir.write_sheet_json(directory, self.params)
+        run_json = os.path.join(directory, "run.json")
+        if self._last is not None:
+            rundir.write_run_json(directory, self.report())
+        elif os.path.exists(run_json):
+            os.unlink(run_json)
         return directory
 
     def run(self, max_steps=None, max_seconds=None, ftol=None, etol=None,
@@ -620,6 +691,7 @@ class Relaxer(Handle):
         hard = status in (errors.EINVAL, errors.EDOMAIN, errors.ENOMEM,
                           errors.EIO)
         out = None if hard else RelaxResult(status, res, infos, detail)
+        self._last = out
         mon.reraise(out)
         if hard:
             _lib.raise_status(status, "wr_relax_run", detail)
