@@ -217,9 +217,12 @@ check-headers:
 check-symbols: $(SOLINK)
 	@scripts/check_symbols.sh $(SOLINK)
 
+# test_plot.sh: `wrinkle plot` runs the Python package (PYTHONPATH for
+# the SANITIZE=1 tree, whose library needs the preloaded ASan runtime).
 check-cli: $(TOOL)
 	@scripts/test_cli.sh $(TOOL)
 	@scripts/test_gl_from.sh $(TOOL)
+	@$(PY_SANENV) PYTHONPATH=$(CURDIR)/python scripts/test_plot.sh $(TOOL)
 
 check-install: build
 	@WR_SANFLAGS="$(SANFLAGS)" scripts/test_install.sh
