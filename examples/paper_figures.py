@@ -61,11 +61,12 @@ def read_table(sweep, fields):
 
 def case_params(w, fields):
     fields = w.get("fields", fields)
-    sj = json.load(open(os.path.join(fields, "case-%d" % w["id"],
-                                     "sheet.json")))
-    p = wrinkle.Params(tau=sj["tau"], bo=sj["Bo"], eps=sj["eps"],
-                       stretch=sj["stretch"], r_out=sj["r_out"], nu=sj["nu"])
-    return p
+    sheet = wrinkle.rundir.read_sheet_json(
+        os.path.join(fields, "case-%d" % w["id"]))
+    if sheet is None:
+        raise FileNotFoundError("case %d has no sheet.json in %s"
+                                % (w["id"], fields))
+    return sheet.params
 
 
 def measure(w, fields):

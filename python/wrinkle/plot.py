@@ -589,6 +589,7 @@ def run_figure(run, meas, stress=None, figsize=(16.0, 9.5)):
     for a in (axs[0, 1], axs[0, 2]):
         if math.isfinite(Lm):
             a.axvline(Lm, color="C2", lw=0.8, label="L_measured")
+            a.legend(loc="best", fontsize="small")
     fig.suptitle(r"%s: $\tau$ = %g, Bo = %g, $\sqrt{Bo\,\epsilon}$ = %.3g, "
                  r"$R_{out}$ = %g, Y/$\gamma_{in}$ = %g, $\nu$ = %g; "
                  "grid %d x %d" % (os.path.basename(os.path.normpath(
