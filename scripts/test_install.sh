@@ -62,6 +62,15 @@ if [ -x /usr/bin/python3 ] && [ -d "$top/python/wrinkle" ]; then
         { echo "test_install: make install printed no PYTHONPATH line:" >&2; cat "$prefix/install.txt" >&2; exit 1; }
     (eval "$line" && env -u WRINKLE_LIBRARY $pyenv /usr/bin/python3 -c \
         "import wrinkle, sys; assert wrinkle._lib.path.startswith('$prefix/lib/'), wrinkle._lib.path; print('python package', wrinkle.__version__)")
+    # The installed `wrinkle plot` finds the installed package and library
+    # by itself (PREFIX/lib/python3.X/dist-packages, PREFIX/lib).
+    run=$(mktemp -d /tmp/wrinkle-install-run.XXXXXX)
+    "$prefix/bin/wrinkle" relax --tau 3 --bond 5 --eps 1e-3 --rout 3 --nr 24 \
+        --ntheta 32 --max-steps 50 --out "$run/r" >/dev/null 2>&1 || true
+    env -u PYTHONPATH -u WRINKLE_LIBRARY $pyenv "$prefix/bin/wrinkle" plot "$run/r" \
+        --out "$run/f.png" >/dev/null ||
+        { echo "test_install: the installed wrinkle plot failed" >&2; rm -rf "$run"; exit 1; }
+    rm -rf "$run"
     # The default prefix /usr/local: the package lands where Debian's
     # python3 looks (/usr/local/lib/python3.X/dist-packages), so no line.
     stage="$prefix/stage"
@@ -77,4 +86,4 @@ fi
 make -s -C "$top" uninstall PREFIX="$prefix" >/dev/null
 left=$(find "$prefix" -type f ! -name 'example*' ! -name 'quickstart*' ! -name install.txt | wc -l)
 [ "$left" -eq 0 ] || { echo "test_install: uninstall left $left files" >&2; exit 1; }
-echo "test_install: install, pkg-config build (C, C as C++17, C++17, quick start; shared and static), Python package (PYTHONPATH line; default prefix on python3's path), uninstall: ok"
+echo "test_install: install, pkg-config build (C, C as C++17, C++17, quick start; shared and static), Python package (PYTHONPATH line; default prefix on python3's path; wrinkle plot), uninstall: ok"
