@@ -75,6 +75,8 @@ def point(d, tau):
 R = "README.md"
 SMALL = ("bin/wrinkle relax --tau 4 --bond 1 --eps 1e-4 --rout 8 --stretch 1e3 "
          "--json --out run")
+PLOT_RELAX = ("bin/wrinkle relax --tau 6 --bond 30 --sqrt-bo-eps 0.03 --rout 12 "
+              "--stretch 1e3 --nr 120 --ntheta 512 --out out/plot-case")
 PAPER_SKIP = "the paper's case takes 5 minutes to 1.4 hours; see docs/paper_case.md"
 
 ENTRIES = [
@@ -195,6 +197,53 @@ ENTRIES = [
                                  rx(r"shear term (\w+) \(default", str))) + claims(
               "docs/gl.md", (r"\| shear prefactor \| (none) \(",
                              rx(r"shear term (\w+) \(default", str)))),
+    # `wrinkle plot` of the demo case (README, "Looking at a run"): the
+    # relaxation (minutes) through its run.json, the figure's numbers through
+    # the committed `wrinkle plot --json`; check-docs-slow re-runs both.
+    Entry(R, PLOT_RELAX, "json", json="docs/data/plot_run_relax.json",
+          claims=claims(
+              R,
+              (r"converged \(stop: force_and_energy\) after (4542) steps "
+               r"\(4542 this run\)", lambda d: d["steps"]),
+              (r"this run\) in (256\.81) s, grid 120 x 512",
+               lambda d: d["seconds"]),
+              (r"4542 steps in (256\.8) s beside", lambda d: d["seconds"]),
+              (r"the same energy, (-0\.0114127678), and step",
+               lambda d: d["energy"]["total"]))),
+    Entry(R, "bin/wrinkle plot out/plot-case --out docs/figures/plot_run.png",
+          "json", json="docs/data/plot_run.json",
+          command="bin/wrinkle plot plot-case --out plot.png --json",
+          before=(PLOT_RELAX.replace("out/plot-case", "plot-case"),),
+          claims=claims(
+              R,
+              (r"status    converged \(force and energy\) after (4542) steps",
+               lambda d: d["status"]["steps"]),
+              (r"status    (converged) \(force and energy\)",
+               lambda d: d["status"]["status"]),
+              (r"extent    L_measured (2\.4978), L_fit",
+               lambda d: d["L_measured"]),
+              (r"L_fit (2\.4100); TFT L 3\.2154", lambda d: d["L_fit"]),
+              (r"L_fit 2\.4100; TFT L (3\.2154)", lambda d: d["L_tft"]),
+              (r"residual-state L (2\.4345)\n", lambda d: d["L_residual"]),
+              (r"pattern   (defect-rich): 17 defects", lambda d: d["class"]),
+              (r"defect-rich: (17) defects \(net charge", lambda d: d["defects"]),
+              (r"on the (48) rings r <= L_measured; m 40", lambda d: d["rings"]),
+              (r"L_measured; m (40) -> 58\.73", lambda d: d["m_inner"]),
+              (r"L_measured; m 40 -> (58\.73)", lambda d: d["m_outer"]),
+              (r"m/m_bar   mean (0\.924), range",
+               lambda d: d["m_over_mbar"]["mean"]),
+              (r"buffer spacing / lambda mean (5\.24) \(31 rings",
+               lambda d: d["ell_par_over_lambda"]["mean"]),
+              (r"\((31) rings with >= 6 buffers\) vs Eq\. 17 mean 5\.89",
+               lambda d: d["ell_par_over_lambda"]["n"]),
+              (r"buffers\) vs Eq\. 17 mean (5\.89) \(TFT L\), 3\.25",
+               lambda d: d["eq17"]["mean"]),
+              (r"\(TFT L\), (3\.25) \(L_residual\)",
+               lambda d: d["eq17_residual"]["mean"]),
+              (r"0\.8 L_measured: median (-0\.0637); Eq\. 9 -2 sqrt\(B K\) = "
+               r"-0\.0600, TFT 0\n", lambda d: d["hoop_stress_median"]),
+              (r"\(`L_measured` (2\.4978081027850667) in both",
+               lambda d: d["L_measured"]))),
     # The Python snippet of the README.
     Entry(R, "python snippet", "run", shown=False,
           command="/usr/bin/python3 -c \"import json, numpy as np, wrinkle; "
@@ -300,7 +349,20 @@ def _docs_entries():
                   (r"U_psi (4\.02e-9), U_nonlin", rx(r"U_psi ([^\s,]+)")),
                   (r"U_nonlin (3\.89e-10)\)", rx(r"U_nonlin (\S+)")))),
         Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/relax_pattern.py", "skip",
-              reason="a relaxation of minutes; its case is the demo's"),
+              reason="a relaxation of minutes; its case is the demo's; its "
+                     "numbers through docs/data/relax_pattern.json below"),
+        Entry(P, "relax_pattern.py output", "json", shown=False,
+              json="docs/data/relax_pattern.json", claims=claims(
+                  P,
+                  (r"converged after (4542) steps \(276 s",
+                   lambda d: d["status"]["steps"]),
+                  (r"L_measured (2\.4978), 17 defects",
+                   lambda d: d["L_measured"]),
+                  (r"L_measured 2\.4978, (17) defects", lambda d: d["defects"]),
+                  (r"buffer spacing mean (5\.24) vs Eq\. 17 mean 5\.89: the",
+                   lambda d: d["ell_par_over_lambda"]["mean"]),
+                  (r"vs Eq\. 17 mean (5\.89): the numbers",
+                   lambda d: d["eq17"]["mean"]))),
         Entry(P, "PYTHONPATH=python /usr/bin/python3 examples/phase_diagram.py", "run",
               command="/usr/bin/python3 examples/phase_diagram.py "
                       "--synthetic 20,-3.4 --out ex",
