@@ -90,13 +90,21 @@ def write_sheet_json(directory, params, extra=None):
     return path
 
 
-def _read_json(path, what):
+def _read_object(directory, name, what):
+    """(path, the JSON object of DIR/name), or (path, None) if there is no
+    such file; ValueError naming it if it is not a JSON object."""
+    path = os.path.join(os.fspath(directory), name)
+    if not os.path.isfile(path):
+        return path, None
     try:
         with open(path) as f:
-            return json.load(f)
+            d = json.load(f)
     except ValueError as e:
         raise ValueError("%s: '%s' is not JSON (%s)" % (what, path, e)) \
             from None
+    if not isinstance(d, dict):
+        raise ValueError("%s: '%s' is not a JSON object" % (what, path))
+    return path, d
 
 
 def read_sheet_json(directory):
@@ -104,12 +112,9 @@ def read_sheet_json(directory):
     none.  ValueError naming the file and the key if it is malformed (a
     missing key, a value that is not a number or "inf", a sheet the
     library refuses)."""
-    path = os.path.join(os.fspath(directory), "sheet.json")
-    if not os.path.isfile(path):
+    path, d = _read_object(directory, "sheet.json", "read_sheet_json")
+    if d is None:
         return None
-    d = _read_json(path, "read_sheet_json")
-    if not isinstance(d, dict):
-        raise ValueError("read_sheet_json: '%s' is not a JSON object" % path)
     kw = {}
     for k, f in SHEET_KEYS:
         v = d.get(k)
@@ -129,13 +134,7 @@ def read_sheet_json(directory):
 
 def read_run_json(directory):
     """DIR/run.json (the run's report) as a dict, or None if absent."""
-    path = os.path.join(os.fspath(directory), "run.json")
-    if not os.path.isfile(path):
-        return None
-    d = _read_json(path, "read_run_json")
-    if not isinstance(d, dict):
-        raise ValueError("read_run_json: '%s' is not a JSON object" % path)
-    return d
+    return _read_object(directory, "run.json", "read_run_json")[1]
 
 
 def json_ready(v):
