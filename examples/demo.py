@@ -22,7 +22,8 @@ Writes to --out (default out/demo):
   demo.png            the relaxed pattern, m(r) with m_bar, ell_par/lambda with
                       Eq. 17, |Psi| with defects, energy convergence, stresses
   relax/              zeta.npy u_r.npy u_theta.npy radii.npy psi.npy
-                      sheet.vts energy.csv checkpoint.wrc
+                      sheet.vts energy.csv checkpoint.wrc sheet.json run.json
+                      (Relaxer.save: `wrinkle plot out/demo/relax` draws it)
   summary.json        every number printed; "converged" (true/false; null
                       without the relaxer) and relax.stop (the criteria
                       that held, or the limit that ended the run)
