@@ -44,6 +44,38 @@ def test_example_runs(tmp_path, script, args):
     assert pngs and all(p.stat().st_size > 5000 for p in pngs)
 
 
+@pytest.mark.skipif(not wrinkle.relax.available(),
+                    reason="library built without the relaxer")
+def test_relax_pattern_is_a_user_of_plot_run(tmp_path):
+    """examples/relax_pattern.py: the whole --help (its last sentence too),
+    --poisson reaches the sheet (it was silently 0.3), the run directory
+    has the sheet and the report, and no "nan" is printed where a measure
+    has no value (it printed "Eq. 17 mean nan")."""
+    script = str(ROOT / "examples" / "relax_pattern.py")
+    h = subprocess.run([sys.executable, script, "--help"], env=_env(),
+                       capture_output=True, text=True, timeout=60)
+    assert h.returncode == 0
+    assert "and OUT/relax_pattern.json (its numbers), and prints them." \
+        in h.stdout and "--poisson" in h.stdout
+    r = subprocess.run([sys.executable, script, "--out", str(tmp_path),
+                        "--nr", "16", "--ntheta", "64", "--seconds", "1",
+                        "--poisson", "0.4", "--eps", "2e-5"], env=_env(),
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    import re
+    assert not re.search(r"\bnan\b", r.stdout, re.I), r.stdout
+    ell = [x for x in r.stdout.splitlines() if x.startswith("ell_par ")]
+    assert len(ell) == 1 and ("not measured: no ring with >= 6 buffers"
+                              in ell[0] or "vs Eq. 17 mean" in ell[0])
+    import json
+    summ = json.loads((tmp_path / "relax_pattern.json").read_text())
+    assert summ["params"]["nu"] == 0.4 and summ["params"]["eps"] == 2e-5
+    sheet = wrinkle.rundir.read_sheet_json(tmp_path / "relax_pattern")
+    assert sheet.params.nu == 0.4
+    assert (tmp_path / "relax_pattern" / "run.json").exists()
+    assert png_size(tmp_path / "relax_pattern.png") == (1600, 950)
+
+
 def test_demo_script_writes_figure_and_profiles(tmp_path):
     r = subprocess.run([sys.executable, str(ROOT / "examples" / "demo.py"),
                         "--out", str(tmp_path), "--quick"], env=_env(),
