@@ -64,3 +64,18 @@ def test_plot_rejects_bad_shapes():
         plot.amplitude(np.ones((3, 4)), R)
     with pytest.raises(ValueError):
         plot.amplitude(_psi(), R, coords="polar")
+
+
+def test_pattern_zooms_to_the_wrinkled_zone():
+    """pattern() draws the rings r <= 1.2 L_measured by default (a sheet to
+    R_out = 8 wrinkled to r = 2: the axes end near 2.4, not 8);
+    r_max=None draws the whole sheet."""
+    r = np.linspace(1.0, 8.0, 141)
+    z = np.where(r <= 2.0, 1e-3, 0.0)[:, None] * np.cos(20 * TH)[None, :]
+    L = plot.zoom_radius(z, r) / 1.2
+    assert 1.95 <= L <= 2.05          # the edge lies between 2.0 and 2.05
+    half = plot.pattern(z, r).axes[0].get_xlim()[1]
+    assert 1.2 * L <= half <= 1.2 * L + 0.2
+    assert plot.pattern(z, r, r_max=None).axes[0].get_xlim()[1] >= 8.0
+    with pytest.raises(ValueError):
+        plot.pattern(z, r, r_max="whole")
