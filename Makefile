@@ -224,6 +224,7 @@ check-symbols: $(SOLINK)
 check-cli: $(TOOL)
 	@tests/cli/test_cli.sh $(TOOL)
 	@tests/cli/test_gl_from.sh $(TOOL)
+	@tests/cli/test_si.sh $(TOOL)
 	@$(PY_SANENV) PYTHONPATH=$(CURDIR)/python tests/cli/test_plot.sh $(TOOL)
 
 check-install: build

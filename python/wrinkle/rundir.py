@@ -36,6 +36,11 @@ from .params import Params, as_params
 SHEET_KEYS = (("tau", "tau"), ("Bo", "bo"), ("eps", "eps"),
               ("stretch", "stretch"), ("r_out", "r_out"), ("nu", "nu"))
 
+# sheet.json's "si" object: the SI input of a sheet made from SI options
+# (cli/si_options.c, Params.dimensional).
+SI_KEYS = ("thickness", "young", "poisson", "gamma_out", "rho_g", "r_in",
+           "r_out", "tau", "gamma_in")
+
 Sheet = namedtuple("Sheet", "params extra")
 Sheet.__doc__ = """sheet.json: params (Params) and extra (dict of the
 other keys, in file order, e.g. an "si" object), kept for writing back."""
@@ -75,11 +80,15 @@ def _number(v):
 
 def write_sheet_json(directory, params, extra=None):
     """DIR/sheet.json as `wrinkle relax` writes it (the six keys first, in
-    its order, so that `wrinkle analyze DIR` reads them), then the keys of
-    extra (a dict, e.g. Sheet.extra of read_sheet_json) unchanged.
-    Returns the path."""
+    its order, so that `wrinkle analyze DIR` reads them; then, for params
+    made from SI input, its "si" object, SI_KEYS), then the keys of extra
+    (a dict, e.g. Sheet.extra of read_sheet_json) unchanged.  Returns the
+    path."""
     p = as_params(params)
     d = {k: _number(getattr(p, f)) for k, f in SHEET_KEYS}
+    dim = p.dimensional
+    if dim is not None and "si" not in (extra or {}):
+        d["si"] = {k: _number(getattr(dim, k)) for k in SI_KEYS}
     for k, v in (extra or {}).items():
         if k in d:
             raise ValueError("write_sheet_json: extra key %r is a sheet "

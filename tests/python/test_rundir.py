@@ -254,3 +254,29 @@ def test_main_prints_one_line_errors(tmp_path, capsys):
     j = json.loads(capsys.readouterr().out)
     assert j["figure"] == str(tmp_path / "s" / "plot.png")
     assert png_size(tmp_path / "s" / "plot.png") == (1600, 950)
+
+
+def test_si_run_directory_equals_the_cli(tmp_path, cli):
+    """A sheet made from SI options: Relaxer.save writes sheet.json with
+    the CLI's "si" input object and run.json with its "si" results, so
+    that `wrinkle analyze` and `wrinkle plot` of either directory read the
+    same sheet."""
+    args = ["--thickness", "100e-9", "--young", "3.4e9", "--poisson", "0.33",
+            "--gamma-out", "0.072", "--rho-g", "9800", "--rin", "2e-3",
+            "--tau", "6"]
+    ref = cli("relax", *args, "--nr", 24, "--ntheta", 64, "--max-steps", 60,
+              "--converge", "either", "--out", tmp_path / "cli")
+    with relax.Relaxer(thickness=100e-9, young=3.4e9, poisson=0.33,
+                       gamma_out=0.072, rho_g=9800, rin=2e-3, tau=6, nr=24,
+                       ntheta=64) as rx:
+        rx.run(max_steps=60, converge="either")
+        rx.save(tmp_path / "py")
+    a = json.loads((tmp_path / "py" / "sheet.json").read_text())
+    b = json.loads((tmp_path / "cli" / "sheet.json").read_text())
+    assert a == b and set(b["si"]) == set(rundir.SI_KEYS)
+    ra = json.loads((tmp_path / "py" / "run.json").read_text())
+    assert ra["si"] == ref["si"] and ra["L_measured"] == ref["L_measured"]
+    assert _analyze_L(tmp_path / "py") == _analyze_L(tmp_path / "cli") \
+        == ref["L_measured"]
+    s = rundir.read_sheet_json(tmp_path / "py")
+    assert s.extra == {"si": b["si"]}
