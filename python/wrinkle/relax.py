@@ -670,7 +670,7 @@ class Relaxer(Handle):
         refused with FileExistsError unless overwrite=True, as `wrinkle
         relax` refuses it without --force; a file that is not a directory
         raises NotADirectoryError.  Returns directory."""
-        from . import npy, rundir
+        from . import npy, runfiles
         d = os.fspath(directory)
         if os.path.exists(d) and not os.path.isdir(d):
             raise NotADirectoryError("Relaxer.save: %r exists and is not a "
@@ -691,10 +691,10 @@ class Relaxer(Handle):
         self.write_history_csv(os.path.join(directory, "energy.csv"))
         self.checkpoint(os.path.join(directory, "checkpoint.wrc"))
         sheet = getattr(self, "_sheet", None)   # with its SI input, if any
-        rundir.write_sheet_json(directory, sheet or self.params)
+        runfiles.write_sheet_json(directory, sheet or self.params)
         run_json = os.path.join(directory, "run.json")
         if self._last is not None:
-            rundir.write_run_json(directory, self.report())
+            runfiles.write_run_json(directory, self.report())
         elif os.path.exists(run_json):
             os.unlink(run_json)
         return directory
