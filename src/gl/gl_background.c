@@ -1,11 +1,12 @@
 /* Ginzburg-Landau functional objects: options, background fields (Lame TFT
  * fields of Sec. 2 with |sigma_tt| = 2 sqrt(BK) of Eq. 9 and m_bar of
- * Eq. 11, or caller-supplied arrays for any geometry, Eq. 18) and the
- * per-ring coefficients of the discrete energy of gl.h. */
+ * Eq. 11, or caller-supplied arrays for any geometry, Eq. 18); the terms
+ * of the discrete energy of gl.h build their per-ring coefficients from
+ * them (the table of gl_terms.c). */
 #include <stdlib.h>
 #include <string.h>
 
-#include "gl_private.h"
+#include "gl_term.h"
 
 wr_status wr_gl_options_default(wr_gl_options *o)
 {
@@ -107,9 +108,7 @@ void wr_gl_destroy(wr_gl *gl)
     if (!gl)
         return;
     double *arrs[] = {gl->sigma_rr, gl->phi2, gl->stt, gl->mbar,
-                      gl->dlogphi, gl->c_m, gl->q_m, gl->c_rad,
-                      gl->c_th, gl->c_hoop, gl->kap, gl->c_sh, gl->ering,
-                      gl->e_rad, gl->e_th, gl->e_nl, gl->gbad};
+                      gl->dlogphi, gl->gbad};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
         free(arrs[k]);
     if (gl->rfwd)
@@ -124,7 +123,7 @@ void wr_gl_destroy(wr_gl *gl)
             fftw_destroy_plan(pcp[k]);
     wr_grid_priv_free(gl->dpsi);
     wr_grid_priv_free(gl->tacc);
-    wr_gl_nonlocal_free(gl);
+    wr_gl_terms_destroy(gl);
     free(gl);
 }
 
@@ -136,10 +135,7 @@ static wr_status alloc_arrays(wr_gl *gl, size_t nr, size_t nt,
                               unsigned flags)
 {
     double **arrs[] = {&gl->sigma_rr, &gl->phi2, &gl->stt, &gl->mbar,
-                       &gl->dlogphi, &gl->c_m, &gl->q_m, &gl->c_rad,
-                       &gl->c_th, &gl->c_hoop, &gl->kap, &gl->c_sh,
-                       &gl->ering, &gl->e_rad, &gl->e_th, &gl->e_nl,
-                       &gl->gbad};
+                       &gl->dlogphi, &gl->gbad};
     for (size_t k = 0; k < sizeof arrs / sizeof arrs[0]; k++)
         if (!(*arrs[k] = calloc(nr, sizeof(double))))
             return wr_fail(WR_ENOMEM, "wr_gl_create: out of memory");
@@ -168,51 +164,23 @@ static wr_status alloc_arrays(wr_gl *gl, size_t nr, size_t nt,
     return ps;
 }
 
-/* Coefficients of the discrete sums of gl.h, once per object. */
+/* psi_scale (gl.h), once per object. */
 static void precompute(wr_gl *gl)
 {
     const wr_grid *g = gl->g;
-    const wr_gl_options *o = &gl->o;
-    size_t nr = g->nr;
-    double q = g->q, ma = (double)o->carrier;
-    double fsh = o->shear == WR_GL_SHEAR_SI     ? 0.5
-                 : o->shear == WR_GL_SHEAR_NONE ? 0.0
-                                                : 1.0;
-    /* docs/theory.md Sec. 8.2 prefactor variants (gl.h) */
-    double fm = o->um_prefactor == WR_GL_UM_PREF_SI ? 2.0 : 1.0;
-    double frad = o->psi_prefactor == WR_GL_PSI_PREF_SI ? 0.5 : 1.0;
-    double fth = o->psi_prefactor == WR_GL_PSI_PREF_SI ? 0.25 : 1.0;
-    double smax = 0.0, emax = 0.0;
-    for (size_t i = 0; i < nr; i++) {
-        double r = g->r[i], w = g->w[i];
-        double M = o->msq == WR_GL_MSQ_MBAR ? gl->mbar[i] : ma;
-        gl->c_m[i] = fm * 0.5 * gl->B * w * q * M * M / (r * r * r);
-        gl->q_m[i] = gl->mbar[i] - ma;
-        gl->c_th[i] = fth * 0.5 * w * q * 4.0 * gl->stt[i] / r;
-        /* nonlocal: the ring value stands for it in the minimiser's
-         * preconditioner (gl_precond.c) */
-        gl->c_hoop[i] = 0.5 * gl->Y * w * r *
-                        (o->hoop != WR_GL_HOOP_POINTWISE ? 2.0 * M_PI : q);
-        gl->kap[i] = 1.0 / (4.0 * r * r);
-        gl->c_sh[i] = fsh * 0.5 * gl->Y * w * q * r * ma * ma /
-                      (4.0 * r * r * r * r);
-        if (i + 1 < nr)
-            gl->c_rad[i] = frad * 0.5 * q * 0.5 *
-                           (r * gl->sigma_rr[i] + g->r[i + 1] * gl->sigma_rr[i + 1]) /
-                           g->h[i];
-        smax = fmax(smax, 2.0 * r * sqrt(gl->phi2[i]) / ma);
-        emax = fmax(emax, 2.0 * r * sqrt(gl->phi2[i]) / gl->mbar[i]);
-    }
+    double ma = (double)gl->o.carrier, smax = 0.0;
+    for (size_t i = 0; i < g->nr; i++)
+        smax = fmax(smax, 2.0 * g->r[i] * sqrt(gl->phi2[i]) / ma);
     gl->psi_scale = smax > 0 ? smax : 1.0;
-    /* default eta from m_bar, not m_a, so the phase gauge holds */
-    double eta = o->eta > 0 ? o->eta : 1e-3 * (emax > 0 ? emax : 1.0);
-    gl->eta2 = eta * eta;
 }
 
-/* Allocation of wr_gl_create on g (saturating at SIZE_MAX). */
-static size_t gl_bytes(const wr_grid *g)
+/* Allocation of wr_gl_create on g (saturating at SIZE_MAX), with the
+ * terms' own objects for options o (NULL: without them) on a sheet out to
+ * r_out. */
+static size_t gl_bytes(const wr_grid *g, const wr_gl_options *o, double r_out)
 {
-    size_t b = wr_bytes_add(sizeof(wr_gl), wr_bytes(17 * g->nr, sizeof(double)));
+    size_t b = wr_bytes_add(sizeof(wr_gl), wr_bytes(6 * g->nr, sizeof(double)));
+    b = wr_bytes_add(b, wr_gl_terms_bytes(g, o, r_out));
     return wr_bytes_add(b, wr_bytes(wr_bytes(g->nr, scratch_ld(g->ntheta)),
                                     2 * sizeof(double complex)));
 }
@@ -221,7 +189,7 @@ wr_status wr_gl_memory_bytes(const wr_grid *g, size_t *bytes)
 {
     WR_TRY(wr_check_ptr(g, "wr_gl_memory_bytes", "grid"));
     WR_TRY(wr_check_ptr(bytes, "wr_gl_memory_bytes", "bytes"));
-    *bytes = gl_bytes(g);
+    *bytes = gl_bytes(g, NULL, 0.0);
     return WR_OK;
 }
 
@@ -232,9 +200,7 @@ wr_status wr_gl_memory_bytes_for(const wr_grid *g, const wr_gl_options *o,
     WR_TRY(wr_check_ptr(g, f, "grid"));
     WR_TRY(wr_check_ptr(o, f, "options"));
     WR_TRY(wr_check_ptr(bytes, f, "bytes"));
-    *bytes = gl_bytes(g);
-    if (o->hoop == WR_GL_HOOP_NONLOCAL)
-        *bytes = wr_bytes_add(*bytes, wr_gl_nonlocal_bytes(g, r_out));
+    *bytes = gl_bytes(g, o, r_out);
     return WR_OK;
 }
 
@@ -247,9 +213,7 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     WR_TRY(wr_check_ptr(g, f, "grid"));
     WR_TRY(validate_options(o));
     WR_TRY(validate_background(bg, g->nr));
-    size_t need = gl_bytes(g);
-    if (o->hoop == WR_GL_HOOP_NONLOCAL)
-        need = wr_bytes_add(need, wr_gl_nonlocal_bytes(g, bg->r_out));
+    size_t need = gl_bytes(g, o, bg->r_out);
     WR_TRY(wr_check_memory(f, "the GL functional", need));
     wr_gl *gl = calloc(1, sizeof *gl);
     if (!gl)
@@ -259,6 +223,7 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     gl->B = bg->B;
     gl->K = bg->K;
     gl->Y = bg->Y;
+    gl->fused = 1;
     wr_status s = alloc_arrays(gl, g->nr, g->ntheta, g->plan_flags);
     if (s != WR_OK) {
         wr_gl_destroy(gl);
@@ -272,12 +237,9 @@ wr_status wr_gl_create(const wr_grid *g, const wr_gl_background *bg,
     for (size_t i = 0; i < g->nr; i++)
         gl->dlogphi[i] = bg->dlogphi ? bg->dlogphi[i] : NAN;
     precompute(gl);
-    if (o->hoop == WR_GL_HOOP_NONLOCAL) {
-        s = wr_gl_nonlocal_setup(gl, bg->nu, bg->r_out);
-        if (s != WR_OK) {
-            wr_gl_destroy(gl);
-            return s;
-        }
+    if ((s = wr_gl_terms_create(gl, bg)) != WR_OK) {
+        wr_gl_destroy(gl);
+        return s;
     }
     *out = gl;
     return WR_OK;
@@ -296,7 +258,7 @@ wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
         return wr_fail(WR_EDOMAIN, "%s: grid radii [%g, %g] are not inside "
                        "the sheet [1, %g]", f, g->r[0], g->r[nr - 1],
                        p->r_out);
-    WR_TRY(wr_check_memory(f, "the GL functional", wr_bytes_add(gl_bytes(g),
+    WR_TRY(wr_check_memory(f, "the GL functional", wr_bytes_add(gl_bytes(g, NULL, 0.0),
                            wr_bytes(6 * nr, sizeof(double)))));
     double *buf = malloc(6 * nr * sizeof *buf);
     if (!buf)

@@ -1,45 +1,33 @@
-/* The discrete Ginzburg-Landau energy terms U_m (Eq. 10), U_psi (Eq. 16)
- * and U_nonlin (Eq. 15) of gl.h, each written once: the same loop gives
- * the value and, when asked, its exact gradient.
+/* Evaluation of the discrete Ginzburg-Landau energy of gl.h: the terms of
+ * the table wr_gl_terms[] (gl_terms.c; U_m Eq. 10, U_psi Eq. 16, U_nonlin
+ * Eq. 15 as its hoop and shear terms), each written once in its own file,
+ * summed into the breakdown by slot, and the exact gradient.
  *
  * Gradient bookkeeping: every term is a sum of pointwise functions of
- * Psi_ij and (D Psi)_ij (plus radial differences in U_psi).  A term adds
- * dE/dPsi into P and dE/d(D Psi) into T (both as d/dRe + i d/dIm); at the
- * end grad = P + D^T T = P - D T (D is real and skew-symmetric, grid.h),
- * one FFT pair for all terms together.
+ * Psi_ij and (D Psi)_ij (plus radial differences in U_psi, and the
+ * non-local hoop form's whole-field stage).  A term adds dE/dPsi into P
+ * and dE/d(D Psi) into T (both as d/dRe + i d/dIm); at the end grad = P +
+ * D^T T = P - D T (D is real and skew-symmetric, grid.h), one FFT pair
+ * for all terms together.
  *
- * Fused evaluation: D acts ring by ring, so the whole evaluation is one
+ * Evaluation by rings: D acts ring by ring, so the whole evaluation is one
  * pass over the rings; each ring does its own forward + backward FFT for
- * D Psi, all terms in one sweep over its points (reading the neighbouring
+ * D Psi, the terms' ring stages in table order (reading the neighbouring
  * rings of Psi for the radial differences), and forward + backward for
  * D T, all in cache.  Memory traffic is one read of Psi (three rows at a
- * time) and one write of the gradient.  Complex-gradient identities used
- * below (a, b complex, v real): grad_b Re(conj(Z) b) = Z,
- * grad |b|^2 = 2 b, grad_b Im(conj(a) b) = i a, grad_a Im(conj(a) b) = -i b. */
+ * time) and one write of the gradient.
+ *
+ * Fused kernel: for the published forms (covariant U_m, ring-averaged
+ * expanded hoop strain, any shear) with gradient, sweep_default does all
+ * four terms of a ring in one hand-fused loop; wr_gl_priv_set_fused(gl, 0)
+ * turns it off, and tests/c/test_gl.c checks it against the generic loop
+ * to 1e-13. */
 #include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_rng.h>
 
-#include "gl_private.h"
-
-/* i z and Im(conj(a) b) in real arithmetic (a complex product would go
- * through the C99 Annex G NaN-checking multiply). */
-static inline double complex mul_i(double complex z)
-{
-    return CMPLX(-cimag(z), creal(z));
-}
-
-static inline double im_conj_mul(double complex a, double complex b)
-{
-    return creal(a) * cimag(b) - cimag(a) * creal(b);
-}
-
-/* Rings are processed in parallel (OpenMP) above this many grid points;
- * every per-point value is computed as in a serial loop and the per-ring
- * energies are added in ring order, so results are bit-identical for any
- * number of threads. */
-#define WR_GL_OMP_MIN 16384
+#include "gl_term.h"
 
 /* Function multi-versioning for the point loops: x86-64-v3 (AVX2, FMA)
  * next to the baseline where the compiler supports it; the CPU picks one
@@ -58,30 +46,6 @@ static double ring_sum(const double *e, size_t n)
     for (size_t i = 0; i < n; i++)
         s += e[i];
     return s;
-}
-
-/* Hoop strain S_ij (gl.h): m_a^2 rho (expanded) or |(D + i m_a) Psi|^2. */
-static inline double hoop_s(int exact, double ma, double complex p,
-                            double complex d)
-{
-    if (!exact)
-        return ma * ma * (creal(p) * creal(p) + cimag(p) * cimag(p));
-    double complex Z = d + ma * mul_i(p);
-    return creal(Z) * creal(Z) + cimag(Z) * cimag(Z);
-}
-
-/* Add f * grad S into P, T. */
-static inline void hoop_grad(int exact, double ma, double f, double complex p,
-                             double complex d, double complex *P,
-                             double complex *T)
-{
-    if (!exact) {
-        *P += f * 2.0 * ma * ma * p;
-    } else {
-        double complex Z = d + ma * mul_i(p);
-        *T += f * 2.0 * Z;
-        *P -= f * 2.0 * ma * mul_i(Z);
-    }
 }
 
 /* In-place spectral d_theta of one ring in the scratch (row of ld values,
@@ -129,106 +93,23 @@ static void ring_dtheta_from(const wr_gl *gl, const double complex *src,
     fftw_execute_dft(gl->rbwd, (fftw_complex *)row, (fftw_complex *)row);
 }
 
-static void ring_dtheta(const wr_gl *gl, double complex *row)
+void wr_gl_ring_dtheta(const wr_gl *gl, double complex *row)
 {
     ring_dtheta_from(gl, row, row);
 }
 
-/* Per-ring constants of the point sweep. */
-typedef struct ring_ctx {
-    const double complex *p, *d, *up, *dn; /* up/dn = p where absent    */
-    double complex *P, *t;
-    const double *hw; /* nonlocal hoop: per-point factor of grad S, or NULL */
-    size_t nt;
-    double w0, w1, w2, ma, eta2, cm, qm, cth, kap, phi2, ch, csh, cup, cdn;
-    double H, fring;
-} ring_ctx;
-
-typedef struct ring_sums {
-    double em, erad, eth, hoop, shear;
-} ring_sums;
-
-/* The sweep over the points of one ring.  Always inlined with constant
- * flags at the call sites below, so that the default options get a
- * branch-free loop the compiler can vectorise. */
-static inline __attribute__((always_inline)) ring_sums
-ring_points(const ring_ctx *c, const int do_m, const int exact_m,
-            const int do_psi, const int do_nl, const int exact_h,
-            const int ring_avg, const int grad)
+void wr_gl_priv_set_fused(wr_gl *gl, int on)
 {
-    const double complex *p = c->p, *d = c->d, *up = c->up, *dn = c->dn;
-    double complex *P = c->P, *t = c->t;
-    const double ma = c->ma, cm = c->cm, qm = c->qm, kap = c->kap;
-    const double gm = 2.0 * c->w0 * cm, gth = 2.0 * c->w1 * c->cth;
-    const double gup = 2.0 * c->w1 * c->cup, gdn = 2.0 * c->w1 * c->cdn;
-    const double gh = c->w2 * 2.0 * c->ch * kap * c->fring;
-    const double gsh = c->w2 * 2.0 * c->csh;
-    ring_sums r = {0.0, 0.0, 0.0, 0.0, 0.0};
-    for (size_t j = 0; j < c->nt; j++) {
-        const double complex pj = p[j], dj = d[j];
-        double complex Pj = 0.0, Tj = 0.0;
-        if (do_m) {
-            if (!exact_m) {
-                double complex Z = dj - qm * mul_i(pj);
-                r.em += creal(Z) * creal(Z) + cimag(Z) * cimag(Z);
-                if (grad) {
-                    double complex G = gm * Z;
-                    Tj += G;
-                    Pj += qm * mul_i(G);
-                }
-            } else {
-                double rho = creal(pj) * creal(pj) + cimag(pj) * cimag(pj);
-                double J = im_conj_mul(pj, dj);
-                double u = J - qm * rho, den = rho + c->eta2;
-                r.em += u * u / den;
-                if (grad) {
-                    double a = gm * u / den;
-                    double b = 0.5 * gm * u * u / (den * den);
-                    Pj += a * (-mul_i(dj) - 2.0 * qm * pj) - 2.0 * b * pj;
-                    Tj += a * mul_i(pj);
-                }
-            }
-        }
-        if (do_psi) {
-            r.eth += creal(dj) * creal(dj) + cimag(dj) * cimag(dj);
-            double complex dl = up[j] - pj;
-            r.erad += creal(dl) * creal(dl) + cimag(dl) * cimag(dl);
-            if (grad) {
-                Pj += gdn * (pj - dn[j]) - gup * dl;
-                Tj += gth * dj;
-            }
-        }
-        if (do_nl) {
-            double h = c->H;
-            if (!ring_avg && !c->hw) {
-                h = kap * hoop_s(exact_h, ma, pj, dj) - c->phi2;
-                r.hoop += h * h;
-            }
-            double J = im_conj_mul(pj, dj);
-            r.shear += J * J;
-            if (grad) {
-                /* ring: d/dS_ij of ch H^2 = 2 ch H kap / nt;
-                 * pointwise: d/dS_ij of ch h^2 = 2 ch h kap;
-                 * nonlocal: w2 kap dE/dW_ij (gl_nonlocal.c). */
-                hoop_grad(exact_h, ma, c->hw ? c->hw[j] : gh * h, pj, dj, &Pj,
-                          &Tj);
-                double a = gsh * J;
-                Pj -= a * mul_i(dj);
-                Tj += a * mul_i(pj);
-            }
-        }
-        if (grad) {
-            P[j] = Pj;
-            t[j] = Tj;
-        }
-    }
-    return r;
+    if (gl)
+        gl->fused = on != 0;
 }
 
-/* The sweep of the default options (covariant U_m, expanded ring-averaged
- * hoop strain, all three terms) with gradient, in real arithmetic on the
- * interleaved (re, im) pairs: the same sums as ring_points with the
- * constant parts of P folded, Psi = (pr, pi), D Psi = (dr, di):
+/* The fused kernel: the published forms' sweep (covariant U_m, expanded
+ * ring-averaged hoop strain, U_psi, the shear term with coefficient 0 if
+ * it is off) with gradient, in real arithmetic on the interleaved (re, im)
+ * pairs: the same sums as the four terms' ring stages (term_um.c,
+ * term_psi.c, term_hoop.c, term_shear.c) with the constant parts of P
+ * folded, Psi = (pr, pi), D Psi = (dr, di):
  *   Z = D Psi - i q Psi,  l = Psi_{i+1} - Psi,  J = pr di - pi dr,
  *   T = gm Z + gth D Psi + a i Psi,  a = gsh J,
  *   P = i q gm Z + gdn (Psi - Psi_{i-1}) - gup l + hh Psi - a i D Psi,
@@ -237,6 +118,9 @@ ring_points(const ring_ctx *c, const int do_m, const int exact_m,
  * for any number of threads).  Built for x86-64-v3 (AVX2, FMA) next to the
  * baseline where the compiler supports function multi-versioning; the CPU
  * picks one at load time. */
+typedef struct ring_sums {
+    double em, erad, eth, shear;
+} ring_sums;
 
 WR_TARGET_CLONES
 static ring_sums sweep_default(size_t nt, const double *restrict p,
@@ -268,19 +152,84 @@ static ring_sums sweep_default(size_t nt, const double *restrict p,
         P[2 * j + 1] = c1 * pim - gdn * dn[2 * j + 1] - gup * up[2 * j + 1] +
                        qgm * zr - a * dr;
     }
-    ring_sums r = {em, erad, eth, 0.0, shear};
+    ring_sums r = {em, erad, eth, shear};
     return r;
 }
 
-/* Every selected term on ring i in one pass over the ring, with the ring's
- * own FFTs in cache: D Psi of the ring; the pointwise terms and the radial
- * differences to rings i-1 and i+1 (the energy of interval [i, i+1] is
- * ring i's); P_ij = dE/dPsi_ij into grad and T_ij = dE/d(D Psi)_ij into the
- * scratch; then grad_i -= D T_i (D^T = -D).  Ring i's energies go to
- * ering (U_m), e_rad (interval i), e_th (azimuthal U_psi), e_nl. */
-static void ring_kernel(const wr_gl *gl, size_t i, const double complex *psi,
-                        unsigned mask, const double w[3],
-                        double complex *grad)
+/* The terms of the fused kernel, when it applies to gl (else NULL): with
+ * gradient, every slot, covariant U_m, ring-averaged expanded hoop
+ * strain, and no active term the kernel does not know. */
+typedef struct fused_terms {
+    const wr_gl_term_inst *um, *psi, *hoop, *shear;
+} fused_terms;
+
+static int fused_applies(const wr_gl *gl, unsigned mask, fused_terms *f)
+{
+    if (!gl->fused || mask != WR_GL_SLOTS_ALL ||
+        gl->o.um_form != WR_GL_UM_COVARIANT ||
+        gl->o.hoop != WR_GL_HOOP_RING ||
+        gl->o.hoop_strain != WR_GL_HOOP_EXPANDED)
+        return 0;
+    memset(f, 0, sizeof *f);
+    for (size_t t = 0; t < gl->nterm; t++) {
+        const wr_gl_term_inst *ti = &gl->term[t];
+        const wr_gl_term_desc *d = ti->d;
+        if (d == &wr_gl_term_um)
+            f->um = ti;
+        else if (d == &wr_gl_term_psi)
+            f->psi = ti;
+        else if (d == &wr_gl_term_hoop)
+            f->hoop = ti;
+        else if (d == &wr_gl_term_shear)
+            f->shear = ti;
+        else if (ti->on)
+            return 0;
+    }
+    return f->um && f->psi && f->hoop && f->shear;
+}
+
+/* Ring i by the fused kernel: the per-ring energies of the four terms in
+ * their places (the shear coefficient is 0 without the term). */
+static void ring_fused(wr_gl *gl, const fused_terms *f, const wr_gl_ring *c,
+                       const double w[WR_GL_NSLOTS])
+{
+    const size_t i = c->i, nr = c->nr, nt = c->nt;
+    const double cm = f->um->k[WR_GL_UM_CM * nr + i];
+    const double qm = f->um->k[WR_GL_UM_QM * nr + i];
+    const double cth = f->psi->k[WR_GL_PSI_CTH * nr + i];
+    const double cup = i + 1 < nr ? f->psi->k[WR_GL_PSI_CRAD * nr + i] : 0.0;
+    const double cdn = i > 0 ? f->psi->k[WR_GL_PSI_CRAD * nr + i - 1] : 0.0;
+    const double ch = f->hoop->k[WR_GL_HOOP_CH * nr + i];
+    const double kap = f->hoop->k[WR_GL_HOOP_KAP * nr + i];
+    const double csh = f->shear->k[WR_GL_SHEAR_CSH * nr + i];
+    const double ma = (double)gl->o.carrier;
+    const double w0 = w[WR_GL_TERM_M], w1 = w[WR_GL_TERM_PSI],
+                 w2 = w[WR_GL_TERM_NONLIN];
+    wr_gl_ring ch_ring = *c;
+    ch_ring.k = f->hoop->k;
+    const double H = wr_gl_hoop_ring_residual(&ch_ring);
+    const double gh = w2 * 2.0 * ch * kap * (1.0 / (double)nt);
+    ring_sums r = sweep_default(nt, (const double *)c->p, (const double *)c->d,
+                                (const double *)c->up, (const double *)c->dn,
+                                (double *)c->P, (double *)c->T, qm,
+                                2.0 * w0 * cm, 2.0 * w1 * cth, 2.0 * w1 * cup,
+                                2.0 * w1 * cdn, gh * H * 2.0 * ma * ma,
+                                w2 * 2.0 * csh);
+    f->um->e[i] = cm * r.em;
+    f->psi->e[i] = i + 1 < nr ? cup * r.erad : 0.0;
+    f->psi->e[nr + i] = cth * r.eth;
+    f->hoop->e[i] = ch * (H * H);
+    if (f->shear->on)
+        f->shear->e[i] = csh * r.shear;
+}
+
+/* Ring i: D Psi of the ring; the ring stages of the running terms (or the
+ * fused kernel), P_ij = dE/dPsi_ij into grad and T_ij = dE/d(D Psi)_ij into
+ * the scratch; then grad_i -= D T_i (D^T = -D).  Each term's energies of
+ * ring i go to its per-ring parts. */
+static void ring_kernel(wr_gl *gl, size_t i, const double complex *psi,
+                        unsigned mask, const double w[WR_GL_NSLOTS],
+                        const fused_terms *fz, double complex *grad)
 {
     const wr_grid *g = gl->g;
     const size_t nt = g->ntheta, nr = g->nr;
@@ -290,132 +239,98 @@ static void ring_kernel(const wr_gl *gl, size_t i, const double complex *psi,
         ring_dtheta_from(gl, p, d);
     } else {
         memcpy(d, p, nt * sizeof *d);
-        ring_dtheta(gl, d);
+        wr_gl_ring_dtheta(gl, d);
     }
-    const int do_m = mask & 1u, do_psi = (mask >> 1) & 1u,
-              do_nl = (mask >> 2) & 1u;
-    const int exact_m = gl->o.um_form == WR_GL_UM_EXACT;
-    const int exact_h = gl->o.hoop_strain == WR_GL_HOOP_EXACT;
-    const int ring_avg = gl->o.hoop == WR_GL_HOOP_RING;
-    ring_ctx c;
-    c.p = p;
-    c.d = d;
-    c.up = i + 1 < nr ? psi + (i + 1) * nt : p; /* absent: difference 0 */
-    c.dn = i > 0 ? psi + (i - 1) * nt : p;
-    c.P = grad ? grad + i * nt : NULL;
-    c.t = t;
-    c.hw = (do_nl && gl->nl) ? gl->nl_node + i * nt : NULL;
-    c.nt = nt;
-    c.w0 = w[0];
-    c.w1 = w[1];
-    c.w2 = w[2];
-    c.ma = (double)gl->o.carrier;
-    c.eta2 = gl->eta2;
-    c.cm = gl->c_m[i];
-    c.qm = gl->q_m[i];
-    c.cth = gl->c_th[i];
-    c.kap = gl->kap[i];
-    c.phi2 = gl->phi2[i];
-    c.ch = gl->c_hoop[i];
-    c.csh = gl->c_sh[i];
-    c.cup = (do_psi && i + 1 < nr) ? gl->c_rad[i] : 0.0;
-    c.cdn = (do_psi && i > 0) ? gl->c_rad[i - 1] : 0.0;
-    c.H = 0.0;
-    c.fring = ring_avg ? 1.0 / (double)nt : 1.0;
-    double hoop_ring = 0.0;
-    if (do_nl && ring_avg) {
-        double sum = 0.0;
-        if (!exact_h) {
-            const double *pp = (const double *)p;
-#pragma omp simd reduction(+ : sum)
-            for (size_t j = 0; j < 2 * nt; j++)
-                sum += pp[j] * pp[j];
-            sum *= c.ma * c.ma;
-        } else {
-            for (size_t j = 0; j < nt; j++)
-                sum += hoop_s(exact_h, c.ma, p[j], d[j]);
+    wr_gl_ring c = {
+        .gl = gl, .i = i, .nr = nr, .nt = nt, .p = p, .d = d,
+        .up = i + 1 < nr ? psi + (i + 1) * nt : p, /* absent: difference 0 */
+        .dn = i > 0 ? psi + (i - 1) * nt : p,
+        .P = grad ? grad + i * nt : NULL, .T = grad ? t : NULL,
+    };
+    if (fz && grad) {
+        ring_fused(gl, fz, &c, w);
+    } else {
+        if (grad) {
+            memset(c.P, 0, nt * sizeof *c.P);
+            memset(c.T, 0, nt * sizeof *c.T);
         }
-        c.H = c.kap * sum / (double)nt - c.phi2;
-        hoop_ring = c.H * c.H;
+        for (size_t k = 0; k < gl->nterm; k++) {
+            const wr_gl_term_inst *ti = &gl->term[k];
+            if (!ti->on || !(mask & WR_GL_SLOT_BIT(ti->d->slot)))
+                continue;
+            double e[WR_GL_MAX_PARTS];
+            c.state = ti->state;
+            c.k = ti->k;
+            c.w = w[ti->d->slot];
+            ti->d->ring(&c, e);
+            for (size_t q = 0; q < ti->d->nparts; q++)
+                ti->e[q * nr + i] = e[q];
+        }
     }
-    ring_sums r;
-    const int dflt = mask == 7u && !exact_m && !exact_h && ring_avg;
-    if (dflt && grad) {
-        const double gh = c.w2 * 2.0 * c.ch * c.kap * c.fring;
-        r = sweep_default(nt, (const double *)p, (const double *)d,
-                          (const double *)c.up, (const double *)c.dn,
-                          (double *)c.P, (double *)t, c.qm,
-                          2.0 * c.w0 * c.cm, 2.0 * c.w1 * c.cth,
-                          2.0 * c.w1 * c.cup, 2.0 * c.w1 * c.cdn,
-                          gh * c.H * 2.0 * c.ma * c.ma, c.w2 * 2.0 * c.csh);
-    }
-    else if (dflt)
-        r = ring_points(&c, 1, 0, 1, 1, 0, 1, 0);
-    else if (grad)
-        r = ring_points(&c, do_m, exact_m, do_psi, do_nl, exact_h, ring_avg, 1);
-    else
-        r = ring_points(&c, do_m, exact_m, do_psi, do_nl, exact_h, ring_avg, 0);
-    gl->ering[i] = c.cm * r.em;
-    gl->e_rad[i] = c.cup * r.erad;
-    gl->e_th[i] = c.cth * r.eth;
-    gl->e_nl[i] = c.ch * (ring_avg ? hoop_ring : r.hoop) + c.csh * r.shear;
     gl->gbad[i] = 0.0;
     if (grad) {
-        ring_dtheta(gl, t);
+        wr_gl_ring_dtheta(gl, t);
         gl->gbad[i] = sub_check(2 * nt, (double *)c.P, (const double *)t);
     }
 }
 
-
-/* Node values W_ij = kap_i S_ij - Phi_i^2 of ring i into gl->nl_node, the
- * input of the nonlocal hoop term (D Psi into the ring's scratch row for
- * the exact hoop strain; ring_kernel computes it again). */
-static void nonlocal_nodes(wr_gl *gl, size_t i, const double complex *psi)
+/* Slot s of the breakdown: part by part, ring by ring, the sum over the
+ * slot's running terms of that ring's part added in ring order (so that
+ * the result does not depend on the threads), then the whole-field
+ * energies. */
+static double slot_sum(const wr_gl *gl, unsigned mask, wr_gl_term s,
+                       double field)
 {
-    const size_t nt = gl->g->ntheta;
-    const double complex *p = psi + i * nt;
-    const int exact_h = gl->o.hoop_strain == WR_GL_HOOP_EXACT;
-    const double ma = (double)gl->o.carrier, kap = gl->kap[i], ph = gl->phi2[i];
-    double complex *d = gl->dpsi + i * gl->ld;
-    if (exact_h) {
-        memcpy(d, p, nt * sizeof *d);
-        ring_dtheta(gl, d);
-    }
-    double *o = gl->nl_node + i * nt;
-    for (size_t j = 0; j < nt; j++)
-        o[j] = kap * hoop_s(exact_h, ma, p[j], exact_h ? d[j] : 0.0) - ph;
+    const size_t nr = gl->g->nr;
+    double v = 0.0;
+    for (size_t q = 0; q < WR_GL_MAX_PARTS; q++)
+        for (size_t i = 0; i < nr; i++) {
+            int any = 0;
+            double x = 0.0;
+            for (size_t k = 0; k < gl->nterm; k++) {
+                const wr_gl_term_inst *ti = &gl->term[k];
+                if (ti->on && ti->d->slot == s && q < ti->d->nparts &&
+                    (mask & WR_GL_SLOT_BIT(s))) {
+                    x = any ? x + ti->e[q * nr + i] : ti->e[q * nr + i];
+                    any = 1;
+                }
+            }
+            if (any)
+                v += x;
+        }
+    return v + field;
 }
 
-/* Shared driver: terms selected by mask (bit t), weights w[t].  One fused
- * pass over the rings (OpenMP over rings above WR_GL_OMP_MIN points); the
- * per-ring energies are summed afterwards in ring order. */
+/* Shared driver: the slots selected by mask (WR_GL_SLOT_* bits), weights
+ * w[slot].  Whole-field stages first, then one pass over the rings
+ * (OpenMP over rings above WR_GL_OMP_MIN points); the per-ring energies
+ * are summed afterwards in ring order. */
 static wr_status eval_terms(wr_gl *gl, const char *fn,
                             const double complex *psi, unsigned mask,
-                            const double w[3], double val[3],
-                            double complex *grad)
+                            const double w[WR_GL_NSLOTS],
+                            double val[WR_GL_NSLOTS], double complex *grad)
 {
     WR_TRY(wr_check_ptr(gl, fn, "gl"));
     WR_TRY(wr_check_ptr(psi, fn, "psi"));
     const wr_grid *g = gl->g;
     size_t n = g->nr * g->ntheta, nr = g->nr;
-    double e_hoop = 0.0;
-    if ((mask & 4u) && gl->nl) {
-#pragma omp parallel for schedule(static) if (n >= WR_GL_OMP_MIN)
-        for (long il = 0; il < (long)nr; il++)
-            nonlocal_nodes(gl, (size_t)il, psi);
-        e_hoop = wr_gl_nonlocal_eval(gl, w[2], grad != NULL);
+    double field[WR_GL_NSLOTS] = {0.0, 0.0, 0.0};
+    for (size_t k = 0; k < gl->nterm; k++) {
+        wr_gl_term_inst *ti = &gl->term[k];
+        const wr_gl_term s = ti->d->slot;
+        if (ti->on && ti->d->field && (mask & WR_GL_SLOT_BIT(s)))
+            field[s] += ti->d->field(gl, ti->k, ti->state, psi, w[s],
+                                     grad != NULL);
     }
+    fused_terms fz;
+    const fused_terms *fp = grad && fused_applies(gl, mask, &fz) ? &fz : NULL;
 #pragma omp parallel for schedule(static) if (n >= WR_GL_OMP_MIN)
     for (long il = 0; il < (long)nr; il++)
-        ring_kernel(gl, (size_t)il, psi, mask, w, grad);
-    val[0] = (mask & 1u) ? ring_sum(gl->ering, nr) : 0.0;
-    val[1] = 0.0;
-    if (mask & 2u) {
-        val[1] = ring_sum(gl->e_rad, nr - 1);
-        for (size_t i = 0; i < nr; i++) /* continue the sum in ring order */
-            val[1] += gl->e_th[i];
-    }
-    val[2] = (mask & 4u) ? ring_sum(gl->e_nl, nr) + e_hoop : 0.0;
+        ring_kernel(gl, (size_t)il, psi, mask, w, fp, grad);
+    for (int s = 0; s < WR_GL_NSLOTS; s++)
+        val[s] = (mask & WR_GL_SLOT_BIT(s))
+                     ? slot_sum(gl, mask, (wr_gl_term)s, field[s])
+                     : 0.0;
     if (!isfinite(val[0]) || !isfinite(val[1]) || !isfinite(val[2]))
         return wr_fail(WR_ENUMERIC, "%s: energy is not finite (U_m = %g, "
                        "U_psi = %g, U_nonlin = %g); is psi finite?", fn,
@@ -431,9 +346,9 @@ wr_status wr_gl_eval(wr_gl *gl, const double complex *psi, wr_gl_energy *e,
     static const char *fn = "wr_gl_eval";
     WR_TRY(wr_check_ptr(e, fn, "e"));
     WR_TRY(wr_check_ptr(gl, fn, "gl"));
-    double w[3] = {gl->o.weight_m, gl->o.weight_psi, gl->o.weight_nonlin};
-    double v[3];
-    WR_TRY(eval_terms(gl, fn, psi, 7u, w, v, grad));
+    double w[WR_GL_NSLOTS], v[WR_GL_NSLOTS];
+    wr_gl_slot_weights(&gl->o, w);
+    WR_TRY(eval_terms(gl, fn, psi, WR_GL_SLOTS_ALL, w, v, grad));
     e->u_m = v[0];
     e->u_psi = v[1];
     e->u_nonlin = v[2];
@@ -447,11 +362,11 @@ wr_status wr_gl_eval_term(wr_gl *gl, wr_gl_term term,
 {
     static const char *fn = "wr_gl_eval_term";
     WR_TRY(wr_check_ptr(value, fn, "value"));
-    if ((int)term < 0 || (int)term > 2)
+    if ((int)term < 0 || (int)term >= WR_GL_NSLOTS)
         return wr_fail(WR_EINVAL, "%s: term = %d is not one of WR_GL_TERM_M, "
                        "_PSI, _NONLIN", fn, (int)term);
-    double w[3] = {1.0, 1.0, 1.0}, v[3];
-    WR_TRY(eval_terms(gl, fn, psi, 1u << (int)term, w, v, grad));
+    double w[WR_GL_NSLOTS] = {1.0, 1.0, 1.0}, v[WR_GL_NSLOTS];
+    WR_TRY(eval_terms(gl, fn, psi, WR_GL_SLOT_BIT(term), w, v, grad));
     *value = v[(int)term];
     return WR_OK;
 }

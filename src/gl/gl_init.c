@@ -31,7 +31,7 @@ wr_status wr_gl_init_local(const wr_gl *gl, double complex *psi)
     double k = (double)g->sector;
     for (size_t i = 0; i < g->nr; i++) {
         double a = 2.0 * g->r[i] * sqrt(gl->phi2[i]) / (double)gl->o.carrier;
-        double n = k * round(gl->q_m[i] / k);
+        double n = k * round((gl->mbar[i] - (double)gl->o.carrier) / k);
         if (fabs(n) >= k * (double)g->ntheta / 2.0)
             return wr_fail(WR_EDOMAIN, "wr_gl_init_local: local number "
                            "m_bar - m_a = %g at r = %g is not resolved by "

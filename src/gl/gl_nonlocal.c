@@ -1,4 +1,5 @@
-/* The non-local hoop term of U_nonlin (gl.h, WR_GL_HOOP_NONLOCAL): the
+/* The in-plane response behind the non-local form of the hoop term
+ * (term_hoop.c; gl.h, WR_GL_HOOP_NONLOCAL): the
  * relaxed in-plane response of the whole sheet to the hoop eigenstrain
  * W = S / (4 r^2) - Phi^2 that the wrinkle amplitude imposes
  * (src/relax/inplane.h has the in-plane energy and its elimination; issue of the
@@ -13,7 +14,7 @@
  * 1e-6).  W is set
  * on the grid's cells as the mean of the two node values and is 0 on the
  * other cells; dE/dW_node is half the gradient of each adjacent grid cell
- * (the exact transpose).  gl_energy.c computes the node values W_ij and
+ * (the exact transpose).  term_hoop.c computes the node values W_ij and
  * adds weight * kap_i * dE/dW_ij * grad S_ij to the gradient. */
 #include <stdlib.h>
 #include <string.h>
@@ -24,15 +25,26 @@
 #define NL_GROWTH 1.15
 #define NL_FAR 1000.0 /* r_out = inf: the sheet ends at NL_FAR r_{nr-1} */
 
-void wr_gl_nonlocal_free(wr_gl *gl)
+struct wr_gl_nonlocal {
+    const wr_grid *g;
+    struct wr_inplane *ip; /* the sheet, whose cell off + c is the grid's c */
+    size_t off, nc;
+    double *w, *gw; /* cell hoop eigenstrain and its gradient [nc][ntheta] */
+    double *node;   /* node values, then coefficients [nr][ntheta]        */
+};
+
+void wr_gl_nonlocal_destroy(wr_gl_nonlocal *nl)
 {
-    wr_inplane_destroy(gl->nl);
-    free(gl->nl_w);
-    free(gl->nl_gw);
-    free(gl->nl_node);
-    gl->nl = NULL;
-    gl->nl_w = gl->nl_gw = gl->nl_node = NULL;
+    if (!nl)
+        return;
+    wr_inplane_destroy(nl->ip);
+    free(nl->w);
+    free(nl->gw);
+    free(nl->node);
+    free(nl);
 }
+
+double *wr_gl_nonlocal_nodes(wr_gl_nonlocal *nl) { return nl->node; }
 
 /* The sheet's radii (see the top of the file) into rad (may be NULL: count
  * only); returns their number, *nin the cells added inside r_0. */
@@ -67,13 +79,16 @@ size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out)
     size_t nin;
     const size_t nn = sheet_radii(g, r_out, &nin, NULL), nt = g->ntheta;
     size_t d = wr_bytes_add(wr_bytes(2 * (nn - 1), nt), wr_bytes(g->nr, nt));
-    return wr_bytes_add(wr_inplane_bytes(nn, nt), wr_bytes(d, sizeof(double)));
+    return wr_bytes_add(wr_bytes_add(wr_inplane_bytes(nn, nt),
+                                     sizeof(wr_gl_nonlocal)),
+                        wr_bytes(d, sizeof(double)));
 }
 
-wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
+wr_status wr_gl_nonlocal_create(const wr_grid *g, double Y, double nu,
+                                double r_out, wr_gl_nonlocal **out)
 {
     static const char *f = "wr_gl_create";
-    const wr_grid *g = gl->g;
+    *out = NULL;
     const size_t nr = g->nr, nt = g->ntheta;
     if (nr < 2)
         return wr_fail(WR_EINVAL, "%s: hoop nonlocal needs >= 2 radii", f);
@@ -101,25 +116,37 @@ wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out)
     if (!rad)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);
     sheet_radii(g, r_out, &nin, rad);
-    wr_status s = wr_inplane_create(rad, nn, nt, g->sector, gl->Y, nu, &gl->nl);
-    free(rad);
-    if (s != WR_OK)
-        return s;
-    gl->nl_off = nin;
-    gl->nl_nc = nn - 1;
-    gl->nl_w = calloc(gl->nl_nc * nt, sizeof(double));
-    gl->nl_gw = calloc(gl->nl_nc * nt, sizeof(double));
-    gl->nl_node = calloc(nr * nt, sizeof(double));
-    if (!gl->nl_w || !gl->nl_gw || !gl->nl_node)
+    wr_gl_nonlocal *nl = calloc(1, sizeof *nl);
+    if (!nl) {
+        free(rad);
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);
+    }
+    nl->g = g;
+    wr_status s = wr_inplane_create(rad, nn, nt, g->sector, Y, nu, &nl->ip);
+    free(rad);
+    if (s != WR_OK) {
+        wr_gl_nonlocal_destroy(nl);
+        return s;
+    }
+    nl->off = nin;
+    nl->nc = nn - 1;
+    nl->w = calloc(nl->nc * nt, sizeof(double));
+    nl->gw = calloc(nl->nc * nt, sizeof(double));
+    nl->node = calloc(nr * nt, sizeof(double));
+    if (!nl->w || !nl->gw || !nl->node) {
+        wr_gl_nonlocal_destroy(nl);
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
+    }
+    *out = nl;
     return WR_OK;
 }
 
-double wr_gl_nonlocal_eval(wr_gl *gl, double weight, int grad)
+double wr_gl_nonlocal_eval(wr_gl_nonlocal *nl, const double *kap,
+                           double weight, int grad)
 {
-    const wr_grid *g = gl->g;
-    const size_t nr = g->nr, nt = g->ntheta, off = gl->nl_off;
-    double *node = gl->nl_node, *w = gl->nl_w, *gw = gl->nl_gw;
+    const wr_grid *g = nl->g;
+    const size_t nr = g->nr, nt = g->ntheta, off = nl->off;
+    double *node = nl->node, *w = nl->w, *gw = nl->gw;
     for (size_t c = 0; c + 1 < nr; c++) {
         const double *a = node + c * nt, *b = a + nt;
         double *wc = w + (off + c) * nt;
@@ -127,13 +154,13 @@ double wr_gl_nonlocal_eval(wr_gl *gl, double weight, int grad)
             wc[j] = 0.5 * (a[j] + b[j]);
     }
     double E;
-    wr_inplane_energy(gl->nl, w, &E, grad ? gw : NULL);
+    wr_inplane_energy(nl->ip, w, &E, grad ? gw : NULL);
     if (!grad)
         return E;
     for (size_t i = 0; i < nr; i++) {
         const double *lo = i > 0 ? gw + (off + i - 1) * nt : NULL;
         const double *hi = i + 1 < nr ? gw + (off + i) * nt : NULL;
-        const double f = 0.5 * weight * gl->kap[i];
+        const double f = 0.5 * weight * kap[i];
         double *o = node + i * nt;
         for (size_t j = 0; j < nt; j++)
             o[j] = f * ((lo ? lo[j] : 0.0) + (hi ? hi[j] : 0.0));

@@ -12,7 +12,8 @@
  * unknowns of ring i are (â_qi, c_qi = i b̂_qi), interleaved, each a
  * complex coefficient (two right-hand sides: its real and imaginary
  * parts).  In these unknowns the quadratic parts of the energy are real
- * symmetric and banded in r (half bandwidth 3), block diagonal in q:
+ * symmetric and banded in r (half bandwidth 3), block diagonal in q; each
+ * term gives its block (pc_diag, pc_band of its descriptor, gl_term.h):
  *   U_m (covariant)  2 w_m c_m [(k^2 + Q^2) on â and c, -2 Q k between
  *                    them]   (Q = m_bar - m_a, k the symbol of D_theta)
  *   U_psi            2 w_psi c_th k^2 on â and c, and the radial
@@ -37,9 +38,9 @@
 #include <string.h>
 
 #include "band.h"
-#include "gl_private.h"
+#include "gl_term.h"
 
-#define PC_BW 4          /* band columns: half bandwidth 3 */
+#define PC_BW WR_GL_PC_BW /* band columns: half bandwidth 3 */
 #define PC_SHIFT 1e-12   /* relative diagonal shift (positive definiteness) */
 
 struct wr_gl_pc {
@@ -168,76 +169,48 @@ void wr_gl_pc_from_modes(wr_gl_pc *pc, const double *y, double complex *out)
     fftw_execute_dft_c2r(pc->bb, (fftw_complex *)spec_at(pc, 1, 0), o + 1);
 }
 
-/* Block of mode q (unscaled), for the state with ring intensities rho and
- * hoop residuals H (nr values each). */
+/* Block of mode q, scaled by inv_es, for the state with ring
+ * intensities rho (nr values): per free ring the running terms' diagonal
+ * blocks (summed unscaled in table order), then their couplings between
+ * rings (gl_term.h). */
 static void assemble(const wr_gl *gl, const wr_gl_pc *pc, size_t q,
-                     const double *rho, const double *hres, double inv_es,
-                     double *A)
+                     const double *rho, double inv_es, double *A)
 {
-    const size_t nf = pc->nf, i0 = pc->i0, nt = pc->nt;
+    const size_t nf = pc->nf, i0 = pc->i0;
     const double k = gl->g->kn[q], k2 = k * k;
-    const double wm = gl->o.weight_m, wp = gl->o.weight_psi,
-                 wn = gl->o.weight_nonlin, ma = (double)gl->o.carrier;
-    /* the non-local term's quadratic part is not assembled: its mode-0
-     * (ring) part stands for it */
-    const int ring = gl->o.hoop != WR_GL_HOOP_POINTWISE;
+    double w[WR_GL_NSLOTS];
+    wr_gl_slot_weights(&gl->o, w);
     memset(A, 0, 2 * nf * PC_BW * sizeof *A);
+    wr_gl_pc_ring c = {.gl = gl, .nr = gl->g->nr, .nt = pc->nt, .q = q,
+                       .kq = k, .k2 = k2};
     for (size_t f = 0; f < nf; f++) {
-        const size_t i = i0 + f;
-        const double Q = gl->q_m[i], cm = 2.0 * wm * gl->c_m[i];
-        double da = cm * (k2 + Q * Q) + 2.0 * wp * gl->c_th[i] * k2;
-        double dc = da;
-        const double kk = 2.0 * gl->kap[i] * ma * ma; /* dS-coefficient */
-        if (wn != 0.0) {
-            const double ch = 2.0 * wn * gl->c_hoop[i];
-            if (ring) {
-                if (q == 0)
-                    da += ch * kk * kk * rho[i] / (double)nt;
-                const double t = ch * hres[i] * kk / (double)nt;
-                if (t > 0) {
-                    da += t;
-                    dc += t;
-                }
-            } else {
-                da += ch * kk * kk * rho[i];
-                const double t = ch * hres[i] * kk;
-                if (t > 0) {
-                    da += t;
-                    dc += t;
-                }
-            }
-            dc += 2.0 * wn * gl->c_sh[i] * rho[i] * k2;
+        double d[3] = {0.0, 0.0, 0.0};
+        c.i = i0 + f;
+        c.rho = rho[c.i];
+        for (size_t t = 0; t < gl->nterm; t++) {
+            const wr_gl_term_inst *ti = &gl->term[t];
+            if (!ti->on || !ti->d->pc_diag)
+                continue;
+            c.k = ti->k;
+            c.w = w[ti->d->slot];
+            ti->d->pc_diag(&c, d);
         }
-        A[2 * f * PC_BW] += da * inv_es;
-        A[(2 * f + 1) * PC_BW] += dc * inv_es;
-        A[2 * f * PC_BW + 1] += -2.0 * wm * 2.0 * gl->c_m[i] * Q * k * inv_es;
+        A[2 * f * PC_BW] += d[0] * inv_es;
+        A[(2 * f + 1) * PC_BW] += d[1] * inv_es;
+        A[2 * f * PC_BW + 1] += d[2] * inv_es;
     }
-    if (wp != 0.0 && i0 > 0) { /* interval to the fixed inner ring */
-        const double w = 2.0 * wp * gl->c_rad[i0 - 1] * inv_es;
-        A[0] += w;
-        A[PC_BW] += w;
+    for (size_t t = 0; t < gl->nterm; t++) {
+        const wr_gl_term_inst *ti = &gl->term[t];
+        if (ti->on && ti->d->pc_band)
+            ti->d->pc_band(gl, ti->k, w[ti->d->slot], i0, nf, inv_es, A);
     }
-    if (wp != 0.0 && i0 + nf < gl->g->nr) { /* to the fixed outer ring */
-        const double w = 2.0 * wp * gl->c_rad[i0 + nf - 1] * inv_es;
-        A[2 * (nf - 1) * PC_BW] += w;
-        A[(2 * nf - 1) * PC_BW] += w;
-    }
-    if (wp != 0.0)
-        for (size_t f = 0; f + 1 < nf; f++) {
-            const double w = 2.0 * wp * gl->c_rad[i0 + f] * inv_es;
-            const double g[2] = {1.0, -1.0};
-            const size_t ia[2] = {2 * f, 2 * f + 2}, ic[2] = {2 * f + 1, 2 * f + 3};
-            wr_band_add_outer(A, PC_BW, 2, ia, g, w);
-            wr_band_add_outer(A, PC_BW, 2, ic, g, w);
-        }
 }
 
 wr_status wr_gl_pc_build(wr_gl_pc *pc, const wr_gl *gl,
                          const double complex *psi, double es)
 {
     const size_t nt = pc->nt, nr = gl->g->nr;
-    const double ma = (double)gl->o.carrier;
-    double *rho = calloc(2 * nr, sizeof *rho), *hres = rho + nr;
+    double *rho = calloc(nr, sizeof *rho);
     if (!rho)
         return wr_fail(WR_ENOMEM, "wr_gl_minimize: out of memory "
                        "(preconditioner)");
@@ -251,7 +224,6 @@ wr_status wr_gl_pc_build(wr_gl_pc *pc, const wr_gl *gl,
                 z2 += row[j] * row[j];
         }
         rho[i] = s / (double)nt;
-        hres[i] = gl->kap[i] * ma * ma * rho[i] - gl->phi2[i];
     }
     double phi = cabs(z2) > 0 ? 0.5 * carg(z2) : 0.0;
     pc->cph = cos(phi);
@@ -260,7 +232,7 @@ wr_status wr_gl_pc_build(wr_gl_pc *pc, const wr_gl *gl,
     double dmax = 0.0;
     for (size_t q = 0; q < pc->nk; q++) {
         double *A = pc->fac + q * 2 * pc->nf * PC_BW;
-        assemble(gl, pc, q, rho, hres, 1.0 / es, A);
+        assemble(gl, pc, q, rho, 1.0 / es, A);
         for (size_t f = 0; f < 2 * pc->nf; f++)
             dmax = fmax(dmax, A[f * PC_BW]);
     }

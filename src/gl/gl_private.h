@@ -1,6 +1,7 @@
 /* Private layout of the Ginzburg-Landau functional (gl.h): background
- * arrays and the per-ring coefficients of the discrete energy, computed
- * once at create time.  Not installed. */
+ * arrays, the terms of the energy (their descriptors: gl_term.h) with
+ * their coefficients computed once at create time, scratch and plans.
+ * Not installed. */
 #ifndef WRINKLE_GL_PRIVATE_H
 #define WRINKLE_GL_PRIVATE_H
 
@@ -13,19 +14,14 @@ struct wr_gl {
     double B, K, Y;
     /* background, nr values each */
     double *sigma_rr, *phi2, *stt, *mbar, *dlogphi;
-    /* coefficients of the discrete sums (gl.h), nr values unless noted */
-    double *c_m;    /* (B/2) w_i q r_i^-3 M_i^2                         */
-    double *q_m;    /* m_bar(r_i) - m_a                                 */
-    double *c_rad;  /* nr-1: (1/2) q (c_i + c_{i+1})/2 / h_i            */
-    double *c_th;   /* (1/2) w_i q 4 |sigma_tt|_i / r_i                  */
-    double *c_hoop; /* ring: (Y/2) w_i r_i 2 pi; pointwise: (Y/2) w_i q r_i */
-    double *kap;    /* 1 / (4 r_i^2)                                    */
-    double *c_sh;   /* f (Y/2) w_i q r_i m_a^2 / (4 r_i^4)               */
-    double *ering;  /* scratch: per-ring (per-interval) energies, summed in
-                       ring order so results do not depend on the threads */
-    double *e_rad, *e_th, *e_nl; /* per-ring parts of U_psi, U_nonlin */
-    double *gbad;                /* per ring: NaN if its gradient is not finite */
-    double eta2, psi_scale;
+    /* the terms (gl_term.h, in the order of the table wr_gl_terms[]):
+     * coefficients (kbuf) and per-ring energies (ebuf) of every term */
+    struct wr_gl_term_inst *term;
+    size_t nterm;
+    double *kbuf, *ebuf;
+    double *gbad; /* per ring: NaN if its gradient is not finite */
+    double psi_scale;
+    int fused;    /* 1: the fused kernel where it applies (gl_energy.c) */
     /* scratch, nr rows of ld >= ntheta values (ld a multiple of 4, so that
      * every row has the 64-byte alignment of row 0 on which the per-ring
      * plans below were made): D Psi and the accumulated dE/d(D Psi) */
@@ -41,24 +37,38 @@ struct wr_gl {
      * interleaved field, FFTW_UNALIGNED (new-array execute) */
     size_t pc_i0, pc_nf;
     fftw_plan pc_fa, pc_fb, pc_ba, pc_bb;
-    /* WR_GL_HOOP_NONLOCAL (gl_nonlocal.c): the in-plane response of the
-     * sheet, whose cell nl_off + c is the grid's cell c; cell hoop
-     * eigenstrain and its gradient ([nl_nc][ntheta]), node coefficients
-     * of the gradient ([nr][ntheta]) */
-    struct wr_inplane *nl;
-    size_t nl_off, nl_nc;
-    double *nl_w, *nl_gw, *nl_node;
 };
-/* The non-local hoop term (gl_nonlocal.c): set up at create time (grid
- * radii inside [1, r_out]); evaluation from the node values W_ij in
- * gl->nl_node: the energy, and with grad the per-node coefficients
- * weight * kap_i * dE/dW_ij in their place (the factor of grad S_ij). */
-wr_status wr_gl_nonlocal_setup(wr_gl *gl, double nu, double r_out);
+
+/* One term of an object: its descriptor, whether the options select it,
+ * its coefficients (ncoef columns of nr values, then nscalar values), its
+ * per-ring energies (nparts columns of nr values) and own objects. */
+typedef struct wr_gl_term_inst {
+    const struct wr_gl_term_desc *d;
+    int on;
+    double *k, *e;
+    void *state;
+} wr_gl_term_inst;
+
+/* The in-plane response of the sheet for the non-local hoop form
+ * (gl_nonlocal.c, used by term_hoop.c): created for grid g (radii inside
+ * [1, r_out]), stretching modulus Y, Poisson ratio nu; evaluation from the
+ * node values W_ij in wr_gl_nonlocal_nodes(): the energy, and with grad
+ * the per-node coefficients weight * kap_i * dE/dW_ij in their place (the
+ * factor of grad S_ij). */
+typedef struct wr_gl_nonlocal wr_gl_nonlocal;
+wr_status wr_gl_nonlocal_create(const wr_grid *g, double Y, double nu,
+                                double r_out, wr_gl_nonlocal **out);
 /* Bytes the setup allocates on grid g for a sheet out to r_out (0 if the
  * grid does not fit). */
 size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out);
-void wr_gl_nonlocal_free(wr_gl *gl);
-double wr_gl_nonlocal_eval(wr_gl *gl, double weight, int grad);
+void wr_gl_nonlocal_destroy(wr_gl_nonlocal *nl);
+double *wr_gl_nonlocal_nodes(wr_gl_nonlocal *nl); /* nr x ntheta */
+double wr_gl_nonlocal_eval(wr_gl_nonlocal *nl, const double *kap,
+                           double weight, int grad);
+
+/* Use the fused kernel where it applies (on, the default) or always the
+ * generic loop over the terms (off): for the test that compares them. */
+void wr_gl_priv_set_fused(wr_gl *gl, int on);
 
 /* Remove the Nyquist mode (-1)^j of each of nrings rings of nt angles (even
  * nt; no-op for odd nt): the projection wr_gl_minimize applies to its start
