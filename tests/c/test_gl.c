@@ -5,7 +5,8 @@
  * spectral in theta); U_nonlin = 0 for the slaved amplitude; U_m = 0 where
  * the local wrinkle number equals m_bar (and its closed form elsewhere);
  * grad U_psi = 0 for a pure state of Eq. 13 to discretisation error; the
- * phase gauge; .npy round trip; measurements; argument checks. */
+ * phase gauge; .npy round trip; measurements; argument checks; the fused
+ * kernel against the generic loop over the terms (gl_energy.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -16,6 +17,7 @@
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sf_bessel.h>
 
+#include "gl_private.h" /* wr_gl_priv_set_fused */
 #include "testutil.h"
 
 #ifndef M_PI
@@ -219,6 +221,76 @@ static void test_gradients_random(void **state)
     }
     free(psi);
     gsl_rng_free(rng);
+}
+
+/* ---- the fused kernel against the generic loop --------------------------- */
+
+/* For the forms the fused kernel handles (covariant U_m, ring-averaged
+ * expanded hoop strain: the published forms) with every shear, prefactor
+ * and m^2 choice, non-unit weights, two sectors and an odd ntheta: the
+ * energy breakdown and the gradient of wr_gl_eval with the kernel equal
+ * the generic loop over the terms' ring stages to 1e-13 (relative to the
+ * term, and to the largest gradient component).  The two differ only in
+ * the order of the sums (the kernel's are SIMD reductions). */
+static void test_fused_generic(void **state)
+{
+    (void)state;
+    const size_t nrs[3] = {10, 24, 9}, nts[3] = {24, 96, 25};
+    const unsigned secs[3] = {1, 2, 1};
+    wr_params p = lame_params();
+    double worst_e = 0.0, worst_g = 0.0;
+    for (int gi = 0; gi < 3; gi++) {
+        const size_t nr = nrs[gi], nt = nts[gi], n = nr * nt;
+        double r[24];
+        smooth_radii(2.2, 2.6, nr, r);
+        wr_grid *g = grid_on(r, nr, nt, secs[gi]);
+        double complex *psi = malloc(n * sizeof *psi);
+        double complex *ga = malloc(n * sizeof *ga), *gb = malloc(n * sizeof *gb);
+        for (int combo = 0; combo < 24; combo++) {
+            wr_gl_options o;
+            wr_gl_options_default(&o);
+            wr_gl_options_published(&o);
+            o.carrier = 124;
+            o.shear = combo % 3;
+            o.um_prefactor = (combo / 3) & 1;
+            o.psi_prefactor = (combo / 6) & 1;
+            o.msq = (combo / 12) & 1;
+            o.weight_m = 1.5;
+            o.weight_psi = 0.7;
+            o.weight_nonlin = 2.0;
+            wr_gl *gl;
+            assert_ok(wr_gl_create_lame(g, &p, &o, &gl));
+            assert_ok(wr_gl_init_slaved(gl, psi));
+            assert_ok(wr_gl_init_random(g, 0.5 * wr_gl_psi_scale(gl),
+                                        40 + combo, 1, psi));
+            wr_gl_energy ea, eb;
+            assert_ok(wr_gl_eval(gl, psi, &ea, ga)); /* fused */
+            wr_gl_priv_set_fused(gl, 0);
+            assert_ok(wr_gl_eval(gl, psi, &eb, gb)); /* generic */
+            const double va[4] = {ea.u_m, ea.u_psi, ea.u_nonlin, ea.total};
+            const double vb[4] = {eb.u_m, eb.u_psi, eb.u_nonlin, eb.total};
+            for (int k = 0; k < 4; k++) {
+                assert_true(vb[k] > 0);
+                worst_e = fmax(worst_e, fabs(va[k] - vb[k]) / vb[k]);
+                assert_close(va[k], vb[k], 1e-13, 0.0);
+            }
+            double gmax = 0.0, dmax = 0.0;
+            for (size_t j = 0; j < n; j++) {
+                gmax = fmax(gmax, cabs(gb[j]));
+                dmax = fmax(dmax, cabs(ga[j] - gb[j]));
+            }
+            assert_true(gmax > 0);
+            worst_g = fmax(worst_g, dmax / gmax);
+            assert_true(dmax <= 1e-13 * gmax);
+            wr_gl_destroy(gl);
+        }
+        free(psi);
+        free(ga);
+        free(gb);
+        wr_grid_destroy(g);
+    }
+    print_message("fused vs generic: energies %.2g, gradient %.2g (relative)\n",
+                  worst_e, worst_g);
 }
 
 /* ---- U_psi of analytic fields ------------------------------------------- */
@@ -721,6 +793,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rejections),
         cmocka_unit_test(test_gradients_random),
+        cmocka_unit_test(test_fused_generic),
         cmocka_unit_test(test_upsi_analytic),
         cmocka_unit_test(test_unonlin_slaved),
         cmocka_unit_test(test_um_at_mbar),
