@@ -140,9 +140,10 @@
  * Phi = 0 everywhere; used for defaults (eta, noise) and for scaling the
  * minimiser's variables.
  *
- * Evaluation: one fused pass over the rings (src/gl/gl_energy.c): each ring
- * executes its own forward + backward FFT for D Psi, all terms in one
- * sweep over its points, and forward + backward for D^T T, in cache.
+ * Evaluation: one pass over the rings (src/gl/gl_energy.c): each ring
+ * executes its own forward + backward FFT for D Psi, the terms (one file
+ * each, the table of src/gl/gl_terms.c) over its points, and forward +
+ * backward for D^T T, in cache.
  * Threads: above 16384 grid points the ring loop runs OpenMP-parallel
  * (OMP_NUM_THREADS / omp_set_num_threads); per-point values are computed
  * as in a serial loop and per-ring energies are added in ring order, so

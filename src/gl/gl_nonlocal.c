@@ -46,6 +46,12 @@ void wr_gl_nonlocal_destroy(wr_gl_nonlocal *nl)
 
 double *wr_gl_nonlocal_nodes(wr_gl_nonlocal *nl) { return nl->node; }
 
+void wr_gl_nonlocal_cells(const wr_gl_nonlocal *nl, size_t *off, size_t *nc)
+{
+    *off = nl->off;
+    *nc = nl->nc;
+}
+
 /* The sheet's radii (see the top of the file) into rad (may be NULL: count
  * only); returns their number, *nin the cells added inside r_0. */
 static size_t sheet_radii(const wr_grid *g, double r_out, size_t *nin,

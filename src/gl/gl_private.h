@@ -63,6 +63,8 @@ wr_status wr_gl_nonlocal_create(const wr_grid *g, double Y, double nu,
 size_t wr_gl_nonlocal_bytes(const wr_grid *g, double r_out);
 void wr_gl_nonlocal_destroy(wr_gl_nonlocal *nl);
 double *wr_gl_nonlocal_nodes(wr_gl_nonlocal *nl); /* nr x ntheta */
+/* The sheet's cell of the grid's cell 0, and the number of cells. */
+void wr_gl_nonlocal_cells(const wr_gl_nonlocal *nl, size_t *off, size_t *nc);
 double wr_gl_nonlocal_eval(wr_gl_nonlocal *nl, const double *kap,
                            double weight, int grad);
 

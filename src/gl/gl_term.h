@@ -107,6 +107,8 @@ size_t wr_gl_terms_bytes(const wr_grid *g, const wr_gl_options *o,
                          double r_out);
 wr_status wr_gl_terms_create(wr_gl *gl, const wr_gl_background *bg);
 void wr_gl_terms_destroy(wr_gl *gl);
+/* The own objects of gl's term d (NULL if it has none or is off). */
+void *wr_gl_term_state(const wr_gl *gl, const wr_gl_term_desc *d);
 
 /* The weights of the slots: weight_m, weight_psi, weight_nonlin. */
 static inline void wr_gl_slot_weights(const wr_gl_options *o,

@@ -103,3 +103,11 @@ void wr_gl_terms_destroy(wr_gl *gl)
     gl->term = NULL;
     gl->kbuf = gl->ebuf = NULL;
 }
+
+void *wr_gl_term_state(const wr_gl *gl, const wr_gl_term_desc *d)
+{
+    for (size_t t = 0; t < gl->nterm; t++)
+        if (gl->term[t].d == d)
+            return gl->term[t].state;
+    return NULL;
+}

@@ -17,7 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "gl_private.h"
+#include "gl_term.h"
 #include "inplane.h"
 #include "testutil.h"
 
@@ -99,8 +99,12 @@ static void test_mapping(void **state)
     const size_t nr = 16, nt = 32, nc = nr - 1;
     wr_grid *g = grid(nr, nt, 1.0, 7.0, 1);
     wr_gl *gl = make(g, 7.0, WR_GL_HOOP_EXPANDED, WR_GL_SHEAR_NONE, 80);
-    assert_int_equal(gl->nl_off, 0);
-    assert_int_equal(gl->nl_nc, nc);
+    size_t off, ncells;
+    const wr_gl_nonlocal *nl = wr_gl_term_state(gl, &wr_gl_term_hoop);
+    assert_non_null(nl);
+    wr_gl_nonlocal_cells(nl, &off, &ncells);
+    assert_int_equal(off, 0);
+    assert_int_equal(ncells, nc);
     double complex *psi = malloc(nr * nt * sizeof *psi);
     double *W = malloc(nc * nt * sizeof *W);
     assert_non_null(psi && W);
