@@ -175,6 +175,19 @@ static double check_term(wr_gl *gl, int term, double complex *x, size_t n,
     return worst;
 }
 
+/* The functional of options o on the Lame background p, and in psi the
+ * slaved amplitude plus complex noise of amplitude amp psi_scale (seed). */
+static wr_gl *random_state(const wr_grid *g, const wr_params *p,
+                           const wr_gl_options *o, double amp,
+                           unsigned long seed, double complex *psi)
+{
+    wr_gl *gl;
+    assert_ok(wr_gl_create_lame(g, p, o, &gl));
+    assert_ok(wr_gl_init_slaved(gl, psi));
+    assert_ok(wr_gl_init_random(g, amp * wr_gl_psi_scale(gl), seed, 1, psi));
+    return gl;
+}
+
 static void test_gradients_random(void **state)
 {
     (void)state;
@@ -199,11 +212,7 @@ static void test_gradients_random(void **state)
             o.shear = (combo >> 4) & 1;
             o.weight_m = 2.0;
             o.weight_psi = 0.5;
-            wr_gl *gl;
-            assert_ok(wr_gl_create_lame(g, &p, &o, &gl));
-            assert_ok(wr_gl_init_slaved(gl, psi));
-            assert_ok(wr_gl_init_random(g, 0.7 * wr_gl_psi_scale(gl),
-                                        100 + combo, 1, psi));
+            wr_gl *gl = random_state(g, &p, &o, 0.7, 100 + combo, psi);
             for (int term = -1; term < 3; term++) {
                 size_t ns = (term < 0 && combo == 0) ? 240 : 60;
                 double err = check_term(gl, term, psi, n, ns, rng);
@@ -258,11 +267,7 @@ static void test_fused_generic(void **state)
             o.weight_m = 1.5;
             o.weight_psi = 0.7;
             o.weight_nonlin = 2.0;
-            wr_gl *gl;
-            assert_ok(wr_gl_create_lame(g, &p, &o, &gl));
-            assert_ok(wr_gl_init_slaved(gl, psi));
-            assert_ok(wr_gl_init_random(g, 0.5 * wr_gl_psi_scale(gl),
-                                        40 + combo, 1, psi));
+            wr_gl *gl = random_state(g, &p, &o, 0.5, 40 + combo, psi);
             wr_gl_energy ea, eb;
             assert_ok(wr_gl_eval(gl, psi, &ea, ga)); /* fused */
             wr_gl_priv_set_fused(gl, 0);
