@@ -258,8 +258,9 @@ wr_status wr_gl_create_lame(const wr_grid *g, const wr_params *p,
         return wr_fail(WR_EDOMAIN, "%s: grid radii [%g, %g] are not inside "
                        "the sheet [1, %g]", f, g->r[0], g->r[nr - 1],
                        p->r_out);
-    WR_TRY(wr_check_memory(f, "the GL functional", wr_bytes_add(gl_bytes(g, NULL, 0.0),
-                           wr_bytes(6 * nr, sizeof(double)))));
+    WR_TRY(wr_check_memory(f, "the GL functional",
+                           wr_bytes_add(gl_bytes(g, NULL, 0.0),
+                                        wr_bytes(6 * nr, sizeof(double)))));
     double *buf = malloc(6 * nr * sizeof *buf);
     if (!buf)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);
