@@ -55,17 +55,27 @@ static void put_arr(ck_out *o, const double *a, size_t n)
         put(o, a + k, (n - k < chunk ? n - k : chunk) * sizeof(double));
 }
 
-/* The options block: the fields of the options table (relax_options.c)
- * that the file stores (since > 0), in the table's order, doubles as f64,
- * enums as u32, integers as u64. */
-static void put_options(ck_out *o, const wr_relax_options *op)
+/* The k-th field of the options block of a file of version `version`:
+ * the fields of the options table (relax_options.c) that the file stores,
+ * those of version 1 in the table's order, then those version 2 added, ...;
+ * NULL past the last. */
+static const wr_opt_entry *block_field(size_t k, uint32_t version)
 {
     const wr_option_table *t = wr_relax_options_table();
-    for (size_t k = 0; k < t->count; k++) {
-        const wr_option_info *e = &t->entry[k].info;
+    for (uint32_t v = 1; v <= version; v++)
+        for (size_t i = 0; i < t->count; i++)
+            if (t->entry[i].since == v && k-- == 0)
+                return &t->entry[i];
+    return NULL;
+}
+
+/* The options block: doubles as f64, enums as u32, integers as u64. */
+static void put_options(ck_out *o, const wr_relax_options *op)
+{
+    const wr_opt_entry *en;
+    for (size_t k = 0; (en = block_field(k, CK_VERSION)) != NULL; k++) {
+        const wr_option_info *e = &en->info;
         const char *p = (const char *)op + e->offset;
-        if (!t->entry[k].since)
-            continue;
         for (size_t j = 0; j < e->count; j++)
             if (e->type == WR_OPTION_DOUBLE)
                 put_f64(o, ((const double *)p)[j]);
@@ -213,13 +223,10 @@ static wr_status read_file(const char *path, unsigned char **buf, size_t *size)
 /* Bytes of the options block of a file of this version (get_options). */
 static uint64_t options_bytes(uint32_t version)
 {
-    const wr_option_table *t = wr_relax_options_table();
+    const wr_opt_entry *en;
     uint64_t n = 0;
-    for (size_t k = 0; k < t->count; k++) {
-        const wr_opt_entry *en = &t->entry[k];
-        if (en->since && en->since <= version)
-            n += en->info.count * (en->info.type == WR_OPTION_ENUM ? 4u : 8u);
-    }
+    for (size_t k = 0; (en = block_field(k, version)) != NULL; k++)
+        n += en->info.count * (en->info.type == WR_OPTION_ENUM ? 4u : 8u);
     return n;
 }
 
@@ -339,16 +346,16 @@ static wr_status parse_pc(const char *path, ck_in *in, wr_relax *rx)
 static void get_options(ck_in *in, uint32_t version, wr_relax_options *op)
 {
     const wr_option_table *t = wr_relax_options_table();
-    for (size_t k = 0; k < t->count; k++) {
-        const wr_opt_entry *en = &t->entry[k];
+    const wr_opt_entry *en;
+    for (size_t k = 0; k < t->count; k++) /* the table's: enums */
+        if (t->entry[k].since > version)
+            *(int *)((char *)op + t->entry[k].info.offset) =
+                (int)t->entry[k].before;
+    for (size_t k = 0; (en = block_field(k, version)) != NULL; k++) {
         const wr_option_info *e = &en->info;
         char *p = (char *)op + e->offset;
-        if (!en->since)
-            continue;
         for (size_t j = 0; j < e->count; j++)
-            if (en->since > version)
-                ((int *)p)[j] = (int)en->before; /* the table's: enums */
-            else if (e->type == WR_OPTION_DOUBLE)
+            if (e->type == WR_OPTION_DOUBLE)
                 ((double *)p)[j] = get_f64(in);
             else if (e->type == WR_OPTION_ENUM)
                 ((int *)p)[j] = (int)get_u32(in);

@@ -36,8 +36,11 @@ static const char *bending_name(int v)
 #define FIELD(f, ty) WR_OPT_FIELD(wr_relax_options, f, ty, 1)
 #define ANY .min = -HUGE_VAL, .max = HUGE_VAL
 #define NONNEG .min = 0, .max = HUGE_VAL
-/* since: the checkpoint version that first stores the field (nr and
- * ntheta are in its header, since 0: not in the options block). */
+/* The order of --help and of the reported keys (nr, ntheta, bending,
+ * precond, precond_every, as the JSON had them before the table).  since:
+ * the checkpoint version that first stores the field (nr and ntheta are in
+ * its header, since 0: not in the options block); the block holds the
+ * fields of each version in this order, a later version's after them. */
 static const wr_opt_entry entries[] = {
     {.info = {FIELD(nr, WR_OPTION_SIZE), .symbol = "N", .def = 160,
               .min = 8, .max = 1e6, .flags = WR_OPTION_ZERO | WR_OPTION_REPORT,
@@ -82,6 +85,12 @@ static const wr_opt_entry entries[] = {
               .flags = WR_OPTION_MIN_OPEN,
               .doc = "factors on the masses of u_r, u_theta, zeta"},
      .since = 1},
+    {.info = {FIELD(bending, WR_OPTION_ENUM),
+              .def = WR_RELAX_BENDING_KIRCHHOFF, ANY,
+              .flags = WR_OPTION_REPORT, .value_name = bending_name,
+              .doc = "bending energy: kirchhoff, the Kirchhoff plate; "
+                     "laplacian, (B/2) (lap zeta)^2 alone"},
+     .since = 3, .before = WR_RELAX_BENDING_LAPLACIAN},
     {.info = {FIELD(precond, WR_OPTION_ENUM), .def = WR_RELAX_PRECOND_LINEAR,
               ANY, .flags = WR_OPTION_REPORT, .value_name = precond_name,
               .doc = "metric of the dynamics: linear, the linearised discrete "
@@ -91,12 +100,6 @@ static const wr_opt_entry entries[] = {
               .flags = WR_OPTION_REPORT,
               .doc = "refresh the preconditioner from the current state "
                      "every K steps"}, .since = 1},
-    {.info = {FIELD(bending, WR_OPTION_ENUM),
-              .def = WR_RELAX_BENDING_KIRCHHOFF, ANY,
-              .flags = WR_OPTION_REPORT, .value_name = bending_name,
-              .doc = "bending energy: kirchhoff, the Kirchhoff plate; "
-                     "laplacian, (B/2) (lap zeta)^2 alone"},
-     .since = 3, .before = WR_RELAX_BENDING_LAPLACIAN},
 };
 static const wr_option_table table = WR_OPT_TABLE(wr_relax_options, entries);
 

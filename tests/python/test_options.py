@@ -24,8 +24,8 @@ def test_tables_as_the_library_has_them():
     names = [o.name for o in t]
     assert names == ["nr", "ntheta", "r_fine", "fine_fraction", "init",
                      "seed", "zeta_noise", "integrator", "dt_init", "dt_max",
-                     "damping", "mass_scale", "precond", "precond_every",
-                     "bending"]
+                     "damping", "mass_scale", "bending", "precond",
+                     "precond_every"]
     assert t.name == "wr_relax_options" and len(t) == 15
     assert t.option("noise").name == "zeta_noise"
     assert t.option("mass_scale").count == 3
@@ -189,6 +189,6 @@ def test_cli_json_reports_the_flagged_entries(cli):
     assert flagged == ["precond", "starts"]
     assert (out["precond"], out["starts"]) == ("none", 3)
     assert [o.name for o in options.table("relax")
-            if o.flags & options.REPORT] == ["nr", "ntheta", "precond",
-                                             "precond_every", "bending"]
+            if o.flags & options.REPORT] == ["nr", "ntheta", "bending",
+                                             "precond", "precond_every"]
     assert math.isfinite(out["energy"]["total"])
