@@ -331,21 +331,29 @@ static int parse(int argc, char **argv, struct opts *o)
     return 0;
 }
 
-/* The library's automatic grid (wr_relax_resolution) for what was not given. */
-static int auto_resolution(struct opts *o)
+/* The case of this command's options (wr_case_run: automatic grid where
+ * --nr/--ntheta are not given, --multilevel, --protocol, the stopping
+ * rule), checked before any work; the parameters' warnings on stderr. */
+static void fill_case(struct opts *o, wr_case *c)
 {
-    size_t nr, nt;
-    wr_status s = wr_params_warnings(&o->p, &o->warn);
+    wr_case_default(c);
+    c->params = o->p;
+    c->relax = o->o;
+    c->run = o->ro;
+    c->protocol = o->protocol;
+    c->levels = (unsigned)o->levels;
+}
+
+static int check_case(struct opts *o)
+{
+    wr_case c;
+    fill_case(o, &c);
+    wr_status s = wr_case_validate(&c);
     if (s == WR_OK)
-        s = wr_relax_resolution(&o->p, o->o.r_fine, o->o.fine_fraction, &nr,
-                                &nt);
+        s = wr_params_warnings(&o->p, &o->warn);
     if (s != WR_OK)
         return cli_lib_error("relax", s);
     cli_warnings("relax", &o->warn);
-    if (o->o.ntheta == 0)
-        o->o.ntheta = nt;
-    if (o->o.nr == 0)
-        o->o.nr = nr;
     return 0;
 }
 
@@ -490,138 +498,23 @@ static const char *status_name(wr_status s)
     return "failed";
 }
 
-/* Steps, seconds and refreshes of the levels add up; the rest is the
- * last level's. */
-static void add_result(wr_relax_result *acc, const wr_relax_result *r)
+/* --progress: one line per coarse level of --multilevel. */
+static void level_line(const wr_relax_options *lo, const wr_relax_result *r,
+                       void *user)
 {
-    uint64_t steps = acc->steps + r->steps, run = acc->steps_run + r->steps_run;
-    double sec = acc->seconds + r->seconds, ps = acc->precond_seconds;
-    uint64_t pr = acc->precond_refreshes;
-    *acc = *r;
-    acc->steps = steps;
-    acc->steps_run = run;
-    acc->seconds = sec;
-    acc->precond_refreshes = pr + r->precond_refreshes;
-    acc->precond_seconds = ps + r->precond_seconds;
+    (void)user;
+    fprintf(stderr, "relax: level %zu x %zu: %llu steps, %.1f s, "
+            "force_inf %.3g\n", lo->nr, lo->ntheta,
+            (unsigned long long)r->steps, r->seconds, r->force_inf);
 }
 
-/* Relax on the coarser grids of --multilevel, coarsest first, and replace
- * *rx by the finest grid started from the last of them. */
-static wr_status coarse_levels(const struct opts *o, wr_relax **rx,
-                               wr_relax_result *acc)
-{
-    wr_relax_options fo;
-    wr_relax_params(*rx, NULL, &fo);
-    wr_relax *cur = NULL;
-    wr_status s = WR_OK;
-    for (long l = o->levels - 1; l >= 0 && s == WR_OK; l--) {
-        wr_relax_options lo = fo;
-        s = wr_relax_resolution_level(fo.nr, fo.ntheta, (unsigned)l, &lo.nr,
-                                      &lo.ntheta);
-        if (s == WR_EDOMAIN) { /* below the relaxer's smallest grid */
-            s = WR_OK;
-            continue;
-        }
-        if (s != WR_OK)
-            break;
-        wr_relax *next = NULL;
-        s = cur ? wr_relax_create_from(cur, &lo, &next)
-                : (l == 0 ? WR_OK : wr_relax_create(&o->p, &lo, &next));
-        if (s != WR_OK)
-            break;
-        if (l == 0) { /* the finest grid: the caller runs it */
-            if (next) {
-                wr_relax_destroy(*rx);
-                *rx = next;
-            }
-            break;
-        }
-        wr_relax_destroy(cur);
-        cur = next;
-        wr_relax_result r;
-        memset(&r, 0, sizeof r);
-        s = wr_relax_run(cur, &o->ro, &r);
-        add_result(acc, &r);
-        if (o->progress)
-            fprintf(stderr, "relax: level %zu x %zu: %llu steps, %.1f s, "
-                    "force_inf %.3g\n", lo.nr, lo.ntheta,
-                    (unsigned long long)r.steps, r.seconds, r.force_inf);
-        if (s == WR_EMAXITER || s == WR_EMAXTIME)
-            s = WR_OK; /* an unconverged coarse level still starts the next */
-    }
-    wr_relax_destroy(cur);
-    return s;
-}
-
-/* Measures of the relaxed zeta by the pattern analysis with the sheet's
- * flat floor (wr_analysis_params_for_sheet): ring amplitude, wrinkled
- * flags and dominant modes, the extent (wr_analysis_extent: L_measured,
- * L_fit) and the class over the rings r <= L_measured. */
-struct measures {
-    double *amp, *m, *r;
-    unsigned char *wr;
-    wr_wrinkle_extent ext;
-    wr_analysis_summary sm;
-    int have_sm;
-    double zmax;
-};
-
-static wr_status measure(wr_relax *rx, const wr_params *p, size_t nr,
-                         size_t nt, struct measures *q)
-{
-    double *z = malloc(nr * nt * sizeof *z);
-    wr_analysis *a = NULL;
-    wr_analysis_params ap;
-    if (!z)
-        return WR_ENOMEM;
-    wr_status s = wr_relax_get_state(rx, NULL, NULL, z);
-    if (!s)
-        s = wr_relax_radii(rx, q->r);
-    if (!s)
-        s = wr_analysis_params_for_sheet(p, &ap);
-    if (!s)
-        s = wr_analysis_create(nr, nt, q->r, &ap, &a);
-    if (!s)
-        s = wr_analysis_ring_amplitude(a, z, q->amp, q->wr);
-    if (!s)
-        s = wr_analysis_wrinkle_number(a, z, NULL, q->m, NULL);
-    if (!s)
-        s = wr_analysis_extent(a, z, &q->ext);
-    wr_analysis_destroy(a);
-    a = NULL;
-    q->zmax = 0;
-    for (size_t k = 0; !s && k < nr * nt; k++)
-        q->zmax = fmax(q->zmax, fabs(z[k]));
-    if (!s && isfinite(q->ext.L_measured)) {
-        size_t n = 0;
-        while (n < nr && q->r[n] <= q->ext.L_measured)
-            n++;
-        if (n < 2)
-            n = nr < 2 ? nr : 2;
-        s = wr_analysis_create(n, nt, q->r, &ap, &a);
-        if (!s)
-            s = wr_analysis_summarize(a, z, &q->sm);
-        q->have_sm = !s;
-        wr_analysis_destroy(a);
-    }
-    free(z);
-    return s;
-}
-
-/* The protocol's spec and stage records (the seeded run: one stage). */
-struct stages {
-    char spec[160];
-    size_t n;
-    wr_protocol_stage *st;
-};
-
-static void json_stages(FILE *f, const struct stages *sg)
+static void json_stages(FILE *f, const wr_case_result *cr)
 {
     fputs(", \"protocol\": ", f);
-    json_string(f, sg->spec);
+    json_string(f, cr->protocol);
     fputs(", \"stages\": [", f);
-    for (size_t k = 0; k < sg->n; k++) {
-        const wr_protocol_stage *t = &sg->st[k];
+    for (size_t k = 0; k < cr->n_stages; k++) {
+        const wr_protocol_stage *t = &cr->stages[k];
         fputs(k ? ", {\"name\": " : "{\"name\": ", f);
         json_string(f, t->name);
         fputs(", \"tau\": ", f);
@@ -639,48 +532,30 @@ static void json_stages(FILE *f, const struct stages *sg)
     fputc(']', f);
 }
 
-static void text_stages(const struct stages *sg)
+static void text_stages(const wr_case_result *cr)
 {
-    if (sg->n < 2 && !strcmp(sg->spec, "seed"))
+    if (cr->n_stages < 2 && !strcmp(cr->protocol, "seed"))
         return;
-    printf("protocol %s: %zu stages\n", sg->spec, sg->n);
-    for (size_t k = 0; k < sg->n; k++)
+    const wr_protocol_stage *st = cr->stages;
+    printf("protocol %s: %zu stages\n", cr->protocol, cr->n_stages);
+    for (size_t k = 0; k < cr->n_stages; k++)
         printf("  %-16s tau %-8.5g energy %.12g  %llu steps  %.2f s  %s\n",
-               sg->st[k].name, sg->st[k].tau, sg->st[k].energy,
-               (unsigned long long)sg->st[k].steps, sg->st[k].seconds,
-               sg->st[k].converged ? "converged"
-                                   : wr_relax_stop_name(sg->st[k].stop));
+               st[k].name, st[k].tau, st[k].energy,
+               (unsigned long long)st[k].steps, st[k].seconds,
+               st[k].converged ? "converged"
+                               : wr_relax_stop_name(st[k].stop));
 }
 
-static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
-                   int json, const wr_warnings *warn, const struct stages *sg)
+/* Everything printed comes from the case's result (case.h). */
+static void report(const wr_case_result *cr, int json)
 {
-    wr_params p;
-    size_t nr, nt;
-    wr_relax_params(rx, &p, NULL);
-    wr_relax_shape(rx, &nr, &nt);
-    struct measures q;
-    memset(&q, 0, sizeof q);
-    q.amp = malloc(nr * sizeof *q.amp);
-    q.m = malloc(nr * sizeof *q.m);
-    q.r = malloc(nr * sizeof *q.r);
-    q.wr = malloc(nr);
-    if (!q.amp || !q.m || !q.r || !q.wr) {
-        cli_error("relax: out of memory");
-        goto out;
-    }
-    wr_status sm = measure(rx, &p, nr, nt, &q);
-    if (sm) {
-        cli_lib_error("relax: measuring the pattern", sm);
-        goto out;
-    }
-    double Lm = q.ext.L_measured, Lt = NAN, Lres = NAN;
-    if (wr_tft_extent(&p, &Lt) != WR_OK)
-        Lt = NAN;
-    if (wr_tft_extent_residual(&p, -1.0, &Lres) != WR_OK)
-        Lres = NAN;
-    const char *cls = q.have_sm ? wr_pattern_class_name(q.sm.pattern)
-                                : wr_pattern_class_name(WR_PATTERN_FLAT);
+    wr_status s = cr->status;
+    const wr_relax_result *res = &cr->relax;
+    size_t nr = cr->nr, nt = cr->ntheta;
+    double Lm = cr->L_measured, Lt = cr->L_tft, Lres = cr->L_residual;
+    const char *cls = wr_pattern_class_name(cr->pattern);
+    const double *rr = cr->r, *mm = cr->m, *amp = cr->amp;
+    const unsigned char *wr = cr->wrinkled;
     const wr_relax_energy *e = &res->energy;
     FILE *f = stdout;
     if (json) {
@@ -701,8 +576,7 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         json_number(f, res->force_inf);
         fputs(", \"energy_change\": ", f);
         json_number(f, res->energy_change);
-        wr_relax_options ro;
-        wr_relax_params(rx, NULL, &ro);
+        const wr_relax_options ro = cr->options;
         fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
                 "\"precond\": \"%s\", "
                 "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
@@ -715,7 +589,7 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         fputs(", \"L_measured\": ", f);
         json_number(f, Lm);
         fputs(", \"L_fit\": ", f);
-        json_number(f, q.ext.L_fit);
+        json_number(f, cr->L_fit);
         fputs(", \"L_tft\": ", f);
         json_number(f, Lt);
         fputs(", \"L_residual\": ", f);
@@ -725,18 +599,18 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
         fputs(", \"m_of_r\": [", f);
         int first = 1;
         for (size_t i = 0; i < nr && isfinite(Lm); i++)
-            if (q.wr[i] && q.r[i] <= Lm) {
+            if (wr[i] && rr[i] <= Lm) {
                 fputs(first ? "[" : ", [", f);
-                json_number(f, q.r[i]);
+                json_number(f, rr[i]);
                 fputs(", ", f);
-                json_number(f, q.m[i]);
+                json_number(f, mm[i]);
                 fputc(']', f);
                 first = 0;
             }
         fputs("], \"zeta_max\": ", f);
-        json_number(f, q.zmax);
-        json_warnings(f, warn);
-        json_stages(f, sg);
+        json_number(f, cr->zeta_max);
+        json_warnings(f, &cr->warnings);
+        json_stages(f, cr);
         fputs("}\n", f);
     } else {
         printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
@@ -748,30 +622,25 @@ static void report(wr_relax *rx, wr_status s, const wr_relax_result *res,
                e->boundary);
         printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
                res->force_inf, res->energy_change, res->dt);
-        text_stages(sg);
+        text_stages(cr);
         if (res->precond_refreshes)
             printf("preconditioner: %llu refreshes, %.2f s\n",
                    (unsigned long long)res->precond_refreshes,
                    res->precond_seconds);
         if (isfinite(Lm))
             printf("L_measured %.5g, L_fit %.5g, L_tft %.5g, L_residual %.5g, "
-                   "zeta_max %.4g, class %s\n", Lm, q.ext.L_fit, Lt, Lres,
-                   q.zmax, cls);
+                   "zeta_max %.4g, class %s\n", Lm, cr->L_fit, Lt, Lres,
+                   cr->zeta_max, cls);
         else
             printf("no wrinkles (every ring flat against the sheet's scale): "
                    "L_tft %.5g, L_residual %.5g, zeta_max %.4g, class %s\n",
-                   Lt, Lres, q.zmax, cls);
+                   Lt, Lres, cr->zeta_max, cls);
         printf("%8s %8s %10s\n", "r", "m", "amplitude");
         size_t stride = nr > 40 ? nr / 40 : 1;
         for (size_t i = 0; i < nr && isfinite(Lm); i += stride)
-            if (q.wr[i] && q.r[i] <= Lm)
-                printf("%8.4f %8.0f %10.4g\n", q.r[i], q.m[i], q.amp[i]);
+            if (wr[i] && rr[i] <= Lm)
+                printf("%8.4f %8.0f %10.4g\n", rr[i], mm[i], amp[i]);
     }
-out:
-    free(q.amp);
-    free(q.m);
-    free(q.r);
-    free(q.wr);
 }
 
 /* --start-from FILE: the checkpoint's sheet and state carried to the grid
@@ -796,56 +665,6 @@ static wr_status start_from(struct opts *o, wr_relax **out)
     s = wr_relax_create_from(src, &fo, out);
     wr_relax_destroy(src);
     return s;
-}
-
-/* The seeded run (no --protocol) as a one-stage protocol record. */
-static void seed_stage(const wr_relax *rx, wr_status s,
-                       const wr_relax_result *res, struct stages *sg)
-{
-    wr_params p;
-    wr_relax_options ro;
-    wr_relax_params(rx, &p, &ro);
-    snprintf(sg->spec, sizeof sg->spec, "seed");
-    sg->n = 1;
-    wr_protocol_stage *t = sg->st;
-    memset(t, 0, sizeof *t);
-    snprintf(t->name, sizeof t->name, "seed %llu", (unsigned long long)ro.seed);
-    t->tau = p.tau;
-    t->energy = res->energy.total;
-    t->steps = res->steps;
-    t->seconds = res->seconds;
-    t->status = (int)s;
-    t->stop = res->stop;
-    t->converged = s == WR_OK;
-}
-
-static int protocol_stages(const wr_protocol *pr, struct stages *sg)
-{
-    wr_protocol_options po;
-    size_t done;
-    wr_protocol_get_options(pr, &po);
-    wr_protocol_format(&po, sg->spec, sizeof sg->spec);
-    wr_protocol_progress(pr, NULL, &done);
-    sg->st = calloc(done ? done : 1, sizeof *sg->st);
-    if (!sg->st)
-        return -1;
-    for (size_t k = 0; k < done; k++)
-        wr_protocol_stage_info(pr, k, &sg->st[k]);
-    sg->n = done;
-    return 0;
-}
-
-/* A plain checkpoint must not leave a protocol's side files beside it. */
-static void remove_side_files(const char *ck)
-{
-    char *sp = malloc(strlen(ck) + 16);
-    if (!sp)
-        return;
-    sprintf(sp, "%s.protocol", ck);
-    unlink(sp);
-    sprintf(sp, "%s.best", ck);
-    unlink(sp);
-    free(sp);
 }
 
 int cmd_relax(int argc, char **argv)
@@ -888,18 +707,13 @@ int cmd_relax(int argc, char **argv)
         s = start_from(&o, &rx);
         if (s != WR_OK)
             return cli_lib_error("relax: --start-from", s);
-    } else {
-        if (auto_resolution(&o) != 0)
-            return CLI_EXIT_FAIL;
-        s = o.protocol ? wr_protocol_create(&o.p, &o.o, &o.po, &pr)
-                       : wr_relax_create(&o.p, &o.o, &rx);
-        if (s != WR_OK)
-            return cli_lib_error("relax", s);
+    } else if (check_case(&o) != 0) {
+        return CLI_EXIT_FAIL;
     }
     int rc = CLI_EXIT_FAIL;
     char *ck = NULL;
-    wr_protocol_stage seed_rec;
-    struct stages sg = {"", 0, &seed_rec};
+    wr_case_result cr;
+    memset(&cr, 0, sizeof cr);
     if (make_dir(o.out) != 0 || !(ck = cli_join(o.out, "checkpoint.wrc")))
         goto done;
     struct monitor_ctx mc = {o.progress || isatty(STDERR_FILENO),
@@ -908,64 +722,44 @@ int cmd_relax(int argc, char **argv)
     o.ro.monitor = monitor;
     o.ro.user = &mc;
     o.ro.checkpoint_path = ck;
+    wr_case c;
+    fill_case(&o, &c);
+    c.checkpoint = ck;
+    c.level_done = o.progress ? level_line : NULL;
     struct sigaction sa, old;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_sigint;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, &old);
-    wr_relax_result res;
-    memset(&res, 0, sizeof res);
-    if (pr) {
-        s = wr_protocol_run(pr, &o.ro, &res);
-    } else {
-        s = o.levels > 1 ? coarse_levels(&o, &rx, &res) : WR_OK;
-        if (s == WR_OK) {
-            wr_relax_result fine;
-            memset(&fine, 0, sizeof fine);
-            s = wr_relax_run(rx, &o.ro, &fine);
-            add_result(&res, &fine);
-        }
-    }
+    if (rx || pr) /* a checkpoint's handle: the case goes on from it */
+        s = wr_case_continue(&c, rx, pr, &cr, &rx);
+    else
+        s = wr_case_run(&c, &cr, &rx);
+    pr = NULL;
     sigaction(SIGINT, &old, NULL);
     if (mc.show && mc.tty)
         fputc('\n', stderr);
-    if (s != WR_OK && s != WR_EMAXITER && s != WR_EMAXTIME && s != WR_ESTOPPED) {
+    wr_status rs = cr.status; /* the relaxation's */
+    if (!cr.relaxed || (rs != WR_OK && rs != WR_EMAXITER &&
+                        rs != WR_EMAXTIME && rs != WR_ESTOPPED)) {
         cli_lib_error("relax", s);
         goto done;
     }
-    if (s != WR_OK)
+    if (s != rs) { /* the checkpoint or the measures */
+        cli_lib_error("relax", s);
+        goto done;
+    }
+    if (rs != WR_OK)
         cli_error("relax: %s", wr_last_error());
-    wr_status cs;
-    if (pr) {
-        cs = wr_protocol_checkpoint_write(pr, ck);
-    } else {
-        remove_side_files(ck);
-        cs = wr_relax_checkpoint_write(rx, ck);
-    }
-    if (cs != WR_OK) {
-        cli_lib_error("relax: checkpoint", cs);
-        goto done;
-    }
-    if (s == WR_ESTOPPED)
+    if (rs == WR_ESTOPPED)
         cli_error("relax: interrupted at step %llu; checkpoint written to %s",
-                  (unsigned long long)res.steps, ck);
-    if (pr) {
-        if (protocol_stages(pr, &sg) != 0 ||
-            wr_protocol_take_relaxer(pr, &rx) != WR_OK) {
-            cli_error("relax: out of memory");
-            sg.st = sg.st ? sg.st : &seed_rec;
-            goto done;
-        }
-    } else {
-        seed_stage(rx, s, &res, &sg);
-    }
-    if (write_outputs(rx, o.out) != 0)
+                  (unsigned long long)cr.relax.steps, ck);
+    if (!rx || write_outputs(rx, o.out) != 0)
         goto done;
-    report(rx, s, &res, o.json, &o.warn, &sg);
-    rc = (fflush(stdout) == 0 && s == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
+    report(&cr, o.json);
+    rc = (fflush(stdout) == 0 && rs == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
-    if (sg.st != &seed_rec)
-        free(sg.st);
+    wr_case_result_free(&cr);
     free(ck);
     free(o.out_alloc);
     wr_protocol_destroy(pr);

@@ -17,6 +17,7 @@
 #include "wrinkle/sweep.h"
 #include "wrinkle/relax.h"
 #include "wrinkle/protocol.h"
+#include "wrinkle/case.h"
 #include "wrinkle/names.h"
 
 #endif
