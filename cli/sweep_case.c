@@ -1,25 +1,15 @@
-/* One case of `wrinkle sweep` (see sweep_case.h): relax the Lamé annulus at
- * (tau, Bo, eps) with the explicit FvK relaxer (relax.h, docs/theory.md Sec. 6)
- * and classify its deflection with the pattern analysis (analysis.h,
- * docs/theory.md Sec. 7) with the sheet's flat floor
- * (wr_analysis_params_for_sheet) over the rings r <= L_measured
- * (wr_analysis_extent, the one definition).  Grid
- * defaults follow `wrinkle relax`: ntheta the smallest 2^a 3^b >=
- * max(64, 4 m_bar(L)), radial spacing <= min(lambda_bar/8, 0.02) over
- * [1, 1.25 L] (a fraction 0.8 of the cells), geometric beyond. */
+/* One case of `wrinkle sweep` (see sweep_case.h): the case (case.h,
+ * wr_case_run) at (tau, Bo, eps): the Lamé annulus relaxed with the
+ * explicit FvK relaxer (relax.h, docs/theory.md Sec. 6) on the automatic
+ * grid of `wrinkle relax` and classified by the case's summary rule (the
+ * pattern analysis with the sheet's flat floor over the rings
+ * r <= L_measured, analysis.h, docs/theory.md Sec. 7). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "sweep_case.h"
-
-#define TRY(expr)                \
-    do {                         \
-        wr_status try_s_ = (expr); \
-        if (try_s_ != WR_OK)     \
-            return try_s_;       \
-    } while (0)
 
 void sweep_case_defaults(sweep_case_opts *o)
 {
@@ -99,6 +89,7 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
     } else if (!strcmp(a, "--protocol")) {
         rc = cli_parse_name(a, wr_protocol_parse(v, &o->po));
         o->have_protocol = !rc;
+        o->protocol = v;
     } else if (!strcmp(a, "--save-fields")) {
         o->save_dir = v;
         rc = 0;
@@ -107,31 +98,41 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
     return rc ? -1 : 1;
 }
 
-static wr_status setup(const sweep_case_opts *o, const wr_sweep_case *c,
-                       wr_params *p, wr_relax_options *ro)
+/* The case of (tau, Bo, eps) with the sweep's options (case.h). */
+static void fill_case(const sweep_case_opts *o, const wr_sweep_case *c,
+                      wr_case *k)
 {
-    wr_params_default(p);
-    p->tau = c->tau;
-    p->bo = c->bo;
-    p->eps = c->eps;
-    p->stretch = o->stretch;
-    p->nu = o->nu;
-    p->r_out = o->r_out;
-    TRY(wr_params_validate(p));
-    TRY(wr_relax_options_default(ro));
-    size_t nr, nt;
-    TRY(wr_relax_resolution(p, ro->r_fine, ro->fine_fraction, &nr, &nt));
-    ro->ntheta = o->ntheta ? (size_t)o->ntheta : nt;
-    ro->nr = o->nr ? (size_t)o->nr : nr;
-    ro->seed = o->seed;
-    ro->zeta_noise = o->noise;
-    return WR_OK;
+    wr_case_default(k);
+    k->params.tau = c->tau;
+    k->params.bo = c->bo;
+    k->params.eps = c->eps;
+    k->params.stretch = o->stretch;
+    k->params.nu = o->nu;
+    k->params.r_out = o->r_out;
+    k->relax.ntheta = (size_t)o->ntheta; /* 0: the automatic grid */
+    k->relax.nr = (size_t)o->nr;
+    k->relax.seed = o->seed;
+    k->relax.zeta_noise = o->noise;
+    k->run.max_steps = (uint64_t)o->max_steps;
+    k->run.ftol = o->ftol;
+    if (o->etol >= 0)
+        k->run.etol = o->etol;
+    k->run.require_both = o->require_both;
+    k->run.max_seconds = o->max_seconds;
+    k->protocol = o->have_protocol ? o->protocol : NULL;
 }
 
+/* --save-fields: DIR/case-ID/zeta.npy, radii.npy, sheet.json. */
 static void save_fields(const char *dir, size_t id, const wr_params *p,
-                        const double *z, const double *r, size_t nr,
-                        size_t nt)
+                        const wr_relax *rx, size_t nr, size_t nt)
 {
+    double *z = malloc(nr * nt * sizeof *z), *r = malloc(nr * sizeof *r);
+    if (!z || !r || wr_relax_get_state(rx, NULL, NULL, z) != WR_OK ||
+        wr_relax_radii(rx, r) != WR_OK) {
+        free(z);
+        free(r);
+        return;
+    }
     char d[1024], f[1100];
     snprintf(d, sizeof d, "%s/case-%zu", dir, id);
     mkdir(d, 0777);
@@ -141,113 +142,55 @@ static void save_fields(const char *dir, size_t id, const wr_params *p,
     snprintf(f, sizeof f, "%s/radii.npy", d);
     wr_npy_write(f, WR_DTYPE_FLOAT64, 1, s1, r);
     cli_write_sheet_json(d, p);
+    free(z);
+    free(r);
 }
 
-/* Measure and classify zeta with the sheet's analysis parameters
- * (wr_analysis_params_for_sheet): the extent (wr_analysis_extent: the one
- * L_measured, and L_fit) over all rings, then the class over the rings
- * r <= L_measured (at least 2); no wrinkled ring: class flat. */
-static wr_status classify(const wr_params *p, const double *z, const double *r,
-                          size_t nr, size_t nt, wr_sweep_row *w)
-{
-    wr_analysis_params ap;
-    TRY(wr_analysis_params_for_sheet(p, &ap));
-    wr_analysis *a;
-    TRY(wr_analysis_create(nr, nt, r, &ap, &a));
-    wr_wrinkle_extent e;
-    wr_status st = wr_analysis_extent(a, z, &e);
-    wr_analysis_destroy(a);
-    if (st)
-        return st;
-    w->L_measured = e.L_measured;
-    w->L_fit = e.L_fit;
-    if (!isfinite(e.L_measured)) {
-        w->pattern = WR_PATTERN_FLAT;
-        return WR_OK;
-    }
-    size_t n = 0;
-    while (n < nr && r[n] <= e.L_measured)
-        n++;
-    if (n < 2)
-        n = nr < 2 ? nr : 2;
-    TRY(wr_analysis_create(n, nt, r, &ap, &a));
-    wr_analysis_summary s;
-    st = wr_analysis_summarize(a, z, &s);
-    wr_analysis_destroy(a);
-    if (st)
-        return st;
-    w->n_defects = s.n_defects;
-    w->net_charge = s.net_charge;
-    w->dm = s.dm;
-    w->defects_per_wrinkle = s.defects_per_wrinkle;
-    w->m_inner = s.m_inner;
-    w->m_outer = s.m_outer;
-    w->m_mean = s.m_mean;
-    w->pattern = (int)s.pattern;
-    return WR_OK;
-}
-
-/* Relax and measure; returns the relax status (the row is filled even for
- * an unconverged run) or a setup/analysis failure. */
+/* Relax and measure (wr_case_run); returns the relax status (the row is
+ * filled even for an unconverged run) or a setup/analysis failure. */
 static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
                             wr_sweep_row *w)
 {
-    wr_params p;
-    wr_relax_options ro;
-    TRY(setup(o, c, &p, &ro));
+    wr_case k;
+    fill_case(o, c, &k);
+    wr_case_result cr;
     wr_relax *rx = NULL;
-    wr_protocol *pr = NULL;
-    if (o->have_protocol) {
-        TRY(wr_protocol_create(&p, &ro, &o->po, &pr));
-        wr_protocol_format(&o->po, w->protocol, sizeof w->protocol);
-    } else {
-        TRY(wr_relax_create(&p, &ro, &rx));
-        snprintf(w->protocol, sizeof w->protocol, "seed");
+    wr_status s = wr_case_run(&k, &cr, o->save_dir ? &rx : NULL);
+    if (!cr.relaxed) { /* setup failed, or a protocol ran no stage */
+        wr_case_result_free(&cr);
+        return s;
     }
-    wr_relax_run_options run;
-    wr_relax_run_options_default(&run);
-    run.max_steps = (uint64_t)o->max_steps;
-    run.ftol = o->ftol;
-    if (o->etol >= 0)
-        run.etol = o->etol;
-    run.require_both = o->require_both;
-    run.max_seconds = o->max_seconds;
-    wr_relax_result res;
-    memset(&res, 0, sizeof res);
-    wr_status st = pr ? wr_protocol_run(pr, &run, &res)
-                      : wr_relax_run(rx, &run, &res);
-    if (pr) { /* the kept state's handle (NULL only if no stage ran) */
-        if (wr_protocol_take_relaxer(pr, &rx) != WR_OK)
-            rx = NULL;
-        wr_protocol_destroy(pr);
-        if (!rx)
-            return st != WR_OK ? st : WR_EFAILED;
-    }
+    snprintf(w->protocol, sizeof w->protocol, "%.95s", cr.protocol);
+    wr_status st = cr.status;
     /* a fault (WR_ENUMERIC, ...) has no stop of its own to record */
     w->stop = st == WR_OK || st == WR_EMAXITER || st == WR_EMAXTIME ||
                       st == WR_ESTOPPED
-                  ? (int)res.stop
+                  ? (int)cr.relax.stop
                   : WR_SWEEP_NONE;
-    w->steps = res.steps;
-    w->energy = res.energy.total;
-    w->force_inf = res.force_inf;
-    size_t nr = ro.nr, nt = ro.ntheta;
-    double *z = malloc(nr * nt * sizeof *z), *r = malloc(nr * sizeof *r);
-    wr_status sa = WR_ENOMEM;
-    if (z && r && st != WR_ENUMERIC) {
-        sa = wr_relax_get_state(rx, NULL, NULL, z);
-        if (!sa)
-            sa = wr_relax_radii(rx, r);
-        if (!sa && o->save_dir)
-            save_fields(o->save_dir, c->id, &p, z, r, nr, nt);
-        if (!sa)
-            sa = classify(&p, z, r, nr, nt, w);
+    w->steps = cr.relax.steps;
+    w->energy = cr.relax.energy.total;
+    w->force_inf = cr.relax.force_inf;
+    if (rx && st != WR_ENUMERIC)
+        save_fields(o->save_dir, c->id, &cr.params, rx, cr.nr, cr.ntheta);
+    if (cr.measured) {
+        w->L_measured = cr.L_measured;
+        w->L_fit = cr.L_fit;
+        w->pattern = (int)cr.pattern;
     }
-    free(z);
-    free(r);
+    if (cr.measured && isfinite(cr.L_measured)) {
+        const wr_analysis_summary *sm = &cr.summary;
+        w->n_defects = sm->n_defects;
+        w->net_charge = sm->net_charge;
+        w->dm = sm->dm;
+        w->defects_per_wrinkle = sm->defects_per_wrinkle;
+        w->m_inner = sm->m_inner;
+        w->m_outer = sm->m_outer;
+        w->m_mean = sm->m_mean;
+    }
+    wr_case_result_free(&cr);
     wr_relax_destroy(rx);
-    if (st == WR_OK && sa != WR_OK && st != WR_ENUMERIC)
-        st = sa;
+    if (st == WR_OK && s != WR_OK)
+        st = s;
     return st;
 }
 

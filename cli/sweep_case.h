@@ -14,6 +14,7 @@ typedef struct sweep_case_opts {
     unsigned long long seed;
     const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
     int have_protocol;    /* --protocol given (else the seeded run)        */
+    const char *protocol; /* its spec (argv)                               */
     wr_protocol_options po;
 } sweep_case_opts;
 
