@@ -97,7 +97,7 @@ TOOL     := $(OUT)bin/wrinkle
 
 .PHONY: all build mpi deps deps-python deps-vtk deps-mpi check check-run check-c \
         check-python check-symbols check-install check-cli check-vts \
-        check-headers check-notebook check-slow demo \
+        check-headers check-notebook check-slow check-examples demo \
         demo-run bench bench-run install uninstall clean valgrind
 .DELETE_ON_ERROR:
 
@@ -192,19 +192,28 @@ $(B)/bench/bench_%: bench/bench_%.c $(STATIC)
 	$(CC) $(BASE_CFLAGS) -O3 $(SRC_INC) -Icli $(DEP_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
 
 # Header dependencies written by -MMD -MP (absent before the first build).
--include $(wildcard $(B)/lib/*/*.d $(B)/cli/*.d $(B)/tests/*.d $(B)/bench/*.d \
+-include $(wildcard $(B)/lib/*/*.d $(B)/cli/*.d $(B)/tests/*.d $(B)/bench/*.d $(B)/examples/*.d \
                     build/fuzz/lib/*/*.d build/fuzz/cli/*.d build/fuzz/*.d)
 
 # ---- tests -----------------------------------------------------------------
 # (The C tests write scratch files below build/tests/ in either flavour.)
 check-run: check-headers check-c check-symbols check-cli check-install \
-           check-python check-vts check-notebook
+           check-python check-vts check-notebook check-examples
 	@echo "make check: all tests passed"
 
 check-c: $(TEST_BIN) $(TOOL) $(if $(HAVE_MPI),$(MPI_TOOL))
 	@mkdir -p build/tests
 	@set -e; for t in $(TEST_BIN); do \
 	    echo "== $$t"; WRINKLE_TOOL=$(CURDIR)/$(TOOL) $$t; done
+
+# examples/paper_case.c (the paper's case through wr_case_run) on a small
+# grid: 40 x 128, a few seconds.
+EXAMPLE_BIN := $(B)/examples/paper_case
+$(B)/examples/%: examples/%.c $(STATIC)
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) -o $@ $< $(STATIC) $(LDLIBS_ALL)
+check-examples: $(EXAMPLE_BIN)
+	@$(EXAMPLE_BIN) 40 128
 
 # Every public header compiles alone, as C11 and as C++17.
 CXX ?= c++
