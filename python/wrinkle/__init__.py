@@ -33,6 +33,8 @@ from .relax import Relaxer
 from . import protocol
 from .protocol import Protocol, run_protocol
 from . import sweep
+from . import case
+from .case import run_case
 
 library_path = _lib.path
 
