@@ -7,13 +7,16 @@
 2. If the library has the relaxer: an FvK relaxation of a defect-rich sheet
    (tau = 6, Bo = 30, sqrt(Bo eps) = 0.03, R_out = 12, Y/gamma_in = 1e3,
    nu = 0.3; a coarser wrinkle than 1. so that it runs in minutes) with
-   the preconditioned relaxer to convergence (the library's default rule:
+   the preconditioned relaxer to convergence through the case layer
+   (wrinkle.case.run_case, wr_case_run; the library's default rule:
    force_inf <= 1e-4 and a relative energy change <= 1e-6 over the last
    1000 steps; capped at --steps and 175 s, --seconds; the energy panel's
    title and summary.json's "converged" say whether it converged, exactly
    when the run returned WR_OK), then the paper's
-   pattern analysis (wrinkle number, defects, class, ell_par/lambda) and a
-   comparison with the TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
+   pattern analysis (wrinkle number, defects, class, ell_par/lambda) on the
+   case's rings r <= L_measured (the summary rule of `wrinkle relax`;
+   earlier versions of the demo used r <= 1.25 L_tft) and a comparison with the
+   TFT extent L, m_bar(r), Eq. 17 and the TFT stresses.
 
 Writes to --out (default out/demo):
   tft_fields.png      TFT stresses, Phi^2, m_bar(r), ell_par/lambda (Eq. 17)
@@ -135,25 +138,25 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     relative energy change <= 1e-6 over 1000 steps), analyse, compare with
     the predictions, print, draw out/demo.png; fills summary["converged"]
     and summary["relax"]; returns the figure."""
-    from wrinkle import analysis, relax
+    from wrinkle import analysis
+    from wrinkle.case import run_case
     q = wrinkle.Params(**(case or RELAX_CASE))
     L = tft.extent(q)
     print()
     print("FvK relaxation: tau = %g, Bo = %g, sqrt(Bo eps) = %g, R_out = %g, "
           "Y/gamma_in = %g, nu = %g" % (q.tau, q.bo, q.sqrt_bo_eps, q.r_out,
                                         q.stretch, q.nu))
-    with relax.Relaxer(q, nr=nr, ntheta=ntheta, seed=seed) as rx:
-        rf = rx.options["r_fine"]
-        print("  grid %d x %d (stretched in r, fine over [1, %s]), preconditioned, "
-              "at most %d steps and %g s" % (rx.nr, rx.ntheta,
-                                             "%.3g" % rf if rf > 0 else
-                                             "auto", steps, seconds))
-        res = rx.run(max_steps=steps, max_seconds=seconds, ftol=1e-4,
-                     etol=1e-6, converge="both", progress=True)
+    print("  grid %d x %d (stretched in r), preconditioned, at most %d steps "
+          "and %g s" % (nr, ntheta, steps, seconds))
+    # the case layer (wr_case_run): relaxation, extent, class by the one
+    # summary rule (rings r <= L_measured), as `wrinkle relax --json`
+    res, rx = run_case(q, nr=nr, ntheta=ntheta, seed=seed,
+                       max_steps=steps, max_seconds=seconds, ftol=1e-4,
+                       etol=1e-6, converge="both", progress=True,
+                       relaxer=True)
+    with rx:
         rdir = rx.save(os.path.join(out, "relax"), overwrite=True)
         r, zeta = rx.radii, rx.zeta
-        meas = rx.measure()          # zeta_max
-        ext = rx.extent()            # the one L_measured, and L_fit
         sheet = analysis.params_for_sheet(q)
         hist = rx.history()
         st = rx.stresses()
@@ -165,27 +168,25 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     print("  energy %.8g = stretch %.6g + bend %.4g + substrate %.4g + "
           "boundary %.6g" % (e.total, e.stretch, e.bend, e.substrate,
                              e.boundary))
-    try:
-        L_res = tft.extent_residual(q)
-    except ValueError:
-        L_res = math.nan
+    L_res = res.L_residual
     print("  wrinkled zone           L_measured = %.4f, L_fit = %.4f "
           "(wr_analysis_extent)  vs TFT L = %.4f (%+.1f%%), residual-"
           "corrected L = %.4f (%+.1f%%)"
-          % (ext.L_measured, ext.L_fit, L, 100 * (ext.L_measured / L - 1),
-             L_res, 100 * (ext.L_measured / L_res - 1)))
-    # the paper's analysis on the rings r <= 1.25 L with the sheet's flat
-    # floor (flat rings: m = NaN, Psi = 0, no defects)
-    w = r <= 1.25 * L
-    rw, zw = r[w], np.ascontiguousarray(zeta[w])
+          % (res.L_measured, res.L_fit, L, 100 * (res.L_measured / L - 1),
+             L_res, 100 * (res.L_measured / L_res - 1)))
+    # the paper's analysis on the case's rings (r <= L_measured, at least
+    # 2; all rings if flat) with the sheet's flat floor (flat rings: m =
+    # NaN, Psi = 0, no defects); the class and defect count are the case's
+    n = res.n_summary or r.size
+    rw, zw = r[:n], np.ascontiguousarray(zeta[:n])
     with analysis.Analysis(rw, zw.shape[1], **sheet) as an:
         wn = an.wrinkle_number(zw)
         d = an.defects(zw)
-        sm = an.summarize(zw)
         ep = an.ell_par(zw)
         psi, m_used = an.demodulate(zw)
+    sm = res.summary
     npy.save(os.path.join(rdir, "psi.npy"), psi)
-    L_an = float(rw[wn.m_acf > 0].max()) if (wn.m_acf > 0).any() else 1.0
+    L_an = float(res.r[res.wrinkled].max()) if res.wrinkled.any() else 1.0
     print("  outermost wrinkled ring %.4f (analysis: rms above 5%% of the "
           "largest and the sheet's floor)  vs TFT L (%+.1f%%)"
           % (L_an, 100 * (L_an / L - 1)))
@@ -217,7 +218,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
           " with L_residual %.3g (range %.3g-%.3g)"
           % (qm["mean"], qm["min"], qm["max"], qm["n"], qe["mean"],
              qe["min"], qe["max"], qr["mean"], qr["min"], qr["max"]))
-    wz = (st.r > 1.1) & (st.r < 0.8 * ext.L_measured)
+    wz = (st.r > 1.1) & (st.r < 0.8 * res.L_measured)
     lm = tft.lame(q, st.r)
     hoop = float(np.median(st.sigma_tt[wz])) if wz.any() else math.nan
     hoop9 = -2 * math.sqrt(q.eps * q.bo)
@@ -247,8 +248,7 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
                         ax=axs[0, 1], label="m(r), autocorrelation")
     plot.modulation_length(rw[inner], ep.ell_par_over_lambda[inner], q,
                            ax=axs[0, 2], label="buffer spacing (>= 6 buffers)")
-    keep = rw <= L_an
-    plot.amplitude(psi[keep], rw[keep], defects=d, ax=axs[1, 0],
+    plot.amplitude(psi, rw, defects=d, ax=axs[1, 0],
                    title="|Psi| (m_a = %d) and defects" % m_used)
     energy_title = convergence_title(res)
     plot.energy_convergence(np.append(hist.step, res.steps),
@@ -276,13 +276,13 @@ def relax_part(out, seconds, nr, ntheta, summary, case=None, seed=1,
     summary["relax"] = dict(
         params=q.as_dict(), nr=int(r.size), ntheta=int(zeta.shape[1]),
         steps=int(res.steps), seconds=res.seconds, converged=res.converged,
-        status=res.run_status, stop=res.stop, status_code=res.status_name,
+        status=res.run_status, stop=res.stop, status_code=res.status,
         force_inf=res.force_inf, energy_change=res.energy_change,
         energy_title=energy_title,
-        energy=e._asdict(), L_measured=ext.L_measured, L_fit=ext.L_fit,
+        energy=e._asdict(), L_measured=res.L_measured, L_fit=res.L_fit,
         L_tft=L, L_residual=L_res,
-        L_analysis=L_an,
-        zeta_max=meas.zeta_max, m_over_mbar=rs, defects=int(sm.n_defects),
+        L_analysis=L_an, summary_rings=int(res.n_summary),
+        zeta_max=res.zeta_max, m_over_mbar=rs, defects=int(sm.n_defects),
         net_charge=int(sm.net_charge), pattern=sm.pattern,
         defects_per_wrinkle=sm.defects_per_wrinkle,
         ell_par_over_lambda_measured=qm, ell_par_over_lambda_eq17=qe,

@@ -30,7 +30,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 import wrinkle  # noqa: E402
-from wrinkle import analysis, scales, tft  # noqa: E402
+from wrinkle import analysis, case, relax, scales, tft  # noqa: E402
 
 
 def params_of(run):
@@ -43,24 +43,23 @@ def params_of(run):
 def measure(run, p):
     z = np.load(os.path.join(run, "zeta.npy"))
     r = np.load(os.path.join(run, "radii.npy")).reshape(-1)  # (nr,) or (nr, 1)
+    # the case's extent and class (wr_case_measure on the run's checkpoint:
+    # the summary over the rings r <= L_measured, at least 2)
+    with relax.Relaxer.from_checkpoint(os.path.join(run, "checkpoint.wrc")) \
+            as rx:
+        cm = case.measure(rx)
+    L, sm = cm.L_measured, cm.summary
+    inside = cm.wrinkled & (r <= L) if np.isfinite(L) else cm.wrinkled
     ap = analysis.params_for_sheet(p)
     with analysis.Analysis(r, z.shape[1], **ap) as a:
-        ext = a.extent(z)
         wn = a.wrinkle_number(z)
-        amp = a.ring_amplitude(z)
-        L = ext.L_measured
-        inside = amp.wrinkled & (r <= L) if np.isfinite(L) else amp.wrinkled
         zones = a.zones(z)
-    n = max(2, int(np.searchsorted(r, L, side="right"))) if np.isfinite(L) \
-        else r.size
-    with analysis.Analysis(r[:n], z.shape[1], **ap) as a:
-        sm = a.summarize(z[:n])
     mbar = scales.m_bar(p, r)
     # Eq. 17 exists inside the zone only (NaN beyond): as published (TFT L)
     # and with the residual-state extent
     eq17 = scales.ell_par_over_lambda_eq17(p, r)
     eq17_res = scales.ell_par_over_lambda_eq17(p, r, tft.extent_residual(p))
-    return dict(z=z, r=r, L=L, L_fit=ext.L_fit, m=wn.m_acf, mbar=mbar,
+    return dict(z=z, r=r, L=L, L_fit=cm.L_fit, m=wn.m_acf, mbar=mbar,
                 inside=inside, ell_par=zones.ell_par_over_lambda,
                 zone_width=zones.zone_width_over_lambda,
                 halfheight_width=zones.halfheight_width_over_lambda,

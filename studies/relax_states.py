@@ -31,7 +31,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "python"))
 import wrinkle  # noqa: E402
-from wrinkle import analysis, relax, tft  # noqa: E402
+from wrinkle import analysis, case, relax, tft  # noqa: E402
 
 
 def main():
@@ -76,14 +76,13 @@ def main():
         d = os.path.join(a.out, st.replace(":", "-"))
         rx.save(d, overwrite=True)
         z = rx.zeta
-        ap_ = analysis.params_for_sheet(p)
-        with analysis.Analysis(rx.radii, rx.ntheta, **ap_) as an:
-            ext = an.extent(z)
-            n = max(2, int(np.searchsorted(rx.radii, ext.L_measured,
-                                           side="right"))) \
-                if np.isfinite(ext.L_measured) else rx.nr
-        with analysis.Analysis(rx.radii[:n], rx.ntheta, **ap_) as an:
-            sm = an.summarize(z[:n])
+        # the case's measures and class (wr_case_measure: the summary over
+        # the rings r <= L_measured, at least 2)
+        cm = case.measure(rx)
+        sm = cm.summary
+        n = cm.n_summary or rx.nr
+        with analysis.Analysis(rx.radii[:n], rx.ntheta,
+                               **analysis.params_for_sheet(p)) as an:
             wn = an.wrinkle_number(z[:n])
         info = dict(start=st, status=res.status_name, converged=res.converged,
                     steps=res.steps, seconds=res.seconds,
@@ -92,7 +91,7 @@ def main():
                     cls=str(sm.pattern), n_defects=int(sm.n_defects),
                     m_min=float(np.nanmin(wn.m_acf)),
                     m_max=float(np.nanmax(wn.m_acf)),
-                    L_measured=float(ext.L_measured))
+                    L_measured=float(cm.L_measured))
         json.dump(info, open(os.path.join(d, "run.json"), "w"), indent=1)
         print("%-8s %-10s steps %6d  E %.13g  dE/E %.2g  |F| %.2g  %s, %d "
               "defects, m %.4g..%.4g" % (st, res.status_name, res.steps,

@@ -12,6 +12,8 @@ r <= L_measured, at least 2), m(r).
     >>> res.converged, res.L_measured, res.pattern, res.summary.n_defects
     >>> res, rx = wrinkle.case.run_case(p, relaxer=True)   # and the sheet
 
+    >>> m = wrinkle.case.measure(rx)   # the same measures of any Relaxer
+
 Keywords: the Relaxer's options (nr, ntheta, seed, noise, bending, ...),
 Relaxer.run's stopping rule (max_steps, max_seconds, ftol, etol,
 etol_window, require_both or converge, history_every, checkpoint_every,
@@ -57,6 +59,8 @@ if _AVAILABLE:
     _default = D("wr_case_default", [_P(CCase)])
     _run = D("wr_case_run", [_P(CCase), _P(CCaseResult), _P(_V)],
              status=False)
+    _measure = D("wr_case_measure", [_V, _V, _i, _P(_relax.CResult),
+                                     _P(CCaseResult)])
     _free = D("wr_case_result_free", [_P(CCaseResult)], None, status=False)
     _size = D("wr_case_struct_size", [ctypes.c_char_p], _sz, status=False)
     for _c, _n in ((CCase, b"wr_case"), (CCaseResult, b"wr_case_result")):
@@ -202,3 +206,22 @@ def run_case(params=None, protocol=None, levels=1, checkpoint=None,
     if rx is not None:
         rx.close()
     return out
+
+
+def measure(rx):
+    """The case's measures and class (wr_case_measure) of a Relaxer's
+    current state, by the same rule as run_case: L_measured (NaN: flat),
+    L_fit, L_tft, L_residual, zeta_max, pattern, summary over the rings
+    r <= L_measured (at least 2), r, amp, m, wrinkled, m_of_r.  The
+    relaxation fields (status, steps, energy, ...) are those of a run of
+    no steps: read them from the RelaxResult."""
+    if not _AVAILABLE:
+        raise NotImplementedError("this build of libwrinkle (%s) has no "
+                                  "case layer" % _lib.path)
+    res = CCaseResult()
+    try:
+        _measure(rx._ptr(), None, errors.OK, ctypes.byref(_relax.CResult()),
+                 ctypes.byref(res))
+        return _result(res, errors.OK, "")
+    finally:
+        _free(ctypes.byref(res))
