@@ -334,15 +334,16 @@ WR_API wr_status wr_relax_history(const wr_relax *rx, size_t *n,
 WR_API wr_status wr_relax_history_write_csv(const wr_relax *rx,
                                             const char *path);
 
-/* A quick measure of the current zeta, independent of the pattern analysis
- * (the measures `wrinkle relax`, the sweeps and Python report are the
- * analysis module's: analysis.h, wr_analysis_extent with the sheet's flat
- * floor, wr_analysis_summarize): per ring, the rms amplitude A(r) of zeta
- * minus its ring mean and the dominant azimuthal Fourier mode m(r)
- * (k >= 1, largest |zeta_k|).  L_measured is the largest radius where
+/* DEPRECATED: use the case layer (case.h: wr_case_run, wr_case_measure),
+ * whose L_measured (wr_analysis_extent with the sheet's flat floor) is the
+ * one of `wrinkle relax`, the sweeps and Python, NaN for a flat sheet.
+ * Kept for its callers.  A quick measure of the current zeta, independent
+ * of the pattern analysis: per ring, the rms amplitude A(r) of zeta minus
+ * its ring mean and the dominant azimuthal Fourier mode m(r) (k >= 1,
+ * largest |zeta_k|).  Its L_measured is the largest radius where
  * A(r) >= frac * max A (linear interpolation between rings; frac = 0.2 if
- * 0 is given); if max A is below 1e-12 there is no wrinkled zone and
- * L_measured = 1.
+ * 0 is given); if max A is below 1e-12 there is no wrinkled zone and this
+ * L_measured = 1 (not NaN as everywhere else).
  * amp and m: [nr], may be NULL. */
 WR_API wr_status wr_relax_measure(wr_relax *rx, double frac,
                                   double *L_measured, double *zeta_max,

@@ -496,11 +496,13 @@ class Relaxer(Handle):
         return History(*(rows[:, k].copy() for k in range(8)))
 
     def measure(self, frac=0.0):
-        """The relaxer's raw measures (wr_relax_measure): its own threshold
-        extent (frac of the largest ring rms, 0.2 if 0), zeta_max, and per
-        ring the rms amplitude and the dominant azimuthal mode of zeta.
-        The L_measured of `wrinkle relax`, the sweeps and the docs is
-        extent().L_measured."""
+        """Deprecated: use wrinkle.case.measure(rx) (wr_case_measure), the
+        measures and class of `wrinkle relax`, the sweeps and the docs
+        (its L_measured is NaN for a flat sheet, as extent()'s).
+        The relaxer's raw measures (wr_relax_measure): its own threshold
+        extent (frac of the largest ring rms, 0.2 if 0; 1 for a flat
+        sheet), zeta_max, and per ring the rms amplitude and the dominant
+        azimuthal mode of zeta."""
         L, zm = _d(), _d()
         amp, m = np.empty(self.nr), np.empty(self.nr)
         _measure(self._ptr(), float(frac), ctypes.byref(L), ctypes.byref(zm),

@@ -350,4 +350,37 @@ def _paper_case_entries():
     return out
 
 
-ENTRIES += _docs_entries() + _paper_case_entries()
+PAPER_SMALL = ("bin/wrinkle relax --tau 6 --bond 27 --sqrt-bo-eps 0.01 "
+               "--stretch 1e3 --rout 12 --seed 5 --nr 40 --ntheta 128 --json "
+               "--out pc")
+
+
+def _case_entries():
+    """examples/paper_case.c (wr_case_run) on 40 x 128 prints what `wrinkle
+    relax` gives with the same case (tests/c/test_case.c pins the equality)."""
+    D = "docs/relax.md"
+    return [
+        Entry(R, "make check-examples", "run", command=PAPER_SMALL,
+              claims=claims(
+                  R,
+                  (r"40 x 128: converged after (\d+) steps",
+                   lambda d: d["steps"]),
+                  (r"steps, energy (-0\.01157499335), L_measured",
+                   lambda d: d["energy"]["total"]),
+                  (r"L_measured (2\.7957) \(L_residual", lambda d: d["L_measured"]),
+                  (r"\(L_residual (2\.8907)\), defect-free",
+                   lambda d: d["L_residual"]),
+                  (r"2\.8907\), (defect-free), 0 defects", lambda d: d["class"]))),
+        Entry(D, "paper case through the case layer", "run", shown=False,
+              command=PAPER_SMALL.replace("--out pc", "--out pc2"),
+              claims=claims(
+                  D,
+                  (r"reports \((\d+) steps, energy", lambda d: d["steps"]),
+                  (r"steps, energy\s+(-0\.011574993353054557),",
+                   lambda d: d["energy"]["total"]),
+                  (r"`L_measured` (2\.7957), class", lambda d: d["L_measured"]),
+                  (r"2\.7957, class (defect-free); both", lambda d: d["class"]))),
+    ]
+
+
+ENTRIES += _docs_entries() + _paper_case_entries() + _case_entries()
