@@ -13,6 +13,9 @@ r <= L_measured, at least 2), m(r).
     >>> res, rx = wrinkle.case.run_case(p, relaxer=True)   # and the sheet
 
     >>> m = wrinkle.case.measure(rx)   # the same measures of any Relaxer
+    >>> wrinkle.case.validate(p, protocol="ramp:0")     # raises, with why
+    >>> res = wrinkle.case.continue_case(wrinkle.Relaxer.from_checkpoint(
+    ...     "run/checkpoint.wrc"))                      # a resumed case
 
 Keywords: the Relaxer's options (nr, ntheta, seed, noise, bending, ...),
 Relaxer.run's stopping rule (max_steps, max_seconds, ftol, etol,
@@ -59,6 +62,9 @@ if _AVAILABLE:
     _default = D("wr_case_default", [_P(CCase)])
     _run = D("wr_case_run", [_P(CCase), _P(CCaseResult), _P(_V)],
              status=False)
+    _validate = D("wr_case_validate", [_P(CCase)])
+    _continue = D("wr_case_continue", [_P(CCase), _V, _V, _P(CCaseResult),
+                                       _P(_V)], status=False)
     _measure = D("wr_case_measure", [_V, _V, _i, _P(_relax.CResult),
                                      _P(CCaseResult)])
     _free = D("wr_case_result_free", [_P(CCaseResult)], None, status=False)
@@ -138,18 +144,15 @@ def _result(c, status, detail):
         r, amp, m, wr, np.column_stack([r[inside], m[inside]]))
 
 
-def run_case(params=None, protocol=None, levels=1, checkpoint=None,
-             progress=False, callback=None, relaxer=False, **options):
-    """Run one case (wr_case_run) and return its CaseResult, or
-    (CaseResult, Relaxer) with relaxer=True.  params: a Params, or the
-    sheet by Params' keywords (r_out 10 when not given, as `wrinkle
-    relax`).  A relaxation that ends on a limit or the monitor is a
-    result (converged False); argument errors and faults before any
-    relaxation, argument and I/O errors raise (WrinkleError with the
-    library's message)."""
+def _need():
     if not _AVAILABLE:
         raise NotImplementedError("this build of libwrinkle (%s) has no "
                                   "case layer" % _lib.path)
+
+
+def _case(params, protocol, levels, checkpoint, options):
+    """The CCase of run_case's arguments (options: sheet keywords, the
+    Relaxer's options, Relaxer.run's stopping rule)."""
     sheet = {k: options.pop(k) for k in list(options)
              if k in _PARAM_KEYWORDS}
     if sheet and params is not None:
@@ -167,7 +170,18 @@ def run_case(params=None, protocol=None, levels=1, checkpoint=None,
     _default(ctypes.byref(c))
     c.params = p._c
     c.relax = _relax.options_struct(p, options)
-    ro = _relax.run_options_struct(**run)
+    c.run = ro = _relax.run_options_struct(**run)
+    c._keep = ro  # the checkpoint path's buffer
+    spec = None if protocol is None else str(protocol).encode()
+    ck = None if checkpoint is None else _lib.fspath(checkpoint)
+    c.protocol, c.checkpoint, c.levels = spec, ck, int(levels)
+    c._strings = (spec, ck)
+    return c
+
+
+def _go(call, c, progress, callback, relaxer):
+    """Run call(case, result, handle out) with a monitor (progress,
+    callback, Ctrl-C) and turn its result into a CaseResult."""
     prog = _relax._Progress(None if progress is True else progress) \
         if progress else None
 
@@ -179,15 +193,11 @@ def run_case(params=None, protocol=None, levels=1, checkpoint=None,
                   lambda i: _relax.Info(i.step, i.energy, i.force_inf,
                                         i.energy_change, i.dt, i.elapsed),
                   user)
-    ro.monitor = mon.c_fn
-    c.run = ro
-    spec = None if protocol is None else str(protocol).encode()
-    ck = None if checkpoint is None else _lib.fspath(checkpoint)
-    c.protocol, c.checkpoint, c.levels = spec, ck, int(levels)
+    c.run.monitor = mon.c_fn
     res = CCaseResult()
     h = _V()
     with mon.sigint():
-        status = _run(ctypes.byref(c), ctypes.byref(res), ctypes.byref(h))
+        status = call(ctypes.byref(c), ctypes.byref(res), ctypes.byref(h))
     detail = _lib.last_error() if status else ""
     rx = _relax.Relaxer._from_handle(h) if h.value else None
     try:
@@ -208,6 +218,51 @@ def run_case(params=None, protocol=None, levels=1, checkpoint=None,
     return out
 
 
+def run_case(params=None, protocol=None, levels=1, checkpoint=None,
+             progress=False, callback=None, relaxer=False, **options):
+    """Run one case (wr_case_run) and return its CaseResult, or
+    (CaseResult, Relaxer) with relaxer=True.  params: a Params, or the
+    sheet by Params' keywords (r_out 10 when not given, as `wrinkle
+    relax`).  A relaxation that ends on a limit, a fault or the monitor
+    is a result (converged False); failures before any relaxation and
+    argument and I/O errors raise (WrinkleError with the library's
+    message)."""
+    _need()
+    c = _case(params, protocol, levels, checkpoint, options)
+    return _go(lambda a, r, h: _run(a, r, h), c, progress, callback, relaxer)
+
+
+def validate(params=None, protocol=None, levels=1, **options):
+    """Check a case as run_case would take it (wr_case_validate): raises
+    WrinkleError with the library's message, else returns None."""
+    _need()
+    c = _case(params, protocol, levels, None, options)
+    _validate(ctypes.byref(c))
+
+
+def continue_case(rx, levels=1, checkpoint=None, progress=False,
+                  callback=None, relaxer=False, **run):
+    """Go on from a Relaxer (e.g. Relaxer.from_checkpoint) as run_case
+    would (wr_case_continue): relax to the stopping rule (run: Relaxer.run's
+    keywords), first on levels coarser grids if levels > 1, write
+    checkpoint, measure.  The Relaxer is taken over (closed here); with
+    relaxer=True the relaxed sheet comes back as a new Relaxer."""
+    _need()
+    bad = [k for k in run if k not in _RUN_KEYS]
+    if bad:
+        raise TypeError("continue_case: unknown option(s) %s" % bad)
+    c = CCase()
+    _default(ctypes.byref(c))
+    c.run = ro = _relax.run_options_struct(**run)
+    c._keep = ro
+    ck = None if checkpoint is None else _lib.fspath(checkpoint)
+    c.checkpoint, c.levels, c._strings = ck, int(levels), (ck,)
+    h = rx._ptr()
+    rx._h = None  # the library owns the handle from here
+    return _go(lambda a, r, o: _continue(a, h, None, r, o), c, progress,
+               callback, relaxer)
+
+
 def measure(rx):
     """The case's measures and class (wr_case_measure) of a Relaxer's
     current state, by the same rule as run_case: L_measured (NaN: flat),
@@ -215,9 +270,7 @@ def measure(rx):
     r <= L_measured (at least 2), r, amp, m, wrinkled, m_of_r.  The
     relaxation fields (status, steps, energy, ...) are those of a run of
     no steps: read them from the RelaxResult."""
-    if not _AVAILABLE:
-        raise NotImplementedError("this build of libwrinkle (%s) has no "
-                                  "case layer" % _lib.path)
+    _need()
     res = CCaseResult()
     try:
         _measure(rx._ptr(), None, errors.OK, ctypes.byref(_relax.CResult()),

@@ -102,3 +102,24 @@ def test_stopping_rule():
     short = case.run_case(max_steps=50, **SMALL)
     assert not short.converged and short.run_status == "max_steps"
     assert short.steps == 50 and short.measured
+
+
+def test_validate():
+    assert case.validate(**SMALL) is None
+    with pytest.raises(errors.WrinkleError) as e:
+        case.validate(protocol="ramp:steps=0", **SMALL)
+    assert "steps" in str(e.value)
+
+
+def test_continue_case(tmp_path):
+    ck = tmp_path / "ck.wrc"
+    short = case.run_case(max_steps=300, checkpoint=ck, **SMALL)
+    assert short.run_status == "max_steps" and ck.exists()
+    rx = wrinkle.Relaxer.from_checkpoint(ck)
+    res = case.continue_case(rx)
+    assert rx.closed
+    full = case.run_case(**SMALL)
+    # a resumed run continues bit-identically: the same converged state
+    assert res.converged and res.steps == full.steps
+    assert res.energy.total == full.energy.total
+    assert res.L_measured == full.L_measured and res.pattern == full.pattern
