@@ -11,6 +11,13 @@
 
 #include "sweep_case.h"
 
+#define TRY(expr)                \
+    do {                         \
+        wr_status try_s_ = (expr); \
+        if (try_s_ != WR_OK)     \
+            return try_s_;       \
+    } while (0)
+
 void sweep_case_defaults(sweep_case_opts *o)
 {
     memset(o, 0, sizeof *o);
@@ -98,17 +105,45 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
     return rc ? -1 : 1;
 }
 
+wr_status sweep_case_params(const sweep_case_opts *o, const wr_sweep_case *c,
+                            wr_params *p, cli_si *case_si)
+{
+    if (o->si) {
+        cli_si t = *o->si;
+        t.rin = NULL; /* the copy owns no list */
+        t.nrin = 0;
+        t.d.r_in = o->si->rin[c->id % o->si->nrin];
+        t.d.tau = c->tau;
+        t.d.gamma_in = 0;
+        t.d.poisson = o->nu;
+        if (!t.have_rout)
+            t.d.r_out = o->r_out * t.d.r_in;
+        TRY(wr_params_from_dimensional(&t.d, p));
+        TRY(wr_units_from_dimensional(&t.d, &t.u));
+        if (case_si)
+            *case_si = t;
+        return WR_OK;
+    }
+    wr_params_default(p);
+    p->tau = c->tau;
+    p->bo = c->bo;
+    p->eps = c->eps;
+    p->stretch = o->stretch;
+    p->nu = o->nu;
+    p->r_out = o->r_out;
+    if (case_si)
+        cli_si_init(case_si);
+    return wr_params_validate(p);
+}
+
 /* The case of (tau, Bo, eps) with the sweep's options (case.h). */
-static void fill_case(const sweep_case_opts *o, const wr_sweep_case *c,
-                      wr_case *k)
+static wr_status fill_case(const sweep_case_opts *o, const wr_sweep_case *c,
+                           wr_case *k)
 {
     wr_case_default(k);
-    k->params.tau = c->tau;
-    k->params.bo = c->bo;
-    k->params.eps = c->eps;
-    k->params.stretch = o->stretch;
-    k->params.nu = o->nu;
-    k->params.r_out = o->r_out;
+    wr_status s = sweep_case_params(o, c, &k->params, NULL);
+    if (s != WR_OK)
+        return s;
     k->relax.ntheta = (size_t)o->ntheta; /* 0: the automatic grid */
     k->relax.nr = (size_t)o->nr;
     k->relax.seed = o->seed;
@@ -120,12 +155,20 @@ static void fill_case(const sweep_case_opts *o, const wr_sweep_case *c,
     k->run.require_both = o->require_both;
     k->run.max_seconds = o->max_seconds;
     k->protocol = o->have_protocol ? o->protocol : NULL;
+    return WR_OK;
 }
 
 /* --save-fields: DIR/case-ID/zeta.npy, radii.npy, sheet.json. */
-static void save_fields(const char *dir, size_t id, const wr_params *p,
-                        const wr_relax *rx, size_t nr, size_t nt)
+static void save_fields(const sweep_case_opts *o, const wr_sweep_case *c,
+                        const wr_params *p, const wr_relax *rx, size_t nr,
+                        size_t nt)
 {
+    const char *dir = o->save_dir;
+    size_t id = c->id;
+    cli_si cs;
+    wr_params q;
+    if (sweep_case_params(o, c, &q, &cs) != WR_OK)
+        cli_si_init(&cs);
     double *z = malloc(nr * nt * sizeof *z), *r = malloc(nr * sizeof *r);
     if (!z || !r || wr_relax_get_state(rx, NULL, NULL, z) != WR_OK ||
         wr_relax_radii(rx, r) != WR_OK) {
@@ -141,7 +184,7 @@ static void save_fields(const char *dir, size_t id, const wr_params *p,
     wr_npy_write(f, WR_DTYPE_FLOAT64, 2, sh, z);
     snprintf(f, sizeof f, "%s/radii.npy", d);
     wr_npy_write(f, WR_DTYPE_FLOAT64, 1, s1, r);
-    cli_write_sheet_json(d, p);
+    cli_si_write_sheet(d, p, &cs);
     free(z);
     free(r);
 }
@@ -152,7 +195,9 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
                             wr_sweep_row *w)
 {
     wr_case k;
-    fill_case(o, c, &k);
+    wr_status fs = fill_case(o, c, &k);
+    if (fs != WR_OK)
+        return fs;
     wr_case_result cr;
     wr_relax *rx = NULL;
     wr_status s = wr_case_run(&k, &cr, o->save_dir ? &rx : NULL);
@@ -171,7 +216,7 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
     w->energy = cr.relax.energy.total;
     w->force_inf = cr.relax.force_inf;
     if (rx && st != WR_ENUMERIC)
-        save_fields(o->save_dir, c->id, &cr.params, rx, cr.nr, cr.ntheta);
+        save_fields(o, c, &cr.params, rx, cr.nr, cr.ntheta);
     if (cr.measured) {
         w->L_measured = cr.L_measured;
         w->L_fit = cr.L_fit;
