@@ -82,7 +82,8 @@ static void help(FILE *f)
     fputs(
 "Outputs in DIR: zeta.npy, u_r.npy, u_theta.npy ([nr][ntheta]),\n"
 "radii.npy, sheet.vts, energy.csv, sheet.json (the parameters, read by\n"
-"wrinkle analyze DIR), checkpoint.wrc (written at the end,\n"
+"wrinkle analyze DIR and wrinkle plot DIR), run.json (the JSON report\n"
+"below, also without --json), checkpoint.wrc (written at the end,\n"
 "every K steps with --checkpoint-every, and on SIGINT).  Progress goes to\n"
 "stderr at most once a second (if stderr is a terminal, or --progress).\n"
 "DIR is checked before any work: a file that is not a directory is\n"
@@ -408,7 +409,7 @@ static int monitor(const wr_relax_info *in, void *user)
 static const char *const out_names[] = {"u_r.npy", "u_theta.npy", "zeta.npy",
                                         "radii.npy", "sheet.vts", "energy.csv",
                                         "checkpoint.wrc", "sheet.json",
-                                        "checkpoint.wrc.protocol",
+                                        "run.json", "checkpoint.wrc.protocol",
                                         "checkpoint.wrc.best"};
 
 /* Before any work: the --resume or --start-from file can be read (named
@@ -595,11 +596,95 @@ static void json_si(FILE *f, const cli_si *si, const wr_case_result *cr)
     cli_si_json_end(f, si);
 }
 
-/* Everything printed comes from the case's result (case.h); the warnings
- * are the command's (cli_si_warnings: with SI input also the SI ones). */
-static void report(const wr_case_result *cr, int json, const wr_warnings *warn,
-                   const cli_si *si)
+/* The JSON report (--json on stdout, and DIR/run.json), from the case's
+ * result (case.h); the warnings are the command's (cli_si_warnings: with
+ * SI input also the SI ones). */
+static void print_json(FILE *f, const wr_case_result *cr,
+                       const wr_warnings *warn, const cli_si *si)
 {
+    wr_status s = cr->status;
+    const wr_relax_result *res = &cr->relax;
+    size_t nr = cr->nr, nt = cr->ntheta;
+    double Lm = cr->L_measured, Lt = cr->L_tft, Lres = cr->L_residual;
+    const char *cls = wr_pattern_class_name(cr->pattern);
+    const double *rr = cr->r, *mm = cr->m;
+    const unsigned char *wr = cr->wrinkled;
+    const wr_relax_energy *e = &res->energy;
+    fputs("{\"status\": ", f);
+    json_string(f, status_name(s));
+    fputs(", \"stop\": ", f);
+    json_string(f, wr_relax_stop_name(res->stop));
+    fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
+    json_number(f, res->seconds);
+    const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
+    double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
+    fputs(", \"energy\": {", f);
+    for (int i = 0; i < 5; i++) {
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
+        json_number(f, v[i]);
+    }
+    fputs("}, \"force_inf\": ", f);
+    json_number(f, res->force_inf);
+    fputs(", \"energy_change\": ", f);
+    json_number(f, res->energy_change);
+    const wr_relax_options ro = cr->options;
+    fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
+            "\"precond\": \"%s\", "
+            "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
+            "\"precond_seconds\": ", nr, nt,
+            wr_relax_bending_name(ro.bending),
+            wr_relax_precond_name(ro.precond),
+            (unsigned long long)ro.precond_every,
+            (unsigned long long)res->precond_refreshes);
+    json_number(f, res->precond_seconds);
+    fputs(", \"L_measured\": ", f);
+    json_number(f, Lm);
+    fputs(", \"L_fit\": ", f);
+    json_number(f, cr->L_fit);
+    fputs(", \"L_tft\": ", f);
+    json_number(f, Lt);
+    fputs(", \"L_residual\": ", f);
+    json_number(f, Lres);
+    fputs(", \"class\": ", f);
+    json_string(f, cls);
+    fputs(", \"m_of_r\": [", f);
+    int first = 1;
+    for (size_t i = 0; i < nr && isfinite(Lm); i++)
+        if (wr[i] && rr[i] <= Lm) {
+            fputs(first ? "[" : ", [", f);
+            json_number(f, rr[i]);
+            fputs(", ", f);
+            json_number(f, mm[i]);
+            fputc(']', f);
+            first = 0;
+        }
+    fputs("], \"zeta_max\": ", f);
+    json_number(f, cr->zeta_max);
+    json_warnings(f, warn);
+    json_stages(f, cr);
+    json_si(f, si, cr);
+    fputs("}\n", f);
+}
+
+/* Print the report (text, or JSON with --json) and write the JSON to
+ * DIR/run.json; 0, or -1 after an error message. */
+static int report(const wr_case_result *cr, const char *dir, int json,
+                  const wr_warnings *warn, const cli_si *si)
+{
+    int rc = -1;
+    char *path = cli_join(dir, "run.json"), *tmp = NULL;
+    FILE *rf = path ? cli_tmp_open("relax", path, &tmp) : NULL;
+    if (!path)
+        cli_error("relax: out of memory");
+    if (rf) {
+        print_json(rf, cr, warn, si);
+        rc = cli_tmp_commit("relax", rf, &tmp, path);
+    }
+    free(path);
+    if (json) {
+        print_json(stdout, cr, warn, si);
+        return rc;
+    }
     wr_status s = cr->status;
     const wr_relax_result *res = &cr->relax;
     size_t nr = cr->nr, nt = cr->ntheta;
@@ -608,97 +693,40 @@ static void report(const wr_case_result *cr, int json, const wr_warnings *warn,
     const double *rr = cr->r, *mm = cr->m, *amp = cr->amp;
     const unsigned char *wr = cr->wrinkled;
     const wr_relax_energy *e = &res->energy;
-    FILE *f = stdout;
-    if (json) {
-        fputs("{\"status\": ", f);
-        json_string(f, status_name(s));
-        fputs(", \"stop\": ", f);
-        json_string(f, wr_relax_stop_name(res->stop));
-        fprintf(f, ", \"steps\": %llu, \"seconds\": ", (unsigned long long)res->steps);
-        json_number(f, res->seconds);
-        const char *k[] = {"stretch", "bend", "substrate", "boundary", "total"};
-        double v[] = {e->stretch, e->bend, e->substrate, e->boundary, e->total};
-        fputs(", \"energy\": {", f);
-        for (int i = 0; i < 5; i++) {
-            fprintf(f, "%s\"%s\": ", i ? ", " : "", k[i]);
-            json_number(f, v[i]);
-        }
-        fputs("}, \"force_inf\": ", f);
-        json_number(f, res->force_inf);
-        fputs(", \"energy_change\": ", f);
-        json_number(f, res->energy_change);
-        const wr_relax_options ro = cr->options;
-        fprintf(f, ", \"nr\": %zu, \"ntheta\": %zu, \"bending\": \"%s\", "
-                "\"precond\": \"%s\", "
-                "\"precond_every\": %llu, \"precond_refreshes\": %llu, "
-                "\"precond_seconds\": ", nr, nt,
-                wr_relax_bending_name(ro.bending),
-                wr_relax_precond_name(ro.precond),
-                (unsigned long long)ro.precond_every,
-                (unsigned long long)res->precond_refreshes);
-        json_number(f, res->precond_seconds);
-        fputs(", \"L_measured\": ", f);
-        json_number(f, Lm);
-        fputs(", \"L_fit\": ", f);
-        json_number(f, cr->L_fit);
-        fputs(", \"L_tft\": ", f);
-        json_number(f, Lt);
-        fputs(", \"L_residual\": ", f);
-        json_number(f, Lres);
-        fputs(", \"class\": ", f);
-        json_string(f, cls);
-        fputs(", \"m_of_r\": [", f);
-        int first = 1;
-        for (size_t i = 0; i < nr && isfinite(Lm); i++)
-            if (wr[i] && rr[i] <= Lm) {
-                fputs(first ? "[" : ", [", f);
-                json_number(f, rr[i]);
-                fputs(", ", f);
-                json_number(f, mm[i]);
-                fputc(']', f);
-                first = 0;
-            }
-        fputs("], \"zeta_max\": ", f);
-        json_number(f, cr->zeta_max);
-        json_warnings(f, warn);
-        json_stages(f, cr);
-        json_si(f, si, cr);
-        fputs("}\n", f);
-    } else {
-        printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
-               "%.2f s, grid %zu x %zu\n", status_name(s),
-               wr_relax_stop_name(res->stop), (unsigned long long)res->steps,
-               (unsigned long long)res->steps_run, res->seconds, nr, nt);
-        char b[5][40];
-        cli_si_text_units(stdout, si);
-        printf("energy: total %.12g%s = stretch %.12g + bend %.12g + substrate %.12g "
-               "+ boundary %.12g\n", e->total, cli_si_joule(si, e->total, b[0]),
-               e->stretch, e->bend, e->substrate, e->boundary);
-        printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
-               res->force_inf, res->energy_change, res->dt);
-        text_stages(cr);
-        if (res->precond_refreshes)
-            printf("preconditioner: %llu refreshes, %.2f s\n",
-                   (unsigned long long)res->precond_refreshes,
-                   res->precond_seconds);
-        if (isfinite(Lm))
-            printf("L_measured %.5g%s, L_fit %.5g%s, L_tft %.5g%s, L_residual "
-                   "%.5g%s, zeta_max %.4g%s, class %s\n", Lm,
-                   cli_si_mm(si, Lm, b[0]), cr->L_fit,
-                   cli_si_mm(si, cr->L_fit, b[1]), Lt, cli_si_mm(si, Lt, b[2]),
-                   Lres, cli_si_mm(si, Lres, b[3]), cr->zeta_max,
-                   cli_si_mm(si, cr->zeta_max, b[4]), cls);
-        else
-            printf("no wrinkles (every ring flat against the sheet's scale): "
-                   "L_tft %.5g%s, L_residual %.5g%s, zeta_max %.4g%s, class %s\n",
-                   Lt, cli_si_mm(si, Lt, b[0]), Lres, cli_si_mm(si, Lres, b[1]),
-                   cr->zeta_max, cli_si_mm(si, cr->zeta_max, b[2]), cls);
-        printf("%8s %8s %10s\n", "r", "m", "amplitude");
-        size_t stride = nr > 40 ? nr / 40 : 1;
-        for (size_t i = 0; i < nr && isfinite(Lm); i += stride)
-            if (wr[i] && rr[i] <= Lm)
-                printf("%8.4f %8.0f %10.4g\n", rr[i], mm[i], amp[i]);
-    }
+    printf("relax: %s (stop: %s) after %llu steps (%llu this run) in "
+           "%.2f s, grid %zu x %zu\n", status_name(s),
+           wr_relax_stop_name(res->stop), (unsigned long long)res->steps,
+           (unsigned long long)res->steps_run, res->seconds, nr, nt);
+    char b[5][40];
+    cli_si_text_units(stdout, si);
+    printf("energy: total %.12g%s = stretch %.12g + bend %.12g + substrate %.12g "
+           "+ boundary %.12g\n", e->total, cli_si_joule(si, e->total, b[0]),
+           e->stretch, e->bend, e->substrate, e->boundary);
+    printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
+           res->force_inf, res->energy_change, res->dt);
+    text_stages(cr);
+    if (res->precond_refreshes)
+        printf("preconditioner: %llu refreshes, %.2f s\n",
+               (unsigned long long)res->precond_refreshes,
+               res->precond_seconds);
+    if (isfinite(Lm))
+        printf("L_measured %.5g%s, L_fit %.5g%s, L_tft %.5g%s, L_residual "
+               "%.5g%s, zeta_max %.4g%s, class %s\n", Lm,
+               cli_si_mm(si, Lm, b[0]), cr->L_fit,
+               cli_si_mm(si, cr->L_fit, b[1]), Lt, cli_si_mm(si, Lt, b[2]),
+               Lres, cli_si_mm(si, Lres, b[3]), cr->zeta_max,
+               cli_si_mm(si, cr->zeta_max, b[4]), cls);
+    else
+        printf("no wrinkles (every ring flat against the sheet's scale): "
+               "L_tft %.5g%s, L_residual %.5g%s, zeta_max %.4g%s, class %s\n",
+               Lt, cli_si_mm(si, Lt, b[0]), Lres, cli_si_mm(si, Lres, b[1]),
+               cr->zeta_max, cli_si_mm(si, cr->zeta_max, b[2]), cls);
+    printf("%8s %8s %10s\n", "r", "m", "amplitude");
+    size_t stride = nr > 40 ? nr / 40 : 1;
+    for (size_t i = 0; i < nr && isfinite(Lm); i += stride)
+        if (wr[i] && rr[i] <= Lm)
+            printf("%8.4f %8.0f %10.4g\n", rr[i], mm[i], amp[i]);
+    return rc;
 }
 
 /* --start-from FILE: the checkpoint's sheet and state carried to the grid
@@ -832,7 +860,8 @@ int cmd_relax(int argc, char **argv)
         sheet_si(&o, rx);
     if (write_outputs(rx, o.out, &o.si) != 0)
         goto done;
-    report(&cr, o.json, &o.warn, &o.si);
+    if (report(&cr, o.out, o.json, &o.warn, &o.si) != 0)
+        goto done;
     rc = (fflush(stdout) == 0 && rs == WR_OK) ? CLI_EXIT_OK : CLI_EXIT_FAIL;
 done:
     wr_case_result_free(&cr);

@@ -119,12 +119,16 @@ static wr_status measures(const wr_relax *rx, wr_case_result *res)
         s = wr_analysis_params_for_sheet(&res->params, &ap);
     if (!s)
         s = wr_analysis_create(nr, nt, res->r, &ap, &a);
+    wr_field_analysis *fa = NULL; /* the field analysed once */
     if (!s)
-        s = wr_analysis_ring_amplitude(a, z, res->amp, res->wrinkled);
+        s = wr_field_analysis_create(a, z, &fa);
     if (!s)
-        s = wr_analysis_wrinkle_number(a, z, NULL, res->m, NULL);
+        s = wr_field_analysis_ring_amplitude(fa, res->amp, res->wrinkled);
     if (!s)
-        s = wr_analysis_extent(a, z, &ext);
+        s = wr_field_analysis_wrinkle_number(fa, NULL, res->m, NULL);
+    if (!s)
+        s = wr_field_analysis_extent(fa, &ext);
+    wr_field_analysis_destroy(fa);
     wr_analysis_destroy(a);
     if (!s) {
         res->L_measured = ext.L_measured;
