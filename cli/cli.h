@@ -31,6 +31,7 @@ void cli_gl_energy_usage(FILE *f);
 int cmd_relax(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_analyze_image(int argc, char **argv);
+int cmd_render(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 
 /* The argument loop of every subcommand (argv[0] is the subcommand), with

@@ -16,6 +16,7 @@ static const struct {
     {"relax", cmd_relax, "relax a Foppl-von Karman sheet to a wrinkle pattern"},
     {"analyze", cmd_analyze, "measure wrinkle number, defects, modulation length"},
     {"analyze-image", cmd_analyze_image, "analyse a photograph (PGM) of a sheet"},
+    {"render", cmd_render, "draw a synthetic photograph (PGM) of a relaxed sheet"},
     {"sweep", cmd_sweep, "phase-diagram sweep over (tau, Bo)"},
 };
 

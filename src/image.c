@@ -1,6 +1,7 @@
 /* Grayscale images (image.h; paper Fig. 2 and SI Sec. 7B; docs/theory.md
- * Sec. 7): strict PGM (P5/P2) decoding and P5 writing, Gaussian background
- * subtraction, and bilinear resampling onto a polar grid about a centre.
+ * Sec. 7): strict PGM (P5/P2) decoding and P5 writing, the Gaussian filter
+ * (blur) and background subtraction, and bilinear resampling onto a polar
+ * grid about a centre.
  * The header is checked against the bytes that follow it (width x height
  * samples must fit) even when only the header is asked for, so a caller
  * never allocates for an image the file cannot hold. */
@@ -331,13 +332,10 @@ static void gauss_line(const double *x, size_t n, size_t stride,
     }
 }
 
-wr_status wr_image_subtract_background(const double *img, size_t width,
-                                       size_t height, double sigma_px,
-                                       double *out)
+/* Check an image's size and samples for function fn. */
+static wr_status check_image(const char *fn, const double *img, size_t width,
+                             size_t height, double sigma_px)
 {
-    const char *fn = "wr_image_subtract_background";
-    WR_TRY(wr_check_ptr(img, fn, "img"));
-    WR_TRY(wr_check_ptr(out, fn, "out"));
     if (width == 0 || height == 0 || width > PGM_MAX_PIXELS / height)
         return wr_fail(WR_EINVAL, "%s: size %zu x %zu must be >= 1 and <= 2^28 "
                        "pixels", fn, width, height);
@@ -349,15 +347,20 @@ wr_status wr_image_subtract_background(const double *img, size_t width,
         if (!isfinite(img[q]))
             return wr_fail(WR_EINVAL, "%s: img[%zu][%zu] = %g is not finite", fn,
                            q / width, q % width, img[q]);
+    return WR_OK;
+}
+
+/* blur = G_sigma * img (blur may equal img), checked by the caller. */
+static wr_status gauss_blur(const char *fn, const double *img, size_t width,
+                            size_t height, double sigma_px, double *blur)
+{
     long rad = (long)ceil(4 * sigma_px);
     size_t line = width > height ? width : height;
     double *g = malloc(((size_t)rad + 1) * sizeof *g);
     double *tmp = malloc(line * sizeof *tmp);
-    double *blur = malloc(n * sizeof *blur);
-    if (!g || !tmp || !blur) {
+    if (!g || !tmp) {
         free(g);
         free(tmp);
-        free(blur);
         return wr_fail(WR_ENOMEM, "%s: out of memory", fn);
     }
     double sum = 0;
@@ -367,19 +370,48 @@ wr_status wr_image_subtract_background(const double *img, size_t width,
     }
     for (long t = 0; t <= rad; t++)
         g[t] /= sum;
-    for (size_t y = 0; y < height; y++)
-        gauss_line(img + y * width, width, 1, g, rad, blur + y * width);
+    for (size_t y = 0; y < height; y++) {
+        gauss_line(img + y * width, width, 1, g, rad, tmp);
+        memcpy(blur + y * width, tmp, width * sizeof *tmp);
+    }
     for (size_t x = 0; x < width; x++) {
         gauss_line(blur + x, height, width, g, rad, tmp);
         for (size_t y = 0; y < height; y++)
             blur[y * width + x] = tmp[y];
     }
-    for (size_t q = 0; q < n; q++)
-        out[q] = img[q] - blur[q];
     free(g);
     free(tmp);
-    free(blur);
     return WR_OK;
+}
+
+wr_status wr_image_blur(const double *img, size_t width, size_t height,
+                        double sigma_px, double *out)
+{
+    const char *fn = "wr_image_blur";
+    WR_TRY(wr_check_ptr(img, fn, "img"));
+    WR_TRY(wr_check_ptr(out, fn, "out"));
+    WR_TRY(check_image(fn, img, width, height, sigma_px));
+    return gauss_blur(fn, img, width, height, sigma_px, out);
+}
+
+wr_status wr_image_subtract_background(const double *img, size_t width,
+                                       size_t height, double sigma_px,
+                                       double *out)
+{
+    const char *fn = "wr_image_subtract_background";
+    WR_TRY(wr_check_ptr(img, fn, "img"));
+    WR_TRY(wr_check_ptr(out, fn, "out"));
+    WR_TRY(check_image(fn, img, width, height, sigma_px));
+    size_t n = width * height;
+    double *blur = malloc(n * sizeof *blur);
+    if (!blur)
+        return wr_fail(WR_ENOMEM, "%s: out of memory", fn);
+    wr_status s = gauss_blur(fn, img, width, height, sigma_px, blur);
+    if (s == WR_OK)
+        for (size_t q = 0; q < n; q++)
+            out[q] = img[q] - blur[q];
+    free(blur);
+    return s;
 }
 
 static double bilinear(const double *img, size_t w, size_t h, double x, double y)
@@ -395,11 +427,12 @@ static double bilinear(const double *img, size_t w, size_t h, double x, double y
            fy * ((1 - fx) * img[y1 * w + x0] + fx * img[y1 * w + x1]);
 }
 
-wr_status wr_image_to_polar(const double *img, size_t width, size_t height,
-                            double cx, double cy, const double *r_px, size_t nr,
-                            size_t ntheta, double *out)
+/* Checks shared by the polar resamplers. */
+static wr_status check_polar(const char *fn, const double *img, size_t width,
+                             size_t height, double cx, double cy,
+                             const double *r_px, size_t nr, size_t ntheta,
+                             const double *out)
 {
-    const char *fn = "wr_image_to_polar";
     WR_TRY(wr_check_ptr(img, fn, "img"));
     WR_TRY(wr_check_ptr(r_px, fn, "r_px"));
     WR_TRY(wr_check_ptr(out, fn, "out"));
@@ -416,20 +449,71 @@ wr_status wr_image_to_polar(const double *img, size_t width, size_t height,
             return wr_fail(WR_EINVAL, "%s: r_px[%zu] = %g: radii must be finite, "
                            ">= 0 and strictly increasing", fn, i, r_px[i]);
     }
+    return WR_OK;
+}
+
+/* out[j] = img at radius rho about (cx, cy), theta_j = 2 pi j / ntheta
+ * (add: accumulate w times the samples instead); WR_EDOMAIN outside. */
+static wr_status sample_ring(const char *fn, const double *img, size_t width,
+                             size_t height, double cx, double cy,
+                             const double *r_px, size_t i, long t,
+                             size_t ntheta, double w, double *out)
+{
+    const double rho = r_px[i] + (double)t;
     const double eps = 1e-9;
-    for (size_t i = 0; i < nr; i++) {
-        for (size_t j = 0; j < ntheta; j++) {
-            double th = 2 * M_PI * (double)j / (double)ntheta;
-            double x = cx + r_px[i] * cos(th), y = cy + r_px[i] * sin(th);
-            if (x < -eps || y < -eps || x > (double)(width - 1) + eps ||
-                y > (double)(height - 1) + eps)
-                return wr_fail(WR_EDOMAIN, "%s: radius r_px[%zu] = %g about "
-                               "(%g, %g) leaves the %zu x %zu image at theta = %g",
-                               fn, i, r_px[i], cx, cy, width, height, th);
-            x = x < 0 ? 0 : x;
-            y = y < 0 ? 0 : y;
-            out[i * ntheta + j] = bilinear(img, width, height, x, y);
-        }
+    for (size_t j = 0; j < ntheta; j++) {
+        double th = 2 * M_PI * (double)j / (double)ntheta;
+        double x = cx + rho * cos(th), y = cy + rho * sin(th);
+        if (x < -eps || y < -eps || x > (double)(width - 1) + eps ||
+            y > (double)(height - 1) + eps)
+            return wr_fail(WR_EDOMAIN, "%s: radius r_px[%zu] = %g%s about "
+                           "(%g, %g) leaves the %zu x %zu image at theta = %g",
+                           fn, i, rho, t ? " (averaged ring)" : "", cx, cy,
+                           width, height, th);
+        x = x < 0 ? 0 : x;
+        y = y < 0 ? 0 : y;
+        out[j] += w * bilinear(img, width, height, x, y);
     }
     return WR_OK;
+}
+
+static wr_status polar_mean(const char *fn, const double *img, size_t width,
+                            size_t height, double cx, double cy,
+                            const double *r_px, size_t nr, size_t ntheta,
+                            double half_px, double *out)
+{
+    WR_TRY(check_polar(fn, img, width, height, cx, cy, r_px, nr, ntheta, out));
+    if (!(isfinite(half_px) && half_px >= 0 && half_px <= 1e4))
+        return wr_fail(WR_EINVAL, "%s: half_px = %g must be in [0, 1e4]", fn,
+                       half_px);
+    long nh = (long)floor(half_px);
+    double w = 1.0 / (double)(2 * nh + 1);
+    for (size_t i = 0; i < nr; i++) {
+        if (r_px[i] - (double)nh < 0)
+            return wr_fail(WR_EDOMAIN, "%s: ring %zu at %g px averaged over "
+                           "+-%ld px reaches below r = 0", fn, i, r_px[i], nh);
+        double *row = out + i * ntheta;
+        memset(row, 0, ntheta * sizeof *row);
+        for (long t = -nh; t <= nh; t++)
+            WR_TRY(sample_ring(fn, img, width, height, cx, cy, r_px, i, t,
+                               ntheta, w, row));
+    }
+    return WR_OK;
+}
+
+wr_status wr_image_to_polar(const double *img, size_t width, size_t height,
+                            double cx, double cy, const double *r_px, size_t nr,
+                            size_t ntheta, double *out)
+{
+    return polar_mean("wr_image_to_polar", img, width, height, cx, cy, r_px,
+                      nr, ntheta, 0, out);
+}
+
+wr_status wr_image_to_polar_mean(const double *img, size_t width,
+                                 size_t height, double cx, double cy,
+                                 const double *r_px, size_t nr, size_t ntheta,
+                                 double half_px, double *out)
+{
+    return polar_mean("wr_image_to_polar_mean", img, width, height, cx, cy,
+                      r_px, nr, ntheta, half_px, out);
 }

@@ -78,6 +78,7 @@ WR_NAME_TABLE(relax_bending, wr_relax_bending, "kirchhoff", "laplacian")
 WR_NAME_TABLE(relax_init, wr_relax_init, "lame", "zero")
 WR_NAME_TABLE(relax_stop, wr_relax_stop, "force", "energy", "steps", "time",
               "monitor", "force_and_energy")
+WR_NAME_TABLE(light, wr_light, "hoop", "lamp", "tilt", "height")
 
 /* The sweeps' spelling of a case's status (results.csv, sweep.h). */
 WR_NAMES_FROM(sweep_status, wr_status, "converged", "invalid", "domain",

@@ -38,6 +38,7 @@ ROUND_TRIP(relax_precond, wr_relax_precond)
 ROUND_TRIP(relax_bending, wr_relax_bending)
 ROUND_TRIP(relax_init, wr_relax_init)
 ROUND_TRIP(relax_stop, wr_relax_stop)
+ROUND_TRIP(light, wr_light)
 
 static void test_tables_match_the_enums(void **state)
 {
@@ -80,6 +81,11 @@ static void test_tables_match_the_enums(void **state)
     assert_int_equal(count_relax_init(), 2);
     assert_string_equal(wr_relax_init_name(WR_RELAX_INIT_ZERO), "zero");
     assert_int_equal(count_relax_stop(), 6);
+    assert_int_equal(count_light(), 4);
+    assert_string_equal(wr_light_name(WR_LIGHT_HOOP), "hoop");
+    assert_string_equal(wr_light_name(WR_LIGHT_LAMP), "lamp");
+    assert_string_equal(wr_light_name(WR_LIGHT_TILT), "tilt");
+    assert_string_equal(wr_light_name(WR_LIGHT_HEIGHT), "height");
     assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_MONITOR), "monitor");
     assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_FORCE), "force");
     assert_string_equal(wr_relax_stop_name(WR_RELAX_STOP_ENERGY), "energy");

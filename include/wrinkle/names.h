@@ -24,6 +24,7 @@
 #include "gl.h"
 #include "analysis.h"
 #include "relax.h"
+#include "image.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -103,6 +104,11 @@ WR_API const char *wr_relax_init_name(wr_relax_init v);
 WR_API wr_status wr_relax_init_from_name(const char *name, wr_relax_init *out);
 WR_API const char *wr_relax_stop_name(wr_relax_stop v);
 WR_API wr_status wr_relax_stop_from_name(const char *name, wr_relax_stop *out);
+
+/* Light models of synthetic photographs (image.h): "hoop"|"lamp"|"tilt"|
+ * "height". */
+WR_API const char *wr_light_name(wr_light v);
+WR_API wr_status wr_light_from_name(const char *name, wr_light *out);
 
 #ifdef __cplusplus
 }

@@ -194,7 +194,7 @@ ENUMS = ("status", "zone", "residual_m_kind", "dtype", "gl_um_form", "gl_msq", "
          "gl_hoop_strain", "gl_shear", "gl_bc", "gl_term", "gl_um_prefactor",
          "gl_psi_prefactor", "gl_precond", "relax_integrator", "relax_precond",
          "relax_bending", "relax_init",
-         "relax_stop", "pattern_class")
+         "relax_stop", "pattern_class", "light")
 
 
 def _read_names(enum):
