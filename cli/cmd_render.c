@@ -15,6 +15,9 @@
 #define M_PI 3.14159265358979323846
 #endif
 
+/* The radial averaging (pixels) of the suggested analyze-image line. */
+#define RAVG 4
+
 static void help(FILE *f)
 {
     char lights[64];
@@ -42,7 +45,10 @@ static void help(FILE *f)
 "pixels (1; 0: none), white noise of rms A (0.02; seeded by K, 1), clipped\n"
 "to [0, 1] and written with maxval M (255: 8 bit; up to 65535: 16 bit).\n"
 "Prints the geometry and the analyze-image command that reads the image\n"
-"back (with --integrate for hoop and lamp light).\n", lights);
+"back: the annulus clear of the drop's blurred edge and of the image's\n"
+"edge, radial averaging over +-4 pixels, --integrate for hoop and lamp\n"
+"light, --kmin a quarter of the wrinkle number at the drop's edge (what\n"
+"one counts on the photograph).\n", lights);
 }
 
 struct opts {
@@ -169,8 +175,29 @@ static int load_npy(const char *dir, const char *name, int ndim, double **data,
     return rc;
 }
 
+/* The dominant azimuthal mode k >= 3 of one ring (direct DFT): the
+ * wrinkle number one counts at the drop's edge on the photograph. */
+static long ring_mode(const double *f, size_t nt)
+{
+    long best = 0;
+    double pmax = 0;
+    for (size_t k = 3; 2 * k < nt; k++) {
+        double c = 0, s = 0;
+        for (size_t j = 0; j < nt; j++) {
+            double a = 2 * M_PI * (double)(k * j % nt) / (double)nt;
+            c += f[j] * cos(a);
+            s += f[j] * sin(a);
+        }
+        if (c * c + s * s > pmax) {
+            pmax = c * c + s * s;
+            best = (long)k;
+        }
+    }
+    return best;
+}
+
 static void print_result(const struct opts *o, const double *r, size_t nr,
-                         double rin, double rout)
+                         double rin, double rout, long kmin)
 {
     const wr_render_params *p = &o->p;
     const char *light = wr_light_name(p->light);
@@ -187,10 +214,12 @@ static void print_result(const struct opts *o, const double *r, size_t nr,
                "\"gradient_angle_deg\": %.17g, \"blur_px\": %.17g, "
                "\"noise\": %.17g, \"seed\": %llu, \"r_in_px\": %.17g, "
                "\"r_field_px\": %.17g, \"analyze_rin\": %.17g, "
-               "\"analyze_rout\": %.17g, \"integrate\": %s}\n",
+               "\"analyze_rout\": %.17g, \"analyze_ravg\": %d, "
+               "\"analyze_kmin\": %ld, \"integrate\": %s}\n",
                o->light_deg, p->contrast, p->background, p->dark, p->gradient,
                o->grad_deg, p->blur_px, p->noise, p->seed, r[0] * p->scale,
-               r[nr - 1] * p->scale, rin, rout, integ ? "true" : "false");
+               r[nr - 1] * p->scale, rin, rout, RAVG, kmin,
+               integ ? "true" : "false");
         return;
     }
     printf("render: %s, %zu x %zu pixels (maxval %ld), centre (%g, %g), "
@@ -204,9 +233,10 @@ static void print_result(const struct opts *o, const double *r, size_t nr,
            p->gradient, o->grad_deg, p->dark, p->blur_px, p->noise, p->seed);
     printf("  drop edge r = %g -> %g px; field to r = %g -> %g px\n", r[0],
            r[0] * p->scale, r[nr - 1], r[nr - 1] * p->scale);
-    printf("analyse with:\n  wrinkle analyze-image %s --center %g,%g --rin %g "
-           "--rout %g%s\n", o->out, p->cx, p->cy, rin, rout,
-           integ ? " --integrate" : "");
+    printf("analyse with (then --rout at its L_fit, docs/experiments.md):\n"
+           "  wrinkle analyze-image %s --center %g,%g --rin %g --rout %g "
+           "--ravg %d%s --kmin %ld\n", o->out, p->cx, p->cy, rin, rout, RAVG,
+           integ ? " --integrate" : "", kmin);
 }
 
 int cmd_render(int argc, char **argv)
@@ -236,12 +266,12 @@ int cmd_render(int argc, char **argv)
     p->cy = o.have_center ? o.cy : 0.5 * (double)(o.px - 1);
     p->light_angle = o.light_deg * M_PI / 180;
     p->gradient_angle = o.grad_deg * M_PI / 180;
-    /* the annulus to analyse: clear of the drop's blurred edge, inside the
-     * image and the field */
+    /* the annulus to analyse with --ravg RAVG: clear of the drop's blurred
+     * edge, inside the image and the field */
     double edge = fmin(fmin(p->cx, (double)(o.px - 1) - p->cx),
                        fmin(p->cy, (double)(o.px - 1) - p->cy));
-    double rin = ceil(r[0] * p->scale + 3 * p->blur_px + 2);
-    double rout = floor(fmin(r[nr - 1] * p->scale, edge - 1));
+    double rin = ceil(r[0] * p->scale + 3 * p->blur_px + 2 + RAVG);
+    double rout = floor(fmin(r[nr - 1] * p->scale, edge - 1 - RAVG));
     img = malloc(p->width * p->height * sizeof *img);
     if (!img) {
         cli_error("render: out of memory");
@@ -259,7 +289,10 @@ int cmd_render(int argc, char **argv)
         fprintf(stderr, "wrinkle: render: warning: no annulus to analyse "
                 "between the drop (%g px) and the image's edge (%g px)\n", rin,
                 rout);
-    print_result(&o, r, nr, rin, rout);
+    /* --kmin: a quarter of the wrinkle number at the drop (the integration
+     * weighs mode k, and the noise in it, by 1/k) */
+    long m0 = ring_mode(zeta, nt), kmin = m0 / 4 > 3 ? m0 / 4 : 3;
+    print_result(&o, r, nr, rin, rout, kmin);
 out:
     free(zeta);
     free(r);

@@ -18,6 +18,8 @@ if wrinkle.gl.available():
 if wrinkle.relax.available():
     EXAMPLES.append(("relax_pattern.py", ["--nr", "16", "--ntheta", "64",
                                           "--seconds", "1"]))
+if tool_path():
+    EXAMPLES.append(("photo_round_trip.py", ["--tool", tool_path()]))
 if wrinkle.sweep is not None and tool_path():
     EXAMPLES.append(("phase_diagram.py", ["--tool", tool_path(),
                                           "--synthetic", "20,-3.4",

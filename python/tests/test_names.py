@@ -64,6 +64,7 @@ HELP_OPTIONS = {
            "--psi-pref": "gl_psi_prefactor"},
     "relax": {"--integrator": "relax_integrator", "--init": "relax_init",
               "--precond": "relax_precond"},
+    "render": {"--light": "light"},
 }
 
 
@@ -102,7 +103,7 @@ def test_no_source_copies_a_table():
     for enum in ("gl_um_form", "gl_msq", "gl_hoop", "gl_hoop_strain",
                  "gl_shear", "gl_bc", "gl_um_prefactor", "gl_psi_prefactor",
                  "relax_integrator", "relax_precond", "relax_init",
-                 "relax_stop", "zone", "status", "dtype"):
+                 "relax_stop", "zone", "status", "dtype", "light"):
         names = c_names(enum)
         for f in files:
             text = f.read_text()

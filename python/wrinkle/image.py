@@ -242,10 +242,11 @@ def render(zeta, r, width=None, height=None, center=None, scale=None,
     r (wr_image_render; the model, its parameters and their checks are in
     include/wrinkle/image.h and docs/experiments.md):
     I = background g (1 + contrast S / max|S|) on the sheet, dark g in the
-    drop r < r[0], background g beyond the field; S by light: "hoop" (the
-    slope across radial wrinkles, (1/r) dzeta/dtheta), "lamp" (the slope
-    along (cos light_angle, sin light_angle)), "tilt" (-|grad zeta|^2) or
-    "height" (zeta); g the lighting gradient; then a Gaussian blur of
+    drop r < r[0], background g beyond the field; S by light (a name of
+    LIGHTS): hoop (the slope across radial wrinkles, (1/r) dzeta/dtheta),
+    lamp (the slope along (cos light_angle, sin light_angle)), tilt
+    (-|grad zeta|^2) or height (zeta); g the lighting gradient; then a
+    Gaussian blur of
     `blur` pixels, white noise of rms `noise` (from `seed`), clipping to
     [0, 1].  center: pixel (x, y) of r = 0 (default the image's middle);
     scale: pixels per unit of r; angles in radians.  Unset keywords take
