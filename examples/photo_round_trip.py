@@ -9,9 +9,11 @@ first pass's L_fit, and compare m(r), the resolved defects and ell_par
 with `wrinkle analyze RUN --json`.  Prints the comparison, and with
 --sweep the same numbers for other choices (centre error, sigma, ravg,
 kmin, noise, blur, light model, no integration); draws the figure.
+With --sampling RUN..., only how far each run's own angular sampling moves
+its m_acf (against its field resampled onto 4096 angles).
 
     PYTHONPATH=python /usr/bin/python3 examples/photo_round_trip.py \\
-        --run tests/data/photo_run --out docs/figures [--sweep]
+        [--run tests/data/photo_run] --out out/photo [--sweep]
 """
 import argparse
 import json
@@ -91,22 +93,23 @@ def compare(ref, rp, res, scale):
          "ell_median_image": float(np.median(rows[be, 4])) if be.any() else math.nan,
          "ell_worst_after_first": float(np.max(np.abs(
              rows[after, 4] / rows[after, 3] - 1))) if after.any() else math.nan,
-         "L_fit_run": ref["L_fit"], "L_fit_image": res.extent.L_fit / scale}
+         "L_fit_run": ref["L_fit"], "L_fit_image": res.extent.L_fit / scale,
+         "m_inner_image": float(m[ok][0]) if ok.any() else math.nan}
     return rows, s
 
 
 def line(label, s):
     d = s["defects_image"] / s["defects_run"] - 1
     e = s["ell_median_image"] / s["ell_median_run"] - 1
-    return ("%-34s %5d %8.2f%% %4d/%-3d %+7.1f%% %+7.1f%% %8.1f%%"
-            % (label, s["rings"], 100 * s["m_worst"], s["defects_image"],
-               s["defects_run"], 100 * d, 100 * e,
+    return ("%-34s %5d %8.2f%% %7.2f %4d/%-3d %+7.1f%% %+7.1f%% %8.1f%%"
+            % (label, s["rings"], 100 * s["m_worst"], s["m_inner_image"],
+               s["defects_image"], s["defects_run"], 100 * d, 100 * e,
                100 * s["ell_worst_after_first"]))
 
 
-HEADER = ("%-34s %5s %9s %8s %8s %8s %9s"
-          % ("reading", "rings", "m worst", "defects", "d defect", "ell med",
-             "ell ring"))
+HEADER = ("%-34s %5s %9s %7s %8s %8s %8s %9s"
+          % ("reading", "rings", "m worst", "m(rin)", "defects", "d defect",
+             "ell med", "ell ring"))
 
 
 def figure(path, img, scale, center, rin, rout, rows, res, rp, straight,
@@ -161,19 +164,58 @@ def figure(path, img, scale, center, rin, rout, rows, res, rp, straight,
     plot.save(fig, path)
 
 
+def sampling(tool, run, m_fine=4096, work="."):
+    """The run's own m_acf against that of its field resampled by its
+    Fourier series onto m_fine angles (the same sheet floor): how far the
+    run's angular sampling moves the autocorrelation's m."""
+    z = np.load(os.path.join(run, "zeta.npy"))
+    nt = z.shape[1]
+    F = np.fft.rfft(z, axis=1)
+    if nt % 2 == 0:
+        F[:, -1] *= 0.5
+    fine = os.path.join(work, "zeta_%d.npy" % m_fine)
+    np.save(fine, np.fft.irfft(F, n=m_fine, axis=1) * m_fine / nt)
+    with open(os.path.join(run, "sheet.json")) as f:
+        sh = json.load(f)
+    a = run_reference(tool, run)
+    p = subprocess.run([tool, "analyze", fine, "--radii",
+                        os.path.join(run, "radii.npy"), "--sheet",
+                        "%r,%r,%r" % (sh["Bo"], sh["eps"], sh["stretch"]),
+                        "--json"], capture_output=True, text=True, check=True)
+    b = json.loads(p.stdout)
+    mb = dict((round(x, 9), v) for x, v in b["m_of_r"])
+    d = [(abs(mb[round(x, 9)] / v - 1), x) for x, v in a["m_of_r"]
+         if round(x, 9) in mb]
+    worst, at_r = max(d)
+    print("%s: %d angles, m %.2f -> %.2f, %d defects; m_acf on %d angles "
+          "differs by at most %.1f%% (r = %.4f), defects %d"
+          % (run, nt, a["m_inner"], a["m_outer"], a["defects"], m_fine,
+             100 * worst, at_r, b["defects"]))
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--run", default=os.path.join(ROOT, "tests", "data",
                                                   "photo_run"))
     ap.add_argument("--out", default="out/examples")
-    ap.add_argument("--tool", default=os.path.join(ROOT, "bin", "wrinkle"))
+    ap.add_argument("--tool", default=os.environ.get("WRINKLE_TOOL") or
+                    os.path.join(ROOT, "bin", "wrinkle"),
+                    help="the wrinkle tool (default $WRINKLE_TOOL, else "
+                         "bin/wrinkle)")
     ap.add_argument("--px", type=int, default=800)
     ap.add_argument("--view", type=float, default=3.0)
     ap.add_argument("--kmin", type=int, default=8)
     ap.add_argument("--sweep", action="store_true",
                     help="also read the photograph with other choices")
+    ap.add_argument("--sampling", nargs="+", metavar="RUN",
+                    help="only compare each run's m_acf with that of its "
+                         "field resampled onto 4096 angles")
     a = ap.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
+    if a.sampling:
+        for run in a.sampling:
+            sampling(a.tool, run, work=a.out)
+        return 0
     z = np.load(os.path.join(a.run, "zeta.npy"))
     r = np.load(os.path.join(a.run, "radii.npy"))
     ref = run_reference(a.tool, a.run)

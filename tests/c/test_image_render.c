@@ -405,12 +405,16 @@ static void test_slope_weighting_round_trip(void **st)
     assert_ok(wr_polar_integrate_theta(pol, ni, 1024, rpx, pol));
     assert_ok(wr_analysis_wrinkle_number(a, pol, m_acf, m_dom, mi));
     wr_analysis_destroy(a);
-    double worst_slope = 0;
+    double worst_slope = 0, worst_int = 0;
     for (size_t i = 0; i < ni; i++) {
         assert_true(isfinite(mz[i]) && isfinite(mi[i]));
         assert_close(mi[i], mz[i], 0.01, 0); /* 0.5% seen: noise, blur */
         worst_slope = fmax(worst_slope, ms[i] / mz[i] - 1);
+        worst_int = fmax(worst_int, fabs(mi[i] / mz[i] - 1));
     }
+    print_message("two families read straight: carrier up to %.1f%% high; "
+                  "integrated: within %.2f%%\n", 100 * worst_slope,
+                  100 * worst_int);
     /* equal parts at r = 1.5: slope weights 30 : 40 pull the carrier up
      * (by 4.6% at r = 1.49) */
     assert_true(worst_slope > 0.02);

@@ -350,4 +350,168 @@ def _paper_case_entries():
     return out
 
 
-ENTRIES += _docs_entries() + _paper_case_entries()
+def _experiments_entries():
+    """docs/experiments.md: the photograph of tests/data/photo_run rendered,
+    read back by the tool and by Python, compared with the run's analysis;
+    the sweep of choices through its committed output."""
+    import os
+    doc = "docs/experiments.md"
+    root = os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__))))
+    run = os.path.join(root, "tests", "data", "photo_run")
+    render = f"bin/wrinkle render {run} --out photo.pgm --px 800 --view 3"
+    image = ("bin/wrinkle analyze-image photo.pgm --center 399.5,399.5 "
+             "--rin 143 --rout %d --ravg 4 --integrate --kmin 8")
+    relax = ("bin/wrinkle relax --tau 5 --bond 20 --eps 5e-5 --rout 6 --nr 40 "
+             "--ntheta %d --out out/run%d")
+    row = r"\nLABEL +(\d+) +([0-9.]+)% +([0-9.]+) +(\d+)/15 +(\S+)% +(\S+)% +(\S+)%"
+
+    def cell(label, k, cast=float):
+        """Column k (1-based) of the summary row `label` of the printed
+        table."""
+        import re
+        pat = row.replace("LABEL", re.escape(label))
+        return lambda text: cast(re.search(pat, text).group(k))
+
+    return [
+        Entry(doc, "bin/wrinkle relax --tau 5 --bond 20 --eps 5e-5 --rout 6 "
+              "--nr 40 --ntheta 512", "skip",
+              reason="the relaxation of the committed tests/data/photo_run "
+                     "(a minute beside other jobs); its analysis is run below"),
+        Entry(doc, "bin/wrinkle analyze tests/data/photo_run", "run",
+              command=f"bin/wrinkle analyze {run} --json", claims=claims(
+                  doc,
+                  (r"resolved defects: (15) \(net charge 15\), 1 open",
+                   lambda d: d["defects"]),
+                  (r"m inner (34\.00) -> outer 44\.44 \(dm",
+                   lambda d: d["m_inner"]),
+                  (r"m inner 34\.00 -> outer (44\.44) \(dm",
+                   lambda d: d["m_outer"]),
+                  (r"L_measured  (2\.40176), L_fit", lambda d: d["L_measured"]),
+                  (r"L_measured  2\.40176, L_fit (2\.33554)",
+                   lambda d: d["L_fit"]),
+                  (r"\n       1\.78066    (35\.6062) ",
+                   lambda d: d["m_of_r"][8][1]),
+                  (r"\n       1\.78066 +\S+ +\S+ +\S+ +\S+ +\S+ +(4\.6618) ",
+                   lambda d: d["ell_par_over_lambda"][8][1]),
+                  (r"class: (defect-rich)\n```\n\nTwo families",
+                   lambda d: d["class"]))),
+        Entry(doc, relax % (128, 128), "skip",
+              reason="a relaxation (10 s); checked through "
+                     "docs/data/experiments_sampling.txt"),
+        Entry(doc, relax % (256, 256), "skip",
+              reason="a relaxation (15 s); checked through "
+                     "docs/data/experiments_sampling.txt"),
+        Entry(doc, "PYTHONPATH=python /usr/bin/python3 examples/photo_round_trip.py "
+              "--out out/photo --sampling", "json",
+              json="docs/data/experiments_sampling.txt",
+              before=(relax % (128, 128), relax % (256, 256)),
+              command="/usr/bin/python3 examples/photo_round_trip.py --out "
+                      f"out/photo --sampling out/run128 out/run256 {run}",
+              claims=claims(
+                  doc,
+                  (r"128 angles, m 33\.00 -> 43\.04, 13 defects; m_acf on 4096 "
+                   r"angles differs by at most (5\.7)%",
+                   rx(r"128 angles, .* at most ([0-9.]+)%")),
+                  (r"256 angles, m 33\.00 -> 45\.50, 16 defects; m_acf on 4096 "
+                   r"angles differs by at most (2\.2)%",
+                   rx(r"256 angles, .* at most ([0-9.]+)%")),
+                  (r"512 angles, m 34\.00 -> 44\.44, 15 defects; m_acf on 4096 "
+                   r"angles differs by at most (0\.5)%",
+                   rx(r"512 angles, .* at most ([0-9.]+)%")))),
+        Entry(doc, "bin/wrinkle render tests/data/photo_run", "run",
+              command=render, claims=claims(
+                  doc,
+                  (r"centre \(399\.5, 399\.5\), (133\.167) pixels per unit",
+                   rx(r"\), ([0-9.]+) pixels per unit")),
+                  (r"--rout 394 --ravg 4 --integrate --kmin (8)\n```",
+                   rx(r"--kmin (\d+)")),
+                  (r"--rin (143) --rout 394 --ravg 4 --integrate --kmin 8\n```",
+                   rx(r"--rin (\d+)")),
+                  (r"--rin 143 --rout (394) --ravg 4 --integrate --kmin 8\n```",
+                   rx(r"--rout (\d+)")))),
+        Entry(doc, image % 394, "run", command=image % 394, before=(render,),
+              claims=claims(
+                  doc,
+                  (r"resolved defects: (83) \(net charge 5\)",
+                   rx(r"resolved defects: (\d+)")),
+                  (r"L_measured  366\.00432, L_fit (311\.76026)",
+                   rx(r"L_fit ([0-9.]+)")))),
+        Entry(doc, image % 311, "run", command=image % 311, before=(render,),
+              claims=claims(
+                  doc,
+                  (r"resolved defects: (14) \(net charge 14\), 8 open",
+                   rx(r"resolved defects: (\d+)")),
+                  (r"m inner 34\.00 -> outer (44\.76) \(dm = 11\)",
+                   rx(r"-> outer ([0-9.]+)")),
+                  (r"L_measured  311\.00000, L_fit (307\.64371)",
+                   rx(r"L_fit ([0-9.]+)")),
+                  (r"the one\s+missed is the run's at theta = (4\.264467)",
+                   lambda t: "4.264467" if "theta = 4.264467" not in t
+                   else "found"))),
+        Entry(doc, "PYTHONPATH=python /usr/bin/python3 examples/photo_round_trip.py "
+              "--out out/photo", "run",
+              command="/usr/bin/python3 examples/photo_round_trip.py --out ex",
+              claims=claims(
+                  doc,
+                  (r"dark disk: centre \((399\.40), 399\.44\)",
+                   rx(r"centre \(([0-9.]+),")),
+                  (r"dark disk: centre \(399\.40, (399\.44)\)",
+                   rx(r"centre \([0-9.]+, ([0-9.]+)\)")),
+                  (r"radius (133\.26) px \(true", rx(r"radius ([0-9.]+) px")),
+                  (r"recipe \(dark-disk centre\) +13 +(0\.76)%",
+                   cell("recipe (dark-disk centre)", 2)),
+                  (r"recipe \(dark-disk centre\) +13 +\S+ +\S+ +(14)/15",
+                   cell("recipe (dark-disk centre)", 4)),
+                  (r"read straight \(no --integrate\) +13 +(13\.55)%",
+                   cell("read straight (no --integrate)", 2)),
+                  (r"is within (0\.76)% \(target 2%\)",
+                   cell("recipe (dark-disk centre)", 2)),
+                  (r"`ell_par` \(the buffer spacing\) has the median\s+\+(0\.2)%",
+                   cell("recipe (dark-disk centre)", 6)),
+                  (r"every ring within (0\.4)% but one",
+                   cell("recipe (dark-disk centre)", 7)),
+                  (r"\n  1\.7807   35\.606   35\.599  -0\.02%    4\.662    "
+                   r"(3\.074)", rx(r"\n  1\.7807 +\S+ +\S+ +\S+ +\S+ +(\S+)")),
+                  (r"second pass to L_fit = (311) px", rx(r"L_fit = (\d+) px")))
+              + claims(
+                  R,
+                  (r"`m\(r\)`\swithin (0\.76)% on every ring",
+                   cell("recipe (dark-disk centre)", 2)),
+                  (r"wrinkled in both, (14) of the 15 defects",
+                   cell("recipe (dark-disk centre)", 4)),
+                  (r"the median\s`ell_par` within (0\.2)%, by the tool",
+                   cell("recipe (dark-disk centre)", 6)),
+                  (r"without the integration, `m` is (13\.55)% off",
+                   cell("read straight (no --integrate)", 2)))),
+        Entry(doc, "PYTHONPATH=python /usr/bin/python3 examples/photo_round_trip.py "
+              "--out out/photo --sweep", "json",
+              json="docs/data/experiments_sweep.txt",
+              command="/usr/bin/python3 examples/photo_round_trip.py --out ex "
+                      "--sweep",
+              claims=claims(
+                  doc,
+                  (r"centre off by 5 px +13 +(0\.81)%",
+                   cell("centre off by 5 px", 2)),
+                  (r"sigma 6 px +12 +(20\.13)%", cell("sigma 6 px", 2)),
+                  (r"sigma 60 px +13 +\S+ +\S+ +(11)/15", cell("sigma 60 px", 4)),
+                  (r"ravg 0 +14 +\S+ +\S+ +(363)/15", cell("ravg 0", 4)),
+                  (r"ravg 8 +12 +\S+ +\S+ +(12)/15", cell("ravg 8", 4)),
+                  (r"kmin 3 +14 +\S+ +\S+ +(213)/15", cell("kmin 3", 4)),
+                  (r"one pass to the image edge +14 +\S+ +\S+ +(74)/15",
+                   cell("one pass to the image edge", 4)),
+                  (r"noise 0\.05 +14 +\S+ +\S+ +(187)/15", cell("noise 0.05", 4)),
+                  (r"blur 3 px +12 +(2\.52)%", cell("blur 3 px", 2)),
+                  (r"gradient 1 +13 +\S+ +\S+ +\S+ +\S+ +\+(84\.8)%",
+                   cell("gradient 1", 6)),
+                  (r"lamp light from \+x +13 +(1\.62)%",
+                   cell("lamp light from +x", 2)),
+                  (r"lamp light from \+x +13 +\S+ +\S+ +(10)/15",
+                   cell("lamp light from +x", 4)),
+                  (r"tilt light +14 +\S+ +(68\.06)", cell("tilt light", 3)),
+                  (r"height \(grayscale map\) +13 +\S+ +\S+ +(15)/15",
+                   cell("height (grayscale map)", 4)))),
+    ]
+
+
+ENTRIES += _docs_entries() + _paper_case_entries() + _experiments_entries()
