@@ -465,11 +465,16 @@ static wr_status sample_ring(const char *fn, const double *img, size_t width,
         double th = 2 * M_PI * (double)j / (double)ntheta;
         double x = cx + rho * cos(th), y = cy + rho * sin(th);
         if (x < -eps || y < -eps || x > (double)(width - 1) + eps ||
-            y > (double)(height - 1) + eps)
-            return wr_fail(WR_EDOMAIN, "%s: radius r_px[%zu] = %g%s about "
+            y > (double)(height - 1) + eps) {
+            if (t)
+                return wr_fail(WR_EDOMAIN, "%s: ring r_px[%zu] = %g averaged "
+                               "out to %g px about (%g, %g) leaves the %zu x "
+                               "%zu image at theta = %g", fn, i, r_px[i], rho,
+                               cx, cy, width, height, th);
+            return wr_fail(WR_EDOMAIN, "%s: radius r_px[%zu] = %g about "
                            "(%g, %g) leaves the %zu x %zu image at theta = %g",
-                           fn, i, rho, t ? " (averaged ring)" : "", cx, cy,
-                           width, height, th);
+                           fn, i, rho, cx, cy, width, height, th);
+        }
         x = x < 0 ? 0 : x;
         y = y < 0 ? 0 : y;
         out[j] += w * bilinear(img, width, height, x, y);

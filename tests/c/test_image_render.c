@@ -349,7 +349,7 @@ static void test_polar_mean(void **st)
     double far[3] = {6.5, 10.5, 20};
     assert_status(wr_image_to_polar_mean(img, w, h, 30.2, 24.9, far, 3, nt, 6, a),
                   WR_EDOMAIN);
-    assert_non_null(strstr(wr_last_error(), "(averaged ring) about"));
+    assert_non_null(strstr(wr_last_error(), "ring r_px[2] = 20 averaged out to 25 px"));
     assert_status(wr_image_to_polar_mean(img, w, h, 30.2, 24.9, rr, 3, nt, -1, a),
                   WR_EINVAL);
     assert_status(wr_image_to_polar_mean(img, w, h, 30.2, 24.9, rr, 3, nt, NAN, a),
