@@ -92,6 +92,9 @@ int cli_parse_long(const char *opt, const char *s, long min, long max,
                    long *out);
 /* Comma-separated list of finite doubles; *out malloc'd (caller frees). */
 int cli_parse_list(const char *opt, const char *s, double **out, size_t *n);
+/* Exactly two numbers "A,B" (what names them in the error, e.g. "X,Y"). */
+int cli_parse_pair(const char *opt, const char *s, const char *what,
+                   double *a, double *b);
 
 /* buf = "a|b|c", the names of a library enum table (names.h), e.g.
  * CLI_NAMES(buf, gl_shear, wr_gl_shear) for --help texts. */

@@ -539,6 +539,24 @@ int cli_parse_list(const char *opt, const char *s, double **out, size_t *n)
     return 0;
 }
 
+int cli_parse_pair(const char *opt, const char *s, const char *what,
+                   double *a, double *b)
+{
+    double *v = NULL;
+    size_t n = 0;
+    if (cli_parse_list(opt, s, &v, &n))
+        return -1;
+    int ok = n == 2;
+    if (ok) {
+        *a = v[0];
+        *b = v[1];
+    } else {
+        cli_error("%s: expected %s, got %zu numbers", opt, what, n);
+    }
+    free(v);
+    return ok ? 0 : -1;
+}
+
 int cli_parse_name(const char *opt, wr_status s)
 {
     if (s == WR_OK)

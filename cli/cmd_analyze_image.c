@@ -47,19 +47,9 @@ struct opts {
 
 static int parse_center(const char *v, struct opts *o)
 {
-    double *c = NULL;
-    size_t n = 0;
-    if (cli_parse_list("--center", v, &c, &n))
+    if (cli_parse_pair("--center", v, "X,Y", &o->cx, &o->cy))
         return -1;
-    if (n != 2) {
-        cli_error("--center: expected X,Y, got %zu numbers", n);
-        free(c);
-        return -1;
-    }
-    o->cx = c[0];
-    o->cy = c[1];
     o->have_c = 1;
-    free(c);
     return 0;
 }
 

@@ -53,7 +53,7 @@ static void help(FILE *f)
 
 struct opts {
     const char *path, *out;
-    int json, have_center;
+    int json, have_c;
     long px, maxval;
     double view, cx, cy, light_deg, grad_deg;
     wr_render_params p;
@@ -61,20 +61,10 @@ struct opts {
 
 static int parse_center(const char *v, struct opts *o)
 {
-    double *c = NULL;
-    size_t n = 0;
-    if (cli_parse_list("--center", v, &c, &n))
+    if (cli_parse_pair("--center", v, "X,Y", &o->cx, &o->cy))
         return -1;
-    int ok = n == 2;
-    if (ok) {
-        o->cx = c[0];
-        o->cy = c[1];
-        o->have_center = 1;
-    } else {
-        cli_error("--center: expected X,Y, got %zu numbers", n);
-    }
-    free(c);
-    return ok ? 0 : -1;
+    o->have_c = 1;
+    return 0;
 }
 
 static int value(const char *a, const char *v, void *user)
@@ -262,8 +252,8 @@ int cmd_render(int argc, char **argv)
     double view = o.view > 0 ? o.view : r[nr - 1];
     p->width = p->height = (size_t)o.px;
     p->scale = 0.5 * (double)(o.px - 1) / view;
-    p->cx = o.have_center ? o.cx : 0.5 * (double)(o.px - 1);
-    p->cy = o.have_center ? o.cy : 0.5 * (double)(o.px - 1);
+    p->cx = o.have_c ? o.cx : 0.5 * (double)(o.px - 1);
+    p->cy = o.have_c ? o.cy : 0.5 * (double)(o.px - 1);
     p->light_angle = o.light_deg * M_PI / 180;
     p->gradient_angle = o.grad_deg * M_PI / 180;
     /* the annulus to analyse with --ravg RAVG: clear of the drop's blurred

@@ -171,33 +171,31 @@ def read_image(path):
     return np.ascontiguousarray(a)
 
 
-def subtract_background(img, sigma_px, out=None):
-    """img - G_sigma * img (Gaussian background removal of Fig. 2)."""
+def _gaussian(fn, name, img, sigma_px, out):
+    """fn(img, width, height, sigma_px, out) of the C library on 2-D img."""
     _need()
     a = _lib.as_array(img)
     if a.ndim != 2:
-        raise ValueError("subtract_background: image must be 2-D")
+        raise ValueError("%s: image must be 2-D" % name)
     if out is None:
         out = np.empty_like(a)
     elif out.shape != a.shape or out.dtype != np.float64:
-        raise ValueError("subtract_background: out must match img")
-    _background(a, a.shape[1], a.shape[0], float(sigma_px), out)
+        raise ValueError("%s: out must match img" % name)
+    fn(a, a.shape[1], a.shape[0], float(sigma_px), out)
     return out
+
+
+def subtract_background(img, sigma_px, out=None):
+    """img - G_sigma * img (Gaussian background removal of Fig. 2)."""
+    return _gaussian(_background if _AVAILABLE else None,
+                     "subtract_background", img, sigma_px, out)
 
 
 def blur(img, sigma_px, out=None):
     """G_sigma * img: the Gaussian filter of subtract_background
     (wr_image_blur), an optical point-spread function."""
-    _need()
-    a = _lib.as_array(img)
-    if a.ndim != 2:
-        raise ValueError("blur: image must be 2-D")
-    if out is None:
-        out = np.empty_like(a)
-    elif out.shape != a.shape or out.dtype != np.float64:
-        raise ValueError("blur: out must match img")
-    _blur(a, a.shape[1], a.shape[0], float(sigma_px), out)
-    return out
+    return _gaussian(_blur if _AVAILABLE else None, "blur", img, sigma_px,
+                     out)
 
 
 def to_polar(img, center, r_px, ntheta, ravg=0):
@@ -219,6 +217,17 @@ def to_polar(img, center, r_px, ntheta, ravg=0):
         _to_polar(a, a.shape[1], a.shape[0], float(cx), float(cy), r, r.size,
                   int(ntheta), out)
     return out
+
+
+def _polar_field(fn, name, f, r):
+    """f[nr][ntheta] and r[nr] as C arrays (ValueError if they disagree)."""
+    _need()
+    a = _lib.as_array(f)
+    rr = _lib.as_array(np.reshape(r, -1))
+    if a.ndim != 2 or a.shape[0] != rr.size:
+        raise ValueError("%s: %s must be (nr, ntheta) with nr = len(r) = %d, "
+                         "got shape %s" % (fn, name, rr.size, a.shape))
+    return a, rr
 
 
 def render_defaults():
@@ -251,12 +260,7 @@ def render(zeta, r, width=None, height=None, center=None, scale=None,
     [0, 1].  center: pixel (x, y) of r = 0 (default the image's middle);
     scale: pixels per unit of r; angles in radians.  Unset keywords take
     the C defaults (render_defaults())."""
-    _need()
-    z = _lib.as_array(zeta)
-    rr = _lib.as_array(np.reshape(r, -1))
-    if z.ndim != 2 or z.shape[0] != rr.size:
-        raise ValueError("render: zeta must be (nr, ntheta) with nr = len(r) "
-                         "= %d, got shape %s" % (rr.size, z.shape))
+    z, rr = _polar_field("render", "zeta", zeta, r)
     c = CRenderParams()
     _render_default(ctypes.byref(c))
     if width is not None:
@@ -291,12 +295,7 @@ def integrate_theta(polar, r):
     """out_i = r_i * integral of polar_i dtheta, zero mean per ring
     (wr_polar_integrate_theta): a profile of the slope across the wrinkles
     back to the height, so that mode k is not weighted by k."""
-    _need()
-    a = _lib.as_array(polar)
-    rr = _lib.as_array(np.reshape(r, -1))
-    if a.ndim != 2 or a.shape[0] != rr.size:
-        raise ValueError("integrate_theta: polar must be (nr, ntheta) with "
-                         "nr = len(r) = %d, got shape %s" % (rr.size, a.shape))
+    a, rr = _polar_field("integrate_theta", "polar", polar, r)
     out = np.empty_like(a)
     _integrate(a, a.shape[0], a.shape[1], rr, out)
     return out
