@@ -53,7 +53,7 @@ static void help(FILE *f)
 
 struct opts {
     const char *path, *out;
-    int json, have_c;
+    int json, have_c, have_view;
     long px, maxval;
     double view, cx, cy, light_deg, grad_deg;
     wr_render_params p;
@@ -81,6 +81,10 @@ static int value(const char *a, const char *v, void *user)
         return cli_parse_long(a, v, 1, 65535, &o->maxval);
     if (!strcmp(a, "--center"))
         return parse_center(v, o);
+    if (!strcmp(a, "--view")) {
+        o->have_view = 1;
+        return cli_parse_double(a, v, &o->view);
+    }
     if (!strcmp(a, "--light"))
         return cli_parse_name(a, wr_light_from_name(v, &p->light));
     if (!strcmp(a, "--seed")) {
@@ -94,7 +98,6 @@ static int value(const char *a, const char *v, void *user)
         const char *name;
         size_t off;
     } num[] = {
-        {"--view", offsetof(struct opts, view)},
         {"--light-angle", offsetof(struct opts, light_deg)},
         {"--gradient-angle", offsetof(struct opts, grad_deg)},
         {"--contrast", offsetof(struct opts, p.contrast)},
@@ -124,7 +127,7 @@ static int parse(int argc, char **argv, struct opts *o)
         cli_error("render: RUN_DIR and --out IMG.pgm are required");
         return -1;
     }
-    if (o->view != 0 && !(o->view > 0)) {
+    if (o->have_view && !(o->view > 0)) {
         cli_error("render: --view must be > 0 (got %g)", o->view);
         return -1;
     }
@@ -249,7 +252,7 @@ int cmd_render(int argc, char **argv)
         goto out;
     wr_render_params *p = &o.p;
     size_t nr = zs[0], nt = zs[1];
-    double view = o.view > 0 ? o.view : r[nr - 1];
+    double view = o.have_view ? o.view : r[nr - 1];
     p->width = p->height = (size_t)o.px;
     p->scale = 0.5 * (double)(o.px - 1) / view;
     p->cx = o.have_c ? o.cx : 0.5 * (double)(o.px - 1);

@@ -2,7 +2,10 @@
  * SI Sec. 7B): a strict PGM (Netpbm graymap) reader and writer, Gaussian
  * background subtraction (Fig. 2 A, B: "we subtracted a background obtained
  * by a uniform Gaussian filter"), and bilinear resampling onto a polar grid
- * about a given centre, whose output feeds analysis.h.
+ * about a given centre (with radial averaging), whose output feeds
+ * analysis.h; synthetic photographs of a polar field (reflected light,
+ * blur, noise, the drop dark; wr_image_render) and the integration of a
+ * slope profile along theta (docs/experiments.md).
  *
  * Image layout: img[height][width], row-major (x = column fastest), pixel
  * (x, y) centred at integer coordinates, y increasing downward as stored in

@@ -194,6 +194,9 @@ def test_render_refuses_bad_input(tmp_path):
     p = tool("render", RUN, "--out", tmp_path / "a.pgm", "--contrast", "1.5",
              ok=(2,))
     assert "contrast = 1.5 must be in [0, 1]" in p.stderr
+    p = tool("render", RUN, "--out", tmp_path / "a.pgm", "--view", "0",
+             ok=(2,))
+    assert "--view must be > 0" in p.stderr
     p = tool("render", tmp_path, "--out", tmp_path / "a.pgm", ok=(1,))
     assert "zeta.npy" in p.stderr
     p = tool("render", RUN, "--out", tmp_path / "no" / "a.pgm", ok=(2,))
