@@ -219,10 +219,13 @@ check-headers:
 check-symbols: $(SOLINK)
 	@scripts/check_symbols.sh $(SOLINK)
 
+# test_plot.sh: `wrinkle plot` runs the Python package (PYTHONPATH for
+# the SANITIZE=1 tree, whose library needs the preloaded ASan runtime).
 check-cli: $(TOOL)
 	@tests/cli/test_cli.sh $(TOOL)
 	@tests/cli/test_gl_from.sh $(TOOL)
 	@tests/cli/test_si.sh $(TOOL)
+	@$(PY_SANENV) PYTHONPATH=$(CURDIR)/python tests/cli/test_plot.sh $(TOOL)
 
 check-install: build
 	@WR_SANFLAGS="$(SANFLAGS)" tests/cli/test_install.sh

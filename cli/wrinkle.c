@@ -18,6 +18,7 @@ static const struct {
     {"analyze-image", cmd_analyze_image, "analyse a photograph (PGM) of a sheet"},
     {"render", cmd_render, "draw a synthetic photograph (PGM) of a relaxed sheet"},
     {"sweep", cmd_sweep, "phase-diagram sweep over (tau, Bo)"},
+    {"plot", cmd_plot, "draw the figure of a relax output directory (Python)"},
 };
 
 static void usage(FILE *f)
