@@ -31,6 +31,7 @@ void cli_gl_energy_usage(FILE *f);
 int cmd_relax(int argc, char **argv);
 int cmd_analyze(int argc, char **argv);
 int cmd_analyze_image(int argc, char **argv);
+int cmd_render(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 /* `wrinkle plot` (cmd_plot.c): hands over to the Python package. */
 int cmd_plot(int argc, char **argv);
@@ -93,6 +94,9 @@ int cli_parse_long(const char *opt, const char *s, long min, long max,
                    long *out);
 /* Comma-separated list of finite doubles; *out malloc'd (caller frees). */
 int cli_parse_list(const char *opt, const char *s, double **out, size_t *n);
+/* Exactly two numbers "A,B" (what names them in the error, e.g. "X,Y"). */
+int cli_parse_pair(const char *opt, const char *s, const char *what,
+                   double *a, double *b);
 
 /* buf = "a|b|c", the names of a library enum table (names.h), e.g.
  * CLI_NAMES(buf, gl_shear, wr_gl_shear) for --help texts. */
