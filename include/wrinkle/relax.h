@@ -97,8 +97,13 @@ typedef enum wr_relax_integrator {
 /* Metric (mass matrix) of the dynamics. */
 typedef enum wr_relax_precond {
     WR_RELAX_PRECOND_NONE = 0,  /* per-field, per-ring diagonal masses       */
-    WR_RELAX_PRECOND_LINEAR = 1 /* the linearised discrete operator about the
-                                   axisymmetric reference state (default)    */
+    WR_RELAX_PRECOND_LINEAR = 1, /* the linearised discrete operator about
+                                    the axisymmetric reference state
+                                    (default)                               */
+    WR_RELAX_PRECOND_HOOP = 2    /* linear plus the relaxed stiffness of the
+                                    ring-averaged hoop strain that a change
+                                    of the wrinkle pattern forces (a
+                                    low-rank Woodbury term; docs/relax.md) */
 } wr_relax_precond;
 
 /* Bending energy of the sheet (docs/theory.md Sec. 6; physics.md 8.3). */
@@ -147,6 +152,9 @@ typedef struct wr_relax_options {
  * above 2/sqrt(60) = 0.26 are unstable. */
 #define WR_RELAX_PC_DT_INIT 0.25
 #define WR_RELAX_PC_DT_MAX 0.25
+/* With the hoop term (precond hoop) the stiffest mode left has
+ * lambda(P'^-1 S) of about 33 (bench case, 80 x 128): 2/sqrt(33) = 0.35. */
+#define WR_RELAX_HOOP_DT 0.3
 
 /* Defaults: nr = 160, ntheta = 256, r_fine = 0 (auto), fine_fraction = 0.8,
  * init = Lamé, seed = 1, zeta_noise = 1e-4, integrator = auto (damped with

@@ -73,7 +73,7 @@ WR_NAME_TABLE(gl_um_prefactor, wr_gl_um_prefactor, "eq10", "si")
 WR_NAME_TABLE(gl_psi_prefactor, wr_gl_psi_prefactor, "eq16", "si")
 WR_NAME_TABLE(gl_precond, wr_gl_precond, "none", "linear")
 WR_NAME_TABLE(relax_integrator, wr_relax_integrator, "fire", "damped", "auto")
-WR_NAME_TABLE(relax_precond, wr_relax_precond, "none", "linear")
+WR_NAME_TABLE(relax_precond, wr_relax_precond, "none", "linear", "hoop")
 WR_NAME_TABLE(relax_bending, wr_relax_bending, "kirchhoff", "laplacian")
 WR_NAME_TABLE(relax_init, wr_relax_init, "lame", "zero")
 WR_NAME_TABLE(relax_stop, wr_relax_stop, "force", "energy", "steps", "time",

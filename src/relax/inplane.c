@@ -69,6 +69,97 @@ void wr_inplane_assemble(size_t nr, const double *h, const double *rm,
     }
 }
 
+/* The shifted stretching Hessian of mode k, factored in place into A
+ * (2 nr x WR_INPLANE_BW); 0 on success, -1 if not positive definite. */
+static int factor_mode(const double *radii, size_t nr, const double *h,
+                       const double *rm, double dth, double C, double nu,
+                       double k, double *A)
+{
+    const double one[4] = {1.0, 1.0, 1.0, 1.0};
+    wr_inplane_assemble(nr, h, rm, dth, C, nu, k, one, A);
+    for (size_t i = 0; i < nr; i++) {
+        double hl = i > 0 ? h[i - 1] : 0.0, hh = i + 1 < nr ? h[i] : 0.0;
+        double d = INPLANE_SHIFT * C * radii[i] * 0.5 * (hl + hh) * dth;
+        A[2 * i * WR_INPLANE_BW] += d;
+        A[(2 * i + 1) * WR_INPLANE_BW] += d;
+    }
+    return wr_band_factor(A, 2 * nr, WR_INPLANE_BW);
+}
+
+/* Per mode k and cell pair (c, d): K_cd = w_c delta_cd - g_c . A^-1 g_d
+ * with g_c = w_c (ett + nu err) on the unknowns of cell c (the real part;
+ * the imaginary part has the same real matrix).  Two columns per solve. */
+wr_status wr_inplane_mode_stiffness(const double *radii, size_t nr, size_t nt,
+                                    double Y, double nu, double k, double *K)
+{
+    static const char *f = "wr_inplane_mode_stiffness";
+    WR_TRY(wr_check_ptr(radii, f, "radii"));
+    WR_TRY(wr_check_ptr(K, f, "K"));
+    if (nr < 3 || nt < 4)
+        return wr_fail(WR_EINVAL, "%s: %zu radii x %zu angles (at least 3 x 4)",
+                       f, nr, nt);
+    if (!(isfinite(Y) && Y > 0.0) || !(isfinite(nu) && nu > -1.0 && nu < 0.5) ||
+        !(isfinite(k) && k >= 0.0))
+        return wr_fail(WR_EINVAL, "%s: Y = %g must be > 0, nu = %g in (-1, "
+                       "0.5), k = %g finite and >= 0", f, Y, nu, k);
+    for (size_t i = 0; i < nr; i++)
+        if (!(isfinite(radii[i]) && radii[i] > 0.0 &&
+              (i == 0 || radii[i] > radii[i - 1])))
+            return wr_fail(WR_EINVAL, "%s: radii must be finite, > 0 and "
+                           "strictly increasing (radius %zu = %g)", f, i,
+                           radii[i]);
+    const size_t nc = nr - 1;
+    const double C = Y / (1.0 - nu * nu), dth = 2.0 * M_PI / (double)nt;
+    double *h = malloc(nc * sizeof *h), *rm = malloc(nc * sizeof *rm);
+    double *A = malloc(2 * nr * WR_INPLANE_BW * sizeof *A);
+    double *x = malloc(4 * nr * sizeof *x);
+    if (!h || !rm || !A || !x) {
+        free(h);
+        free(rm);
+        free(A);
+        free(x);
+        return wr_fail(WR_ENOMEM, "%s: out of memory", f);
+    }
+    for (size_t c = 0; c < nc; c++) {
+        h[c] = radii[c + 1] - radii[c];
+        rm[c] = 0.5 * (radii[c] + radii[c + 1]);
+    }
+    wr_status s = WR_OK;
+    if (factor_mode(radii, nr, h, rm, dth, C, nu, k, A) != 0)
+        s = wr_fail(WR_ENUMERIC, "%s: the in-plane operator of mode %g is not "
+                    "positive definite", f, k);
+    for (size_t d = 0; s == WR_OK && d < nc; d += 2) {
+        /* columns d and d + 1 (if any) as the two interleaved sides */
+        memset(x, 0, 4 * nr * sizeof *x);
+        for (size_t col = 0; col < 2 && d + col < nc; col++) {
+            const size_t e = d + col;
+            const double w = C * rm[e] * h[e] * dth;
+            double err[4], ett[4], ert[4];
+            cell_strains(h[e], rm[e], k, err, ett, ert);
+            for (int t = 0; t < 4; t++)
+                x[2 * (2 * e + (size_t)t) + col] = w * (ett[t] + nu * err[t]);
+        }
+        wr_band_solve(A, 2 * nr, WR_INPLANE_BW, x);
+        for (size_t c = 0; c < nc; c++) {
+            const double w = C * rm[c] * h[c] * dth;
+            double err[4], ett[4], ert[4];
+            cell_strains(h[c], rm[c], k, err, ett, ert);
+            for (size_t col = 0; col < 2 && d + col < nc; col++) {
+                double gx = 0.0;
+                for (int t = 0; t < 4; t++)
+                    gx += w * (ett[t] + nu * err[t]) *
+                          x[2 * (2 * c + (size_t)t) + col];
+                K[c * nc + d + col] = (c == d + col ? w : 0.0) - gx;
+            }
+        }
+    }
+    free(h);
+    free(rm);
+    free(A);
+    free(x);
+    return s;
+}
+
 struct wr_inplane {
     size_t nr, nc, nt, nk;
     unsigned sector;
@@ -168,18 +259,10 @@ wr_status wr_inplane_create(const double *radii, size_t nr, size_t nt,
         ip->h[c] = radii[c + 1] - radii[c];
         ip->rm[c] = 0.5 * (radii[c] + radii[c + 1]);
     }
-    const double one[4] = {1.0, 1.0, 1.0, 1.0};
     for (size_t q = 0; q < nk; q++) {
         double *A = ip->fac + q * 2 * nr * WR_INPLANE_BW;
-        wr_inplane_assemble(nr, ip->h, ip->rm, ip->dth, ip->C, nu, k_odd(ip, q),
-                            one, A);
-        for (size_t i = 0; i < nr; i++) {
-            double hl = i > 0 ? ip->h[i - 1] : 0.0, hh = i < nc ? ip->h[i] : 0.0;
-            double d = INPLANE_SHIFT * ip->C * radii[i] * 0.5 * (hl + hh) * ip->dth;
-            A[2 * i * WR_INPLANE_BW] += d;
-            A[(2 * i + 1) * WR_INPLANE_BW] += d;
-        }
-        if (wr_band_factor(A, 2 * nr, WR_INPLANE_BW) != 0) {
+        if (factor_mode(radii, nr, ip->h, ip->rm, ip->dth, ip->C, nu,
+                        k_odd(ip, q), A) != 0) {
             wr_inplane_destroy(ip);
             return wr_fail(WR_ENUMERIC, "%s: the in-plane operator of mode %zu "
                            "is not positive definite", f, q);

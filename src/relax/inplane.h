@@ -44,6 +44,18 @@ void wr_inplane_assemble(size_t nr, const double *h, const double *rm,
                          double dth, double C, double nu, double k,
                          const double sc[4], double *A);
 
+/* The relaxed stiffness of mode k (the wavenumber; 0 for theta-constant
+ * fields) as a dense (nr-1) x (nr-1) row-major matrix K: for a hoop
+ * eigenstrain whose unnormalised spectrum at mode k is W_c (complex, per
+ * cell) the mode's relaxed energy is E_k = (1/2) W^H K W (inplane.c's E_q;
+ * E(W) = (1/nt) sum_q c_q E_q).  K = diag(w) - G^T A_k^-1 G is symmetric
+ * positive semidefinite; a theta-constant field W_cj = w_c has W_c = nt w_c,
+ * so its energy is (nt/2) w^T K w.  Radii and the sheet as for
+ * wr_inplane_create (full circle, dtheta = 2 pi / nt).  Costs nr - 1
+ * banded solves of the mode's matrix. */
+wr_status wr_inplane_mode_stiffness(const double *radii, size_t nr, size_t nt,
+                                    double Y, double nu, double k, double *K);
+
 typedef struct wr_inplane wr_inplane;
 
 /* Factor the nt/2 + 1 mode matrices of the sheet on radii[nr] (nr >= 3,

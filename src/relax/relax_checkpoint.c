@@ -6,11 +6,13 @@
  *   "WRLXCKPT" | u32 version | u32 0x01020304 | u64 nr, ntheta, nhist,
  *   ewin, pc | params (6 f64) | options | integrator state | ewin f64 |
  *   radii [nr] | x [3 nr ntheta] | v [3 nr ntheta] | history [nhist][8] |
- *   (pc = 1 only: u64 pc_step, pc_refreshes | ring averages of the
+ *   (pc = 1, 2 only: u64 pc_step, pc_refreshes | ring averages of the
  *   reference [2][nr] | momentum P v [3 nr ntheta]) |
+ *   (pc = 2 only: zeta of the last refresh [nr ntheta]) |
  *   u32 CRC32 (zlib) of all preceding bytes.
- * pc is 1 for a run with the preconditioner: its P is rebuilt from the
- * stored reference stresses, bit-identical to the one of the writing run.
+ * pc is 1 for a run with the preconditioner, 2 with its hoop term (precond
+ * hoop): P is rebuilt from the stored reference stresses (and zeta),
+ * bit-identical to the one of the writing run.
  * Written with src/io/fileio.h (temporary file, fsync, rename); a run
  * calls the writer through the handle's hook (relax_state.h).  The reader
  * checks the sizes in the header against limits and the file's length
@@ -54,6 +56,14 @@ static void put_arr(ck_out *o, const double *a, size_t n)
         put(o, a + k, (n - k < chunk ? n - k : chunk) * sizeof(double));
 }
 
+/* The header's pc flag of a run with options o. */
+static uint64_t ck_pc_flag(const wr_relax_options *o)
+{
+    return o->precond == WR_RELAX_PRECOND_NONE   ? 0
+           : o->precond == WR_RELAX_PRECOND_HOOP ? 2
+                                                 : 1;
+}
+
 static void write_body(ck_out *o, const wr_relax *rx)
 {
     const wr_params *p = &rx->p;
@@ -65,7 +75,7 @@ static void write_body(ck_out *o, const wr_relax *rx)
     put_u64(o, rx->nt);
     put_u64(o, rx->nhist);
     put_u64(o, WR_RELAX_EWIN + 1);
-    put_u64(o, rx->pm != NULL);
+    put_u64(o, ck_pc_flag(&rx->o));
     double pv[6] = {p->tau, p->bo, p->eps, p->stretch, p->r_out, p->nu};
     for (int k = 0; k < 6; k++)
         put_f64(o, pv[k]);
@@ -101,6 +111,8 @@ static void write_body(ck_out *o, const wr_relax *rx)
         put_arr(o, rx->pc_ref, 2 * rx->nr);
         put_arr(o, rx->pm, 3 * rx->n);
     }
+    if (rx->hp_zref)
+        put_arr(o, rx->hp_zref, rx->n);
 }
 
 wr_status wr_relax_checkpoint_write(const wr_relax *rx, const char *path)
@@ -231,7 +243,7 @@ static wr_status check_sizes(const char *path, const unsigned char *hdr,
     /* Each bound is tested before the product that relies on it. */
     if (nr < 8 || nt < 4 || nr > 1000000 || nt > 1000000 ||
         nr * nt > 50000000ull || ew != WR_RELAX_EWIN + 1 || nh > (1ull << 32) ||
-        pc > 1)
+        pc > 2)
         return wr_fail(WR_EFORMAT, "%s: '%s' has inconsistent sizes (nr %llu, "
                        "ntheta %llu, history %llu; limits 8 <= nr <= 1e6, 4 <= "
                        "ntheta <= 1e6, nr ntheta <= 5e7, history <= 2^32; the "
@@ -240,7 +252,8 @@ static wr_status check_sizes(const char *path, const unsigned char *hdr,
                        (unsigned long long)file_bytes);
     const uint64_t scal = 6 * 8 + (8 + 8 + 4 + 8 + 8 + 4 + 8 * 6 + 4 + 8) +
                           (ver >= 3u ? 4 : 0) + (8 + 8 + 8 + 8 + 8 + 8 + 8);
-    const uint64_t pcb = pc ? 16 + 8 * (2 * nr + 3 * nr * nt) : 0;
+    const uint64_t pcb =
+        pc ? 16 + 8 * (2 * nr + (pc == 2 ? 4 : 3) * nr * nt) : 0;
     const uint64_t want = HDR_BYTES + scal + pcb +
                           8 * (ew + nr + 6 * nr * nt + WR_RELAX_HCOLS * nh) + 4;
     if (file_bytes < want)
@@ -293,6 +306,14 @@ static wr_status parse_pc(const char *path, ck_in *in, wr_relax *rx)
         if (!isfinite(rx->pm[k]))
             return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': "
                            "momentum value %zu is not finite", path, k);
+    if (rx->hp_zref) {
+        read_arr(in, rx->hp_zref, rx->n);
+        for (size_t k = 0; k < rx->n; k++)
+            if (!isfinite(rx->hp_zref[k]))
+                return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': "
+                               "reference zeta value %zu is not finite", path,
+                               k);
+    }
     if (st == UINT64_MAX) /* written before the first P: built at run */
         return WR_OK;
     if (st > rx->step)
@@ -342,7 +363,7 @@ static wr_status parse(const char *path, ck_in *in, const uint64_t dims[5],
     wr_status s = wr_params_validate(p);
     if (s == WR_OK)
         s = wr_relax_check_options(p, o);
-    if (s == WR_OK && (o->precond != WR_RELAX_PRECOND_NONE) != (dims[4] == 1))
+    if (s == WR_OK && ck_pc_flag(o) != dims[4])
         return wr_fail(WR_EFORMAT, "wr_relax_checkpoint_read: '%s': the "
                        "preconditioner flag disagrees with the options", path);
     if (s != WR_OK)

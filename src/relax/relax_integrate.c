@@ -28,7 +28,7 @@
 
 static int has_pc(const wr_relax *rx)
 {
-    return rx->o.precond == WR_RELAX_PRECOND_LINEAR;
+    return rx->o.precond != WR_RELAX_PRECOND_NONE;
 }
 
 void wr_relax_reset_integrator(wr_relax *rx)
@@ -309,7 +309,7 @@ static size_t backup_arrays(wr_relax *rx, double **a)
 
 size_t wr_relax_backup_fields(const wr_relax_options *o)
 {
-    const int pc = o->precond == WR_RELAX_PRECOND_LINEAR;
+    const int pc = o->precond != WR_RELAX_PRECOND_NONE;
     return wr_relax_integrator_of(o) == WR_RELAX_DAMPED ? 3 + 2 * (size_t)pc
                                                         : 2 + (size_t)pc;
 }

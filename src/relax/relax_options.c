@@ -84,7 +84,8 @@ wr_status wr_relax_check_options(const wr_params *p, const wr_relax_options *o)
         return wr_fail(WR_EINVAL, "%s: dt_max = %g must be >= dt_init = %g", f,
                        o->dt_max, o->dt_init);
     if (o->precond != WR_RELAX_PRECOND_NONE &&
-        o->precond != WR_RELAX_PRECOND_LINEAR)
+        o->precond != WR_RELAX_PRECOND_LINEAR &&
+        o->precond != WR_RELAX_PRECOND_HOOP)
         return wr_fail(WR_EINVAL, "%s: unknown precond %d", f, (int)o->precond);
     if (o->precond_every < 1)
         return wr_fail(WR_EINVAL, "%s: precond_every must be >= 1", f);
@@ -135,15 +136,17 @@ double wr_relax_dt_init(const wr_relax *rx)
 {
     if (rx->o.dt_init > 0.0)
         return rx->o.dt_init;
-    return rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_INIT_DIAG
-                                                  : WR_RELAX_PC_DT_INIT;
+    return rx->o.precond == WR_RELAX_PRECOND_NONE   ? DT_INIT_DIAG
+           : rx->o.precond == WR_RELAX_PRECOND_HOOP ? WR_RELAX_HOOP_DT
+                                                    : WR_RELAX_PC_DT_INIT;
 }
 
 double wr_relax_dt_max(const wr_relax *rx)
 {
     if (rx->o.dt_max > 0.0)
         return fmax(rx->o.dt_max, wr_relax_dt_init(rx));
-    double d = rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_MAX_DIAG
-                                                      : WR_RELAX_PC_DT_MAX;
+    double d = rx->o.precond == WR_RELAX_PRECOND_NONE   ? DT_MAX_DIAG
+               : rx->o.precond == WR_RELAX_PRECOND_HOOP ? WR_RELAX_HOOP_DT
+                                                        : WR_RELAX_PC_DT_MAX;
     return fmax(d, wr_relax_dt_init(rx));
 }

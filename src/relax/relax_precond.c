@@ -51,20 +51,9 @@
  * in-plane mode costs about C / R_out^2 per unit area. */
 #define PC_SHIFT 1e-6
 
-/* Factor storage of mode q: in-plane (2 nr x PC_BU), then zeta (nr x PC_BZ);
- * GSL band layout: AB(j, k) = A(j + k, j). */
-static double *pc_bu(const wr_relax *rx, size_t q)
+static int has_hoop(const wr_relax *rx)
 {
-    return rx->pc_fac + q * rx->nr * (2 * PC_BU + PC_BZ);
-}
-static double *pc_bz(const wr_relax *rx, size_t q)
-{
-    return pc_bu(rx, q) + 2 * rx->nr * PC_BU;
-}
-
-static double k_odd(const wr_relax *rx, size_t q)
-{
-    return (rx->nt % 2 == 0 && q == rx->nt / 2) ? 0.0 : (double)q;
+    return rx->o.precond == WR_RELAX_PRECOND_HOOP;
 }
 
 /* In-plane block of mode q: the stretching Hessian of inplane.c with the
@@ -74,8 +63,8 @@ static void assemble_inplane(const wr_relax *rx, size_t q, double *A)
     const double nu = rx->p.nu, C = rx->p.stretch / (1.0 - nu * nu);
     const double s0 = rx->o.mass_scale[0], s1 = rx->o.mass_scale[1];
     const double sc[4] = {sqrt(s0), sqrt(s1), sqrt(s0), sqrt(s1)};
-    wr_inplane_assemble(rx->nr, rx->h, rx->rm, rx->dth, C, nu, k_odd(rx, q), sc,
-                        A);
+    wr_inplane_assemble(rx->nr, rx->h, rx->rm, rx->dth, C, nu,
+                        wr_relax_kq(rx, q), sc, A);
     for (size_t i = 0; i < rx->nr; i++) {
         const double d = PC_SHIFT * C * rx->wn[i] * rx->dth;
         A[2 * i * PC_BU] += d * s0;
@@ -87,7 +76,7 @@ static void assemble_inplane(const wr_relax *rx, size_t q, double *A)
  * stresses). */
 static void assemble_zeta(const wr_relax *rx, size_t q, double *A)
 {
-    const double B = rx->p.eps, K = rx->p.bo, k = k_odd(rx, q);
+    const double B = rx->p.eps, K = rx->p.bo, k = wr_relax_kq(rx, q);
     const double q2 = (double)q * (double)q, s = rx->o.mass_scale[2];
     memset(A, 0, rx->nr * PC_BZ * sizeof *A);
     for (size_t i = 0; i < rx->nr; i++) {
@@ -135,7 +124,7 @@ wr_status wr_relax_pc_build(wr_relax *rx)
     if (rx->n >= WR_RELAX_OMP_MIN)
     for (long ql = 0; ql < nk; ql++) {
         const size_t q = (size_t)ql;
-        double *bu = pc_bu(rx, q), *bz = pc_bz(rx, q);
+        double *bu = wr_relax_pc_bu(rx, q), *bz = wr_relax_pc_bz(rx, q);
         assemble_inplane(rx, q, bu);
         assemble_zeta(rx, q, bz);
         if (wr_band_factor(bu, 2 * rx->nr, PC_BU) != 0 ||
@@ -145,6 +134,8 @@ wr_status wr_relax_pc_build(wr_relax *rx)
     if (bad)
         return wr_fail(WR_ENUMERIC, "wr_relax_run: the preconditioner is not "
                        "positive definite (reference stresses not finite?)");
+    if (has_hoop(rx))
+        WR_TRY(wr_relax_hoop_build(rx));
     rx->pc_ready = 1;
     return WR_OK;
 }
@@ -157,6 +148,8 @@ wr_status wr_relax_pc_refresh(wr_relax *rx)
         if (!isfinite(srr[c]) || !isfinite(stt[c]))
             return wr_fail(WR_ENUMERIC, "wr_relax_run: reference stress not "
                            "finite at cell %zu", c);
+    if (has_hoop(rx))
+        memcpy(rx->hp_zref, rx->x + 2 * rx->n, rx->n * sizeof *rx->hp_zref);
     WR_TRY(wr_relax_pc_build(rx));
     rx->pc_step = rx->step;
     rx->pc_refreshes++;
@@ -169,16 +162,6 @@ wr_status wr_relax_pc_refresh(wr_relax *rx)
 static double *ring_spec(const wr_relax *rx, size_t fld, size_t i)
 {
     return rx->pc_ring + 2 * (fld * rx->nr + i) * rx->nk;
-}
-
-/* Mode-major right-hand sides of mode q: in-plane (2 nr x 2), zeta (nr x 2). */
-static double *mode_u(const wr_relax *rx, size_t q)
-{
-    return rx->pc_mode + 6 * q * rx->nr;
-}
-static double *mode_z(const wr_relax *rx, size_t q)
-{
-    return mode_u(rx, q) + 4 * rx->nr;
 }
 
 /* Fields [f0, f1) of a part (WR_PC_INPLANE: 0, 1; WR_PC_ZETA: 2). */
@@ -209,7 +192,8 @@ static void to_modes(wr_relax *rx, const double *x, int part)
 #pragma omp for schedule(dynamic, 4)
     for (long ql = 0; ql < nkl; ql++) {
         const size_t q = (size_t)ql;
-        double *u = mode_u(rx, q), *z = mode_z(rx, q);
+        double *u = wr_relax_pc_mode_u(rx, q);
+        double *z = wr_relax_pc_mode_z(rx, q);
         for (size_t i = 0; i < nr && (part & WR_PC_INPLANE); i++) {
             const double *sr = ring_spec(rx, 0, i) + 2 * q;
             const double *st = ring_spec(rx, 1, i) + 2 * q;
@@ -235,7 +219,8 @@ static void from_modes(wr_relax *rx, double *out, int part)
 #pragma omp for schedule(dynamic, 4)
     for (long ql = 0; ql < nkl; ql++) {
         const size_t q = (size_t)ql;
-        const double *u = mode_u(rx, q), *z = mode_z(rx, q);
+        const double *u = wr_relax_pc_mode_u(rx, q);
+        const double *z = wr_relax_pc_mode_z(rx, q);
         for (size_t i = 0; i < nr && (part & WR_PC_INPLANE); i++) {
             double *sr = ring_spec(rx, 0, i) + 2 * q;
             double *st = ring_spec(rx, 1, i) + 2 * q;
@@ -271,10 +256,14 @@ void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part)
         for (long ql = 0; ql < nkl; ql++) {
             const size_t q = (size_t)ql;
             if (part & WR_PC_INPLANE)
-                wr_band_solve(pc_bu(rx, q), 2 * rx->nr, PC_BU, mode_u(rx, q));
+                wr_band_solve(wr_relax_pc_bu(rx, q), 2 * rx->nr, PC_BU,
+                              wr_relax_pc_mode_u(rx, q));
             if (part & WR_PC_ZETA)
-                wr_band_solve(pc_bz(rx, q), rx->nr, PC_BZ, mode_z(rx, q));
+                wr_band_solve(wr_relax_pc_bz(rx, q), rx->nr, PC_BZ,
+                              wr_relax_pc_mode_z(rx, q));
         }
+        if (has_hoop(rx) && (part & WR_PC_ZETA))
+            wr_relax_hoop_solve_fix(rx); /* P^-1 -> P'^-1 (Woodbury) */
         from_modes(rx, g, part);
     }
 }
@@ -286,14 +275,19 @@ wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out)
         return wr_fail(WR_ENOMEM, "wr_relax_run: out of memory (P v)");
 #pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
     to_modes(rx, v, WR_PC_ALL);
+    if (has_hoop(rx))
+        wr_relax_hoop_dot(rx); /* U^T v before the modes are overwritten */
     for (size_t q = 0; q < rx->nk; q++) {
-        double *u = mode_u(rx, q), *z = mode_z(rx, q);
-        wr_band_mul_lt(pc_bu(rx, q), 2 * rx->nr, PC_BU, u, t);
-        wr_band_mul_l(pc_bu(rx, q), 2 * rx->nr, PC_BU, t, u);
-        wr_band_mul_lt(pc_bz(rx, q), rx->nr, PC_BZ, z, t);
-        wr_band_mul_l(pc_bz(rx, q), rx->nr, PC_BZ, t, z);
+        double *u = wr_relax_pc_mode_u(rx, q);
+        double *z = wr_relax_pc_mode_z(rx, q);
+        wr_band_mul_lt(wr_relax_pc_bu(rx, q), 2 * rx->nr, PC_BU, u, t);
+        wr_band_mul_l(wr_relax_pc_bu(rx, q), 2 * rx->nr, PC_BU, t, u);
+        wr_band_mul_lt(wr_relax_pc_bz(rx, q), rx->nr, PC_BZ, z, t);
+        wr_band_mul_l(wr_relax_pc_bz(rx, q), rx->nr, PC_BZ, t, z);
     }
     free(t);
+    if (has_hoop(rx))
+        wr_relax_hoop_add(rx);
 #pragma omp parallel if (rx->n >= WR_RELAX_OMP_MIN)
     from_modes(rx, out, WR_PC_ALL);
     return WR_OK;

@@ -152,16 +152,19 @@ static void grid_tables(wr_relax *rx)
 }
 
 /* The double arrays of a handle: length a * nr + b * n + c * nr * nk
- * (+ the preconditioner's factors where fac is set), allocated only with a
- * preconditioner where pc is set.  This table drives allocation, freeing
- * and the memory estimate. */
+ * + d * nr^2 + e * nk (+ the preconditioner's factors where fac is set),
+ * allocated only with a preconditioner where pc is 1, only with the hoop
+ * term (precond hoop) where pc is 2.  This table drives allocation,
+ * freeing and the memory estimate. */
 typedef struct relax_array {
     size_t off; /* offsetof(wr_relax, member) */
-    unsigned a, b, c;
+    unsigned a, b, c, d, e;
     unsigned char pc, fac;
 } relax_array;
 
-#define RA(m, a, b, c, pc, fac) {offsetof(wr_relax, m), a, b, c, pc, fac}
+#define HOOP_NA (2 * WR_RELAX_HOOP_S + 1) /* hoop components */
+#define RA(m, a, b, c, pc, fac) {offsetof(wr_relax, m), a, b, c, 0, 0, pc, fac}
+#define RH(m, a, b, c, d, e) {offsetof(wr_relax, m), a, b, c, d, e, 2, 0}
 static const relax_array relax_arrays[] = {
     RA(r, 1, 0, 0, 0, 0),      RA(h, 1, 0, 0, 0, 0),
     RA(rm, 1, 0, 0, 0, 0),     RA(wn, 1, 0, 0, 0, 0),
@@ -178,8 +181,15 @@ static const relax_array relax_arrays[] = {
     RA(pc_fac, 0, 0, 0, 1, 1),
     RA(pc_ring, 0, 0, 6, 1, 0), RA(pc_mode, 0, 0, 6, 1, 0),
     RA(g, 0, 3, 0, 1, 0),      RA(pm, 0, 3, 0, 1, 0),
+    RH(hp_zref, 0, 1, 0, 0, 0), RH(hp_p, 0, 0, 2 * HOOP_NA, 0, 0),
+    RH(hp_rhs, 0, 0, 2, 0, 0),  RH(hp_qw, 0, 0, 0, 0, 1),
+    RH(hp_l, 0, 0, 0, WR_RELAX_HOOP_S + 1, 0),
+    RH(hp_cap, 0, 0, 0, HOOP_NA * HOOP_NA, 0),
+    RH(hp_tmp, 0, 0, 0, HOOP_NA * HOOP_NA, 0), RH(hp_ty, 3 * HOOP_NA, 0, 0, 0, 0),
 };
 #undef RA
+#undef RH
+#undef HOOP_NA
 #define N_ARRAYS (sizeof relax_arrays / sizeof relax_arrays[0])
 
 static double **array_ptr(wr_relax *rx, size_t k)
@@ -191,13 +201,16 @@ static double **array_ptr(wr_relax *rx, size_t k)
 static size_t array_len(const relax_array *ra, const wr_relax_options *o)
 {
     const size_t nr = o->nr, nt = o->ntheta, nk = nt / 2 + 1;
-    if (ra->pc && o->precond == WR_RELAX_PRECOND_NONE)
+    if ((ra->pc == 1 && o->precond == WR_RELAX_PRECOND_NONE) ||
+        (ra->pc == 2 && o->precond != WR_RELAX_PRECOND_HOOP))
         return 0;
     if (ra->fac)
         return wr_relax_pc_fac_len(nr, nk);
     size_t n = wr_bytes(nr, nt);
-    return wr_bytes_add(wr_bytes_add(wr_bytes(ra->a, nr), wr_bytes(ra->b, n)),
-                        wr_bytes(ra->c, wr_bytes(nr, nk)));
+    size_t d = wr_bytes_add(wr_bytes(ra->a, nr), wr_bytes(ra->b, n));
+    d = wr_bytes_add(d, wr_bytes(ra->c, wr_bytes(nr, nk)));
+    d = wr_bytes_add(d, wr_bytes(ra->d, wr_bytes(nr, nr)));
+    return wr_bytes_add(d, wr_bytes(ra->e, nk));
 }
 
 size_t wr_relax_bytes(const wr_relax_options *o)

@@ -6,6 +6,8 @@
  *   relax_options.c    option defaults, validation, automatic values
  *   relax_fft.c        private azimuthal spectral derivatives (FFTW)
  *   relax_fvk.c        discrete FvK energy and its exact gradient (Sec. 6)
+ *   relax_hoop.c       the hoop term of P (precond hoop: a Woodbury
+ *                      update of the per-mode factors)
  *   relax_precond.c    the preconditioner P (linearised discrete operator)
  *   relax_integrate.c  FIRE 2.0 / damped Verlet, plain or preconditioned;
  *                      writes checkpoints through the handle's hook
@@ -68,6 +70,19 @@ struct wr_relax {
     double *pc_mode; /* [nk][3 nr][2]: mode-major right-hand sides */
     double *g;       /* [3][n] P^-1 F (or F / mass without a precond) */
     double *pm;      /* [3][n] momentum P v */
+    /* hoop term (relax_hoop.c; allocated only with precond hoop);
+     * nc = nr - 1 cells */
+    double *hp_zref; /* [n] zeta at the last refresh (checkpointed) */
+    double *hp_p;    /* [nk][nc] complex: pattern spectrum p_cq */
+    double *hp_rhs;  /* [nk][nr][2]: per-mode correction right-hand sides */
+    double *hp_qw;   /* [nk] weight of mode q (0: mode left out) */
+    double *hp_l;    /* [nc][nc] L, L L^T = the relaxed hoop stiffness */
+    double *hp_cap;  /* [nc][nc] Cholesky factor of the capacitance */
+    double *hp_tmp;  /* [nc][nc] scratch of a refresh */
+    double *hp_ty;   /* [3][nr] scratch: t, L^T t, y */
+    int hp_lready;   /* hp_l computed (depends on the grid only) */
+    size_t hp_s;     /* hoop-strain modes 0 .. hp_s in the term */
+    size_t hp_nact;  /* modes kept at the last refresh */
     uint64_t pc_step, pc_refreshes; /* step of the last refresh, count */
     int pc_ready;      /* P built for the current reference stresses */
     double pc_seconds; /* wall time of refreshes in the current run call */
@@ -102,6 +117,10 @@ static inline size_t wr_relax_lbase(const wr_relax *rx, size_t i)
     return i - 1;
 }
 
+/* Hoop-strain modes s = 0 .. WR_RELAX_HOOP_S of the hoop term
+ * (relax_hoop.c; 2 S + 1 real components per cell). */
+#define WR_RELAX_HOOP_S 2
+
 /* Band columns (half bandwidth + 1) of the preconditioner's per-mode
  * factors (relax_precond.c): in-plane, then zeta. */
 #define WR_RELAX_PC_BU WR_INPLANE_BW
@@ -112,6 +131,34 @@ static inline size_t wr_relax_lbase(const wr_relax *rx, size_t i)
 static inline size_t wr_relax_pc_fac_len(size_t nr, size_t nk)
 {
     return nk * nr * (2 * WR_RELAX_PC_BU + WR_RELAX_PC_BZ);
+}
+
+/* Factor storage of mode q: in-plane (2 nr x PC_BU), then zeta
+ * (nr x PC_BZ); GSL band layout: AB(j, k) = A(j + k, j). */
+static inline double *wr_relax_pc_bu(const wr_relax *rx, size_t q)
+{
+    return rx->pc_fac + q * rx->nr * (2 * WR_RELAX_PC_BU + WR_RELAX_PC_BZ);
+}
+static inline double *wr_relax_pc_bz(const wr_relax *rx, size_t q)
+{
+    return wr_relax_pc_bu(rx, q) + 2 * rx->nr * WR_RELAX_PC_BU;
+}
+
+/* Mode-major right-hand sides of mode q: in-plane (2 nr x 2), zeta
+ * (nr x 2: real and imaginary parts interleaved). */
+static inline double *wr_relax_pc_mode_u(const wr_relax *rx, size_t q)
+{
+    return rx->pc_mode + 6 * q * rx->nr;
+}
+static inline double *wr_relax_pc_mode_z(const wr_relax *rx, size_t q)
+{
+    return wr_relax_pc_mode_u(rx, q) + 4 * rx->nr;
+}
+
+/* The theta symbol of D for mode q (0 at the Nyquist index). */
+static inline double wr_relax_kq(const wr_relax *rx, size_t q)
+{
+    return (rx->nt % 2 == 0 && q == rx->nt / 2) ? 0.0 : (double)q;
 }
 
 /* Options (relax_options.c). */
@@ -163,6 +210,18 @@ wr_status wr_relax_pc_refresh(wr_relax *rx);
 enum { WR_PC_INPLANE = 1, WR_PC_ZETA = 2, WR_PC_ALL = 3 };
 void wr_relax_pc_solve(wr_relax *rx, const double *F, double *g, int part);
 wr_status wr_relax_pc_apply(wr_relax *rx, const double *v, double *out);
+
+/* Hoop term of P (relax_hoop.c), precond hoop only.  hoop_build: after
+ * the per-mode factors of P are built, from the stored hp_zref;
+ * hoop_solve_fix: inside wr_relax_pc_solve, after the per-mode zeta
+ * solves, turns P^-1 F into P'^-1 F (Woodbury; called inside a parallel
+ * region: orphaned worksharing); hoop_dot and hoop_add: P' v = P v +
+ * U L L^T U^T v on the mode buffers (t from the mode buffers before the
+ * product, then the term added after it). */
+wr_status wr_relax_hoop_build(wr_relax *rx);
+void wr_relax_hoop_solve_fix(wr_relax *rx);
+void wr_relax_hoop_dot(wr_relax *rx);
+void wr_relax_hoop_add(wr_relax *rx);
 
 /* Integrator (relax_integrate.c). */
 /* Append a history row for the current state. */

@@ -10,6 +10,10 @@
  *     round-off);
  *   - 0 <= E(W) <= (1/2) sum w C W^2 (relaxation only lowers the energy of
  *     the unrelaxed eigenstrain), per mode;
+ *   - the mode stiffness matrix K_k (wr_inplane_mode_stiffness): its
+ *     quadratic form equals the mode energy of wr_inplane_energy_modes for
+ *     single-mode fields (k = 0, 1, 3; 1e-10 relative), K_k is symmetric,
+ *     and K_0 annihilates the uniform expansion W = 1/m (u_r = const);
  *   - bad arguments. */
 #include <math.h>
 #include <stdio.h>
@@ -221,6 +225,85 @@ static void test_eliminate_mass_scales(void **state)
     free(z);
 }
 
+/* K_k against the mode energies: W = a_c cos(k theta) + b_c sin(k theta)
+ * has the spectrum (nt/2)(a - i b) at k > 0, so E_k = (nt/4)(a.K a + b.K b);
+ * W = a_c at k = 0 has nt a, so E_0 = (nt/2) a.K a. */
+static void test_mode_stiffness(void **state)
+{
+    (void)state;
+    uint64_t rng = 777;
+    const size_t nr = 14, nt = 16, nc = nr - 1, nk = nt / 2 + 1;
+    double r[14];
+    for (size_t i = 0; i < nr; i++)
+        r[i] = 1.0 + 0.1 * (double)i + 0.01 * (double)(i * i);
+    wr_inplane *ip = NULL;
+    assert_ok(wr_inplane_create(r, nr, nt, 1, Y, NU, &ip));
+    double *K = malloc(nc * nc * sizeof *K), *W = malloc(nc * nt * sizeof *W);
+    double a[13], b[13], em[9];
+    assert_non_null(K && W);
+    const size_t ks[3] = {0, 1, 3};
+    const double dth = 2.0 * M_PI / (double)nt;
+    for (int t = 0; t < 3; t++) {
+        const size_t k = ks[t];
+        assert_ok(wr_inplane_mode_stiffness(r, nr, nt, Y, NU, (double)k, K));
+        double asym = 0.0, kmax = 0.0;
+        for (size_t c = 0; c < nc; c++)
+            for (size_t d = 0; d < nc; d++) {
+                asym = fmax(asym, fabs(K[c * nc + d] - K[d * nc + c]));
+                kmax = fmax(kmax, fabs(K[c * nc + d]));
+            }
+        assert_true(asym <= 1e-12 * kmax);
+        for (size_t c = 0; c < nc; c++) {
+            a[c] = 1e-3 * wr_test_urand(&rng);
+            b[c] = k ? 1e-3 * wr_test_urand(&rng) : 0.0;
+            for (size_t j = 0; j < nt; j++)
+                W[c * nt + j] = a[c] * cos((double)k * dth * (double)j) +
+                                b[c] * sin((double)k * dth * (double)j);
+        }
+        double qa = 0.0, qb = 0.0;
+        for (size_t c = 0; c < nc; c++)
+            for (size_t d = 0; d < nc; d++) {
+                qa += a[c] * K[c * nc + d] * a[d];
+                qb += b[c] * K[c * nc + d] * b[d];
+            }
+        const double want = k ? 0.25 * (double)nt * (qa + qb)
+                              : 0.5 * (double)nt * qa;
+        wr_inplane_energy_modes(ip, W, em);
+        printf("mode stiffness k = %zu: quadratic form %.12e, mode energy "
+               "%.12e\n", k, want, em[k]);
+        assert_close(want, em[k], 1e-10, 0);
+        for (size_t q = 0; q < nk; q++) /* and nothing in the other modes */
+            if (q != k)
+                assert_true(fabs(em[q]) <= 1e-12 * em[k]);
+        if (k == 0) { /* u_r = const: e_tt = c / m, cancelled by W = -c/m */
+            double num = 0.0, den = 0.0, vn = 0.0;
+            for (size_t c = 0; c < nc; c++)
+                vn = fmax(vn, 2.0 / (r[c] + r[c + 1]));
+            for (size_t c = 0; c < nc; c++) {
+                double s = 0.0;
+                for (size_t d = 0; d < nc; d++)
+                    s += K[c * nc + d] * 2.0 / (r[d] + r[d + 1]);
+                num = fmax(num, fabs(s));
+                den = fmax(den, kmax * vn);
+            }
+            printf("K_0 (1/m): %.3g relative\n", num / den);
+            assert_true(num / den <= 1e-8);
+        }
+    }
+    /* bad arguments */
+    assert_status(wr_inplane_mode_stiffness(NULL, nr, nt, Y, NU, 0.0, K),
+                  WR_EINVAL);
+    assert_status(wr_inplane_mode_stiffness(r, 2, nt, Y, NU, 0.0, K),
+                  WR_EINVAL);
+    assert_status(wr_inplane_mode_stiffness(r, nr, nt, Y, NU, -1.0, K),
+                  WR_EINVAL);
+    assert_status(wr_inplane_mode_stiffness(r, nr, nt, 0.0, NU, 0.0, K),
+                  WR_EINVAL);
+    free(K);
+    free(W);
+    wr_inplane_destroy(ip);
+}
+
 static void test_bad_arguments(void **state)
 {
     (void)state;
@@ -259,6 +342,7 @@ int main(void)
         cmocka_unit_test(test_against_relaxer),
         cmocka_unit_test(test_gradient_and_bounds),
         cmocka_unit_test(test_eliminate_mass_scales),
+        cmocka_unit_test(test_mode_stiffness),
         cmocka_unit_test(test_bad_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

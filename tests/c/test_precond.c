@@ -4,6 +4,12 @@
  *   - P v equals the Hessian-vector product of the discrete energy at an
  *     axisymmetric reference state (central differences of the exact
  *     gradient), and P^-1 (P v) = v;
+ *   - the hoop term (precond hoop): at a wrinkled zeta_0, P' v - P v equals
+ *     J^T K_S J v, the relaxed in-plane response (inplane.c's E(W) and its
+ *     gradient, an independent path: FFTs and per-mode solves over the
+ *     whole field) to the linearised hoop strain W = D zeta_0,mid
+ *     D v_mid / m^2 kept in the modes 0..WR_RELAX_HOOP_S, and the Woodbury
+ *     solve inverts P' (P'^-1 P' v = v);
  *   - the preconditioned and the plain FIRE reach the same energy;
  *   - the discrete bending energy of zeta = f(r) cos(20 theta) converges at
  *     second order to the integral computed by quadrature (observed order
@@ -15,6 +21,7 @@
 
 #include <gsl/gsl_integration.h>
 
+#include "inplane.h"
 #include "relax_state.h"
 #include "testutil.h"
 
@@ -100,6 +107,132 @@ static void test_hessian(void **state)
     free(gm);
     free(back);
     free(v0);
+    wr_relax_destroy(rx);
+}
+
+/* W = D z0_mid D v_mid / m^2 on the cells, kept in the modes 0..S. */
+static void hoop_strain(wr_relax *rx, const double *dz0, const double *v,
+                        double *W)
+{
+    const size_t nr = rx->nr, nt = rx->nt, nk = rx->nk;
+    double *dv = malloc(rx->n * sizeof *dv);
+    double *sp = fftw_malloc(2 * nk * sizeof *sp); /* interleaved */
+    assert_non_null(dv);
+    assert_non_null(sp);
+    for (size_t i = 0; i < nr; i++)
+        wr_fvk_ring_deriv(rx, i, v + i * nt, dv + i * nt, NULL);
+    for (size_t c = 0; c + 1 < nr; c++) {
+        double *w = W + c * nt;
+        for (size_t j = 0; j < nt; j++)
+            w[j] = 0.25 * (dz0[c * nt + j] + dz0[(c + 1) * nt + j]) *
+                   (dv[c * nt + j] + dv[(c + 1) * nt + j]) /
+                   (rx->rm[c] * rx->rm[c]);
+        fftw_execute_dft_r2c(rx->fwd, w, (fftw_complex *)sp);
+        for (size_t q = WR_RELAX_HOOP_S + 1; q < nk; q++)
+            sp[2 * q] = sp[2 * q + 1] = 0.0;
+        fftw_execute_dft_c2r(rx->bwd, (fftw_complex *)sp, w);
+        for (size_t j = 0; j < nt; j++)
+            w[j] /= (double)nt;
+    }
+    free(dv);
+    fftw_free(sp);
+}
+
+/* Done-when: the hoop term is the relaxed hoop response of its modes. */
+static void test_hoop_term(void **state)
+{
+    (void)state;
+    wr_params p;
+    wr_params_default(&p);
+    p.tau = 1.5;
+    p.bo = 5.0;
+    p.eps = 1e-3;
+    p.stretch = 100.0;
+    p.r_out = 3.0;
+    wr_relax_options o;
+    wr_relax_options_default(&o);
+    o.nr = 24;
+    o.ntheta = 32;
+    o.zeta_noise = 0.0;
+    o.precond = WR_RELAX_PRECOND_HOOP;
+    wr_relax *rx = NULL;
+    assert_ok(wr_relax_create(&p, &o, &rx));
+    const size_t nr = rx->nr, nt = rx->nt, n = rx->n, nc = nr - 1;
+    /* a pattern of two modes, largest at the inner edge, plus noise */
+    for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < nt; j++) {
+            const double t = rx->dth * (double)j, r = rx->r[i];
+            rx->x[2 * n + i * nt + j] =
+                0.08 * exp(-(r - 1.0)) * cos(9.0 * t) +
+                0.03 * (3.0 - r) * sin(7.0 * t + 0.4) + 1e-4 * urand();
+        }
+    assert_ok(wr_relax_pc_refresh(rx));
+    double *v = calloc(3 * n, sizeof *v), *pv = calloc(3 * n, sizeof *pv);
+    double *p0 = calloc(3 * n, sizeof *p0), *back = calloc(3 * n, sizeof *back);
+    double *dz0 = malloc(n * sizeof *dz0), *W = malloc(nc * nt * sizeof *W);
+    double *gW = malloc(nc * nt * sizeof *gW), *jt = calloc(n, sizeof *jt);
+    double *tmp = malloc(nt * sizeof *tmp);
+    assert_non_null(v && pv && p0 && back && dz0 && W && gW && jt && tmp);
+    for (size_t k = 0; k < n; k++)
+        v[2 * n + k] = 1e-2 * urand();
+    assert_ok(wr_relax_pc_apply(rx, v, pv));
+    rx->o.precond = WR_RELAX_PRECOND_LINEAR; /* the same factors, no term */
+    assert_ok(wr_relax_pc_apply(rx, v, p0));
+    rx->o.precond = WR_RELAX_PRECOND_HOOP;
+    /* independent: E(W_S) and its gradient by inplane.c, then J^T */
+    for (size_t i = 0; i < nr; i++)
+        wr_fvk_ring_deriv(rx, i, rx->x + 2 * n + i * nt, dz0 + i * nt, NULL);
+    hoop_strain(rx, dz0, v + 2 * n, W);
+    wr_inplane *ip = NULL;
+    assert_ok(wr_inplane_create(rx->r, nr, nt, 1, p.stretch, p.nu, &ip));
+    double E;
+    wr_inplane_energy(ip, W, &E, gW);
+    /* the gradient of a modes-0..S field is in those modes: J^T g at the
+     * nodes c, c+1 of cell c is (1/2) D^T(D z0_mid g / m^2) = -(1/2) D(..) */
+    for (size_t c = 0; c < nc; c++) {
+        for (size_t j = 0; j < nt; j++)
+            tmp[j] = 0.5 * (dz0[c * nt + j] + dz0[(c + 1) * nt + j]) *
+                     gW[c * nt + j] / (rx->rm[c] * rx->rm[c]);
+        wr_fvk_ring_deriv(rx, 0, tmp, tmp, NULL);
+        for (size_t j = 0; j < nt; j++) {
+            jt[c * nt + j] -= 0.5 * tmp[j];
+            jt[(c + 1) * nt + j] -= 0.5 * tmp[j];
+        }
+    }
+    double num = 0.0, den = 0.0, quad = 0.0, dp = 0.0, base = 0.0;
+    for (size_t k = 0; k < n; k++) {
+        const double d = pv[2 * n + k] - p0[2 * n + k];
+        num = fmax(num, fabs(d - jt[k]));
+        den = fmax(den, fabs(jt[k]));
+        quad += v[2 * n + k] * d;
+        base += v[2 * n + k] * p0[2 * n + k];
+    }
+    dp = 2.0 * E;
+    printf("hoop term: v.(P' - P) v = %.12e, 2 E(W_S) = %.12e (v.P v = %.4e); "
+           "max |(P' - P) v - J^T grad E| / max |J^T grad E| = %.3g\n", quad,
+           dp, base, num / den);
+    assert_close(quad, dp, 1e-9, 0);
+    assert_true(num / den <= 1e-9);
+    assert_true(quad > 1e-2 * base); /* the pattern makes the term count */
+    wr_relax_pc_solve(rx, pv, back, WR_PC_ZETA);
+    num = den = 0.0;
+    for (size_t k = 2 * n; k < 3 * n; k++) {
+        num = fmax(num, fabs(back[k] - v[k]));
+        den = fmax(den, fabs(v[k]));
+    }
+    printf("hoop term: P'^-1 P' v against v: %.3g (%zu of %zu modes kept)\n",
+           num / den, rx->hp_nact, rx->nk);
+    assert_true(num / den <= 1e-8);
+    wr_inplane_destroy(ip);
+    free(v);
+    free(pv);
+    free(p0);
+    free(back);
+    free(dz0);
+    free(W);
+    free(gW);
+    free(jt);
+    free(tmp);
     wr_relax_destroy(rx);
 }
 
@@ -338,6 +471,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_hessian),
+        cmocka_unit_test(test_hoop_term),
         cmocka_unit_test(test_same_energy),
         cmocka_unit_test(test_bending_order),
         cmocka_unit_test(test_create_from),

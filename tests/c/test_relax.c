@@ -217,16 +217,24 @@ static void test_lame(void **state)
 }
 
 /* A small wrinkling case for the trajectory tests. */
-static wr_relax *wrinkly(wr_relax_integrator integ, size_t nr, size_t nt)
+static wr_relax *wrinkly_pc(wr_relax_integrator integ, wr_relax_precond pc,
+                            size_t nr, size_t nt)
 {
     wr_params p = small_params();
     wr_relax_options o = small_options(nr, nt);
     o.zeta_noise = 1e-3;
     o.seed = 7;
     o.integrator = integ;
+    if (pc == WR_RELAX_PRECOND_HOOP)
+        o.precond = pc;
     wr_relax *rx;
     assert_ok(wr_relax_create(&p, &o, &rx));
     return rx;
+}
+
+static wr_relax *wrinkly(wr_relax_integrator integ, size_t nr, size_t nt)
+{
+    return wrinkly_pc(integ, WR_RELAX_PRECOND_LINEAR, nr, nt);
 }
 
 static wr_relax_run_options steps_only(uint64_t max_steps)
@@ -271,14 +279,20 @@ static void test_checkpoint_resume(void **state)
     (void)state;
     const char *ck = "build/tests/relax_ck.wrc";
     const char *ck2 = "build/tests/relax_ck2.wrc";
-    for (int integ = 0; integ < 2; integ++) {
-        wr_relax *a = wrinkly((wr_relax_integrator)integ, 24, 32);
+    /* FIRE and damped with small_options' metric, then damped with the
+     * hoop term (its P also depends on the zeta of the last refresh, which
+     * the checkpoint carries) */
+    for (int k = 0; k < 3; k++) {
+        const wr_relax_integrator integ = k ? WR_RELAX_DAMPED : WR_RELAX_FIRE;
+        const wr_relax_precond pc =
+            k == 2 ? WR_RELAX_PRECOND_HOOP : WR_RELAX_PRECOND_LINEAR;
+        wr_relax *a = wrinkly_pc(integ, pc, 24, 32);
         wr_relax_run_options ro = steps_only(400);
         wr_relax_result ra, rb;
         assert_status(wr_relax_run(a, &ro, &ra), WR_EMAXITER);
         assert_int_equal(ra.steps, 400);
 
-        wr_relax *b = wrinkly((wr_relax_integrator)integ, 24, 32);
+        wr_relax *b = wrinkly_pc(integ, pc, 24, 32);
         wr_relax_run_options r1 = steps_only(170);
         r1.checkpoint_every = 170;
         r1.checkpoint_path = ck;
@@ -298,7 +312,8 @@ static void test_checkpoint_resume(void **state)
         assert_ok(wr_relax_checkpoint_read(ck2, &c));
         assert_same_state(a, c);
         printf("%s: resumed at 170, E(400) = %.17g in both runs\n",
-               integ ? "damped" : "FIRE", rb.energy.total);
+               k == 2 ? "damped, hoop" : k ? "damped" : "FIRE",
+               rb.energy.total);
         wr_relax_destroy(a);
         wr_relax_destroy(b);
         wr_relax_destroy(c);
