@@ -1,6 +1,8 @@
 /* Benchmark of the explicit Foppl-von Karman relaxer (relax.h; docs/theory.md
  * Sec. 6): the preconditioned relaxer against plain FIRE (steps and
  * seconds to converge at five sizes up to 256 x 512, fitted exponents),
+ * the issue's step targets as medians over seeds 1, 2, 3 (P, P with the
+ * hoop term, plain FIRE at 80 x 128; both P at 160 x 256),
  * then, for plain FIRE, steps per second and time to converge at three
  * sizes, FIRE
  * against damped velocity Verlet to the same force tolerance from the same
@@ -44,6 +46,10 @@ int main(void)
 
 #define FTOL 1e-4
 
+/* Seed of the zeta perturbation of the handles made here (section 0b
+ * varies it). */
+static uint64_t bench_seed = 1;
+
 static wr_relax *make_pc(size_t nr, size_t nt, wr_relax_integrator integ,
                          wr_relax_precond pc)
 {
@@ -56,6 +62,7 @@ static wr_relax *make_pc(size_t nr, size_t nt, wr_relax_integrator integ,
     o.ntheta = nt;
     o.integrator = integ;
     o.precond = pc;
+    o.seed = bench_seed;
     wr_relax *rx = NULL;
     if (wr_relax_create(&p, &o, &rx) != WR_OK) {
         fprintf(stderr, "bench_relax: %s\n", wr_last_error());
@@ -196,6 +203,80 @@ static int bench_precond(bench_json *j, int quick, double cap)
 }
 
 
+static int cmp_ul(const void *a, const void *b)
+{
+    unsigned long x = *(const unsigned long *)a, y = *(const unsigned long *)b;
+    return (x > y) - (x < y);
+}
+
+/* Median of three step counts. */
+static unsigned long median3(const conv *c)
+{
+    unsigned long s[3] = {c[0].steps, c[1].steps, c[2].steps};
+    qsort(s, 3, sizeof s[0], cmp_ul);
+    return s[1];
+}
+
+/* 0b. The issue's targets, median over seeds 1, 2, 3: steps of the
+ * default P (linear), of P with the hoop term and of plain FIRE at
+ * 80 x 128, the two P at 160 x 256; printed: FIRE / P at 80 x 128 (target
+ * >= 20) and P(160 x 256) / P(80 x 128) (target <= 1.5).  Quick runs do
+ * 80 x 128 only. */
+static int bench_seeds(bench_json *j, int quick, double cap)
+{
+    static const wr_relax_precond pcs[2] = {WR_RELAX_PRECOND_LINEAR,
+                                            WR_RELAX_PRECOND_HOOP};
+    conv c[2][2][3], pl[3];
+    const int ng = quick ? 1 : 2;
+    for (int s = 0; s < 3; s++) {
+        bench_seed = (uint64_t)s + 1;
+        for (int g = 0; g < ng; g++)
+            for (int k = 0; k < 2; k++)
+                if (converge_pc(80u << g, 128u << g, WR_RELAX_AUTO, pcs[k],
+                                10 * cap, 100000000UL, &c[k][g][s]) != 0)
+                    return -1;
+        if (converge_pc(80, 128, WR_RELAX_FIRE, WR_RELAX_PRECOND_NONE,
+                        10 * cap, 100000000UL, &pl[s]) != 0)
+            return -1;
+    }
+    bench_seed = 1;
+    const unsigned long fire = median3(pl);
+    printf("Steps to force_inf <= %g, seeds 1 2 3 (median), 1 thread\n", FTOL);
+    printf("%-22s %24s %24s\n", "metric", "80x128", "160x256");
+    bj_open(j, "seeds", '{');
+    bj_int(j, "fire_80x128", (long)fire);
+    printf("%-22s %7lu %7lu %7lu -> %5lu\n", "plain FIRE", pl[0].steps,
+           pl[1].steps, pl[2].steps, fire);
+    for (int k = 0; k < 2; k++) {
+        const char *name = k ? "hoop" : "linear";
+        unsigned long m[2] = {median3(c[k][0]), ng > 1 ? median3(c[k][1]) : 0};
+        double sec = c[k][0][0].seconds + c[k][0][1].seconds +
+                     c[k][0][2].seconds;
+        printf("%-22s %7lu %7lu %7lu -> %5lu", k ? "P + hoop term" : "P (default)",
+               c[k][0][0].steps, c[k][0][1].steps, c[k][0][2].steps, m[0]);
+        if (ng > 1)
+            printf("  %7lu %7lu %7lu -> %5lu", c[k][1][0].steps,
+                   c[k][1][1].steps, c[k][1][2].steps, m[1]);
+        printf("\n%-22s FIRE / P at 80x128: %.1fx (target >= 20)", "",
+               (double)fire / (double)m[0]);
+        if (ng > 1)
+            printf(", 160x256 / 80x128: %.2fx (target <= 1.5)",
+                   (double)m[1] / (double)m[0]);
+        printf(", %.3g s for the three 80x128 runs\n", sec);
+        bj_open(j, name, '{');
+        bj_int(j, "steps_80x128", (long)m[0]);
+        if (ng > 1)
+            bj_int(j, "steps_160x256", (long)m[1]);
+        bj_num(j, "fire_ratio_80x128", (double)fire / (double)m[0]);
+        if (ng > 1)
+            bj_num(j, "doubling_ratio", (double)m[1] / (double)m[0]);
+        bj_num(j, "seconds_80x128", sec);
+        bj_close(j, '}');
+    }
+    bj_close(j, '}');
+    return 0;
+}
+
 /* A kernel: `steps` more relaxer steps on one handle, no tolerance. */
 typedef struct step_ctx {
     wr_relax *rx;
@@ -246,7 +327,7 @@ int main(int argc, char **argv)
     omp_set_num_threads(1);
     if (bench_threads_only())
         goto threads;
-    if (bench_precond(&j, quick, cap) != 0)
+    if (bench_precond(&j, quick, cap) != 0 || bench_seeds(&j, quick, cap) != 0)
         return 1;
 
     /* 1. steps per second and time to converge (FIRE), three sizes */
