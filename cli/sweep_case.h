@@ -14,6 +14,7 @@ typedef struct sweep_case_opts {
     unsigned long long seed;
     const char *save_dir; /* keep DIR/case-ID/{zeta,radii}.npy, or NULL */
     int have_protocol;    /* --protocol given (else the seeded run)        */
+    const char *protocol; /* its spec (argv)                               */
     wr_protocol_options po;
     /* SI input (si_options.h: the material fixed, si->rin the list of
      * R_in; case k of tau i has R_in = rin[k], id i nrin + k), or NULL */
