@@ -69,6 +69,26 @@ void wr_inplane_assemble(size_t nr, const double *h, const double *rm,
     }
 }
 
+/* Arguments shared by wr_inplane_create and wr_inplane_mode_stiffness. */
+static wr_status check_sheet(const char *f, const double *radii, size_t nr,
+                             size_t nt, double Y, double nu)
+{
+    WR_TRY(wr_check_ptr(radii, f, "radii"));
+    if (nr < 3 || nt < 4)
+        return wr_fail(WR_EINVAL, "%s: %zu radii x %zu angles (at least 3 x 4)",
+                       f, nr, nt);
+    if (!(isfinite(Y) && Y > 0.0) || !(isfinite(nu) && nu > -1.0 && nu < 0.5))
+        return wr_fail(WR_EINVAL, "%s: Y = %g must be > 0 and nu = %g in "
+                       "(-1, 0.5)", f, Y, nu);
+    for (size_t i = 0; i < nr; i++)
+        if (!(isfinite(radii[i]) && radii[i] > 0.0 &&
+              (i == 0 || radii[i] > radii[i - 1])))
+            return wr_fail(WR_EINVAL, "%s: radii must be finite, > 0 and "
+                           "strictly increasing (radius %zu = %g)", f, i,
+                           radii[i]);
+    return WR_OK;
+}
+
 /* The shifted stretching Hessian of mode k, factored in place into A
  * (2 nr x WR_INPLANE_BW); 0 on success, -1 if not positive definite. */
 static int factor_mode(const double *radii, size_t nr, const double *h,
@@ -93,24 +113,13 @@ wr_status wr_inplane_mode_stiffness(const double *radii, size_t nr, size_t nt,
                                     double Y, double nu, double k, double *K)
 {
     static const char *f = "wr_inplane_mode_stiffness";
-    WR_TRY(wr_check_ptr(radii, f, "radii"));
     WR_TRY(wr_check_ptr(K, f, "K"));
-    if (nr < 3 || nt < 4)
-        return wr_fail(WR_EINVAL, "%s: %zu radii x %zu angles (at least 3 x 4)",
-                       f, nr, nt);
-    if (!(isfinite(Y) && Y > 0.0) || !(isfinite(nu) && nu > -1.0 && nu < 0.5) ||
-        !(isfinite(k) && k >= 0.0))
-        return wr_fail(WR_EINVAL, "%s: Y = %g must be > 0, nu = %g in (-1, "
-                       "0.5), k = %g finite and >= 0", f, Y, nu, k);
-    for (size_t i = 0; i < nr; i++)
-        if (!(isfinite(radii[i]) && radii[i] > 0.0 &&
-              (i == 0 || radii[i] > radii[i - 1])))
-            return wr_fail(WR_EINVAL, "%s: radii must be finite, > 0 and "
-                           "strictly increasing (radius %zu = %g)", f, i,
-                           radii[i]);
+    WR_TRY(check_sheet(f, radii, nr, nt, Y, nu));
+    if (!(isfinite(k) && k >= 0.0))
+        return wr_fail(WR_EINVAL, "%s: k = %g must be finite and >= 0", f, k);
     const size_t nc = nr - 1;
     const double C = Y / (1.0 - nu * nu), dth = 2.0 * M_PI / (double)nt;
-    double *h = malloc(nc * sizeof *h), *rm = malloc(nc * sizeof *rm);
+    double *h = calloc(nc, sizeof *h), *rm = calloc(nc, sizeof *rm);
     double *A = malloc(2 * nr * WR_INPLANE_BW * sizeof *A);
     double *x = malloc(4 * nr * sizeof *x);
     if (!h || !rm || !A || !x) {
@@ -218,19 +227,7 @@ wr_status wr_inplane_create(const double *radii, size_t nr, size_t nt,
     static const char *f = "wr_inplane_create";
     WR_TRY(wr_check_ptr(out, f, "out"));
     *out = NULL;
-    WR_TRY(wr_check_ptr(radii, f, "radii"));
-    if (nr < 3 || nt < 4)
-        return wr_fail(WR_EINVAL, "%s: %zu radii x %zu angles (at least 3 x 4)",
-                       f, nr, nt);
-    if (!(isfinite(Y) && Y > 0.0) || !(isfinite(nu) && nu > -1.0 && nu < 0.5))
-        return wr_fail(WR_EINVAL, "%s: Y = %g must be > 0 and nu = %g in "
-                       "(-1, 0.5)", f, Y, nu);
-    for (size_t i = 0; i < nr; i++)
-        if (!(isfinite(radii[i]) && radii[i] > 0.0 &&
-              (i == 0 || radii[i] > radii[i - 1])))
-            return wr_fail(WR_EINVAL, "%s: radii must be finite, > 0 and "
-                           "strictly increasing (radius %zu = %g)", f, i,
-                           radii[i]);
+    WR_TRY(check_sheet(f, radii, nr, nt, Y, nu));
     wr_inplane *ip = calloc(1, sizeof *ip);
     if (!ip)
         return wr_fail(WR_ENOMEM, "%s: out of memory", f);

@@ -133,16 +133,23 @@ static double e_of(const double *x, void *u)
     return E;
 }
 
+/* A graded grid r_i = 1 + 0.1 i + 0.01 i^2 and its response object. */
+static wr_inplane *graded_sheet(double *r, size_t nr, size_t nt)
+{
+    for (size_t i = 0; i < nr; i++)
+        r[i] = 1.0 + 0.1 * (double)i + 0.01 * (double)(i * i);
+    wr_inplane *ip = NULL;
+    assert_ok(wr_inplane_create(r, nr, nt, 1, Y, NU, &ip));
+    return ip;
+}
+
 static void test_gradient_and_bounds(void **state)
 {
     (void)state;
     uint64_t rng = 4242;
     const size_t nr = 14, nt = 16, nc = nr - 1, nk = nt / 2 + 1;
     double r[14];
-    for (size_t i = 0; i < nr; i++)
-        r[i] = 1.0 + 0.1 * (double)i + 0.01 * (double)(i * i);
-    wr_inplane *ip = NULL;
-    assert_ok(wr_inplane_create(r, nr, nt, 1, Y, NU, &ip));
+    wr_inplane *ip = graded_sheet(r, nr, nt);
     double *W = malloc(nc * nt * sizeof *W), *gr = malloc(nc * nt * sizeof *gr);
     double em[9];
     assert_non_null(W && gr);
@@ -234,10 +241,7 @@ static void test_mode_stiffness(void **state)
     uint64_t rng = 777;
     const size_t nr = 14, nt = 16, nc = nr - 1, nk = nt / 2 + 1;
     double r[14];
-    for (size_t i = 0; i < nr; i++)
-        r[i] = 1.0 + 0.1 * (double)i + 0.01 * (double)(i * i);
-    wr_inplane *ip = NULL;
-    assert_ok(wr_inplane_create(r, nr, nt, 1, Y, NU, &ip));
+    wr_inplane *ip = graded_sheet(r, nr, nt);
     double *K = malloc(nc * nc * sizeof *K), *W = malloc(nc * nt * sizeof *W);
     double a[13], b[13], em[9];
     assert_non_null(K && W);

@@ -68,9 +68,10 @@ static void test_tables_match_the_enums(void **state)
     assert_string_equal(wr_gl_um_prefactor_name(WR_GL_UM_PREF_SI), "si");
     assert_int_equal(count_gl_psi_prefactor(), 2);
     assert_string_equal(wr_gl_psi_prefactor_name(WR_GL_PSI_PREF_EQ16), "eq16");
-    assert_int_equal(count_relax_precond(), 2);
+    assert_int_equal(count_relax_precond(), 3);
     assert_string_equal(wr_relax_precond_name(WR_RELAX_PRECOND_NONE), "none");
     assert_string_equal(wr_relax_precond_name(WR_RELAX_PRECOND_LINEAR), "linear");
+    assert_string_equal(wr_relax_precond_name(WR_RELAX_PRECOND_HOOP), "hoop");
     assert_int_equal(count_relax_integrator(), 3);
     assert_string_equal(wr_relax_integrator_name(WR_RELAX_DAMPED), "damped");
     assert_string_equal(wr_relax_integrator_name(WR_RELAX_AUTO), "auto");

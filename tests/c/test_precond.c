@@ -30,7 +30,8 @@ static double urand(void) { return wr_test_urand(&rng); }
 
 /* tau 1.5, R_out 3: the Lamé hoop stress is tensile everywhere (sigma_tt(1)
  * = 0.25), so no clipping is active and P is the exact Hessian. */
-static wr_relax *tensile_sheet(size_t nr, size_t nt, double noise)
+static wr_relax *tensile_sheet_pc(size_t nr, size_t nt, double noise,
+                                  wr_relax_precond pc)
 {
     wr_params p;
     wr_params_default(&p);
@@ -45,9 +46,15 @@ static wr_relax *tensile_sheet(size_t nr, size_t nt, double noise)
     o.nr = nr;
     o.ntheta = nt;
     o.zeta_noise = noise;
+    o.precond = pc;
     wr_relax *rx = NULL;
     assert_ok(wr_relax_create(&p, &o, &rx));
     return rx;
+}
+
+static wr_relax *tensile_sheet(size_t nr, size_t nt, double noise)
+{
+    return tensile_sheet_pc(nr, nt, noise, WR_RELAX_PRECOND_LINEAR);
 }
 
 /* Done-when: P v = H v (central differences) to 1e-6 relative. */
@@ -142,21 +149,7 @@ static void hoop_strain(wr_relax *rx, const double *dz0, const double *v,
 static void test_hoop_term(void **state)
 {
     (void)state;
-    wr_params p;
-    wr_params_default(&p);
-    p.tau = 1.5;
-    p.bo = 5.0;
-    p.eps = 1e-3;
-    p.stretch = 100.0;
-    p.r_out = 3.0;
-    wr_relax_options o;
-    wr_relax_options_default(&o);
-    o.nr = 24;
-    o.ntheta = 32;
-    o.zeta_noise = 0.0;
-    o.precond = WR_RELAX_PRECOND_HOOP;
-    wr_relax *rx = NULL;
-    assert_ok(wr_relax_create(&p, &o, &rx));
+    wr_relax *rx = tensile_sheet_pc(24, 32, 0.0, WR_RELAX_PRECOND_HOOP);
     const size_t nr = rx->nr, nt = rx->nt, n = rx->n, nc = nr - 1;
     /* a pattern of two modes, largest at the inner edge, plus noise */
     for (size_t i = 0; i < nr; i++)
@@ -184,7 +177,8 @@ static void test_hoop_term(void **state)
         wr_fvk_ring_deriv(rx, i, rx->x + 2 * n + i * nt, dz0 + i * nt, NULL);
     hoop_strain(rx, dz0, v + 2 * n, W);
     wr_inplane *ip = NULL;
-    assert_ok(wr_inplane_create(rx->r, nr, nt, 1, p.stretch, p.nu, &ip));
+    assert_ok(wr_inplane_create(rx->r, nr, nt, 1, rx->p.stretch, rx->p.nu,
+                                &ip));
     double E;
     wr_inplane_energy(ip, W, &E, gW);
     /* the gradient of a modes-0..S field is in those modes: J^T g at the

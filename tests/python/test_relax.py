@@ -172,9 +172,10 @@ def test_rejections():
 
 def test_precond_options_by_name(cli, tmp_path):
     """precond takes the library's names (relax_precond: "none", "linear",
-    the default) and precond_every the refresh interval, as `wrinkle relax
-    --precond/--precond-every`: same steps and energy, bit for bit."""
-    assert list(relax.PRECONDS) == ["none", "linear"]
+    the default, "hoop") and precond_every the refresh interval, as
+    `wrinkle relax --precond/--precond-every`: same steps and energy, bit
+    for bit."""
+    assert list(relax.PRECONDS) == ["none", "linear", "hoop"]
     assert relax.default_options()["precond"] == "linear"
     ref = cli("relax", "--tau", 6, "--bond", 30, "--eps", 3e-5, "--stretch",
               1e3, "--rout", 12, "--nr", 24, "--ntheta", 64, "--max-steps",
