@@ -29,39 +29,12 @@
 
 #include "gl_term.h"
 
-/* Function multi-versioning for the point loops: x86-64-v3 (AVX2, FMA)
- * next to the baseline where the compiler supports it; the CPU picks one
- * at load time (results are then the same for any thread count, and may
- * differ in the last bits between the two paths). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
-    defined(__linux__) && !defined(WR_NO_TARGET_CLONES)
-#define WR_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define WR_TARGET_CLONES
-#endif
-
 static double ring_sum(const double *e, size_t n)
 {
     double s = 0.0;
     for (size_t i = 0; i < n; i++)
         s += e[i];
     return s;
-}
-
-/* In-place spectral d_theta of one ring in the scratch (row of ld values,
- * 64-byte aligned like the row the per-ring plans were made on). */
-/* row *= i k / ntheta (k = the grid's wavenumbers, Nyquist 0), in real
- * arithmetic. */
-WR_TARGET_CLONES
-static void scale_ik(size_t nt, const double *restrict kn, double scale,
-                     double *restrict row)
-{
-#pragma omp simd
-    for (size_t j = 0; j < nt; j++) {
-        double k = kn[j] * scale, re = row[2 * j], im = row[2 * j + 1];
-        row[2 * j] = -k * im;
-        row[2 * j + 1] = k * re;
-    }
 }
 
 /* P -= t; returns sum of 0 * P, which is NaN exactly when some component
@@ -77,25 +50,6 @@ static double sub_check(size_t n2, double *restrict P,
         z += 0.0 * P[j];
     }
     return z;
-}
-
-static void ring_dtheta_from(const wr_gl *gl, const double complex *src,
-                             double complex *row)
-{
-    const wr_grid *g = gl->g;
-    size_t nt = g->ntheta;
-    if (src == row)
-        fftw_execute_dft(gl->rfwd, (fftw_complex *)row, (fftw_complex *)row);
-    else /* FFTW does not write the input of an out-of-place 1-D plan */
-        fftw_execute_dft(gl->rfwd_oop, (fftw_complex *)src,
-                         (fftw_complex *)row);
-    scale_ik(nt, g->kn, 1.0 / (double)nt, (double *)row);
-    fftw_execute_dft(gl->rbwd, (fftw_complex *)row, (fftw_complex *)row);
-}
-
-void wr_gl_ring_dtheta(const wr_gl *gl, double complex *row)
-{
-    ring_dtheta_from(gl, row, row);
 }
 
 void wr_gl_priv_set_fused(wr_gl *gl, int on)
@@ -236,7 +190,7 @@ static void ring_kernel(wr_gl *gl, size_t i, const double complex *psi,
     const double complex *p = psi + i * nt;
     double complex *d = gl->dpsi + i * gl->ld, *t = gl->tacc + i * gl->ld;
     if (fftw_alignment_of((double *)p) == gl->oop_align) {
-        ring_dtheta_from(gl, p, d);
+        wr_gl_ring_dtheta_from(gl, p, d);
     } else {
         memcpy(d, p, nt * sizeof *d);
         wr_gl_ring_dtheta(gl, d);

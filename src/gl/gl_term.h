@@ -128,12 +128,26 @@ enum { WR_GL_SHEAR_CSH, WR_GL_SHEAR_NCOEF };            /* term_shear.c */
 extern const wr_gl_term_desc wr_gl_term_um, wr_gl_term_psi, wr_gl_term_hoop,
     wr_gl_term_shear;
 
+/* Function multi-versioning for the point loops (gl_energy.c, gl_ring.c): x86-64-v3 (AVX2, FMA)
+ * next to the baseline where the compiler supports it; the CPU picks one
+ * at load time (results are then the same for any thread count, and may
+ * differ in the last bits between the two paths). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && \
+    defined(__linux__) && !defined(WR_NO_TARGET_CLONES)
+#define WR_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define WR_TARGET_CLONES
+#endif
+
 /* The ring-averaged hoop residual H_i = kap_i <S>_i - Phi_i^2 of ring i
  * (term_hoop.c; also read by the fused kernel). */
 double wr_gl_hoop_ring_residual(const wr_gl_ring *c);
 
-/* D Psi of one ring in place (a row of the object's scratch; gl_energy.c). */
+/* D Psi of one ring, in place or from src (rows of the object's scratch;
+ * gl_ring.c). */
 void wr_gl_ring_dtheta(const wr_gl *gl, double complex *row);
+void wr_gl_ring_dtheta_from(const wr_gl *gl, const double complex *src,
+                            double complex *row);
 
 /* i z and Im(conj(a) b) in real arithmetic (a complex product would go
  * through the C99 Annex G NaN-checking multiply).  Complex-gradient
