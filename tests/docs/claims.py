@@ -723,5 +723,41 @@ def _dig(d, path):
     return d
 
 
-ENTRIES += (_docs_entries() + _paper_case_entries() + _units_entries()
+def _demo_entries():
+    """The demo's printed block (README and docs/python.md) against the
+    summary.json of the run (docs/data/demo_summary.json)."""
+    def rel(k):
+        return lambda d: d["relax"][k]
+    rows = [
+        (r"      (4542) steps in [0-9.]+ s, converged", rel("steps")),
+        (r"      4542 steps in ([0-9.]+) s, converged", rel("seconds")),
+        (r"      4542 steps in [0-9.]+ s, (converged), stop", rel("status")),
+        (r"converged, stop: (force_and_energy) \(force_inf", rel("stop")),
+        (r"\(force_inf = ([0-9.e-]+), ftol 1e-4; relative", rel("force_inf")),
+        (r"      energy (-0\.011412768) = stretch",
+         lambda d: d["relax"]["energy"]["total"]),
+        (r"L_measured = ([0-9.]+), L_fit = [0-9.]+ \(wr_analysis_extent\)",
+         rel("L_measured")),
+        (r"L_measured = [0-9.]+, L_fit = ([0-9.]+) \(wr_analysis_extent\)",
+         rel("L_fit")),
+        (r"\(wr_analysis_extent\)  vs TFT L = ([0-9.]+) ", rel("L_tft")),
+        (r"residual-corrected L = ([0-9.]+) \(", rel("L_residual")),
+        (r"outermost wrinkled ring ([0-9.]+) \(analysis", rel("L_analysis")),
+        (r"      defects                 (\d+) \(net charge", rel("defects")),
+        (r"\(net charge \+(\d+)\), [0-9.]+ per wrinkle", rel("net_charge")),
+        (r"\(net charge \+\d+\), ([0-9.]+) per wrinkle",
+         rel("defects_per_wrinkle")),
+        (r"per wrinkle: ([\w-]+)\n", rel("pattern")),
+        (r"median (-0\.0637); Eq\. 9 residual", rel("hoop_stress_median")),
+        (r"Eq\. 9 residual -2 sqrt\(B K\) = (-0\.0600), TFT 0",
+         rel("hoop_stress_eq9")),
+        (r"read by VTK: (\d+) points", rel("vts_points")),
+    ]
+    return [Entry(doc, "demo " + doc, "json", shown=False,
+                  json="docs/data/demo_summary.json",
+                  claims=[Claim(doc, p, g) for p, g in rows])
+            for doc in (R, "docs/python.md")]
+
+
+ENTRIES += (_demo_entries() + _docs_entries() + _paper_case_entries() + _units_entries()
             + _case_entries() + _experiments_entries())
