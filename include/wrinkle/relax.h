@@ -98,8 +98,13 @@ typedef enum wr_relax_integrator {
 /* Metric (mass matrix) of the dynamics. */
 typedef enum wr_relax_precond {
     WR_RELAX_PRECOND_NONE = 0,  /* per-field, per-ring diagonal masses       */
-    WR_RELAX_PRECOND_LINEAR = 1 /* the linearised discrete operator about the
-                                   axisymmetric reference state (default)    */
+    WR_RELAX_PRECOND_LINEAR = 1, /* the linearised discrete operator about
+                                    the axisymmetric reference state
+                                    (default)                               */
+    WR_RELAX_PRECOND_HOOP = 2    /* linear plus the relaxed stiffness of the
+                                    ring-averaged hoop strain that a change
+                                    of the wrinkle pattern forces (a
+                                    low-rank Woodbury term; docs/relax.md) */
 } wr_relax_precond;
 
 /* Bending energy of the sheet (docs/theory.md Sec. 6; physics.md 8.3). */
@@ -152,6 +157,9 @@ typedef struct wr_relax_options {
  * above 2/sqrt(60) = 0.26 are unstable. */
 #define WR_RELAX_PC_DT_INIT 0.25
 #define WR_RELAX_PC_DT_MAX 0.25
+/* With the hoop term (precond hoop) the stiffest mode left has
+ * lambda(P'^-1 S) of about 33 (bench case, 80 x 128): 2/sqrt(33) = 0.35. */
+#define WR_RELAX_HOOP_DT 0.3
 
 /* Defaults: the table's (wr_relax_options_table); the automatic steps
  * dt_init = dt_max = 0 are 0.1 and 0.5 with diagonal masses,
@@ -340,15 +348,16 @@ WR_API wr_status wr_relax_history(const wr_relax *rx, size_t *n,
 WR_API wr_status wr_relax_history_write_csv(const wr_relax *rx,
                                             const char *path);
 
-/* A quick measure of the current zeta, independent of the pattern analysis
- * (the measures `wrinkle relax`, the sweeps and Python report are the
- * analysis module's: analysis.h, wr_analysis_extent with the sheet's flat
- * floor, wr_analysis_summarize): per ring, the rms amplitude A(r) of zeta
- * minus its ring mean and the dominant azimuthal Fourier mode m(r)
- * (k >= 1, largest |zeta_k|).  L_measured is the largest radius where
+/* DEPRECATED: use the case layer (case.h: wr_case_run, wr_case_measure),
+ * whose L_measured (wr_analysis_extent with the sheet's flat floor) is the
+ * one of `wrinkle relax`, the sweeps and Python, NaN for a flat sheet.
+ * Kept for its callers.  A quick measure of the current zeta, independent
+ * of the pattern analysis: per ring, the rms amplitude A(r) of zeta minus
+ * its ring mean and the dominant azimuthal Fourier mode m(r) (k >= 1,
+ * largest |zeta_k|).  Its L_measured is the largest radius where
  * A(r) >= frac * max A (linear interpolation between rings; frac = 0.2 if
- * 0 is given); if max A is below 1e-12 there is no wrinkled zone and
- * L_measured = 1.
+ * 0 is given); if max A is below 1e-12 there is no wrinkled zone and this
+ * L_measured = 1 (not NaN as everywhere else).
  * amp and m: [nr], may be NULL. */
 WR_API wr_status wr_relax_measure(wr_relax *rx, double frac,
                                   double *L_measured, double *zeta_max,

@@ -35,6 +35,8 @@ from . import protocol
 from .protocol import Protocol, run_protocol
 from . import sweep
 from . import rundir
+from . import case
+from .case import run_case
 
 library_path = _lib.path
 

@@ -94,7 +94,8 @@ static const wr_opt_entry entries[] = {
     {.info = {FIELD(precond, WR_OPTION_ENUM), .def = WR_RELAX_PRECOND_LINEAR,
               ANY, .flags = WR_OPTION_REPORT, .value_name = precond_name,
               .doc = "metric of the dynamics: linear, the linearised discrete "
-                     "operator; none, diagonal masses"}, .since = 1},
+                     "operator; hoop, linear plus the relaxed hoop-strain "
+                     "stiffness; none, diagonal masses"}, .since = 1},
     {.info = {FIELD(precond_every, WR_OPTION_UINT64), .symbol = "K",
               .def = 100, .min = 1, .max = HUGE_VAL,
               .flags = WR_OPTION_REPORT,
@@ -177,15 +178,17 @@ double wr_relax_dt_init(const wr_relax *rx)
 {
     if (rx->o.dt_init > 0.0)
         return rx->o.dt_init;
-    return rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_INIT_DIAG
-                                                  : WR_RELAX_PC_DT_INIT;
+    return rx->o.precond == WR_RELAX_PRECOND_NONE   ? DT_INIT_DIAG
+           : rx->o.precond == WR_RELAX_PRECOND_HOOP ? WR_RELAX_HOOP_DT
+                                                    : WR_RELAX_PC_DT_INIT;
 }
 
 double wr_relax_dt_max(const wr_relax *rx)
 {
     if (rx->o.dt_max > 0.0)
         return fmax(rx->o.dt_max, wr_relax_dt_init(rx));
-    double d = rx->o.precond == WR_RELAX_PRECOND_NONE ? DT_MAX_DIAG
-                                                      : WR_RELAX_PC_DT_MAX;
+    double d = rx->o.precond == WR_RELAX_PRECOND_NONE   ? DT_MAX_DIAG
+               : rx->o.precond == WR_RELAX_PRECOND_HOOP ? WR_RELAX_HOOP_DT
+                                                        : WR_RELAX_PC_DT_MAX;
     return fmax(d, wr_relax_dt_init(rx));
 }
