@@ -151,9 +151,8 @@ WR_API wr_status wr_case_measure(const wr_relax *rx, const wr_protocol *pr,
 /* Free res's arrays (res itself is the caller's); res may be NULL. */
 WR_API void wr_case_result_free(wr_case_result *res);
 
-/* sizeof of the public structs, for bindings that mirror them: "wr_case",
- * "wr_case_result"; 0 for other names. */
-WR_API size_t wr_case_struct_size(const char *name);
+/* (sizeof of wr_case and wr_case_result for bindings: wr_struct_size,
+ * options.h.) */
 
 #ifdef __cplusplus
 }

@@ -39,16 +39,20 @@ _d, _sz, _i = ctypes.c_double, ctypes.c_size_t, ctypes.c_int
 _P, _V = ctypes.POINTER, ctypes.c_void_p
 
 if _AVAILABLE:
+    _RELAX_OPTIONS = _relax._table().blob  # opaque: set by name (options.py)
+
+    @_lib.mirror("wr_case")
     class CCase(ctypes.Structure):
-        _fields_ = [("params", _lib.CParams), ("relax", _relax.COptions),
+        _fields_ = [("params", _lib.CParams), ("relax", _RELAX_OPTIONS),
                     ("run", _relax.CRunOptions),
                     ("protocol", ctypes.c_char_p), ("levels", ctypes.c_uint),
                     ("checkpoint", ctypes.c_char_p), ("level_done", _V)]
 
+    @_lib.mirror("wr_case_result")
     class CCaseResult(ctypes.Structure):
         _fields_ = [("status", _i), ("relaxed", _i),
                     ("relax", _relax.CResult), ("params", _lib.CParams),
-                    ("options", _relax.COptions), ("nr", _sz),
+                    ("options", _RELAX_OPTIONS), ("nr", _sz),
                     ("ntheta", _sz), ("protocol", ctypes.c_char * 160),
                     ("n_stages", _sz), ("stages", _P(_protocol.CStage)),
                     ("warnings", _lib.CWarnings), ("measured", _i),
@@ -68,12 +72,6 @@ if _AVAILABLE:
     _measure = D("wr_case_measure", [_V, _V, _i, _P(_relax.CResult),
                                      _P(CCaseResult)])
     _free = D("wr_case_result_free", [_P(CCaseResult)], None, status=False)
-    _size = D("wr_case_struct_size", [ctypes.c_char_p], _sz, status=False)
-    for _c, _n in ((CCase, b"wr_case"), (CCaseResult, b"wr_case_result")):
-        if ctypes.sizeof(_c) != _size(_n):
-            raise ImportError("wrinkle.case: %s is %d bytes in %s, %d here"
-                              % (_n.decode(), _size(_n), _lib.path,
-                                 ctypes.sizeof(_c)))
 
 CaseResult = namedtuple(
     "CaseResult", "status converged run_status stop steps seconds energy "
@@ -169,7 +167,7 @@ def _case(params, protocol, levels, checkpoint, options):
     c = CCase()
     _default(ctypes.byref(c))
     c.params = p._c
-    c.relax = _relax.options_struct(p, options)
+    c.relax = _relax.options_buffer(p, options, "run_case")
     c.run = ro = _relax.run_options_struct(**run)
     c._keep = ro  # the checkpoint path's buffer
     spec = None if protocol is None else str(protocol).encode()

@@ -71,6 +71,7 @@ if _AVAILABLE:
                          [_lib.F64, ctypes.c_size_t, ctypes.c_size_t,
                           ctypes.c_double, _lib.F64_OUT])
 
+    @_lib.mirror("wr_render_params")
     class CRenderParams(ctypes.Structure):
         _fields_ = [("width", ctypes.c_size_t), ("height", ctypes.c_size_t),
                     ("cx", ctypes.c_double), ("cy", ctypes.c_double),

@@ -107,6 +107,9 @@ class Table:
         self._t = D(function, [], _V, status=False)()
         self.name = _tname(self._t).decode()
         self.size = _size(self._t)
+        # the struct as an opaque blob of its size and alignment (8: its
+        # doubles and 64-bit integers), also as a field of a mirrored struct
+        self.blob = ctypes.c_uint64 * ((self.size + 7) // 8)
         self.options = tuple(_option(_at(self._t, k).contents)
                              for k in range(_count(self._t)))
         self._by_name = {}
@@ -137,7 +140,7 @@ class Table:
     def new(self):
         """A buffer holding the struct at its defaults (wr_option_defaults),
         to pass where the C functions take the struct."""
-        buf = (ctypes.c_uint64 * ((self.size + 7) // 8))()
+        buf = self.blob()
         _defaults(self._t, buf)
         return buf
 

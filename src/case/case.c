@@ -275,14 +275,3 @@ wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
         wr_fail(ret, "%s", why);
     return ret;
 }
-
-size_t wr_case_struct_size(const char *name)
-{
-    if (!name)
-        return 0;
-    if (!strcmp(name, "wr_case"))
-        return sizeof(wr_case);
-    if (!strcmp(name, "wr_case_result"))
-        return sizeof(wr_case_result);
-    return 0;
-}

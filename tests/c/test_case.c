@@ -239,11 +239,9 @@ static void test_bad_input(void **st)
     assert_status(wr_case_measure(NULL, NULL, WR_OK, &r.relax, &r),
                   WR_EINVAL);
     wr_case_result_free(NULL);
-    assert_int_equal(wr_case_struct_size("wr_case"), sizeof(wr_case));
-    assert_int_equal(wr_case_struct_size("wr_case_result"),
+    assert_int_equal(wr_struct_size("wr_case"), sizeof(wr_case));
+    assert_int_equal(wr_struct_size("wr_case_result"),
                      sizeof(wr_case_result));
-    assert_int_equal(wr_case_struct_size("nothing"), 0);
-    assert_int_equal(wr_case_struct_size(NULL), 0);
 }
 
 /* The protocol's energy and stages are those of wr_protocol_run. */
