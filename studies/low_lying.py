@@ -70,7 +70,7 @@ Case = namedtuple("Case", "name tau bo sqrt_bo_eps eps_arg states")
 
 # (protocol spec, seed) of each state of a case
 STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4),
-          ("ramp", 1), ("anneal:2", 1), ("lowest", 1), ("lowest", 2))
+          ("seed", 5), ("ramp", 1), ("anneal:2", 1), ("lowest", 1))
 # the paper's case: the seeded run of docs/paper_case.md and `lowest`
 PAPER_STATES = (("seed", 5), ("lowest", 5))
 SHEET = ("--stretch", "1e3", "--poisson", "0.3", "--rout", "12")
@@ -85,6 +85,7 @@ CASES = (
 WINDOW_RMIN, WINDOW_FRAC = 1.5, 0.9     # 1.5 <= r <= 0.9 L_residual
 GAP_LAMBDA = 1.0                        # zone split: radial gap > lambda_bar
 ZONE_MIN = 3                            # defects in a defect-rich zone
+SAME_E = 1e-9                           # states closer in energy: the same
 FIELDS = ("zeta.npy", "u_r.npy", "u_theta.npy", "radii.npy", "sheet.json",
           "energy.csv")
 
@@ -320,8 +321,18 @@ def med(d):
 
 
 def case_summary(case, states):
+    """The case's record: energies above its lowest state, the protocols'
+    energies and CPU seconds (with multistart:4), their gain below the
+    seeded state of the same seed per CPU second, the groups of states
+    within SAME_E of each other, and Spearman's correlations of dE with the
+    number of zones, of defects and with ell/Eq17."""
     p = params(case)
     e0 = min(s["energy"] for s in states)
+    group = None
+    for s in sorted(states, key=lambda s: s["energy"]):
+        if group is None or s["energy"] - group["energy"] > SAME_E:
+            group = s
+        s["same_as"] = tag(group["protocol"], group["seed"])
     for s in states:
         s["dE"] = s["energy"] - e0
         s["dE_rel"] = s["dE"] / abs(e0)
@@ -332,8 +343,14 @@ def case_summary(case, states):
     ms = multistart(states)
     if ms:
         rows.append(ms)
+    seeded = {s["seed"]: s["energy"] for s in states
+              if s["protocol"] == "seed"}
     for r in rows:
         r["dE"] = r["energy"] - e0
+        base = seeded.get(r["seed"])
+        r["gain"] = base - r["energy"] if base is not None else None
+        r["gain_per_cpu"] = (r["gain"] / r["cpu"] if r["gain"] is not None
+                             and r["cpu"] else None)
     dE = [s["dE"] for s in states]
     corr = dict(
         zones=spearman(dE, [s["zones"] for s in states]),
@@ -345,10 +362,8 @@ def case_summary(case, states):
                 lambda_bar=p.lambda_bar, L_tft=p.extent,
                 L_residual=tft.extent_residual(p), e_lowest=e0,
                 lowest=min(states, key=lambda s: s["energy"])["dir"],
-                protocols=rows, spearman_dE=corr,
-                eq17_at_window=[fnum(float(x)) for x in
-                                scales.ell_par_over_lambda_eq17(
-                                    p, np.array([WINDOW_RMIN]))]), states
+                distinct_states=len({s["same_as"] for s in states}),
+                protocols=rows, spearman_dE=corr), states
 
 
 def fmt(x, f="%.3f"):
@@ -367,13 +382,13 @@ def table(cases):
                                 states[0]["nr"], states[0]["ntheta"],
                                 c["e_lowest"]))
         out.append("%-12s %4s %-14s %12s %6s %7s %5s %7s %7s %7s %4s %3s "
-                   "%5s %5s %5s %5s %6s" % (
+                   "%5s %5s %5s %5s %6s  %s" % (
                        "protocol", "seed", "kept stage", "dE", "steps",
                        "CPU s", "def", "ell/17", "res17", "zw/17", "nwin",
-                       "zn", "zdef", "stray", "m/mb", "mb_lo", "L_meas"))
+                       "zn", "zdef", "stray", "m/mb", "mb_lo", "L_meas", "same as"))
         for s in sorted(states, key=lambda s: s["energy"]):
             out.append("%-12s %4d %-14s %12.4e %6d %7s %5d %7s %7s %7s %4d "
-                       "%3d %5d %5d %5s %5s %6.4f" % (
+                       "%3d %5d %5d %5s %5s %6.4f  %s" % (
                            s["protocol"], s["seed"], s["kept_stage"] or "-",
                            s["dE"], s["steps"], fmt(s["cpu"], "%.1f"),
                            s["defects"], fmt(s["ell_over_eq17"]["median"]),
@@ -382,13 +397,21 @@ def table(cases):
                            s["ell_over_eq17"]["n"], s["zones"],
                            s["zone_defects"], s["stray_defects"],
                            fmt(s["m_over_mbar"]["median"]),
-                           fmt(s["m_over_mbar"]["min"]), s["L_measured"]))
-        out.append("  per protocol (dE above the case's lowest, CPU s):")
+                           fmt(s["m_over_mbar"]["min"]), s["L_measured"],
+                           s["same_as"]))
+        out.append("  %d distinct states (energies more than %g apart)"
+                   % (c["distinct_states"], SAME_E))
+        out.append("  per protocol: dE above the case's lowest; gain below "
+                   "the seeded state of the same seed, per CPU s:")
         for r in c["protocols"]:
-            out.append("    %-14s seed %d  dE %.4e  CPU %s  steps %d%s" % (
-                r["protocol"], r["seed"], r["dE"], fmt(r["cpu"], "%.1f"),
-                r["steps"], "  (= %s)" % r["state"]
-                if r["protocol"] == "multistart:4" else ""))
+            out.append("    %-14s seed %d  dE %.4e  CPU %7s  steps %5d  "
+                       "gain %10s  gain/CPU s %10s%s" % (
+                           r["protocol"], r["seed"], r["dE"],
+                           fmt(r["cpu"], "%.1f"), r["steps"],
+                           fmt(r["gain"], "%.3e"),
+                           fmt(r["gain_per_cpu"], "%.3e"),
+                           "  (= %s)" % r["state"]
+                           if r["protocol"] == "multistart:4" else ""))
         cr = c["spearman_dE"]
         out.append("  Spearman(dE, zones) %s, (dE, defects) %s, "
                    "(dE, ell/Eq17) %s" % (fmt(cr["zones"], "%.2f"),
