@@ -9,9 +9,10 @@ ell_par closer to Eq. 17.
 Cases: R_out 12, Y 1e3, nu 0.3 on their automatic grids, at
 sqrt(Bo eps) = 0.03 (tau, Bo) = (4, 112), (5, 20), (6, 14), (7, 7.2), each
 relaxed by `wrinkle relax --protocol SPEC --seed K` for (SPEC, K) in
-STATES; and the paper's case (tau 6, Bo 27, sqrt(Bo eps) 0.01, seed 5),
-whose two states (seed, lowest) are taken over with --adopt from runs made
-beforehand (each about 4 to 12 CPU minutes).  `multistart:4` is not relaxed
+STATES (seeds 1..5; ramp, anneal:2 and lowest from seed 1); and the
+paper's case (tau 6, Bo 27, sqrt(Bo eps) 0.01, seed 5), whose two states
+(seed, lowest) are taken over with --adopt from runs made beforehand
+(about 4 and 12 CPU minutes); it is relaxed only if named in --cases.  `multistart:4` is not relaxed
 again: its stages are the seeded runs from seeds 1..4 bit for bit
 (tests/c/test_protocol.c), so its state is the lowest of those four and
 its cost their sum.
@@ -27,7 +28,9 @@ Per state (over the rings r <= L_measured, the rule of `wrinkle relax`):
   zones         defect-rich zones: the resolved defects sorted by r, split
                 where two consecutive radii are more than GAP_LAMBDA
                 lambda_bar apart; a cluster of at least ZONE_MIN defects
-                is a zone, smaller ones are stray defects
+                is a zone, smaller ones are stray defects; span/lambda
+                is the zones' total radial extent over lambda_bar (the
+                counts for the gaps GAPS_CHECKED are recorded too)
   m/m_bar       median, min and max of m(r)/m_bar(r) over the wrinkled
                 rings
   L_measured    the extent (wr_analysis_extent, the sheet's flat floor)
@@ -35,13 +38,16 @@ CPU seconds: user + system time of the relaxation's process (os.wait4).
 
 Resumable: a state whose run directory holds a converged run.json and
 whose cpu.json exists is not relaxed again.  Writes OUT.json (every state),
-OUT.txt (the tables) and FIG (energy against ell_par / Eq. 17).
+OUT.txt (the tables), FIG (energy against ell_par / Eq. 17 and against
+the number of zones) and, with --markdown, prints the tables of
+docs/low_lying.md.
 
     OMP_NUM_THREADS=1 nice /usr/bin/python3 studies/low_lying.py \\
         --work /work/runs/lowlying --jobs 2 \\
         --adopt paper/seed-s5=/work/runs/auto2 \\
         --adopt paper/lowest-s5=/work/runs/p19/lowest \\
-        --out docs/data/low_lying --figure docs/figures/low_lying.png
+        --out docs/data/low_lying --figure docs/figures/low_lying.png \\
+        --markdown
 
 wrote the committed docs/data/low_lying.{json,txt} and
 docs/figures/low_lying.png.  --analyze-only measures what is in --work
@@ -84,6 +90,7 @@ CASES = (
 )
 WINDOW_RMIN, WINDOW_FRAC = 1.5, 0.9     # 1.5 <= r <= 0.9 L_residual
 GAP_LAMBDA = 1.0                        # zone split: radial gap > lambda_bar
+GAPS_CHECKED = (0.5, 1.0, 2.0)          # the zone counts also recorded
 ZONE_MIN = 3                            # defects in a defect-rich zone
 SAME_E = 1e-9                           # states closer in energy: the same
 FIELDS = ("zeta.npy", "u_r.npy", "u_theta.npy", "radii.npy", "sheet.json",
@@ -197,14 +204,14 @@ def adopt(case, spec, seed, src, d):
         source="adopted from %s (CPU: %s.err)" % (src, src)))
 
 
-def zones_of(rs, lam):
+def zones_of(rs, lam, gap=GAP_LAMBDA):
     """Defect-rich zones of the defect radii rs: clusters of consecutive
-    sorted radii no more than GAP_LAMBDA lam apart, those with at least
+    sorted radii no more than gap lam apart, those with at least
     ZONE_MIN defects; (list of (r_min, r_max, count), stray defects)."""
     rs = np.sort(np.asarray(rs, float))
     clusters, start = [], 0
     for i in range(1, rs.size + 1):
-        if i == rs.size or rs[i] - rs[i - 1] > GAP_LAMBDA * lam:
+        if i == rs.size or rs[i] - rs[i - 1] > gap * lam:
             clusters.append(rs[start:i])
             start = i
     zones = [(float(c[0]), float(c[-1]), int(c.size)) for c in clusters
@@ -236,8 +243,8 @@ def measure(case, spec, seed, d, rj, cj):
     with wrinkle.analysis.Analysis(m.r, run.zeta.shape[1], **kw) as a:
         zw = a.zones(np.ascontiguousarray(run.zeta[:n])).zone_width_over_lambda
     lam = p.lambda_bar
-    win = ((m.r >= WINDOW_RMIN) & (m.r <= WINDOW_FRAC * m.L_residual) &
-           np.isfinite(m.ell_par) & np.isfinite(m.eq17))
+    inwin = (m.r >= WINDOW_RMIN) & (m.r <= WINDOW_FRAC * m.L_residual)
+    win = inwin & np.isfinite(m.ell_par) & np.isfinite(m.eq17)
     zones, stray = zones_of(m.defects.r, lam)
     sm = m.summary
     ok = np.isfinite(m.m)
@@ -260,6 +267,9 @@ def measure(case, spec, seed, d, rj, cj):
         zones=len(zones), zone_defects=sum(z[2] for z in zones),
         stray_defects=stray,
         zone_list=[dict(r_min=a, r_max=b, defects=c) for a, b, c in zones],
+        zone_span_over_lambda=sum(b - a for a, b, _ in zones) / lam,
+        zones_by_gap={str(g): len(zones_of(m.defects.r, lam, g)[0])
+                      for g in GAPS_CHECKED},
         defect_r=sorted(float(x) for x in m.defects.r),
         ell_over_eq17=stats(m.ell_par[win] / m.eq17[win]),
         ell_over_eq17_residual=stats(m.ell_par[win] / m.eq17_residual[win]),
@@ -267,6 +277,8 @@ def measure(case, spec, seed, d, rj, cj):
         ell_par_over_lambda=stats(m.ell_par[win]),
         eq17=stats(m.eq17[win]),
         window=[WINDOW_RMIN, WINDOW_FRAC * m.L_residual],
+        window_rings=int(inwin.sum()),
+        window_unbuffered=int(np.count_nonzero(inwin & (m.n_buffers == 0))),
         m_over_mbar=stats(m.m[ok] / m.m_bar[ok]),
         L_measured=fnum(m.L_measured), L_fit=fnum(m.L_fit),
         L_tft=fnum(m.L_tft), L_residual=fnum(m.L_residual),
@@ -421,25 +433,89 @@ def table(cases):
     return "\n".join(out)
 
 
+def case_label(c):
+    """The case's key in the markdown tables: "tau, Bo" (and the softness
+    when it is not 0.03)."""
+    lab = "%g, %g" % (c["tau"], c["bo"])
+    return lab if c["sqrt_bo_eps"] == 0.03 else lab + " (%g)" % c["sqrt_bo_eps"]
+
+
+def g3(x):
+    return "-" if x is None else "%.3g" % x
+
+
+def markdown(cases):
+    """The tables of docs/low_lying.md (tests/docs/claims.py reads the
+    same cells back from the JSON)."""
+    out = ["| case | state | kept stage | E - E_lowest | CPU s | defects | "
+           "zones | in zones | span/lambda | ell/Eq17 | rings | ell/Eq17 (L_res) | "
+           "zone width/Eq17 | m/m_bar | m/m_bar min | L_measured |",
+           "|---" * 16 + "|"]
+    for c, states in cases:
+        for s in sorted(states, key=lambda s: s["energy"]):
+            e, er, zw = (s["ell_over_eq17"], s["ell_over_eq17_residual"],
+                         s["zone_width_over_eq17"])
+            out.append("| %s | %s s%d | %s | %s | %s | %d | %d | %d | %.2f | "
+                       "%s | %d | %s | %s | %s | %s | %.4f |" % (
+                           case_label(c), s["protocol"], s["seed"],
+                           s["kept_stage"] or "-", g3(s["dE"]),
+                           fmt(s["cpu"], "%.1f"), s["defects"], s["zones"],
+                           s["zone_defects"], s["zone_span_over_lambda"],
+                           fmt(e["median"]), e["n"],
+                           fmt(er["median"]), fmt(zw["median"]),
+                           fmt(s["m_over_mbar"]["median"]),
+                           fmt(s["m_over_mbar"]["min"]), s["L_measured"]))
+    names = ("seed", "multistart:4", "ramp", "anneal:2", "lowest")
+    out += ["", "| protocol (seed 1) | " + " | ".join(
+        "%s: E - E_lowest | CPU s" % case_label(c) for c, _ in cases
+        if c["sqrt_bo_eps"] == 0.03) + " |",
+        "|---" * (1 + 2 * sum(c["sqrt_bo_eps"] == 0.03 for c, _ in cases))
+        + "|"]
+    for name in names:
+        cells = []
+        for c, _ in cases:
+            if c["sqrt_bo_eps"] != 0.03:
+                continue
+            r = next((r for r in c["protocols"] if r["protocol"] == name
+                      and r["seed"] == 1), None)
+            cells += ["-", "-"] if r is None else [g3(r["dE"]),
+                                                   fmt(r["cpu"], "%.1f")]
+        out.append("| `%s` | %s |" % (name, " | ".join(cells)))
+    return "\n".join(out)
+
+
 MARKERS = {"seed": "o", "ramp": "s", "anneal:2": "^", "lowest": "*"}
 
 
 def figure(cases, path):
+    """Left: (E - E_lowest)/|E_lowest| against ell/Eq17, one point per
+    state (colour: case, marker: protocol); states without a ring of >= 6
+    buffers in the window are drawn in a strip at the right.  Right: the
+    same energies against the number of defect-rich zones."""
     import matplotlib
     matplotlib.use("Agg")
     from wrinkle import plot
-    fig, axes = plot.new_figure(figsize=(12.0, 5.0), ncols=2)
+    fig, axes = plot.new_figure(figsize=(13.0, 6.5), ncols=2)
     colours = matplotlib.colormaps["tab10"]
     floor = 1e-10
+    xs = [med(s["ell_over_eq17"]) for _, st in cases for s in st]
+    x_none = np.nanmax(xs) + 0.06 if np.isfinite(xs).any() else 1.0
     for k, (c, states) in enumerate(cases):
         for s in states:
             y = max(s["dE_rel"], floor)
-            for ax, x in ((axes[0], med(s["ell_over_eq17"])),
-                          (axes[1], s["zones"] + 0.08 * (k - 2))):
-                ax.plot(x, y, MARKERS.get(s["protocol"], "x"),
-                        color=colours(k), ms=11 if s["protocol"] == "lowest"
+            x = med(s["ell_over_eq17"])
+            for ax, xx in ((axes[0], x if math.isfinite(x) else x_none),
+                           (axes[1], s["zones"] + 0.07 * (k - 2))):
+                ax.plot(xx, y, MARKERS.get(s["protocol"], "x"),
+                        color=colours(k), ms=12 if s["protocol"] == "lowest"
                         else 7, mfc="none" if s["protocol"] == "seed"
                         else colours(k), ls="none")
+    axes[0].axvline(x_none - 0.03, color="0.6", lw=0.8)
+    axes[0].text(x_none, 0.98, "no ring\nwith >= 6\nbuffers", ha="center",
+                 va="top", fontsize="x-small",
+                 transform=axes[0].get_xaxis_transform())
+    for ax in axes:
+        ax.axhline(floor, color="0.8", lw=0.8, zorder=0)
     for k, (c, _) in enumerate(cases):
         axes[0].plot([], [], "o", color=colours(k), label="tau %g, Bo %g, "
                      "sqrt(Bo eps) %g" % (c["tau"], c["bo"],
@@ -450,15 +526,17 @@ def figure(cases, path):
     for ax in axes:
         ax.set_yscale("log")
         ax.set_ylabel(r"$(E - E_\mathrm{lowest})/|E_\mathrm{lowest}|$ "
-                      r"(lowest state of each case at %g)" % floor)
+                      r"(each case's lowest drawn at %g)" % floor)
     axes[0].set_xlabel(r"median buffer spacing $\ell_\parallel/\lambda$ "
                        r"over Eq. 17 ($1.5 \leq r \leq 0.9 L_\mathrm{res}$)")
     axes[0].set_title("energy against ell_par / Eq. 17, one point per state")
-    axes[1].set_xlabel("defect-rich zones (>= %d resolved defects within "
-                       "%g lambda_bar radial gaps)" % (ZONE_MIN, GAP_LAMBDA))
+    axes[1].set_xlabel("defect-rich zones (>= %d resolved defects, radial "
+                       "gaps <= %g lambda_bar)" % (ZONE_MIN, GAP_LAMBDA))
     axes[1].set_title("energy against the number of defect-rich zones")
-    axes[0].legend(fontsize="small", title="case (colour)")
-    axes[1].legend(fontsize="small", title="protocol (marker)")
+    axes[0].legend(fontsize="small", title="case (colour)", ncol=2,
+                   loc="upper center", bbox_to_anchor=(0.5, -0.13))
+    axes[1].legend(fontsize="small", title="protocol (marker; seed open)",
+                   ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     plot.save(fig, path)
 
 
@@ -470,8 +548,8 @@ def main():
                     help="relaxations at a time (default 1)")
     ap.add_argument("--cases", default=",".join(c.name for c in CASES
                                                 if c.name != "paper"),
-                    help="comma-separated case names (default: all but "
-                         "the paper's case, which is only adopted)")
+                    help="comma-separated case names to relax (default: "
+                         "all but the paper's case, which is adopted)")
     ap.add_argument("--adopt", action="append", default=[],
                     metavar="CASE/TAG=DIR",
                     help="take over a finished run (e.g. "
@@ -481,6 +559,8 @@ def main():
     ap.add_argument("--analyze-only", action="store_true")
     ap.add_argument("--out", help="OUT.json and OUT.txt")
     ap.add_argument("--figure")
+    ap.add_argument("--markdown", action="store_true",
+                    help="also print the tables of docs/low_lying.md")
     a = ap.parse_args()
     byname = {c.name: c for c in CASES}
     todo = []
@@ -488,8 +568,6 @@ def main():
         if name not in byname:
             ap.error("unknown case %r (cases: %s)" % (name, ", ".join(byname)))
         c = byname[name]
-        if c.name == "paper":
-            continue
         for spec, seed in c.states:
             d = os.path.join(a.work, c.name, tag(spec, seed))
             if a.states and tag(spec, seed) not in a.states.split(","):
@@ -540,6 +618,8 @@ def main():
         with open(a.out + ".txt.tmp", "w") as f:
             f.write(text + "\n")
         os.replace(a.out + ".txt.tmp", a.out + ".txt")
+    if a.markdown:
+        print(markdown(cases))
     if a.figure:
         figure(cases, a.figure)
     return 0

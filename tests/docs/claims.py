@@ -526,4 +526,238 @@ def _dig(d, path):
     return d
 
 
-ENTRIES += _docs_entries() + _paper_case_entries() + _units_entries()
+# docs/low_lying.md: the state and protocol tables (studies/low_lying.py
+# --markdown) cell by cell against the committed docs/data/low_lying.json.
+LL_CASES = (("4, 112", "tau4_bo112"), ("5, 20", "tau5_bo20"),
+            ("6, 14", "tau6_bo14"), ("7, 7.2", "tau7_bo7.2"))
+LL_STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4), ("seed", 5),
+             ("ramp", 1), ("anneal:2", 1), ("lowest", 1))
+LL_PAPER = ("6, 27 (0.01)", "paper", (("seed", 5), ("lowest", 5)))
+
+
+def ll_case(d, name):
+    return next(c for c in d["cases"] if c["name"] == name)
+
+
+def ll_state(d, name, protocol, seed):
+    return next(s for s in ll_case(d, name)["states"]
+                if s["protocol"] == protocol and s["seed"] == seed)
+
+
+def ll_protocol(d, name, protocol, seed=1):
+    return next(r for r in ll_case(d, name)["protocols"]
+                if r["protocol"] == protocol and r["seed"] == seed)
+
+
+def _dash(v):
+    """A table cell's value: "-" for a missing one."""
+    return "-" if v is None else v
+
+
+def ll_cell(key, j):
+    """The pattern of cell j after the key cells of a table row."""
+    import re
+    return (r"\| " + r" \| ".join(re.escape(k) for k in key) + r" \| "
+            + r"[^|\n]*\| " * j + r"([^|\n]*?) \|")
+
+
+# the state table's columns after "case | state": getters of a state's record
+LL_COLUMNS = (
+    lambda s: s["kept_stage"] or "-", lambda s: s["dE"],
+    lambda s: _dash(s["cpu"]), lambda s: s["defects"], lambda s: s["zones"],
+    lambda s: s["zone_defects"], lambda s: s["zone_span_over_lambda"],
+    lambda s: _dash(s["ell_over_eq17"]["median"]),
+    lambda s: s["ell_over_eq17"]["n"],
+    lambda s: _dash(s["ell_over_eq17_residual"]["median"]),
+    lambda s: _dash(s["zone_width_over_eq17"]["median"]),
+    lambda s: s["m_over_mbar"]["median"], lambda s: s["m_over_mbar"]["min"],
+    lambda s: s["L_measured"])
+
+
+def _low_lying_entries():
+    doc = "docs/low_lying.md"
+    rows = [(label, name, st) for label, name in LL_CASES for st in LL_STATES]
+    rows += [(LL_PAPER[0], LL_PAPER[1], st) for st in LL_PAPER[2]]
+    table = []
+    for label, name, (protocol, seed) in rows:
+        key = (label, "%s s%d" % (protocol, seed))
+        for j, col in enumerate(LL_COLUMNS):
+            table.append(Claim(doc, ll_cell(key, j), (
+                lambda name, protocol, seed, col: lambda d: col(
+                    ll_state(d, name, protocol, seed)))(name, protocol, seed,
+                                                        col)))
+    for protocol in ("seed", "multistart:4", "ramp", "anneal:2", "lowest"):
+        for k, (label, name) in enumerate(LL_CASES):
+            for j, field in ((2 * k, "dE"), (2 * k + 1, "cpu")):
+                table.append(Claim(doc, ll_cell(("`%s`" % protocol,), j), (
+                    lambda name, protocol, field: lambda d: _dash(ll_protocol(
+                        d, name, protocol)[field]))(name, protocol, field)))
+    for label, name in LL_CASES + (LL_PAPER[:2],):
+        key = ("tau %s, Bo %s" % tuple(label.split(", ")),)
+        for j, get in enumerate((
+                lambda c: "%d x %d" % (c["states"][0]["nr"],
+                                       c["states"][0]["ntheta"]),
+                lambda c: c["lambda_bar"], lambda c: c["L_residual"],
+                lambda c: c["e_lowest"])):
+            table.append(Claim(doc, ll_cell(key, j), (
+                lambda name, get: lambda d: get(ll_case(d, name)))(name, get)))
+    for j, (label, name) in enumerate(LL_CASES):
+        for row, get in (("distinct states", lambda c: c["distinct_states"]),
+                         ("rho(E, zones)", lambda c: c["spearman_dE"]["zones"]),
+                         ("rho(E, defects)",
+                          lambda c: c["spearman_dE"]["defects"]),
+                         ("rho(E, ell/Eq17)",
+                          lambda c: c["spearman_dE"]["ell_over_eq17"])):
+            table.append(Claim(doc, ll_cell((row,), j), (
+                lambda name, get: lambda d: _dash(get(ll_case(d, name))))(
+                    name, get)))
+    return [Entry(doc, "/usr/bin/python3 studies/low_lying.py", "json",
+                  json="docs/data/low_lying.json",
+                  claims=table + _low_lying_prose(doc)),
+            Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
+                  "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
+                  "--seed 5 --out", "skip",
+                  reason="the paper's seeded run (docs/paper_case.md); its "
+                         "numbers through docs/data/low_lying.json"),
+            Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
+                  "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
+                  "--seed 5 --protocol lowest", "skip",
+                  reason="the paper's case by `lowest` (12 CPU minutes); its "
+                         "numbers through docs/data/low_lying.json"),
+            Entry(doc, "Bo_c of tau 5", "json", shown=False,
+                  json="docs/data/fig2i_phase.json", claims=claims(
+                      doc, (r"Bo 20, (1\.3) times the boundary",
+                            lambda d: 20 / point(d, 5)["bo_c"])))]
+
+
+def _ll_states(d, small=True):
+    """The states of the sqrt(Bo eps) = 0.03 cases (small) or all."""
+    return [s for c in d["cases"] if c["sqrt_bo_eps"] == 0.03 or not small
+            for s in c["states"]]
+
+
+def _ll_ratios(d, key="ell_over_eq17"):
+    return [s[key]["median"] for s in _ll_states(d)
+            if s[key]["median"] is not None]
+
+
+def _low_lying_prose(doc):
+    """The numbers of docs/low_lying.md's text."""
+    st = ll_state
+    t4, t5, t6, t7 = (n for _, n in LL_CASES)
+    seeds4 = lambda d: [st(d, t4, "seed", k) for k in range(1, 6)]
+    pap = lambda d, p: st(d, "paper", p, 5)
+    e_seed = lambda d: pap(d, "seed")["energy"]
+    stage = lambda d, k: pap(d, "lowest")["stages"][k]["energy"] - e_seed(d)
+    zone = lambda p, k, key: lambda d: pap(d, p)["zone_list"][k][key]
+    W = r"\s+"
+    return claims(
+        doc,
+        (r"The (32) relaxations were", lambda d: len(_ll_states(d))),
+        (r"They took (1966) CPU seconds",
+         lambda d: sum(s["cpu"] for s in _ll_states(d))),
+        (r"radial extent of at most (0\.15) `lambda_bar`", lambda d: max(
+            s["zone_span_over_lambda"] for c in d["cases"]
+            if c["name"] in (t6, t7) for s in c["states"])),
+        (r"have (5) and 4 defects", lambda d: st(d, t4, "lowest", 1)["defects"]),
+        (r"have 5 and (4) defects", lambda d: st(d, t4, "ramp", 1)["defects"]),
+        (r"spans of (0\.25)" + W + "and",
+         lambda d: st(d, t4, "lowest", 1)["zone_span_over_lambda"]),
+        (r"spans of 0\.25" + W + r"and (0\.00),",
+         lambda d: st(d, t4, "ramp", 1)["zone_span_over_lambda"]),
+        (r"seeds have (8) to 20 defects",
+         lambda d: min(s["defects"] for s in seeds4(d))),
+        (r"seeds have 8 to (20) defects",
+         lambda d: max(s["defects"] for s in seeds4(d))),
+        (r"spans up to (1\.49)",
+         lambda d: max(s["zone_span_over_lambda"] for s in seeds4(d))),
+        (r"\(rho\(E, defects\) = (0\.87) above\)",
+         lambda d: ll_case(d, t4)["spearman_dE"]["defects"]),
+        (r"three lowest states have `m = (34)` at the inner edge",
+         lambda d: st(d, t5, "lowest", 1)["m_inner"]),
+        (r"`ramp s1` is classed `(defect-free)`",
+         lambda d: st(d, t5, "ramp", 1)["cls"]),
+        (r"with" + W + r"`m = (34)` on every ring",
+         lambda d: st(d, t5, "ramp", 1)["m_outer"]),
+        (r"`ell/Eq17` between (0\.512) and", lambda d: min(_ll_ratios(d))),
+        (r"between 0\.512 and (0\.744) \(", lambda d: max(_ll_ratios(d))),
+        (r"0\.744 \((29) states\)", lambda d: len(_ll_ratios(d))),
+        (r"the range is (0\.838) to",
+         lambda d: min(_ll_ratios(d, "ell_over_eq17_residual"))),
+        (r"the range is 0\.838 to (1\.32)\.",
+         lambda d: max(_ll_ratios(d, "ell_over_eq17_residual"))),
+        (r"lowest two states" + W + r"have (0\.574) and",
+         lambda d: st(d, t4, "lowest", 1)["ell_over_eq17"]["median"]),
+        (r"have 0\.574 and (0\.564), while",
+         lambda d: st(d, t4, "ramp", 1)["ell_over_eq17"]["median"]),
+        (r"the seeds have (0\.620) to 0\.717", lambda d: min(
+            s["ell_over_eq17"]["median"] for s in seeds4(d))),
+        (r"the seeds have 0\.620 to (0\.717)", lambda d: max(
+            s["ell_over_eq17"]["median"] for s in seeds4(d))),
+        (r"follow the energy \((0\.19), 0\.05\)",
+         lambda d: ll_case(d, t6)["spearman_dE"]["ell_over_eq17"]),
+        (r"follow the energy \(0\.19, (0\.05)\)",
+         lambda d: ll_case(d, t7)["spearman_dE"]["ell_over_eq17"]),
+        (r"for example (0\.553) to 0\.718 at tau 6", lambda d: min(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, t6)["states"])),
+        (r"for example 0\.553 to (0\.718) at tau 6", lambda d: max(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, t6)["states"])),
+        (r"at most" + W + r"about `(1e-4)` of `\|E\|`",
+         lambda d: max(s["dE_rel"] for s in _ll_states(d))),
+        (r"\(`0\.9 L_residual = (1\.571)`\)",
+         lambda d: 0.9 * ll_case(d, t4)["L_residual"]),
+        (r"\(tau 7:" + W + r"(3\.22e-07) against",
+         lambda d: ll_protocol(d, t7, "ramp")["dE"]),
+        (r"against (2\.84e-07)\)", lambda d: ll_protocol(d, t7, "seed")["dE"]),
+        (r"`multistart:4`, at (114\.0) and",
+         lambda d: ll_protocol(d, t6, "multistart:4")["cpu"]),
+        (r"at 114\.0 and (147\.0) CPU seconds",
+         lambda d: ll_protocol(d, t7, "multistart:4")["cpu"]),
+        (r"beats `lowest`, at (143\.1)",
+         lambda d: ll_protocol(d, t6, "lowest")["cpu"]),
+        (r"at 143\.1" + W + r"and (184\.6)\.",
+         lambda d: ll_protocol(d, t7, "lowest")["cpu"]),
+        (r"seed 5 alone \((13\.3) CPU s\)",
+         lambda d: st(d, t5, "seed", 5)["cpu"]),
+        (r"CPU s\) ends (1\.53e-09) above",
+         lambda d: st(d, t5, "seed", 5)["dE"]),
+        (r"seed 5 converged (2\.07e-07) above",
+         lambda d: pap(d, "lowest")["dE"]),
+        (r"used (740\.6) CPU seconds", lambda d: pap(d, "lowest")["cpu"]),
+        (r"CPU seconds against (234\.5)", lambda d: pap(d, "seed")["cpu"]),
+        (r"\((2849) s of wall", lambda d: pap(d, "lowest")["seconds_wall"]),
+        (r"reached tau 6 (5\.35e-07)", lambda d: stage(d, 3)),
+        (r"down to (5\.23e-07) and", lambda d: stage(d, 4)),
+        (r"and" + W + r"then (2\.07e-07) above it", lambda d: stage(d, 5)),
+        (r"(58) and 59 defects in two zones",
+         lambda d: pap(d, "seed")["defects"]),
+        (r"58 and (59) defects in two zones",
+         lambda d: pap(d, "lowest")["defects"]),
+        (r"`ell/Eq17` of" + W + r"(0\.614) and",
+         lambda d: pap(d, "seed")["ell_over_eq17"]["median"]),
+        (r"(0\.608), and `m/m_bar`",
+         lambda d: pap(d, "lowest")["ell_over_eq17"]["median"]),
+        (r"`m/m_bar` of (0\.935) and",
+         lambda d: pap(d, "seed")["m_over_mbar"]["median"]),
+        (r"`m/m_bar` of 0\.935 and (0\.937)",
+         lambda d: pap(d, "lowest")["m_over_mbar"]["median"]),
+        (r"zones hold (14) and 44", zone("seed", 0, "defects")),
+        (r"zones hold 14 and (44)", zone("seed", 1, "defects")),
+        (r"spans totalling (4\.99)",
+         lambda d: pap(d, "seed")["zone_span_over_lambda"]),
+        (r"hold (26) and 32 over", zone("lowest", 0, "defects")),
+        (r"hold 26 and (32) over", zone("lowest", 1, "defects")),
+        (r"and 32 over (4\.24)",
+         lambda d: pap(d, "lowest")["zone_span_over_lambda"]),
+        (r"costs about (4)" + W + r"CPU minutes",
+         lambda d: pap(d, "seed")["cpu"] / 60),
+        (r"a `lowest` state about (12) \(the table",
+         lambda d: pap(d, "lowest")["cpu"] / 60),
+        (r"half an hour and (1\.6) hours of CPU",
+         lambda d: 8 * pap(d, "lowest")["cpu"] / 3600),
+        (r"It has only (5) rings",
+         lambda d: st(d, t4, "lowest", 1)["ell_over_eq17"]["n"]))
+
+
+ENTRIES += (_docs_entries() + _paper_case_entries() + _units_entries()
+            + _low_lying_entries())
