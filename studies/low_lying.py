@@ -70,7 +70,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..")
 sys.path.insert(0, os.path.join(ROOT, "python"))
 import wrinkle  # noqa: E402
-from wrinkle import rundir, scales, tft  # noqa: E402
+from wrinkle import rundir, tft  # noqa: E402
 
 Case = namedtuple("Case", "name tau bo sqrt_bo_eps eps_arg states")
 

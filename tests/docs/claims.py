@@ -588,10 +588,10 @@ def _low_lying_entries():
                                                         col)))
     for protocol in ("seed", "multistart:4", "ramp", "anneal:2", "lowest"):
         for k, (label, name) in enumerate(LL_CASES):
-            for j, field in ((2 * k, "dE"), (2 * k + 1, "cpu")):
+            for j, key in ((2 * k, "dE"), (2 * k + 1, "cpu")):
                 table.append(Claim(doc, ll_cell(("`%s`" % protocol,), j), (
-                    lambda name, protocol, field: lambda d: _dash(ll_protocol(
-                        d, name, protocol)[field]))(name, protocol, field)))
+                    lambda name, protocol, key: lambda d: _dash(ll_protocol(
+                        d, name, protocol)[key]))(name, protocol, key)))
     for label, name in LL_CASES + (LL_PAPER[:2],):
         key = ("tau %s, Bo %s" % tuple(label.split(", ")),)
         for j, get in enumerate((
@@ -613,7 +613,7 @@ def _low_lying_entries():
                     name, get)))
     return [Entry(doc, "/usr/bin/python3 studies/low_lying.py", "json",
                   json="docs/data/low_lying.json",
-                  claims=table + _low_lying_prose(doc)),
+                  claims=_low_lying_prose(doc) + table),
             Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
                   "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
                   "--seed 5 --out", "skip",
@@ -706,6 +706,14 @@ def _low_lying_prose(doc):
          lambda d: max(s["dE_rel"] for s in _ll_states(d))),
         (r"\(`0\.9 L_residual = (1\.571)`\)",
          lambda d: 0.9 * ll_case(d, t4)["L_residual"]),
+        (r"state per CPU second: (3\.74e-10) and",
+         lambda d: ll_protocol(d, t4, "ramp")["gain_per_cpu"]),
+        (r"3\.74e-10 and (1\.36e-08) per CPU second",
+         lambda d: ll_protocol(d, t5, "ramp")["gain_per_cpu"]),
+        (r"against" + W + r"(2\.74e-10) and 9\.21e-09",
+         lambda d: ll_protocol(d, t4, "lowest")["gain_per_cpu"]),
+        (r"2\.74e-10 and (9\.21e-09) for `lowest`",
+         lambda d: ll_protocol(d, t5, "lowest")["gain_per_cpu"]),
         (r"\(tau 7:" + W + r"(3\.22e-07) against",
          lambda d: ll_protocol(d, t7, "ramp")["dE"]),
         (r"against (2\.84e-07)\)", lambda d: ll_protocol(d, t7, "seed")["dE"]),
