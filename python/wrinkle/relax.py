@@ -558,11 +558,13 @@ class Relaxer(Handle):
         return History(*(rows[:, k].copy() for k in range(8)))
 
     def measure(self, frac=0.0):
-        """The relaxer's raw measures (wr_relax_measure): its own threshold
-        extent (frac of the largest ring rms, 0.2 if 0), zeta_max, and per
-        ring the rms amplitude and the dominant azimuthal mode of zeta.
-        The L_measured of `wrinkle relax`, the sweeps and the docs is
-        extent().L_measured."""
+        """Deprecated: use wrinkle.case.measure(rx) (wr_case_measure), the
+        measures and class of `wrinkle relax`, the sweeps and the docs
+        (its L_measured is NaN for a flat sheet, as extent()'s).
+        The relaxer's raw measures (wr_relax_measure): its own threshold
+        extent (frac of the largest ring rms, 0.2 if 0; 1 for a flat
+        sheet), zeta_max, and per ring the rms amplitude and the dominant
+        azimuthal mode of zeta."""
         L, zm = _d(), _d()
         amp, m = np.empty(self.nr), np.empty(self.nr)
         _measure(self._ptr(), float(frac), ctypes.byref(L), ctypes.byref(zm),
@@ -670,7 +672,7 @@ class Relaxer(Handle):
         refused with FileExistsError unless overwrite=True, as `wrinkle
         relax` refuses it without --force; a file that is not a directory
         raises NotADirectoryError.  Returns directory."""
-        from . import npy, rundir
+        from . import npy, runfiles
         d = os.fspath(directory)
         if os.path.exists(d) and not os.path.isdir(d):
             raise NotADirectoryError("Relaxer.save: %r exists and is not a "
@@ -691,10 +693,10 @@ class Relaxer(Handle):
         self.write_history_csv(os.path.join(directory, "energy.csv"))
         self.checkpoint(os.path.join(directory, "checkpoint.wrc"))
         sheet = getattr(self, "_sheet", None)   # with its SI input, if any
-        rundir.write_sheet_json(directory, sheet or self.params)
+        runfiles.write_sheet_json(directory, sheet or self.params)
         run_json = os.path.join(directory, "run.json")
         if self._last is not None:
-            rundir.write_run_json(directory, self.report())
+            runfiles.write_run_json(directory, self.report())
         elif os.path.exists(run_json):
             os.unlink(run_json)
         return directory
