@@ -848,6 +848,9 @@ def _low_lying_prose(doc):
     stage = lambda d, k: pap(d, "lowest")["stages"][k]["energy"] - e_seed(d)
     zone = lambda p, k, key: lambda d: pap(d, p)["zone_list"][k][key]
     W = r"\s+"
+
+    def pr(name, protocol, key):
+        return lambda d: ll_protocol(d, name, protocol)[key]
     return claims(
         doc,
         (r"The (32) relaxations were", lambda d: len(_ll_states(d))),
@@ -903,25 +906,17 @@ def _low_lying_prose(doc):
          lambda d: max(s["dE_rel"] for s in _ll_states(d))),
         (r"\(`0\.9 L_residual = (1\.571)`\)",
          lambda d: 0.9 * ll_case(d, t4)["L_residual"]),
-        (r"state per CPU second: (3\.74e-10) and",
-         lambda d: ll_protocol(d, t4, "ramp")["gain_per_cpu"]),
-        (r"3\.74e-10 and (1\.36e-08) per CPU second",
-         lambda d: ll_protocol(d, t5, "ramp")["gain_per_cpu"]),
+        (r"state per CPU second: (3\.74e-10) and", pr(t4, "ramp", "gain_per_cpu")),
+        (r"3\.74e-10 and (1\.36e-08) per CPU second", pr(t5, "ramp", "gain_per_cpu")),
         (r"against" + W + r"(2\.74e-10) and 9\.21e-09",
-         lambda d: ll_protocol(d, t4, "lowest")["gain_per_cpu"]),
-        (r"2\.74e-10 and (9\.21e-09) for `lowest`",
-         lambda d: ll_protocol(d, t5, "lowest")["gain_per_cpu"]),
-        (r"\(tau 7:" + W + r"(3\.22e-07) against",
-         lambda d: ll_protocol(d, t7, "ramp")["dE"]),
-        (r"against (2\.84e-07)\)", lambda d: ll_protocol(d, t7, "seed")["dE"]),
-        (r"`multistart:4`, at (114\.0) and",
-         lambda d: ll_protocol(d, t6, "multistart:4")["cpu"]),
-        (r"at 114\.0 and (147\.0) CPU seconds",
-         lambda d: ll_protocol(d, t7, "multistart:4")["cpu"]),
-        (r"beats `lowest`, at (143\.1)",
-         lambda d: ll_protocol(d, t6, "lowest")["cpu"]),
-        (r"at 143\.1" + W + r"and (184\.6)\.",
-         lambda d: ll_protocol(d, t7, "lowest")["cpu"]),
+         pr(t4, "lowest", "gain_per_cpu")),
+        (r"2\.74e-10 and (9\.21e-09) for `lowest`", pr(t5, "lowest", "gain_per_cpu")),
+        (r"\(tau 7:" + W + r"(3\.22e-07) against", pr(t7, "ramp", "dE")),
+        (r"against (2\.84e-07)\)", pr(t7, "seed", "dE")),
+        (r"`multistart:4`, at (114\.0) and", pr(t6, "multistart:4", "cpu")),
+        (r"at 114\.0 and (147\.0) CPU seconds", pr(t7, "multistart:4", "cpu")),
+        (r"beats `lowest`, at (143\.1)", pr(t6, "lowest", "cpu")),
+        (r"at 143\.1" + W + r"and (184\.6)\.", pr(t7, "lowest", "cpu")),
         (r"seed 5 alone \((13\.3) CPU s\)",
          lambda d: st(d, t5, "seed", 5)["cpu"]),
         (r"CPU s\) ends (1\.53e-09) above",
