@@ -211,12 +211,13 @@ def self_test(tool):
                 changed = s[:d] + str((int(s[d]) + 3) % 10) + s[d + 1:]
                 texts = {c.doc: text[:m.start(1)] + changed + text[m.end(1):]}
                 claim = dataclasses.replace(c, pattern=c.pattern.replace(
-                    lit, changed.replace(".", "\\.")))
+                    "(" + lit + ")", "(" + changed.replace(".", "\\.") + ")", 1))
                 data = (run_command(e, tool, work) if e.kind == "run"
                         else load_json(e))
                 ok_before = check_claim(c, data, {}) is None
                 msg = check_claim(claim, data, texts)
-                ok = ok_before and msg is not None and changed in msg
+                ok = (ok_before and msg is not None and changed in msg
+                      and "the doc says" in msg)
                 print(f"self-test {c.doc}: {s} -> {changed}: "
                       f"{'fails as it must: ' + msg if ok else 'NOT DETECTED'}")
                 bad += not ok
