@@ -96,8 +96,9 @@ def test_cli_json_uses_the_zone_names(cli):
 def test_no_source_copies_a_table():
     """A file that spells every name of an option table as string literals
     holds a copy of it (only src/core/names.c may)."""
-    files = [p for d in ("cli", "src", "mpi") for p in (ROOT / d).glob("*.c")
-             if p.name != "names.c"]
+    files = [p for pat in ("cli/*.c", "src/*/*.c", "mpi/*.c")
+             for p in ROOT.glob(pat) if p.name != "names.c"]
+    assert len(files) > 60, "the sources were not found"
     files += list((ROOT / "python" / "wrinkle").glob("*.py"))
     copies = []
     for enum in ("gl_um_form", "gl_msq", "gl_hoop", "gl_hoop_strain",
