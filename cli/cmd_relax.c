@@ -74,10 +74,13 @@ static void help(FILE *f)
 "change of the wrinkle pattern forces, a Woodbury term rebuilt at each\n"
 "refresh, docs/relax.md.  The automatic --dt-init and --dt-max are\n"
 "0.25/0.25 in P-time with the preconditioner, 0.3/0.3 with hoop, 0.1/0.5\n"
-"with diagonal masses.  --multilevel L (default 1) relaxes first\n"
+"with diagonal masses.  --multilevel L (1..6) relaxes first\n"
 "on grids coarser by 2, 4, .. 2^(L-1) in each direction and carries each\n"
 "result to the next grid (spectral in theta, cubic in r); steps and seconds\n"
-"then count all levels.  --nr and --ntheta\n"
+"then count all levels.  The default, --multilevel auto (or 0), takes as\n"
+"many levels as reach down to the automatic grid: none on the automatic\n"
+"grid or below twice it in each direction, 3 at four times it (JSON key\n"
+"levels: the grids relaxed).  --nr and --ntheta\n"
 "default to a resolution from the TFT extent L and lambda_bar: ntheta >=\n"
 "4 m_bar(L) (at least 64), radial spacing <= min(lambda_bar/8, 0.02) over\n"
 "[1, 1.25 L], geometric beyond.  --resume continues a checkpoint\n"
@@ -107,7 +110,7 @@ static void help(FILE *f)
 "energy_change, the relaxer's options ", f);
     cli_option_keys(f, t);
     fputs(",\nprecond_refreshes, "
-"precond_seconds, L_measured, L_fit (wr_analysis_extent with the sheet's\n"
+"precond_seconds, levels, L_measured, L_fit (wr_analysis_extent with the sheet's\n"
 "flat floor; null: no wrinkles), L_tft, L_residual\n"
 "(wr_tft_extent_residual), class (flat, defect-free, defect-rich), m_of_r\n"
 "([r, dominant mode] of the wrinkled rings r <= L_measured), zeta_max,\n"
@@ -207,7 +210,8 @@ static int parse_physics(const char *a, const char *v, struct opts *o, int *rc)
     else if (!strcmp(a, "--rout"))
         *rc = cli_parse_double(a, v, &o->p.r_out);
     else if (!strcmp(a, "--multilevel"))
-        *rc = cli_parse_long(a, v, 1, 6, &o->levels);
+        *rc = !strcmp(v, "auto") ? (o->levels = 0, 0)
+                                 : cli_parse_long(a, v, 0, 6, &o->levels);
     else if (!strcmp(a, "--protocol"))
         *rc = parse_protocol(a, v, o);
     else { /* the relaxer's options (its table) */
@@ -292,7 +296,7 @@ static int parse(int argc, char **argv, struct opts *o)
     o->p.r_out = 10.0;
     relax_defaults(&o->o);
     wr_relax_run_options_default(&o->ro);
-    o->levels = 1;
+    o->levels = 0; /* WR_CASE_LEVELS_AUTO */
     cli_si_init(&o->si);
     if (cli_parse_args(&cmd, argc, argv, o, &o->json, NULL) != 0)
         return -1;
@@ -616,6 +620,7 @@ static void print_json(FILE *f, const wr_case_result *cr,
     fprintf(f, ", \"precond_refreshes\": %llu, \"precond_seconds\": ",
             (unsigned long long)res->precond_refreshes);
     json_number(f, res->precond_seconds);
+    fprintf(f, ", \"levels\": %u", cr->levels);
     fputs(", \"L_measured\": ", f);
     json_number(f, Lm);
     fputs(", \"L_fit\": ", f);
@@ -684,6 +689,9 @@ static int report(const wr_case_result *cr, const char *dir, int json,
     printf("force_inf %.4g, relative energy change %.4g, dt %.4g\n",
            res->force_inf, res->energy_change, res->dt);
     text_stages(cr);
+    if (cr->levels > 1)
+        printf("coarse-to-fine: %u grids relaxed, this one the finest\n",
+               cr->levels);
     if (res->precond_refreshes)
         printf("preconditioner: %llu refreshes, %.2f s\n",
                (unsigned long long)res->precond_refreshes,

@@ -9,8 +9,11 @@
  *   2. the start: with levels L > 1, relaxations on the grids coarser by
  *      2^(L-1), .., 2 in each direction (wr_relax_resolution_level; levels
  *      below the relaxer's smallest grid are skipped), each carried to the
- *      next (wr_relax_create_from: spectral in theta, cubic in r); or the
- *      protocol's path (protocol.h) when protocol is given;
+ *      next (wr_relax_create_from: spectral in theta, cubic in r); levels
+ *      WR_CASE_LEVELS_AUTO (0, the default) is wr_case_auto_levels: coarse
+ *      levels down to the automatic grid when the grid is at least twice
+ *      it in each direction, none otherwise; or the protocol's path
+ *      (protocol.h) when protocol is given;
  *   3. the relaxation to the stopping rule of run (relax.h: by default
  *      force_inf <= 1e-4 and a relative energy change <= 1e-6 over the
  *      last 1000 steps);
@@ -40,6 +43,10 @@
 extern "C" {
 #endif
 
+/* levels = 0: as many coarse levels as reach down to the automatic grid
+ * (wr_case_auto_levels). */
+#define WR_CASE_LEVELS_AUTO 0u
+
 /* Called after each coarse level (levels > 1) with the level's options
  * (its grid) and result, and run.user. */
 typedef void (*wr_case_level_fn)(const wr_relax_options *level,
@@ -57,7 +64,8 @@ typedef struct wr_case {
                                   "NAME[:PARAMS]" (protocol.h); "seed" is
                                   the seeded run through the protocol      */
     unsigned levels;           /* coarse-to-fine levels, 1..6 (1: none; not
-                                  with a protocol)                          */
+                                  with a protocol), or WR_CASE_LEVELS_AUTO
+                                  (0, the default; 1 with a protocol)      */
     const char *checkpoint;    /* NULL, or where the final state is written
                                   when the run ends on its rule, a limit or
                                   the monitor: a relax checkpoint (and with
@@ -69,12 +77,13 @@ typedef struct wr_case {
 /* Defaults: wr_params_default with r_out = 10 (the relaxer needs a finite
  * sheet; as `wrinkle relax --rout`), wr_relax_options_default with nr =
  * ntheta = 0 (the automatic grid), wr_relax_run_options_default, no
- * protocol, levels = 1, no checkpoint, no level callback. */
+ * protocol, levels = WR_CASE_LEVELS_AUTO, no checkpoint, no level
+ * callback. */
 WR_API wr_status wr_case_default(wr_case *c);
 
 /* WR_OK, or WR_EINVAL / WR_EDOMAIN with a message naming what is wrong:
- * parameters (wr_params_validate), an infinite r_out, levels outside
- * 1..6, a protocol spec that does not parse, a protocol with levels > 1.
+ * parameters (wr_params_validate), an infinite r_out, levels above 6,
+ * a protocol spec that does not parse, a protocol with levels > 1.
  * (The relaxer's own options are checked where they are used, by
  * wr_relax_create and wr_relax_run, with their messages.) */
 WR_API wr_status wr_case_validate(const wr_case *c);
@@ -114,7 +123,20 @@ typedef struct wr_case_result {
                                 high-passed ring, dominant mode (m_dom;
                                 NaN on flat rings)                        */
     unsigned char *wrinkled; /* per ring [nr]: 1 if wrinkled              */
+    unsigned levels;         /* grids relaxed, coarse levels included (1:
+                                the relaxed grid alone; a protocol: 1)    */
 } wr_case_result;
+
+/* The coarse-to-fine levels of WR_CASE_LEVELS_AUTO for the sheet p on the
+ * grid nr x ntheta: 1 + the largest k <= 5 whose level-k grid
+ * (wr_relax_resolution_level) is at least the automatic grid
+ * (wr_relax_resolution with o's r_fine and fine_fraction) in both
+ * directions; 1 (no coarse level) for the automatic grid or any grid less
+ * than twice it.  At 4x the automatic grid of the paper's case (1004 x
+ * 2916 against 251 x 729) it is 3: 251 x 729, 502 x 1458, then the grid. */
+WR_API wr_status wr_case_auto_levels(const wr_params *p,
+                                     const wr_relax_options *o, size_t nr,
+                                     size_t ntheta, unsigned *levels);
 
 /* Run case c (see the top of this file) into res (zeroed first; free it
  * with wr_case_result_free).  out (may be NULL) receives the relaxed
@@ -129,8 +151,9 @@ WR_API wr_status wr_case_run(const wr_case *c, wr_case_result *res,
 
 /* The steps 2-5 for an existing handle (a checkpoint read, a state
  * carried to another grid): relax rx (first on its coarser levels if
- * c->levels > 1; the sheet, grid and seed are rx's) or run the protocol
- * pr (c->levels must be 1) to c->run's rule, write c->checkpoint, measure
+ * c->levels > 1; the sheet, grid and seed are rx's; WR_CASE_LEVELS_AUTO
+ * is 1 here, since rx's state is the start) or run the protocol pr
+ * (c->levels must be 0 or 1) to c->run's rule, write c->checkpoint, measure
  * into res.  Give exactly one of rx and pr; the call takes it over (it is
  * destroyed, or its relaxer handed to *out).  c->params, c->relax and
  * c->protocol are not used.  Returns as wr_case_run. */

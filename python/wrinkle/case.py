@@ -60,7 +60,7 @@ if _AVAILABLE:
                     ("L_residual", _d), ("zeta_max", _d), ("pattern", _i),
                     ("n_summary", _sz), ("summary", analysis.CSummary),
                     ("r", _P(_d)), ("amp", _P(_d)), ("m", _P(_d)),
-                    ("wrinkled", _P(ctypes.c_uint8))]
+                    ("wrinkled", _P(ctypes.c_uint8)), ("levels", ctypes.c_uint)]
 
     D = _lib.declare
     _default = D("wr_case_default", [_P(CCase)])
@@ -77,7 +77,7 @@ CaseResult = namedtuple(
     "CaseResult", "status converged run_status stop steps seconds energy "
     "force_inf energy_change relax nr ntheta params protocol stages "
     "warnings measured L_measured L_fit L_tft L_residual zeta_max pattern "
-    "n_summary summary r amp m wrinkled m_of_r")
+    "n_summary summary r amp m wrinkled m_of_r levels")
 CaseResult.__doc__ = """Outcome of run_case: status (wr_status name,
 "WR_OK", ...), converged, run_status (the JSON's "status": converged,
 max_steps, max_seconds, interrupted, failed), stop, steps (all levels and
@@ -88,7 +88,8 @@ measured, L_measured (NaN: flat), L_fit, L_tft, L_residual, zeta_max,
 pattern (class name), n_summary (rings summarised: r <= L_measured, at
 least 2; 0 if flat), summary (wrinkle.analysis.Summary), r, amp, m
 (dominant mode, NaN on flat rings), wrinkled (per ring), m_of_r ((r, m)
-of the wrinkled rings r <= L_measured, as the JSON's m_of_r)."""
+of the wrinkled rings r <= L_measured, as the JSON's m_of_r), levels
+(grids relaxed, coarse-to-fine levels included; 1: the grid alone)."""
 
 _RUN_KEYS = ("max_steps", "max_seconds", "ftol", "etol", "checkpoint_every",
              "checkpoint_path", "require_both", "converge", "etol_window",
@@ -139,13 +140,24 @@ def _result(c, status, detail):
          for k in range(c.warnings.count)],
         bool(c.measured), c.L_measured, c.L_fit, c.L_tft, c.L_residual,
         c.zeta_max, analysis.pattern_class_name(c.pattern), c.n_summary, sm,
-        r, amp, m, wr, np.column_stack([r[inside], m[inside]]))
+        r, amp, m, wr, np.column_stack([r[inside], m[inside]]), c.levels)
 
 
 def _need():
     if not _AVAILABLE:
         raise NotImplementedError("this build of libwrinkle (%s) has no "
                                   "case layer" % _lib.path)
+
+
+def _levels(levels):
+    """levels as wr_case takes it: "auto" (or 0) is WR_CASE_LEVELS_AUTO."""
+    if isinstance(levels, str):
+        if levels != "auto":
+            raise ValueError("levels: 'auto' or 1..6, not %r" % levels)
+        return 0
+    if isinstance(levels, bool) or int(levels) != levels or levels < 0:
+        raise ValueError("levels: 'auto' or 1..6, not %r" % (levels,))
+    return int(levels)
 
 
 def _case(params, protocol, levels, checkpoint, options):
@@ -172,7 +184,7 @@ def _case(params, protocol, levels, checkpoint, options):
     c._keep = ro  # the checkpoint path's buffer
     spec = None if protocol is None else str(protocol).encode()
     ck = None if checkpoint is None else _lib.fspath(checkpoint)
-    c.protocol, c.checkpoint, c.levels = spec, ck, int(levels)
+    c.protocol, c.checkpoint, c.levels = spec, ck, _levels(levels)
     c._strings = (spec, ck)
     return c
 
@@ -216,12 +228,14 @@ def _go(call, c, progress, callback, relaxer):
     return out
 
 
-def run_case(params=None, protocol=None, levels=1, checkpoint=None,
+def run_case(params=None, protocol=None, levels="auto", checkpoint=None,
              progress=False, callback=None, relaxer=False, **options):
     """Run one case (wr_case_run) and return its CaseResult, or
     (CaseResult, Relaxer) with relaxer=True.  params: a Params, or the
     sheet by Params' keywords (r_out 10 when not given, as `wrinkle
-    relax`).  A relaxation that ends on a limit, a fault or the monitor
+    relax`).  levels: "auto" (the default: coarse levels down to the
+    automatic grid when the grid is at least twice it in each direction,
+    wr_case_auto_levels) or 1..6.  A relaxation that ends on a limit, a fault or the monitor
     is a result (converged False); failures before any relaxation and
     argument and I/O errors raise (WrinkleError with the library's
     message)."""
@@ -230,7 +244,7 @@ def run_case(params=None, protocol=None, levels=1, checkpoint=None,
     return _go(lambda a, r, h: _run(a, r, h), c, progress, callback, relaxer)
 
 
-def validate(params=None, protocol=None, levels=1, **options):
+def validate(params=None, protocol=None, levels="auto", **options):
     """Check a case as run_case would take it (wr_case_validate): raises
     WrinkleError with the library's message, else returns None."""
     _need()
@@ -254,7 +268,7 @@ def continue_case(rx, levels=1, checkpoint=None, progress=False,
     c.run = ro = _relax.run_options_struct(**run)
     c._keep = ro
     ck = None if checkpoint is None else _lib.fspath(checkpoint)
-    c.checkpoint, c.levels, c._strings = ck, int(levels), (ck,)
+    c.checkpoint, c.levels, c._strings = ck, _levels(levels), (ck,)
     h = rx._ptr()
     rx._h = None  # the library owns the handle from here
     return _go(lambda a, r, o: _continue(a, h, None, r, o), c, progress,

@@ -21,7 +21,7 @@ wr_status wr_case_default(wr_case *c)
     WR_TRY(wr_relax_options_default(&c->relax));
     c->relax.nr = c->relax.ntheta = 0; /* the automatic grid */
     WR_TRY(wr_relax_run_options_default(&c->run));
-    c->levels = 1;
+    c->levels = WR_CASE_LEVELS_AUTO;
     return WR_OK;
 }
 
@@ -33,9 +33,9 @@ wr_status wr_case_validate(const wr_case *c)
     if (!isfinite(c->params.r_out))
         return wr_fail(WR_EDOMAIN, "%s: the relaxer needs a finite sheet "
                        "(r_out = %g)", f, c->params.r_out);
-    if (c->levels < 1 || c->levels > 6)
-        return wr_fail(WR_EINVAL, "%s: levels must be 1..6, not %u", f,
-                       c->levels);
+    if (c->levels > 6)
+        return wr_fail(WR_EINVAL, "%s: levels must be 1..6 or 0 (automatic), "
+                       "not %u", f, c->levels);
     if (c->protocol) {
         wr_protocol_options po;
         WR_TRY(wr_protocol_parse(c->protocol, &po));
@@ -67,7 +67,8 @@ static void add_result(wr_relax_result *acc, const wr_relax_result *r)
  * relaxer's smallest grid). */
 static wr_status coarse_levels(wr_relax **rx, unsigned levels,
                                const wr_relax_run_options *ro,
-                               wr_case_level_fn done, wr_relax_result *acc)
+                               wr_case_level_fn done, wr_relax_result *acc,
+                               unsigned *ran)
 {
     wr_params p;
     wr_relax_options fo;
@@ -102,6 +103,7 @@ static wr_status coarse_levels(wr_relax **rx, unsigned levels,
         memset(&r, 0, sizeof r);
         s = wr_relax_run(cur, ro, &r);
         add_result(acc, &r);
+        ++*ran;
         if (done)
             done(&lo, &r, ro->user);
         if (s == WR_EMAXITER || s == WR_EMAXTIME)
@@ -154,16 +156,39 @@ static wr_status resolve_grid(const wr_params *p, wr_relax_options *o)
     return WR_OK;
 }
 
+wr_status wr_case_auto_levels(const wr_params *p, const wr_relax_options *o,
+                              size_t nr, size_t ntheta, unsigned *levels)
+{
+    static const char *f = "wr_case_auto_levels";
+    WR_TRY(wr_check_ptr(p, f, "p"));
+    WR_TRY(wr_check_ptr(o, f, "o"));
+    WR_TRY(wr_check_ptr(levels, f, "levels"));
+    size_t ar, at;
+    WR_TRY(wr_relax_resolution(p, o->r_fine, o->fine_fraction, &ar, &at));
+    unsigned k = 0;
+    for (unsigned l = 1; l <= 5; l++) {
+        size_t lr, lt;
+        if (wr_relax_resolution_level(nr, ntheta, l, &lr, &lt) != WR_OK ||
+            lr < ar || lt < at)
+            break;
+        k = l;
+    }
+    *levels = k + 1;
+    return WR_OK;
+}
+
 /* Relax *rx (first on its coarser levels if levels > 1) into *res. */
 static wr_status relax_levels(wr_relax **rx, unsigned levels,
                               const wr_relax_run_options *ro,
                               wr_case_level_fn level_done,
-                              wr_relax_result *res)
+                              wr_relax_result *res, unsigned *ran)
 {
     wr_relax_result acc;
     memset(&acc, 0, sizeof acc);
-    wr_status s = levels > 1 ? coarse_levels(rx, levels, ro, level_done, &acc)
-                             : WR_OK;
+    *ran = 0;
+    wr_status s = levels > 1
+                      ? coarse_levels(rx, levels, ro, level_done, &acc, ran)
+                      : WR_OK;
     if (s == WR_OK) {
         wr_relax_result fine;
         memset(&fine, 0, sizeof fine);
@@ -195,6 +220,15 @@ wr_status wr_case_run(const wr_case *c, wr_case_result *res, wr_relax **out)
     wr_relax_options o = c ? c->relax : (wr_relax_options){0};
     if (s == WR_OK)
         s = resolve_grid(&c->params, &o);
+    wr_case cc;
+    if (s == WR_OK) {
+        cc = *c;
+        if (cc.protocol)
+            cc.levels = cc.levels ? cc.levels : 1;
+        else if (cc.levels == WR_CASE_LEVELS_AUTO)
+            s = wr_case_auto_levels(&c->params, &o, o.nr, o.ntheta,
+                                    &cc.levels);
+    }
     if (s != WR_OK)
         return setup_failed(res, s);
     wr_relax *rx = NULL;
@@ -209,7 +243,7 @@ wr_status wr_case_run(const wr_case *c, wr_case_result *res, wr_relax **out)
     }
     if (s != WR_OK)
         return setup_failed(res, s);
-    s = wr_case_continue(c, rx, pr, res, out);
+    s = wr_case_continue(&cc, rx, pr, res, out);
     res->warnings = warn;
     return s;
 }
@@ -223,10 +257,11 @@ wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
         s = wr_check_ptr(res, f, "res");
     if (s == WR_OK && !rx == !pr)
         s = wr_fail(WR_EINVAL, "%s: give one of rx and pr", f);
-    if (s == WR_OK && (c->levels < 1 || c->levels > 6 ||
-                       (pr && c->levels > 1)))
-        s = wr_fail(WR_EINVAL, "%s: levels must be 1..6 (1 with a "
-                    "protocol), not %u", f, c->levels);
+    /* WR_CASE_LEVELS_AUTO is 1 here: rx's (or pr's) state is the start */
+    const unsigned levels = c && c->levels ? c->levels : 1;
+    if (s == WR_OK && (levels > 6 || (pr && levels > 1)))
+        s = wr_fail(WR_EINVAL, "%s: levels must be 1..6 or 0 (1 with a "
+                    "protocol), not %u", f, levels);
     if (out)
         *out = NULL;
     if (s != WR_OK) {
@@ -240,8 +275,9 @@ wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
     }
     wr_relax_result rr;
     memset(&rr, 0, sizeof rr);
+    unsigned coarse = 0;
     s = pr ? wr_protocol_run(pr, &c->run, &rr)
-           : relax_levels(&rx, c->levels, &c->run, c->level_done, &rr);
+           : relax_levels(&rx, levels, &c->run, c->level_done, &rr, &coarse);
     wr_status ret = s;
     char why[512]; /* the run's reason, kept across the measures */
     snprintf(why, sizeof why, "%s", wr_last_error());
@@ -256,6 +292,7 @@ wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
     if (outcome(s) && c->checkpoint)
         cs = final_checkpoint(c->checkpoint, rx, pr);
     wr_status ms = wr_case_measure(rx, pr, s, &rr, res);
+    res->levels = coarse + 1;
     wr_status ts = WR_OK;
     if (out && pr)
         ts = wr_protocol_take_relaxer(pr, out);

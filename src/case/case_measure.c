@@ -19,6 +19,7 @@ void wr_case_result_init(wr_case_result *res)
     memset(res, 0, sizeof *res);
     res->L_measured = res->L_fit = res->L_tft = res->L_residual = NAN;
     res->zeta_max = NAN;
+    res->levels = 1;
     res->pattern = WR_PATTERN_FLAT;
     res->summary.pattern = WR_PATTERN_FLAT;
     res->summary.m_mean = res->summary.m_inner = res->summary.m_outer = NAN;

@@ -211,8 +211,6 @@ static void test_bad_input(void **st)
     c.params.tau = -1.0;
     expect_bad(&c, WR_EINVAL, "tau");
     small_case(&c);
-    c.levels = 0;
-    expect_bad(&c, WR_EINVAL, "levels");
     c.levels = 7;
     expect_bad(&c, WR_EINVAL, "levels");
     small_case(&c);
@@ -306,6 +304,68 @@ static void test_levels(void **st)
     wr_case_result_free(&r);
 }
 
+/* WR_CASE_LEVELS_AUTO: the levels that reach down to the automatic grid.
+ * The paper's case (automatic grid 251 x 729): by the rule's arithmetic,
+ * (nr - 1)/2^k + 1 >= 251 and fft_size(ntheta/2^k) >= 729, fft_size the
+ * smallest 2^a 3^b at or above (1458/2 = 729; 1296/2 = 648). */
+static void test_auto_levels(void **st)
+{
+    (void)st;
+    wr_case c;
+    assert_ok(wr_case_default(&c));
+    assert_int_equal(c.levels, WR_CASE_LEVELS_AUTO);
+    c.params.tau = 6.0;
+    c.params.bo = 27.0;
+    c.params.eps = 1e-4 / 27.0;
+    c.params.stretch = 1e3;
+    c.params.r_out = 12.0;
+    size_t ar, at;
+    assert_ok(wr_relax_resolution(&c.params, c.relax.r_fine,
+                                  c.relax.fine_fraction, &ar, &at));
+    assert_int_equal(ar, 251);
+    assert_int_equal(at, 729);
+    const size_t g[][3] = {{251, 729, 1},   {501, 1458, 2}, {500, 1458, 1},
+                           {501, 1296, 1},  {1004, 2916, 3}, {1004, 1458, 2},
+                           {2007, 5832, 4}, {40, 128, 1}};
+    for (size_t k = 0; k < sizeof g / sizeof g[0]; k++) {
+        unsigned l = 99;
+        assert_ok(wr_case_auto_levels(&c.params, &c.relax, g[k][0], g[k][1],
+                                      &l));
+        assert_int_equal(l, g[k][2]);
+    }
+    unsigned l;
+    assert_status(wr_case_auto_levels(NULL, &c.relax, 8, 8, &l), WR_EINVAL);
+    assert_status(wr_case_auto_levels(&c.params, &c.relax, 8, 8, NULL),
+                  WR_EINVAL);
+
+    /* a run on twice the small case's automatic grid is the levels 2 run
+     * (capped at 30 steps a level: the equality, not convergence, is
+     * tested), and says so; on the automatic grid itself one level */
+    wr_case_result a, b;
+    small_case(&c);
+    assert_ok(wr_relax_resolution(&c.params, c.relax.r_fine,
+                                  c.relax.fine_fraction, &ar, &at));
+    c.relax.nr = 2 * (ar - 1) + 1;
+    c.relax.ntheta = 2 * at;
+    c.run.max_steps = 30;
+    c.levels = WR_CASE_LEVELS_AUTO;
+    assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
+    c.levels = 2;
+    assert_status(wr_case_run(&c, &b, NULL), WR_EMAXITER);
+    assert_int_equal(a.levels, 2);
+    assert_int_equal(b.levels, 2);
+    assert_true(a.relax.energy.total == b.relax.energy.total);
+    assert_true(a.relax.steps == b.relax.steps && a.relax.steps == 60);
+    wr_case_result_free(&a);
+    wr_case_result_free(&b);
+    c.relax.nr = c.relax.ntheta = 0; /* the automatic grid */
+    c.levels = WR_CASE_LEVELS_AUTO;
+    assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
+    assert_int_equal(a.levels, 1);
+    assert_true(a.relax.steps == 30 && a.nr == ar && a.ntheta == at);
+    wr_case_result_free(&a);
+}
+
 /* The stopping rule: both criteria (the default) need the 1000-step
  * window; either stops on the force first; max_steps ends the run
  * measured; each as wr_relax_run gives it. */
@@ -397,6 +457,7 @@ int main(void)
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_protocol),
         cmocka_unit_test(test_levels),
+        cmocka_unit_test(test_auto_levels),
         cmocka_unit_test(test_stopping_rule),
         cmocka_unit_test(test_checkpoint),
     };

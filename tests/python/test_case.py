@@ -66,7 +66,7 @@ def test_flat():
 
 @pytest.mark.parametrize("kw, word", [
     (dict(protocol="bogus"), "bogus"),
-    (dict(levels=0), "levels"),
+    (dict(levels=7), "levels"),
     (dict(protocol="ramp", levels=2), "levels"),
     (dict(r_out=math.inf), "finite"),
     (dict(tau=-1.0), "tau"),
@@ -77,6 +77,22 @@ def test_bad_input(kw, word):
     with pytest.raises(errors.WrinkleError) as e:
         case.run_case(**args)
     assert word in str(e.value)
+
+
+@pytest.mark.parametrize("bad", ["fine", -1, 1.5, True])
+def test_bad_levels(bad):
+    with pytest.raises(ValueError) as e:
+        case.run_case(levels=bad, **SMALL)
+    assert "levels" in str(e.value)
+
+
+def test_auto_levels():
+    # the default "auto" on a grid below twice the automatic one: one level,
+    # the same run as levels=1
+    a = case.run_case(**SMALL)
+    b = case.run_case(levels=1, **SMALL)
+    assert a.levels == b.levels == 1
+    assert a.energy.total == b.energy.total and a.steps == b.steps
 
 
 def test_unknown_option():
