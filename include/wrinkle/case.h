@@ -10,10 +10,11 @@
  *      2^(L-1), .., 2 in each direction (wr_relax_resolution_level; levels
  *      below the relaxer's smallest grid are skipped), each carried to the
  *      next (wr_relax_create_from: spectral in theta, cubic in r); levels
- *      WR_CASE_LEVELS_AUTO (0, the default) is wr_case_auto_levels: coarse
- *      levels down to the automatic grid when the grid is at least twice
- *      it in each direction, none otherwise; or the protocol's path
- *      (protocol.h) when protocol is given;
+ *      WR_CASE_LEVELS_AUTO (0, the default): a relaxation on the automatic
+ *      grid carried to the grid when the grid is at least twice the
+ *      automatic one in each direction (wr_case_auto_start), none
+ *      otherwise; or the protocol's path (protocol.h) when protocol is
+ *      given;
  *   3. the relaxation to the stopping rule of run (relax.h: by default
  *      force_inf <= 1e-4 and a relative energy change <= 1e-6 over the
  *      last 1000 steps);
@@ -43,8 +44,8 @@
 extern "C" {
 #endif
 
-/* levels = 0: as many coarse levels as reach down to the automatic grid
- * (wr_case_auto_levels). */
+/* levels = 0: start on the automatic grid when the grid is at least twice
+ * it in each direction (wr_case_auto_start). */
 #define WR_CASE_LEVELS_AUTO 0u
 
 /* Called after each coarse level (levels > 1) with the level's options
@@ -65,7 +66,8 @@ typedef struct wr_case {
                                   the seeded run through the protocol      */
     unsigned levels;           /* coarse-to-fine levels, 1..6 (1: none; not
                                   with a protocol), or WR_CASE_LEVELS_AUTO
-                                  (0, the default; 1 with a protocol)      */
+                                  (0, the default: wr_case_auto_start; 1
+                                  with a protocol)                          */
     const char *checkpoint;    /* NULL, or where the final state is written
                                   when the run ends on its rule, a limit or
                                   the monitor: a relax checkpoint (and with
@@ -123,20 +125,23 @@ typedef struct wr_case_result {
                                 high-passed ring, dominant mode (m_dom;
                                 NaN on flat rings)                        */
     unsigned char *wrinkled; /* per ring [nr]: 1 if wrinkled              */
-    unsigned levels;         /* grids relaxed, coarse levels included (1:
-                                the relaxed grid alone; a protocol: 1)    */
+    unsigned levels;         /* grids relaxed, coarse ones included (1: the
+                                relaxed grid alone; a protocol: 1)        */
 } wr_case_result;
 
-/* The coarse-to-fine levels of WR_CASE_LEVELS_AUTO for the sheet p on the
- * grid nr x ntheta: 1 + the largest k <= 5 whose level-k grid
- * (wr_relax_resolution_level) is at least the automatic grid
- * (wr_relax_resolution with o's r_fine and fine_fraction) in both
- * directions; 1 (no coarse level) for the automatic grid or any grid less
- * than twice it.  At 4x the automatic grid of the paper's case (1004 x
- * 2916 against 251 x 729) it is 3: 251 x 729, 502 x 1458, then the grid. */
-WR_API wr_status wr_case_auto_levels(const wr_params *p,
-                                     const wr_relax_options *o, size_t nr,
-                                     size_t ntheta, unsigned *levels);
+/* The start grid of WR_CASE_LEVELS_AUTO for the sheet p on the grid nr x
+ * ntheta: the automatic grid nr0 x nt0 (wr_relax_resolution with o's
+ * r_fine and fine_fraction) when nr - 1 >= 2 (nr0 - 1) and ntheta >= 2
+ * nt0, else *nr_start = *ntheta_start = 0 (no coarse start).  The paper's
+ * case (automatic grid 251 x 729) starts there at 501 x 1458 and 1004 x
+ * 2916, not at 500 x 1458.  One jump, not a chain of halvings: each
+ * coarse level needs its own 1000-step energy window, and from the
+ * relaxed automatic grid the 4x grid converges within about that window
+ * (docs/scaling.md). */
+WR_API wr_status wr_case_auto_start(const wr_params *p,
+                                    const wr_relax_options *o, size_t nr,
+                                    size_t ntheta, size_t *nr_start,
+                                    size_t *ntheta_start);
 
 /* Run case c (see the top of this file) into res (zeroed first; free it
  * with wr_case_result_free).  out (may be NULL) receives the relaxed

@@ -30,13 +30,18 @@
  *   multistart[:starts=K]  K relaxations (default 4) from seeds seed,
  *                          seed + 1, .., seed + K - 1; the lowest converged
  *                          is kept.  Cost: K relaxations.
- *   lowest[:steps=N,kicks=J,start=S,amp=A,decay=D]
- *                          ramp (default N = 4, S = 0.25) then J kicks
- *                          (default 2, A = 0.5, D = 0.5) of its final
- *                          state as in anneal: the combination that found
- *                          the lowest states per unit of time at tau 5,
- *                          Bo 20 (docs/relax.md).  Cost: N + J
- *                          relaxations.
+ *   lowest[:steps=N,kicks=J,start=S,amp=A,decay=D,seeded=E]
+ *                          the seeded relaxation at the target (E = 1,
+ *                          the default; none with E = 0 or N = 1), ramp
+ *                          (default N = 4, S = 0.25), then J kicks
+ *                          (default 2, A = 0.5, D = 0.5) of the lower of
+ *                          the two as in anneal: quasi-static loading
+ *                          found the lowest states at tau 4 and 5 and
+ *                          plain seeds at tau 6, 7 and the paper's case
+ *                          (docs/low_lying.md), so both are tried and the
+ *                          kicks polish the better.  Cost: N + J + 1
+ *                          relaxations.  E = 0 is the plan before E
+ *                          existed (ramp, then kicks of its end).
  * Every stage is recorded (wr_protocol_stage): name, tau, energy, steps,
  * seconds, stop and whether it converged.
  *
@@ -102,6 +107,7 @@ typedef struct wr_protocol_options {
     unsigned kicks;  /* anneal, lowest: kicks, 0..1000          */
     double amp;      /* anneal, lowest: first kick, (0, 10]     */
     double decay;    /* anneal, lowest: factor per kick, (0, 1] */
+    unsigned seeded; /* lowest: 1 (default) the seeded start first, 0 not */
 } wr_protocol_options;
 
 /* Parse "NAME[:PARAMS]" into o (defaults for what is not given).  Unknown

@@ -89,7 +89,7 @@ pattern (class name), n_summary (rings summarised: r <= L_measured, at
 least 2; 0 if flat), summary (wrinkle.analysis.Summary), r, amp, m
 (dominant mode, NaN on flat rings), wrinkled (per ring), m_of_r ((r, m)
 of the wrinkled rings r <= L_measured, as the JSON's m_of_r), levels
-(grids relaxed, coarse-to-fine levels included; 1: the grid alone)."""
+(grids relaxed, coarse ones included; 1: the grid alone)."""
 
 _RUN_KEYS = ("max_steps", "max_seconds", "ftol", "etol", "checkpoint_every",
              "checkpoint_path", "require_both", "converge", "etol_window",
@@ -233,9 +233,9 @@ def run_case(params=None, protocol=None, levels="auto", checkpoint=None,
     """Run one case (wr_case_run) and return its CaseResult, or
     (CaseResult, Relaxer) with relaxer=True.  params: a Params, or the
     sheet by Params' keywords (r_out 10 when not given, as `wrinkle
-    relax`).  levels: "auto" (the default: coarse levels down to the
+    relax`).  levels: "auto" (the default: first a relaxation on the
     automatic grid when the grid is at least twice it in each direction,
-    wr_case_auto_levels) or 1..6.  A relaxation that ends on a limit, a fault or the monitor
+    wr_case_auto_start) or 1..6 (halvings).  A relaxation that ends on a limit, a fault or the monitor
     is a result (converged False); failures before any relaxation and
     argument and I/O errors raise (WrinkleError with the library's
     message)."""

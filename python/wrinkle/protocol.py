@@ -37,7 +37,7 @@ if _AVAILABLE:
     class COptions(ctypes.Structure):
         _fields_ = [("kind", _i), ("steps", _u), ("start", _d),
                     ("starts", _u), ("kicks", _u), ("amp", _d),
-                    ("decay", _d)]
+                    ("decay", _d), ("seeded", _u)]
 
     @_lib.mirror("wr_protocol_stage")
     class CStage(ctypes.Structure):

@@ -156,29 +156,61 @@ static wr_status resolve_grid(const wr_params *p, wr_relax_options *o)
     return WR_OK;
 }
 
-wr_status wr_case_auto_levels(const wr_params *p, const wr_relax_options *o,
-                              size_t nr, size_t ntheta, unsigned *levels)
+wr_status wr_case_auto_start(const wr_params *p, const wr_relax_options *o,
+                             size_t nr, size_t ntheta, size_t *nr_start,
+                             size_t *ntheta_start)
 {
-    static const char *f = "wr_case_auto_levels";
+    static const char *f = "wr_case_auto_start";
     WR_TRY(wr_check_ptr(p, f, "p"));
     WR_TRY(wr_check_ptr(o, f, "o"));
-    WR_TRY(wr_check_ptr(levels, f, "levels"));
+    WR_TRY(wr_check_ptr(nr_start, f, "nr_start"));
+    WR_TRY(wr_check_ptr(ntheta_start, f, "ntheta_start"));
     size_t ar, at;
     WR_TRY(wr_relax_resolution(p, o->r_fine, o->fine_fraction, &ar, &at));
-    unsigned k = 0;
-    for (unsigned l = 1; l <= 5; l++) {
-        size_t lr, lt;
-        if (wr_relax_resolution_level(nr, ntheta, l, &lr, &lt) != WR_OK ||
-            lr < ar || lt < at)
-            break;
-        k = l;
-    }
-    *levels = k + 1;
+    int big = nr >= 2 && nr - 1 >= 2 * (ar - 1) && ntheta >= 2 * at;
+    *nr_start = big ? ar : 0;
+    *ntheta_start = big ? at : 0;
     return WR_OK;
 }
 
-/* Relax *rx (first on its coarser levels if levels > 1) into *res. */
+/* The automatic start: relax *rx's sheet on the grid nr0 x nt0 and
+ * replace *rx by its grid started from that state. */
+static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
+                            const wr_relax_run_options *ro,
+                            wr_case_level_fn done, wr_relax_result *acc)
+{
+    wr_params p;
+    wr_relax_options fo, lo;
+    WR_TRY(wr_relax_params(*rx, &p, &fo));
+    /* the fine grid's handle goes first: at 4x the paper's automatic grid
+     * it holds 1.4 GB, and its replacement as much again */
+    wr_relax_destroy(*rx);
+    *rx = NULL;
+    lo = fo;
+    lo.nr = nr0;
+    lo.ntheta = nt0;
+    wr_relax *cur = NULL, *next = NULL;
+    WR_TRY(wr_relax_create(&p, &lo, &cur));
+    wr_relax_result r;
+    memset(&r, 0, sizeof r);
+    wr_status s = wr_relax_run(cur, ro, &r);
+    add_result(acc, &r);
+    if (done)
+        done(&lo, &r, ro->user);
+    if (s == WR_EMAXITER || s == WR_EMAXTIME)
+        s = WR_OK; /* an unconverged start still starts the grid */
+    if (s == WR_OK)
+        s = wr_relax_create_from(cur, &fo, &next);
+    wr_relax_destroy(cur);
+    *rx = next; /* NULL after a failure: no state to measure */
+    return s;
+}
+
+/* Relax *rx (first on the start grid start[0] x start[1] if start is
+ * given and start[0] nonzero, else on its coarser levels if levels > 1)
+ * into *res; *ran counts the coarse grids relaxed. */
 static wr_status relax_levels(wr_relax **rx, unsigned levels,
+                              const size_t start[2],
                               const wr_relax_run_options *ro,
                               wr_case_level_fn level_done,
                               wr_relax_result *res, unsigned *ran)
@@ -186,9 +218,13 @@ static wr_status relax_levels(wr_relax **rx, unsigned levels,
     wr_relax_result acc;
     memset(&acc, 0, sizeof acc);
     *ran = 0;
-    wr_status s = levels > 1
-                      ? coarse_levels(rx, levels, ro, level_done, &acc, ran)
-                      : WR_OK;
+    wr_status s = WR_OK;
+    if (start && start[0]) {
+        s = auto_start(rx, start[0], start[1], ro, level_done, &acc);
+        *ran = 1;
+    } else if (levels > 1) {
+        s = coarse_levels(rx, levels, ro, level_done, &acc, ran);
+    }
     if (s == WR_OK) {
         wr_relax_result fine;
         memset(&fine, 0, sizeof fine);
@@ -205,6 +241,10 @@ static wr_status setup_failed(wr_case_result *res, wr_status s)
     return s;
 }
 
+static wr_status case_go(const wr_case *c, wr_relax *rx, wr_protocol *pr,
+                         const size_t start[2], wr_case_result *res,
+                         wr_relax **out);
+
 wr_status wr_case_run(const wr_case *c, wr_case_result *res, wr_relax **out)
 {
     WR_TRY(wr_check_ptr(res, "wr_case_run", "res"));
@@ -220,15 +260,10 @@ wr_status wr_case_run(const wr_case *c, wr_case_result *res, wr_relax **out)
     wr_relax_options o = c ? c->relax : (wr_relax_options){0};
     if (s == WR_OK)
         s = resolve_grid(&c->params, &o);
-    wr_case cc;
-    if (s == WR_OK) {
-        cc = *c;
-        if (cc.protocol)
-            cc.levels = cc.levels ? cc.levels : 1;
-        else if (cc.levels == WR_CASE_LEVELS_AUTO)
-            s = wr_case_auto_levels(&c->params, &o, o.nr, o.ntheta,
-                                    &cc.levels);
-    }
+    size_t start[2] = {0, 0};
+    if (s == WR_OK && !c->protocol && c->levels == WR_CASE_LEVELS_AUTO)
+        s = wr_case_auto_start(&c->params, &o, o.nr, o.ntheta, &start[0],
+                               &start[1]);
     if (s != WR_OK)
         return setup_failed(res, s);
     wr_relax *rx = NULL;
@@ -243,13 +278,21 @@ wr_status wr_case_run(const wr_case *c, wr_case_result *res, wr_relax **out)
     }
     if (s != WR_OK)
         return setup_failed(res, s);
-    s = wr_case_continue(&cc, rx, pr, res, out);
+    s = case_go(c, rx, pr, start, res, out);
     res->warnings = warn;
     return s;
 }
 
 wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
                            wr_case_result *res, wr_relax **out)
+{
+    return case_go(c, rx, pr, NULL, res, out);
+}
+
+/* wr_case_continue, with the automatic start grid of wr_case_run. */
+static wr_status case_go(const wr_case *c, wr_relax *rx, wr_protocol *pr,
+                         const size_t start[2], wr_case_result *res,
+                         wr_relax **out)
 {
     static const char *f = "wr_case_continue";
     wr_status s = wr_check_ptr(c, f, "c");
@@ -277,7 +320,8 @@ wr_status wr_case_continue(const wr_case *c, wr_relax *rx, wr_protocol *pr,
     memset(&rr, 0, sizeof rr);
     unsigned coarse = 0;
     s = pr ? wr_protocol_run(pr, &c->run, &rr)
-           : relax_levels(&rx, levels, &c->run, c->level_done, &rr, &coarse);
+           : relax_levels(&rx, levels, start, &c->run, c->level_done, &rr,
+                          &coarse);
     wr_status ret = s;
     char why[512]; /* the run's reason, kept across the measures */
     snprintf(why, sizeof why, "%s", wr_last_error());

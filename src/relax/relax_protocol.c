@@ -23,9 +23,10 @@ static const char *const proto_docs[WR_PROTOCOL_COUNT] = {
     "kick, each relaxed; the lowest converged state is kept",
     "starts=K (4) relaxations from seeds seed .. seed+K-1; the lowest "
     "converged state is kept",
-    "ramp with steps=N (4) and start=0.25, then kicks=J (2) kicks of the "
-    "final state as in anneal (amp=0.5, decay=0.5): the lowest states per "
-    "unit of time at tau 5, Bo 20 (docs/relax.md)"};
+    "the seeded relaxation (seeded=1; 0: none), ramp with steps=N (4) and "
+    "start=0.25, then kicks=J (2) kicks of the lower of the two as in "
+    "anneal (amp=0.5, decay=0.5): ramps found the lowest states at tau 4 "
+    "and 5, seeds at tau 6, 7 and the paper's case (docs/low_lying.md)"};
 
 const char *wr_protocol_name(int k)
 {
@@ -49,6 +50,7 @@ static void defaults(wr_protocol_kind k, wr_protocol_options *o)
     o->kicks = k == WR_PROTOCOL_LOWEST ? 2 : 4;
     o->amp = 0.5;
     o->decay = 0.5;
+    o->seeded = 1;
 }
 
 /* The keys of a protocol, its first key first (the bare-number form). */
@@ -59,7 +61,7 @@ static const char *const *keys_of(wr_protocol_kind k)
     static const char *const anneal[] = {"kicks", "amp", "decay", NULL};
     static const char *const multi[] = {"starts", NULL};
     static const char *const low[] = {"steps", "kicks", "start", "amp",
-                                      "decay", NULL};
+                                      "decay", "seeded", NULL};
     switch (k) {
     case WR_PROTOCOL_RAMP: return ramp;
     case WR_PROTOCOL_ANNEAL: return anneal;
@@ -79,7 +81,7 @@ static wr_status set_key(wr_protocol_options *o, const char *name,
         return wr_fail(WR_EINVAL, "%s: %s: %s = '%s' is not a number", f, name,
                        key, val);
     int integer = !strcmp(key, "steps") || !strcmp(key, "starts") ||
-                  !strcmp(key, "kicks");
+                  !strcmp(key, "kicks") || !strcmp(key, "seeded");
     if (integer && v != floor(v))
         return wr_fail(WR_EINVAL, "%s: %s: %s = %s must be an integer", f, name,
                        key, val);
@@ -91,6 +93,9 @@ static wr_status set_key(wr_protocol_options *o, const char *name,
                        name, val);
     if (!strcmp(key, "kicks") && !(v >= 0 && v <= 1000))
         return wr_fail(WR_EINVAL, "%s: %s: kicks = %s must be in 0..1000", f,
+                       name, val);
+    if (!strcmp(key, "seeded") && !(v == 0 || v == 1))
+        return wr_fail(WR_EINVAL, "%s: %s: seeded = %s must be 0 or 1", f,
                        name, val);
     if (!strcmp(key, "start") && !(v > 0 && v <= 100))
         return wr_fail(WR_EINVAL, "%s: %s: start = %s must be in (0, 100]", f,
@@ -111,6 +116,8 @@ static wr_status set_key(wr_protocol_options *o, const char *name,
         o->start = v;
     else if (!strcmp(key, "amp"))
         o->amp = v;
+    else if (!strcmp(key, "seeded"))
+        o->seeded = (unsigned)v;
     else
         o->decay = v;
     return WR_OK;
@@ -201,8 +208,8 @@ wr_status wr_protocol_format(const wr_protocol_options *o, char *buf,
         break;
     case WR_PROTOCOL_LOWEST:
         w = snprintf(buf, cap, "lowest:steps=%u,kicks=%u,start=%.17g,"
-                     "amp=%.17g,decay=%.17g", o->steps, o->kicks, o->start,
-                     o->amp, o->decay);
+                     "amp=%.17g,decay=%.17g,seeded=%u", o->steps, o->kicks,
+                     o->start, o->amp, o->decay, o->seeded);
         break;
     default:
         w = snprintf(buf, cap, "%s", n);
@@ -279,6 +286,8 @@ wr_status wr_protocol_make_plan(wr_protocol *pr)
             add_stage(pr, WR_PST_START, pr->p.tau, pr->o.seed + k, 0, 0);
         break;
     case WR_PROTOCOL_LOWEST:
+        if (po->seeded && po->steps > 1) /* ramp:1 is the seeded start */
+            add_stage(pr, WR_PST_START, pr->p.tau, pr->o.seed, 0, 0);
         WR_TRY(add_ramp(pr));
         add_kicks(pr);
         break;

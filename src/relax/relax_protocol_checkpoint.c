@@ -207,6 +207,10 @@ static wr_status parse_side(const char *sp, char *t, wr_protocol **out)
     if (wr_protocol_parse(line + 5, &po) != WR_OK)
         return wr_fail(WR_EFORMAT, "wr_protocol_checkpoint_read: '%s': %s", sp,
                        wr_last_error());
+    /* side files of lowest written before its seeded key (canonical specs
+     * without it) hold the plan without the seeded start */
+    if (po.kind == WR_PROTOCOL_LOWEST && !strstr(line + 5, "seeded="))
+        po.seeded = 0;
     line = strtok_r(NULL, "\n", &save);
     char v[6][64];
     if (!line || sscanf(line, "params %63s %63s %63s %63s %63s %63s", v[0],

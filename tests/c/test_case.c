@@ -304,11 +304,10 @@ static void test_levels(void **st)
     wr_case_result_free(&r);
 }
 
-/* WR_CASE_LEVELS_AUTO: the levels that reach down to the automatic grid.
- * The paper's case (automatic grid 251 x 729): by the rule's arithmetic,
- * (nr - 1)/2^k + 1 >= 251 and fft_size(ntheta/2^k) >= 729, fft_size the
- * smallest 2^a 3^b at or above (1458/2 = 729; 1296/2 = 648). */
-static void test_auto_levels(void **st)
+/* WR_CASE_LEVELS_AUTO: a start on the automatic grid when the grid is at
+ * least twice it in each direction, (nr - 1) >= 2 (nr0 - 1) and ntheta >=
+ * 2 nt0; the paper's case's automatic grid is 251 x 729. */
+static void test_auto_start(void **st)
 {
     (void)st;
     wr_case c;
@@ -324,24 +323,27 @@ static void test_auto_levels(void **st)
                                   c.relax.fine_fraction, &ar, &at));
     assert_int_equal(ar, 251);
     assert_int_equal(at, 729);
-    const size_t g[][3] = {{251, 729, 1},   {501, 1458, 2}, {500, 1458, 1},
-                           {501, 1296, 1},  {1004, 2916, 3}, {1004, 1458, 2},
-                           {2007, 5832, 4}, {40, 128, 1}};
+    const size_t g[][3] = {{251, 729, 0},   {501, 1458, 1}, {500, 1458, 0},
+                           {501, 1457, 0},  {1004, 2916, 1}, {2007, 1458, 1},
+                           {40, 128, 0},    {1004, 729, 0}};
     for (size_t k = 0; k < sizeof g / sizeof g[0]; k++) {
-        unsigned l = 99;
-        assert_ok(wr_case_auto_levels(&c.params, &c.relax, g[k][0], g[k][1],
-                                      &l));
-        assert_int_equal(l, g[k][2]);
+        size_t n0 = 99, t0 = 99;
+        assert_ok(wr_case_auto_start(&c.params, &c.relax, g[k][0], g[k][1],
+                                     &n0, &t0));
+        assert_int_equal(n0, g[k][2] ? 251 : 0);
+        assert_int_equal(t0, g[k][2] ? 729 : 0);
     }
-    unsigned l;
-    assert_status(wr_case_auto_levels(NULL, &c.relax, 8, 8, &l), WR_EINVAL);
-    assert_status(wr_case_auto_levels(&c.params, &c.relax, 8, 8, NULL),
+    size_t n0, t0;
+    assert_status(wr_case_auto_start(NULL, &c.relax, 8, 8, &n0, &t0),
+                  WR_EINVAL);
+    assert_status(wr_case_auto_start(&c.params, &c.relax, 8, 8, NULL, &t0),
                   WR_EINVAL);
 
-    /* a run on twice the small case's automatic grid is the levels 2 run
-     * (capped at 30 steps a level: the equality, not convergence, is
-     * tested), and says so; on the automatic grid itself one level */
-    wr_case_result a, b;
+    /* a run on twice the small case's automatic grid is a run on the
+     * automatic grid carried to it (capped at 30 steps a grid: the
+     * equality, not convergence, is tested), and says so; on the automatic
+     * grid itself one grid */
+    wr_case_result a;
     small_case(&c);
     assert_ok(wr_relax_resolution(&c.params, c.relax.r_fine,
                                   c.relax.fine_fraction, &ar, &at));
@@ -350,19 +352,37 @@ static void test_auto_levels(void **st)
     c.run.max_steps = 30;
     c.levels = WR_CASE_LEVELS_AUTO;
     assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
-    c.levels = 2;
-    assert_status(wr_case_run(&c, &b, NULL), WR_EMAXITER);
     assert_int_equal(a.levels, 2);
-    assert_int_equal(b.levels, 2);
-    assert_true(a.relax.energy.total == b.relax.energy.total);
-    assert_true(a.relax.steps == b.relax.steps && a.relax.steps == 60);
+    assert_int_equal(a.nr, c.relax.nr);
+    wr_relax_options lo = c.relax, fo;
+    lo.nr = ar;
+    lo.ntheta = at;
+    wr_relax *coarse, *fine, *full;
+    wr_relax_result ra, rb;
+    assert_ok(wr_relax_create(&c.params, &lo, &coarse));
+    assert_status(wr_relax_run(coarse, &c.run, &ra), WR_EMAXITER);
+    assert_ok(wr_relax_create(&c.params, &c.relax, &full));
+    assert_ok(wr_relax_params(full, NULL, &fo));
+    wr_relax_destroy(full);
+    assert_ok(wr_relax_create_from(coarse, &fo, &fine));
+    assert_status(wr_relax_run(fine, &c.run, &rb), WR_EMAXITER);
+    assert_true(rb.energy.total == a.relax.energy.total);
+    assert_true(ra.steps + rb.steps == a.relax.steps && a.relax.steps == 60);
+    wr_relax_destroy(coarse);
+    wr_relax_destroy(fine);
     wr_case_result_free(&a);
-    wr_case_result_free(&b);
     c.relax.nr = c.relax.ntheta = 0; /* the automatic grid */
-    c.levels = WR_CASE_LEVELS_AUTO;
     assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
     assert_int_equal(a.levels, 1);
     assert_true(a.relax.steps == 30 && a.nr == ar && a.ntheta == at);
+    wr_case_result_free(&a);
+    /* levels 1 on the big grid: no start, the grid alone */
+    c.relax.nr = 2 * (ar - 1) + 1;
+    c.relax.ntheta = 2 * at;
+    c.levels = 1;
+    assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
+    assert_int_equal(a.levels, 1);
+    assert_true(a.relax.steps == 30);
     wr_case_result_free(&a);
 }
 
@@ -457,7 +477,7 @@ int main(void)
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_protocol),
         cmocka_unit_test(test_levels),
-        cmocka_unit_test(test_auto_levels),
+        cmocka_unit_test(test_auto_start),
         cmocka_unit_test(test_stopping_rule),
         cmocka_unit_test(test_checkpoint),
     };

@@ -9,6 +9,8 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <zlib.h>
+
 #include "testutil.h"
 
 static wr_params small_params(void)
@@ -80,6 +82,12 @@ static void test_specs(void **state)
     assert_int_equal(wr_protocol_parse("lowest", &po), WR_OK);
     assert_int_equal(po.steps, 4);
     assert_int_equal(po.kicks, 2);
+    assert_int_equal(po.seeded, 1);
+    assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
+    assert_string_equal(buf, "lowest:steps=4,kicks=2,start=0.25,amp=0.5,"
+                             "decay=0.5,seeded=1");
+    assert_int_equal(wr_protocol_parse("lowest:seeded=0", &po), WR_OK);
+    assert_int_equal(po.seeded, 0);
     assert_int_equal(wr_protocol_parse("anneal:kicks=2,amp=0.3", &po), WR_OK);
     assert_int_equal(po.kicks, 2);
     assert_int_equal(wr_protocol_parse("multistart:5", &po), WR_OK);
@@ -91,6 +99,9 @@ static void test_specs(void **state)
         {"ramp:steps=2.5", "must be an integer"},
         {"anneal:temp=1", "has no parameter 'temp'"},
         {"anneal:decay=2", "decay = 2 must be in (0, 1]"},
+        {"lowest:seeded=2", "seeded = 2 must be 0 or 1"},
+        {"lowest:seeded=0.5", "must be an integer"},
+        {"anneal:seeded=1", "has no parameter 'seeded'"},
         {"seed:3", "takes no parameters"},
         {"multistart:", "empty parameters"},
         {"multistart:starts=2,", "empty parameter"},
@@ -190,6 +201,26 @@ static void test_protocols(void **state)
             wr_protocol_stage_info(pr, 0, &a);
             wr_protocol_stage_info(pr, 1, &b);
             assert_true(a.tau > 2.0 && a.tau < b.tau && b.tau < 6.0);
+        }
+        if (k == 3) { /* lowest: the seeded run, the ramp, the kick of the
+                       * lower; the kept state at or below the seeded one */
+            const char *names[4];
+            wr_protocol_stage t[4];
+            for (size_t i = 0; i < 4; i++) {
+                assert_int_equal(wr_protocol_stage_info(pr, i, &t[i]), WR_OK);
+                names[i] = t[i].name;
+            }
+            assert_int_equal(done, 4);
+            assert_string_equal(names[0], "seed 1");
+            assert_true(t[1].tau < 6.0 && t[2].tau == 6.0);
+            assert_non_null(strstr(names[3], "kick 1"));
+            assert_true(res.energy.total <= t[0].energy);
+            assert_true(res.energy.total <= t[2].energy);
+            wr_protocol *ps;
+            wr_relax_result rs;
+            run_spec("seed", &ps, &rs);
+            assert_true(t[0].energy == rs.energy.total);
+            wr_protocol_destroy(ps);
         }
         if (k == 2) { /* multistart stage 2 is the seed-3 run */
             wr_params p = small_params();
@@ -305,6 +336,68 @@ static void test_resume(void **state)
     assert_null(pr);
 }
 
+/* A side file of lowest written before its seeded key existed (spec
+ * without "seeded=") resumes the plan it was written with, ramp then
+ * kicks: made here from a seeded=0 checkpoint by dropping the key and
+ * recomputing the CRC32 line. */
+static void test_old_lowest_side_file(void **state)
+{
+    (void)state;
+    const char *spec = "lowest:steps=2,kicks=1,seeded=0";
+    const char *ck = "build/tests/protocol_old.wrc";
+    wr_protocol *ref;
+    wr_relax_result rres;
+    run_spec(spec, &ref, &rres);
+    size_t nref;
+    wr_protocol_progress(ref, &nref, NULL);
+    assert_int_equal(nref, 3); /* no seeded stage */
+    wr_params p = small_params();
+    wr_relax_options o = small_options();
+    wr_protocol_options po;
+    assert_int_equal(wr_protocol_parse(spec, &po), WR_OK);
+    wr_protocol *pr;
+    assert_int_equal(wr_protocol_create(&p, &o, &po, &pr), WR_OK);
+    wr_relax_run_options ro = run_options();
+    struct stopper sp = {0, 1500}; /* in the ramp's second stage */
+    ro.monitor = stop_at;
+    ro.user = &sp;
+    wr_relax_result res;
+    assert_int_equal(wr_protocol_run(pr, &ro, &res), WR_ESTOPPED);
+    assert_int_equal(wr_protocol_checkpoint_write(pr, ck), WR_OK);
+    wr_protocol_destroy(pr);
+    /* the side file as the earlier version wrote it */
+    char path[256], text[1 << 16];
+    snprintf(path, sizeof path, "%s.protocol", ck);
+    FILE *fp = fopen(path, "r");
+    assert_non_null(fp);
+    size_t n = fread(text, 1, sizeof text - 1, fp);
+    fclose(fp);
+    text[n] = '\0';
+    char *key = strstr(text, ",seeded=0"), *c = strstr(text, "crc32 ");
+    assert_non_null(key);
+    assert_non_null(c);
+    memmove(key, key + 9, strlen(key + 9) + 1);
+    c -= 9;
+    uLong crc = crc32(crc32(0L, Z_NULL, 0), (const Bytef *)text,
+                      (uInt)(c - text));
+    snprintf(c, 32, "crc32 %08lx\n", (unsigned long)crc);
+    fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    fclose(fp);
+    assert_null(strstr(text, "seeded"));
+    assert_int_equal(wr_protocol_checkpoint_read(ck, &pr), WR_OK);
+    size_t planned;
+    wr_protocol_progress(pr, &planned, NULL);
+    assert_int_equal(planned, 3);
+    ro = run_options();
+    assert_int_equal(wr_protocol_run(pr, &ro, &res), WR_OK);
+    assert_true(res.energy.total == rres.energy.total);
+    assert_int_equal(res.steps, rres.steps);
+    wr_protocol_destroy(pr);
+    wr_protocol_destroy(ref);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -312,6 +405,7 @@ int main(void)
         cmocka_unit_test(test_seed_and_ramp1),
         cmocka_unit_test(test_protocols),
         cmocka_unit_test(test_resume),
+        cmocka_unit_test(test_old_lowest_side_file),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
