@@ -79,6 +79,9 @@ STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4),
           ("seed", 5), ("ramp", 1), ("anneal:2", 1), ("lowest", 1))
 # the paper's case: the seeded run of docs/paper_case.md and `lowest`
 PAPER_STATES = (("seed", 5), ("lowest", 5))
+# the study's `lowest` is the plan `lowest` had when it was made, ramp then
+# kicks (the library's lowest now first relaxes the seeded start: seeded=1)
+RUN_SPEC = {"lowest": "lowest:seeded=0"}
 SHEET = ("--stretch", "1e3", "--poisson", "0.3", "--rout", "12")
 CASES = (
     Case("tau4_bo112", 4.0, 112.0, 0.03, ("--sqrt-bo-eps", "0.03"), STATES),
@@ -110,7 +113,8 @@ def params(case):
 def command(tool, case, spec, seed, out):
     return ([tool, "relax", "--tau", repr(case.tau), "--bond", repr(case.bo)]
             + list(case.eps_arg) + list(SHEET)
-            + ["--seed", str(seed), "--protocol", spec, "--out", out,
+            + ["--seed", str(seed), "--protocol", RUN_SPEC.get(spec, spec),
+               "--out", out,
                "--json", "--force"])
 
 
@@ -190,8 +194,11 @@ def adopt(case, spec, seed, src, d):
         if abs(a - b) > 1e-12 * abs(b):
             raise SystemExit("low_lying: %s has %s = %r, the case %r"
                              % (src, k, a, b))
-    if wrinkle.protocol.parse(rj.get("protocol", "seed")) != \
-            wrinkle.protocol.parse(spec):
+    ran = rj.get("protocol", "seed")
+    if ran.startswith("lowest") and "seeded=" not in ran:
+        ran += ",seeded=0"  # written before the key existed
+    if wrinkle.protocol.parse(ran) != \
+            wrinkle.protocol.parse(RUN_SPEC.get(spec, spec)):
         raise SystemExit("low_lying: %s ran protocol %s, not %s"
                          % (src, rj.get("protocol", "seed"), spec))
     os.makedirs(d, exist_ok=True)

@@ -46,6 +46,21 @@ def claims(doc, *items):
     return [Claim(doc, *it) for it in items]
 
 
+def committed(path):
+    """A committed JSON file of the repository (path from its root)."""
+    import json
+    import os
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    with open(os.path.join(root, path)) as f:
+        return json.load(f)
+
+
+def rel_change(d, path):
+    """|E_d - E_path| / |E_path| of two relax JSONs' total energies."""
+    e0 = committed(path)["energy"]["total"]
+    return abs(d["energy"]["total"] - e0) / abs(e0)
+
+
 def rings(d, key=1):
     """The values of m_of_r ([r, m] pairs) of a relax JSON."""
     return [p[key] for p in d["m_of_r"]]
@@ -122,7 +137,7 @@ ENTRIES = [
               (r"automatic grid 251 x (729)", lambda d: d["ntheta"]),
               (r"in (3901) steps and 299\.5 s", lambda d: d["steps"]),
               (r"in 3901 steps and (299\.5) s", lambda d: d["seconds"]),
-              (r"`L_fit = (2\.879)` on both", lambda d: d["L_fit"]),
+              (r"`L_fit = (2\.879)` and `2\.878`", lambda d: d["L_fit"]),
               (r"residual-compression extent (2\.8907)",
                lambda d: d["L_residual"]),
               (r"\(`wr_tft_extent_residual`\) and the TFT (3\.2154)",
@@ -132,15 +147,20 @@ ENTRIES = [
               R,
               (r"(501) x 1458 \(2\.2 million", lambda d: d["nr"]),
               (r"501 x (1458) \(2\.2 million", lambda d: d["ntheta"]),
-              (r"in (2928) steps and 762 s", lambda d: d["steps"]),
-              (r"in 2928 steps and (762) s", lambda d: d["seconds"]))),
+              (r"in (4903) steps and 525 s", lambda d: d["steps"]),
+              (r"in 4903 steps and (525) s", lambda d: d["seconds"]))),
     Entry(R, "paper case, 4x grid", "json", shown=False,
           json="docs/data/paper_case_x4.json", claims=claims(
               R,
               (r"(1004) x 2916 \(8\.8 million", lambda d: d["nr"]),
               (r"1004 x (2916) \(8\.8 million", lambda d: d["ntheta"]),
-              (r"in (3205) steps and 4891 s", lambda d: d["steps"]),
-              (r"in 3205 steps and (4891) s", lambda d: d["seconds"]))),
+              (r"in (4905) steps and 730 s", lambda d: d["steps"]),
+              (r"`L_fit = 2\.879` and `(2\.878)`", lambda d: d["L_fit"]),
+              (r"in 4905 steps and (730) s", lambda d: d["seconds"]),
+              (r"and 730 s \((12\.2)\s+minutes\)",
+               lambda d: d["seconds"] / 60),
+              (r"energies within (5\.7e-6) relative",
+               lambda d: rel_change(d, "docs/data/paper_case_auto.json")))),
     # The figures (docs/figures.md), through their committed JSON.
     Entry(R, "Fig. 2I", "json", shown=False, json="docs/data/fig2i_phase.json",
           claims=claims(
