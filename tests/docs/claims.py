@@ -446,6 +446,43 @@ PAPER_SMALL = ("bin/wrinkle relax --tau 6 --bond 27 --sqrt-bo-eps 0.01 "
                "--out pc")
 
 
+def _paper_lowest_entries():
+    """The paper's case by `lowest` (seeded=1): docs/relax.md shows the
+    command, docs/low_lying.md cites it; both through its committed JSON."""
+    D, L = "docs/relax.md", "docs/low_lying.md"
+    J = "docs/data/paper_case_lowest.json"
+    E = lambda k: (lambda d: d["stages"][k]["energy"])
+    below = lambda d: (committed("docs/data/paper_case_auto.json")["energy"]
+                       ["total"] - d["energy"]["total"])
+    rel = lambda d: below(d) / abs(d["energy"]["total"])
+    return [
+        Entry(D, "bin/wrinkle relax --tau 6 --bond 27 --eps "
+              "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
+              "--seed 5 --protocol lowest --out lowest", "json", json=J,
+              claims=claims(
+                  D,
+                  (r"converged in (14309) steps and 839\.1 s",
+                   lambda d: d["steps"]),
+                  (r"converged in 14309 steps and (839\.1) s",
+                   lambda d: d["seconds"]),
+                  (r"seeded start (-0\.011597950825) \(3901",
+                   lambda d: d["stages"][0]["energy"]),
+                  (r"ramp end (-0\.011597415993)", E(4)),
+                  (r"kick 1 (-0\.011597961011) \(kept\)", E(5)),
+                  (r"kick 2 (-0\.011597945330)", E(6)),
+                  (r"The kept state is\s+(1\.02e-8)", below),
+                  (r"1\.02e-8 \((8\.8e-7) relative\) below", rel))),
+        Entry(L, "paper case by lowest:seeded=1", "json", shown=False, json=J,
+              claims=claims(
+                  L,
+                  (r"converged in\s+(14309) steps and 839\.1 s",
+                   lambda d: d["steps"]),
+                  (r"steps and (839\.1) s on one thread",
+                   lambda d: d["seconds"]),
+                  (r"Its first kick ends (1\.02e-08) below", below),
+                  (r"\((8\.8e-7) relative, the", rel)))]
+
+
 def _case_entries():
     """examples/paper_case.c (wr_case_run) on 40 x 128 prints what `wrinkle
     relax` gives with the same case (tests/c/test_case.c pins the equality)."""
@@ -838,9 +875,9 @@ def _low_lying_entries():
                          "numbers through docs/data/low_lying.json"),
             Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
                   "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
-                  "--seed 5 --protocol lowest", "skip",
-                  reason="the paper's case by `lowest` (12 CPU minutes); its "
-                         "numbers through docs/data/low_lying.json"),
+                  "--seed 5 --protocol lowest:seeded=0", "skip",
+                  reason="the paper's case by `lowest:seeded=0` (12 CPU "
+                         "minutes); its numbers through docs/data/low_lying.json"),
             Entry(doc, "Bo_c of tau 5", "json", shown=False,
                   json="docs/data/fig2i_phase.json", claims=claims(
                       doc, (r"Bo 20, (1\.3) times the boundary",
@@ -1015,5 +1052,6 @@ def _demo_entries():
             for doc in (R, "docs/python.md")]
 
 
-ENTRIES += (_demo_entries() + _docs_entries() + _paper_case_entries() + _units_entries()
+ENTRIES += (_demo_entries() + _docs_entries() + _paper_case_entries()
+            + _paper_lowest_entries() + _units_entries()
             + _case_entries() + _experiments_entries() + _low_lying_entries())
