@@ -72,6 +72,8 @@ if _AVAILABLE:
     _measure = D("wr_case_measure", [_V, _V, _i, _P(_relax.CResult),
                                      _P(CCaseResult)])
     _free = D("wr_case_result_free", [_P(CCaseResult)], None, status=False)
+    _auto_start = D("wr_case_auto_start", [_lib.PP, _V, _sz, _sz, _P(_sz),
+                                            _P(_sz)])
 
 CaseResult = namedtuple(
     "CaseResult", "status converged run_status stop steps seconds energy "
@@ -242,6 +244,21 @@ def run_case(params=None, protocol=None, levels="auto", checkpoint=None,
     _need()
     c = _case(params, protocol, levels, checkpoint, options)
     return _go(lambda a, r, h: _run(a, r, h), c, progress, callback, relaxer)
+
+
+def auto_start(params, nr, ntheta, **options):
+    """The start grid (nr0, ntheta0) of levels="auto" for the sheet params
+    (a Params) on the grid nr x ntheta (wr_case_auto_start): the automatic
+    grid when nr x ntheta is at least twice it in each direction, else
+    None.  options: the Relaxer's options that shape the automatic grid
+    (r_fine, fine_fraction)."""
+    _need()
+    p = as_params(params)
+    o = _relax.options_buffer(p, dict(options, nr=0, ntheta=0), "auto_start")
+    a, b = _sz(), _sz()
+    _auto_start(p._ref, o, int(nr), int(ntheta), ctypes.byref(a),
+                ctypes.byref(b))
+    return (a.value, b.value) if a.value else None
 
 
 def validate(params=None, protocol=None, levels="auto", **options):

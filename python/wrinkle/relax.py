@@ -577,7 +577,8 @@ class Relaxer(Handle):
         energy, force_inf, energy_change (None without a result), the
         options the library's table reports (options.REPORT: the grid,
         the preconditioner, the bending), precond_refreshes,
-        precond_seconds, L_measured, L_fit (extent()), L_tft, L_residual,
+        precond_seconds, levels (1: this handle's grid alone; a case's
+        coarse start is wrinkle.case's), L_measured, L_fit (extent()), L_tft, L_residual,
         class (over the rings r <= L_measured), m_of_r ([r, dominant mode]
         of the wrinkled rings r <= L_measured), zeta_max, and si (si())
         for SI input.  Non-finite numbers are NaN here (null in the
@@ -617,6 +618,7 @@ class Relaxer(Handle):
                    if op.flags & _options.REPORT},
                 "precond_refreshes": get("precond_refreshes"),
                 "precond_seconds": get("precond_seconds"),
+                "levels": None if res is None else 1,  # one grid's run
                 "L_measured": ext.L_measured, "L_fit": ext.L_fit,
                 "L_tft": nan_if_refused(tft.extent),
                 "L_residual": nan_if_refused(tft.extent_residual),

@@ -95,6 +95,17 @@ def test_auto_levels():
     assert a.energy.total == b.energy.total and a.steps == b.steps
 
 
+def test_auto_start():
+    # the paper's case: automatic grid 251 x 729; a start there from twice
+    # it in each direction ((nr - 1) >= 2 (251 - 1), ntheta >= 2 729) on
+    p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, stretch=1e3, r_out=12)
+    assert case.auto_start(p, 1004, 2916) == (251, 729)
+    assert case.auto_start(p, 501, 1458) == (251, 729)
+    assert case.auto_start(p, 500, 1458) is None
+    assert case.auto_start(p, 501, 1457) is None
+    assert case.auto_start(p, 251, 729) is None
+
+
 def test_unknown_option():
     with pytest.raises(TypeError):
         case.run_case(no_such_option=1, **SMALL)
