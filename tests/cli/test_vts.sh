@@ -18,7 +18,7 @@ d = json.load(open(sys.argv[1]))
 keys = ["status", "stop", "steps", "seconds", "energy", "force_inf",
         "energy_change",
         "nr", "ntheta", "bending", "precond", "precond_every", "precond_refreshes",
-        "precond_seconds", "L_measured",
+        "precond_seconds", "levels", "L_measured",
         "L_fit", "L_tft", "L_residual", "class", "m_of_r", "zeta_max",
         "warnings", "protocol", "stages"]
 assert list(d) == keys, list(d)
@@ -27,6 +27,7 @@ assert d["protocol"] == "seed" and len(d["stages"]) == 1, d["stages"]
 st = d["stages"][0]
 assert st["name"] == "seed 1" and st["steps"] == 300 and not st["converged"]
 assert st["energy"] == d["energy"]["total"] and st["stop"] == "steps", st
+assert d["levels"] == 1, d["levels"]  # 24 x 32: no coarse start
 assert set(d["energy"]) == {"stretch", "bend", "substrate", "boundary", "total"}
 # 300 steps are below the energy window of the default --converge both
 assert d["steps"] == 300 and d["status"] == "max_steps", d
