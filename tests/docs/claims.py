@@ -472,6 +472,12 @@ def _paper_lowest_entries():
                   (r"kick 2 (-0\.011597945330)", E(6)),
                   (r"The kept state is\s+(1\.02e-8)", below),
                   (r"1\.02e-8 \((8\.8e-7) relative\) below", rel))),
+        Entry(R, "paper case by lowest:seeded=1", "json", shown=False, json=J,
+              claims=claims(
+                  R,
+                  (r"kick ends (1\.02e-8) below it", below),
+                  (r"below it \((14309) steps, 839 s", lambda d: d["steps"]),
+                  (r"14309 steps, (839) s; docs/relax", lambda d: d["seconds"]))),
         Entry(L, "paper case by lowest:seeded=1", "json", shown=False, json=J,
               claims=claims(
                   L,
