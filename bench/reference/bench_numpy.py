@@ -46,9 +46,11 @@ def stat(v):
 def make(nr, nt):
     g = wrinkle.gl.Grid(nr=nr, ntheta=nt, r_min=1.0, r_max=3.0,
                         plan_measure=True)
-    # the published prefactors: the NumPy functional implements them, and the
-    # benchmark problem is the one of earlier results (bench_common.h)
-    gl = wrinkle.gl.GL(g, wrinkle.Params.default(), carrier=104,
+    # the published prefactors and the ring-averaged hoop term: the NumPy
+    # functional implements them (not the library's default nonlocal hoop
+    # term, which GLNumpy refuses), and the benchmark problem is the one of
+    # earlier results (bench_common.h)
+    gl = wrinkle.gl.GL(g, wrinkle.Params.default(), carrier=104, hoop="ring",
                        **wrinkle.gl.published_prefactors())
     return g, gl
 

@@ -46,3 +46,17 @@ def test_numpy_reference_equals_c(opts, ntheta, sector):
         for a, b in zip(ec, en):
             assert abs(a - b) <= 1e-10 * abs(a)
         assert np.max(np.abs(gc - gn)) <= 1e-10 * np.max(np.abs(gc))
+
+
+def test_reference_refuses_forms_it_lacks():
+    # the library's default nonlocal hoop term and the SI prefactors are not
+    # in the NumPy reference: it refuses them instead of pricing another form
+    p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01)
+    radii = 2.2 + 0.4 * np.linspace(0, 1, 20)
+    with wrinkle.gl.Grid(radii=radii, ntheta=64) as g:
+        with wrinkle.gl.GL(g, p, carrier=129, **dict(PUBLISHED, hoop="nonlocal")) as gl:
+            with pytest.raises(ValueError, match="hoop"):
+                from_binding(gl)
+        with wrinkle.gl.GL(g, p, carrier=129, **dict(PUBLISHED, um_prefactor="si")) as gl:
+            with pytest.raises(ValueError, match="um_prefactor"):
+                from_binding(gl)

@@ -27,6 +27,15 @@ class GLNumpy:
                  m_bar, B, Y, carrier, um_form="covariant", msq="mbar",
                  hoop="ring", hoop_strain="expanded", shear="eq15", eta=0.0,
                  weights=(1.0, 1.0, 1.0)):
+        # the forms implemented here; anything else (the library's nonlocal
+        # hoop term, say) would be priced as another form without a word
+        for name, v, ok in (("um_form", um_form, ("covariant", "exact")),
+                            ("hoop", hoop, ("ring", "pointwise")),
+                            ("hoop_strain", hoop_strain,
+                             ("expanded", "exact"))):
+            if v not in ok:
+                raise ValueError("GLNumpy: %s = %r is not implemented (%s)"
+                                 % (name, v, ", ".join(ok)))
         r = np.asarray(r, float)
         self.nt, self.ma = int(ntheta), float(carrier)
         self.opts = dict(um_form=um_form, hoop=hoop, hoop_strain=hoop_strain)
@@ -135,6 +144,11 @@ def from_binding(gl, **options):
     g, bg = gl.grid, gl.background()
     o = gl.options
     o.update(options)
+    # the reference has the published prefactors only (Eq. 10, 16)
+    for k, v in (("um_prefactor", "eq10"), ("psi_prefactor", "eq16")):
+        if o.get(k, v) != v:
+            raise ValueError("from_binding: %s = %r; the NumPy reference "
+                             "implements %r only" % (k, o[k], v))
     p = gl.params
     return GLNumpy(g.radii, g.ntheta, g.sector, bg.sigma_rr, bg.phi2,
                    bg.sigma_tt_abs, bg.m_bar, p.eps, p.stretch, o["carrier"],
