@@ -146,6 +146,10 @@ static wr_status fill_case(const sweep_case_opts *o, const wr_sweep_case *c,
         return s;
     k->relax.ntheta = (size_t)o->ntheta; /* 0: the automatic grid */
     k->relax.nr = (size_t)o->nr;
+    /* every case on its grid from its seed: with a fixed --nr/--ntheta the
+     * automatic grid, and so an automatic start, would vary from case to
+     * case */
+    k->levels = 1;
     k->relax.seed = o->seed;
     k->relax.zeta_noise = o->noise;
     k->run.max_steps = (uint64_t)o->max_steps;

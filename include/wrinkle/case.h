@@ -48,8 +48,9 @@ extern "C" {
  * it in each direction (wr_case_auto_start). */
 #define WR_CASE_LEVELS_AUTO 0u
 
-/* Called after each coarse level (levels > 1) with the level's options
- * (its grid) and result, and run.user. */
+/* Called after each coarse level (levels > 1, or the automatic start) with
+ * the level's options (its grid) and result, and run.user.  The monitor
+ * (run.monitor) sees every grid's steps, each grid counting from 0. */
 typedef void (*wr_case_level_fn)(const wr_relax_options *level,
                                  const wr_relax_result *res, void *user);
 
@@ -132,7 +133,12 @@ typedef struct wr_case_result {
 /* The start grid of WR_CASE_LEVELS_AUTO for the sheet p on the grid nr x
  * ntheta: the automatic grid nr0 x nt0 (wr_relax_resolution with o's
  * r_fine and fine_fraction) when nr - 1 >= 2 (nr0 - 1) and ntheta >= 2
- * nt0, else *nr_start = *ntheta_start = 0 (no coarse start).  The paper's
+ * nt0, else *nr_start = *ntheta_start = 0 (no coarse start).  In the
+ * case: no periodic checkpoints on the start grid; max_steps and
+ * max_seconds are the case's (the grid's run gets what the start left); a
+ * start that ends on max_seconds or the monitor is carried to the grid
+ * and not run further (the case's checkpoint and measures are the grid's,
+ * its energy the start's), one that ends on max_steps likewise.  The paper's
  * case (automatic grid 251 x 729) starts there at 501 x 1458 and 1004 x
  * 2916, not at 500 x 1458.  One jump, not a chain of halvings: each
  * coarse level needs its own 1000-step energy window, and from the

@@ -40,7 +40,7 @@
  *                          plain seeds at tau 6, 7 and the paper's case
  *                          (docs/low_lying.md), so both are tried and the
  *                          kicks polish the better.  Cost: N + J + 1
- *                          relaxations.  E = 0 is the plan before E
+ *                          relaxations (N + J with E = 0 or N = 1).  E = 0 is the plan before E
  *                          existed (ramp, then kicks of its end).
  * Every stage is recorded (wr_protocol_stage): name, tau, energy, steps,
  * seconds, stop and whether it converged.

@@ -174,7 +174,13 @@ wr_status wr_case_auto_start(const wr_params *p, const wr_relax_options *o,
 }
 
 /* The automatic start: relax *rx's sheet on the grid nr0 x nt0 and
- * replace *rx by its grid started from that state. */
+ * replace *rx by its grid started from that state.  No periodic
+ * checkpoints on the start grid (a checkpoint holds the case's grid).  A
+ * start that ends on a limit or the monitor still carries its state over
+ * (the case's checkpoint and measures are then the grid's) and returns
+ * that status, so that the grid is not run; max_steps ends the start only
+ * (relax_levels charges its steps to the grid's run); a fault carries
+ * nothing (*rx NULL). */
 static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
                             const wr_relax_run_options *ro,
                             wr_case_level_fn done, wr_relax_result *acc)
@@ -191,24 +197,33 @@ static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
     lo.ntheta = nt0;
     wr_relax *cur = NULL, *next = NULL;
     WR_TRY(wr_relax_create(&p, &lo, &cur));
+    wr_relax_run_options co = *ro;
+    co.checkpoint_every = 0;
     wr_relax_result r;
     memset(&r, 0, sizeof r);
-    wr_status s = wr_relax_run(cur, ro, &r);
+    wr_status s = wr_relax_run(cur, &co, &r);
     add_result(acc, &r);
     if (done)
         done(&lo, &r, ro->user);
-    if (s == WR_EMAXITER || s == WR_EMAXTIME)
-        s = WR_OK; /* an unconverged start still starts the grid */
-    if (s == WR_OK)
-        s = wr_relax_create_from(cur, &fo, &next);
+    if (outcome(s)) {
+        char why[512];
+        snprintf(why, sizeof why, "%s", wr_last_error());
+        wr_status cs = wr_relax_create_from(cur, &fo, &next);
+        if (cs != WR_OK)
+            s = cs;
+        else if (s != WR_OK)
+            wr_fail(s, "%s", why); /* the start's reason stays the message */
+    }
     wr_relax_destroy(cur);
-    *rx = next; /* NULL after a failure: no state to measure */
-    return s;
+    *rx = next;
+    return s == WR_EMAXITER ? WR_OK : s;
 }
 
 /* Relax *rx (first on the start grid start[0] x start[1] if start is
  * given and start[0] nonzero, else on its coarser levels if levels > 1)
- * into *res; *ran counts the coarse grids relaxed. */
+ * into *res; *ran counts the coarse grids relaxed.  After coarse grids the
+ * grid's run gets what is left of max_seconds and max_steps: the limits
+ * are the case's. */
 static wr_status relax_levels(wr_relax **rx, unsigned levels,
                               const size_t start[2],
                               const wr_relax_run_options *ro,
@@ -225,10 +240,23 @@ static wr_status relax_levels(wr_relax **rx, unsigned levels,
     } else if (levels > 1) {
         s = coarse_levels(rx, levels, ro, level_done, &acc, ran);
     }
+    wr_relax_run_options fro = *ro;
+    if (s == WR_OK && *ran) {
+        if (ro->max_seconds > 0) {
+            double left = ro->max_seconds - acc.seconds;
+            fro.max_seconds = left > 1e-9 ? left : 1e-9;
+        }
+        if (acc.steps >= ro->max_steps)
+            s = wr_fail(WR_EMAXITER, "wr_case_run: max_steps = %llu reached "
+                        "on the coarse grid%s", (unsigned long long)ro->max_steps,
+                        *ran > 1 ? "s" : "");
+        else
+            fro.max_steps = ro->max_steps - acc.steps;
+    }
     if (s == WR_OK) {
         wr_relax_result fine;
         memset(&fine, 0, sizeof fine);
-        s = wr_relax_run(*rx, ro, &fine);
+        s = wr_relax_run(*rx, &fro, &fine);
         add_result(&acc, &fine);
     }
     *res = acc;

@@ -304,6 +304,12 @@ static void test_levels(void **st)
     wr_case_result_free(&r);
 }
 
+static int stop_after_20(const wr_relax_info *in, void *user)
+{
+    (void)in;
+    return ++*(unsigned long *)user >= 20;
+}
+
 /* WR_CASE_LEVELS_AUTO: a start on the automatic grid when the grid is at
  * least twice it in each direction, (nr - 1) >= 2 (nr0 - 1) and ntheta >=
  * 2 nt0; the paper's case's automatic grid is 251 x 729. */
@@ -339,11 +345,13 @@ static void test_auto_start(void **st)
     assert_status(wr_case_auto_start(&c.params, &c.relax, 8, 8, NULL, &t0),
                   WR_EINVAL);
 
-    /* a run on twice the small case's automatic grid is a run on the
-     * automatic grid carried to it (capped at 30 steps a grid: the
-     * equality, not convergence, is tested), and says so; on the automatic
-     * grid itself one grid */
+    /* a run on twice the small case's automatic grid starts on the
+     * automatic grid and carries its state over: capped at 30 steps, the
+     * cap ends the start (the case's limit, not a grid's), the result is
+     * the start's run and the handle holds its state on the grid, bit for
+     * bit as a hand-made start carried over */
     wr_case_result a;
+    wr_relax *h = NULL;
     small_case(&c);
     assert_ok(wr_relax_resolution(&c.params, c.relax.r_fine,
                                   c.relax.fine_fraction, &ar, &at));
@@ -351,26 +359,69 @@ static void test_auto_start(void **st)
     c.relax.ntheta = 2 * at;
     c.run.max_steps = 30;
     c.levels = WR_CASE_LEVELS_AUTO;
-    assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
+    assert_status(wr_case_run(&c, &a, &h), WR_EMAXITER);
+    assert_non_null(strstr(wr_last_error(), "coarse grid"));
     assert_int_equal(a.levels, 2);
     assert_int_equal(a.nr, c.relax.nr);
+    assert_true(a.relaxed && a.measured && a.relax.steps == 30);
     wr_relax_options lo = c.relax, fo;
     lo.nr = ar;
     lo.ntheta = at;
     wr_relax *coarse, *fine, *full;
-    wr_relax_result ra, rb;
+    wr_relax_result ra;
     assert_ok(wr_relax_create(&c.params, &lo, &coarse));
     assert_status(wr_relax_run(coarse, &c.run, &ra), WR_EMAXITER);
+    assert_true(ra.energy.total == a.relax.energy.total);
     assert_ok(wr_relax_create(&c.params, &c.relax, &full));
     assert_ok(wr_relax_params(full, NULL, &fo));
     wr_relax_destroy(full);
     assert_ok(wr_relax_create_from(coarse, &fo, &fine));
-    assert_status(wr_relax_run(fine, &c.run, &rb), WR_EMAXITER);
-    assert_true(rb.energy.total == a.relax.energy.total);
-    assert_true(ra.steps + rb.steps == a.relax.steps && a.relax.steps == 60);
+    const size_t n = c.relax.nr * c.relax.ntheta;
+    double *x = malloc(6 * n * sizeof *x);
+    assert_non_null(x);
+    assert_ok(wr_relax_get_state(h, x, x + n, x + 2 * n));
+    assert_ok(wr_relax_get_state(fine, x + 3 * n, x + 4 * n, x + 5 * n));
+    assert_memory_equal(x, x + 3 * n, 3 * n * sizeof *x);
     wr_relax_destroy(coarse);
     wr_relax_destroy(fine);
+    wr_relax_destroy(h);
     wr_case_result_free(&a);
+
+    /* stopped by the monitor during the start: a result on the grid,
+     * measured and checkpointed there; no periodic checkpoint of the start
+     * grid on the way */
+    const char *ck = "build/tests/case_auto.wrc";
+    const char *pk = "build/tests/case_auto_periodic.wrc";
+    unlink(ck);
+    unlink(pk);
+    unsigned long calls = 0;
+    c.run.max_steps = 20000;
+    c.run.monitor = stop_after_20;
+    c.run.user = &calls;
+    c.run.checkpoint_every = 5;
+    c.run.checkpoint_path = pk;
+    c.checkpoint = ck;
+    assert_status(wr_case_run(&c, &a, NULL), WR_ESTOPPED);
+    assert_true(a.relaxed && a.measured && a.levels == 2);
+    assert_int_equal(a.nr, c.relax.nr);
+    assert_int_equal(a.relax.steps, 20);
+    assert_int_not_equal(access(pk, F_OK), 0);
+    wr_relax *rk;
+    assert_ok(wr_relax_checkpoint_read(ck, &rk));
+    size_t kr, kt;
+    assert_ok(wr_relax_shape(rk, &kr, &kt));
+    assert_int_equal(kr, c.relax.nr);
+    assert_int_equal(kt, c.relax.ntheta);
+    assert_ok(wr_relax_get_state(rk, x, x + n, x + 2 * n));
+    wr_relax_destroy(rk);
+    wr_case_result_free(&a);
+    free(x);
+    unlink(ck);
+    c.checkpoint = NULL;
+    c.run.monitor = NULL;
+    c.run.checkpoint_every = 0;
+    c.run.checkpoint_path = NULL;
+    c.run.max_steps = 30;
     c.relax.nr = c.relax.ntheta = 0; /* the automatic grid */
     assert_status(wr_case_run(&c, &a, NULL), WR_EMAXITER);
     assert_int_equal(a.levels, 1);

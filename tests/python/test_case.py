@@ -96,8 +96,8 @@ def test_auto_levels():
 
 
 def test_auto_start():
-    # the paper's case: automatic grid 251 x 729; a start there from twice
-    # it in each direction ((nr - 1) >= 2 (251 - 1), ntheta >= 2 729) on
+    # the paper's case: automatic grid 251 x 729; a start there from grids
+    # with (nr - 1) >= 2 (251 - 1) and ntheta >= 2 729, none from others
     p = wrinkle.Params(tau=6, bo=27, sqrt_bo_eps=0.01, stretch=1e3, r_out=12)
     assert case.auto_start(p, 1004, 2916) == (251, 729)
     assert case.auto_start(p, 501, 1458) == (251, 729)
