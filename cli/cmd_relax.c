@@ -80,9 +80,9 @@ static void help(FILE *f)
 "then count all levels.  The default, --multilevel auto (or 0), relaxes\n"
 "first on the automatic grid nr0 x nt0 when --nr - 1 >= 2 (nr0 - 1) and\n"
 "--ntheta >= 2 nt0 (one jump, e.g. 251 x 729 to 1004 x 2916), else not at\n"
-"all (JSON key levels: the grids relaxed); --max-steps and --max-seconds\n"
-"then cover both grids, and a stop on the first grid still writes the\n"
-"outputs on the second.  --nr and --ntheta\n"
+"all (JSON key levels: the grids relaxed); --max-seconds then covers both\n"
+"grids and --max-steps applies to each, and a stop on the first grid still\n"
+"writes the outputs on the second.  --nr and --ntheta\n"
 "default to a resolution from the TFT extent L and lambda_bar: ntheta >=\n"
 "4 m_bar(L) (at least 64), radial spacing <= min(lambda_bar/8, 0.02) over\n"
 "[1, 1.25 L], geometric beyond.  --resume continues a checkpoint\n"
@@ -90,7 +90,9 @@ static void help(FILE *f)
 "options may be given) and writes its outputs in FILE's directory unless\n"
 "--out is given (stderr names it).  --start-from carries a checkpoint's state to a new\n"
 "grid (default twice the checkpoint's in each direction; spectral in theta,\n"
-"cubic in r) and relaxes on it.  --max-steps counts all steps, across resumes.\n"
+"cubic in r) and relaxes on it.  --max-steps counts all steps of a grid,\n"
+"across resumes (each grid of --multilevel and each --protocol stage has\n"
+"its own).\n"
 "", f);
     fputs(
 "Outputs in DIR: zeta.npy, u_r.npy, u_theta.npy ([nr][ntheta]),\n"

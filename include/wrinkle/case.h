@@ -134,11 +134,11 @@ typedef struct wr_case_result {
  * ntheta: the automatic grid nr0 x nt0 (wr_relax_resolution with o's
  * r_fine and fine_fraction) when nr - 1 >= 2 (nr0 - 1) and ntheta >= 2
  * nt0, else *nr_start = *ntheta_start = 0 (no coarse start).  In the
- * case: no periodic checkpoints on the start grid; max_steps and
- * max_seconds are the case's (the grid's run gets what the start left); a
- * start that ends on max_seconds or the monitor is carried to the grid
- * and not run further (the case's checkpoint and measures are the grid's,
- * its energy the start's), one that ends on max_steps likewise.  The paper's
+ * case: no periodic checkpoints on the start grid; max_seconds is the
+ * case's (the grid's run gets what the start left), max_steps each grid's
+ * (as each protocol stage's); a start that ends on max_seconds or the
+ * monitor is carried to the grid and not run further (the case's
+ * checkpoint and measures are the grid's, its energy the start's).  The paper's
  * case (automatic grid 251 x 729) starts there at 501 x 1458 and 1004 x
  * 2916, not at 500 x 1458.  One jump, not a chain of halvings: each
  * coarse level needs its own 1000-step energy window, and from the

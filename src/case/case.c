@@ -178,9 +178,8 @@ wr_status wr_case_auto_start(const wr_params *p, const wr_relax_options *o,
  * checkpoints on the start grid (a checkpoint holds the case's grid).  A
  * start that ends on a limit or the monitor still carries its state over
  * (the case's checkpoint and measures are then the grid's) and returns
- * that status, so that the grid is not run; max_steps ends the start only
- * (relax_levels charges its steps to the grid's run); a fault carries
- * nothing (*rx NULL). */
+ * that status, so that the grid is not run; max_steps ends the start
+ * only (each grid has its own); a fault carries nothing (*rx NULL). */
 static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
                             const wr_relax_run_options *ro,
                             wr_case_level_fn done, wr_relax_result *acc)
@@ -222,8 +221,8 @@ static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
 /* Relax *rx (first on the start grid start[0] x start[1] if start is
  * given and start[0] nonzero, else on its coarser levels if levels > 1)
  * into *res; *ran counts the coarse grids relaxed.  After coarse grids the
- * grid's run gets what is left of max_seconds and max_steps: the limits
- * are the case's. */
+ * grid's run gets what is left of max_seconds (the case's wall clock);
+ * max_steps is each grid's, as each protocol stage's. */
 static wr_status relax_levels(wr_relax **rx, unsigned levels,
                               const size_t start[2],
                               const wr_relax_run_options *ro,
@@ -241,17 +240,9 @@ static wr_status relax_levels(wr_relax **rx, unsigned levels,
         s = coarse_levels(rx, levels, ro, level_done, &acc, ran);
     }
     wr_relax_run_options fro = *ro;
-    if (s == WR_OK && *ran) {
-        if (ro->max_seconds > 0) {
-            double left = ro->max_seconds - acc.seconds;
-            fro.max_seconds = left > 1e-9 ? left : 1e-9;
-        }
-        if (acc.steps >= ro->max_steps)
-            s = wr_fail(WR_EMAXITER, "wr_case_run: max_steps = %llu reached "
-                        "on the coarse grid%s", (unsigned long long)ro->max_steps,
-                        *ran > 1 ? "s" : "");
-        else
-            fro.max_steps = ro->max_steps - acc.steps;
+    if (s == WR_OK && *ran && ro->max_seconds > 0) {
+        double left = ro->max_seconds - acc.seconds;
+        fro.max_seconds = left > 1e-9 ? left : 1e-9;
     }
     if (s == WR_OK) {
         wr_relax_result fine;

@@ -346,10 +346,9 @@ static void test_auto_start(void **st)
                   WR_EINVAL);
 
     /* a run on twice the small case's automatic grid starts on the
-     * automatic grid and carries its state over: capped at 30 steps, the
-     * cap ends the start (the case's limit, not a grid's), the result is
-     * the start's run and the handle holds its state on the grid, bit for
-     * bit as a hand-made start carried over */
+     * automatic grid and carries its state over: capped at 30 steps a grid
+     * (max_steps is each grid's), the result and the state are those of a
+     * hand-made start carried over and run, bit for bit */
     wr_case_result a;
     wr_relax *h = NULL;
     small_case(&c);
@@ -360,10 +359,9 @@ static void test_auto_start(void **st)
     c.run.max_steps = 30;
     c.levels = WR_CASE_LEVELS_AUTO;
     assert_status(wr_case_run(&c, &a, &h), WR_EMAXITER);
-    assert_non_null(strstr(wr_last_error(), "coarse grid"));
     assert_int_equal(a.levels, 2);
     assert_int_equal(a.nr, c.relax.nr);
-    assert_true(a.relaxed && a.measured && a.relax.steps == 30);
+    assert_true(a.relaxed && a.measured && a.relax.steps == 60);
     wr_relax_options lo = c.relax, fo;
     lo.nr = ar;
     lo.ntheta = at;
@@ -371,11 +369,14 @@ static void test_auto_start(void **st)
     wr_relax_result ra;
     assert_ok(wr_relax_create(&c.params, &lo, &coarse));
     assert_status(wr_relax_run(coarse, &c.run, &ra), WR_EMAXITER);
-    assert_true(ra.energy.total == a.relax.energy.total);
     assert_ok(wr_relax_create(&c.params, &c.relax, &full));
     assert_ok(wr_relax_params(full, NULL, &fo));
     wr_relax_destroy(full);
     assert_ok(wr_relax_create_from(coarse, &fo, &fine));
+    wr_relax_result rb;
+    assert_status(wr_relax_run(fine, &c.run, &rb), WR_EMAXITER);
+    assert_true(rb.energy.total == a.relax.energy.total);
+    assert_true(ra.steps + rb.steps == a.relax.steps);
     const size_t n = c.relax.nr * c.relax.ntheta;
     double *x = malloc(6 * n * sizeof *x);
     assert_non_null(x);
