@@ -55,6 +55,18 @@ def committed(path):
         return json.load(f)
 
 
+def first_resolved(tau, path="docs/data/fig2i_soft_sweep_results.csv"):
+    """The smallest Bo of a sweep table's cases at tau with a resolved
+    defect."""
+    import csv
+    import os
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    with open(os.path.join(root, path)) as f:
+        return min(float(r["bo"]) for r in csv.DictReader(f)
+                   if abs(float(r["tau"]) - tau) < 1e-9
+                   and int(r["n_defects"]) > 0)
+
+
 def rel_change(d, path):
     """|E_d - E_path| / |E_path| of two relax JSONs' total energies."""
     e0 = committed(path)["energy"]["total"]
@@ -312,6 +324,55 @@ def _docs_entries():
         Entry("docs/figures.md", "PYTHONPATH=python /usr/bin/python3 examples/paper_figures.py",
               "skip", reason="needs the sweeps above; writes the committed "
               "docs/data/fig*.json checked by the README entries"),
+        Entry("docs/figures.md", "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 3.5,4,5,6,8 ",
+              "skip", reason="the Fig. 2I sweep at sqrt(Bo eps) = 0.01 (21 "
+              "minutes); checked through docs/data/fig2i_soft_phase.json"),
+        Entry(R, "Fig. 2I at 0.01", "json", shown=False,
+              json="docs/data/fig2i_soft_phase.json", claims=claims(
+                  R,
+                  (r"`Bo_c = (368) \(tau - 2\)\^\(-3\.674", lambda d: math.exp(
+                      d["fit"]["log_prefactor"])),
+                  (r"\(tau - 2\)\^\((-3\.674) \+- 0\.121\)` over",
+                   lambda d: d["fit"]["exponent"]),
+                  (r"\(tau - 2\)\^\(-3\.674 \+- (0\.121)\)` over",
+                   lambda d: d["fit"]["exponent_stderr"]),
+                  (r"brackets\s+(1\.32) to 1\.41", lambda d: min(
+                      p["bracket_ratio"] for p in d["points"])),
+                  (r"brackets\s+1\.32 to (1\.41)", lambda d: max(
+                      p["bracket_ratio"] for p in d["points"])),
+                  (r"over tau = 3\.5 to 8, (0\.8) sigma",
+                   lambda d: abs(d["fit"]["exponent"] + 3.4)
+                   / math.hypot(d["fit"]["exponent_stderr"], 0.3)))),
+        Entry("docs/figures.md", "Fig. 2I at 0.01", "json", shown=False,
+              json="docs/data/fig2i_soft_phase.json", claims=claims(
+                  "docs/figures.md",
+                  (r"\| 3\.5 \| (79\.28) \|", lambda d: point(d, 3.5)["bo_c"]),
+                  (r"\| 4 \| (33\.45) \|", lambda d: point(d, 4)["bo_c"]),
+                  (r"\| 5 \| (5\.519) \|", lambda d: point(d, 5)["bo_c"]),
+                  (r"\| 6 \| (2\.329) \| \[2\.030", lambda d: point(d, 6)["bo_c"]),
+                  (r"\| 8 \| (0\.5242) \|", lambda d: point(d, 8)["bo_c"]),
+                  (r"\[(4\.811), 6\.332\]", lambda d: point(d, 5)["bo_lo"]),
+                  (r"\[4\.811, (6\.332)\]", lambda d: point(d, 5)["bo_hi"]),
+                  (r"\[(0\.4570), 0\.6014\]", lambda d: point(d, 8)["bo_lo"]),
+                  (r"\[0\.4570, (0\.6014)\]", lambda d: point(d, 8)["bo_hi"]),
+                  (r"\| (1\.414) \| 4 \|\n\| 4 ", lambda d: point(d, 3.5)["bracket_ratio"]),
+                  (r"`Bo_c = (367\.9) \(tau - 2\)\^\(-3\.674", lambda d: math.exp(
+                      d["fit"]["log_prefactor"])),
+                  (r"\(tau - 2\)\^\((-3\.674) \+- 0\.121\)",
+                   lambda d: d["fit"]["exponent"]),
+                  (r"\(tau - 2\)\^\(-3\.674 \+- (0\.121)\)",
+                   lambda d: d["fit"]["exponent_stderr"]),
+                  (r"(0\.8)\s+standard deviations from the paper's",
+                   lambda d: abs(d["fit"]["exponent"] + 3.4)
+                   / math.hypot(d["fit"]["exponent_stderr"], 0.3)),
+                  (r"(2\.7) from the theory's", lambda d: abs(
+                      d["fit"]["exponent"] + 4) / d["fit"]["exponent_stderr"]),
+                  (r"at (1\.2) to\s+4\.0 times `Bo_c`",
+                   lambda d: min(first_resolved(t) / point(d, t)["bo_c"]
+                                 for t in (3.5, 4, 5, 6, 8))),
+                  (r"at 1\.2 to\s+(4\.0) times `Bo_c`",
+                   lambda d: max(first_resolved(t) / point(d, t)["bo_c"]
+                                 for t in (3.5, 4, 5, 6, 8))))),
         Entry(G, "PYTHONPATH=python /usr/bin/python3 studies/gl_vs_fvk.py", "skip",
               reason="needs relaxed run directories (studies/relax_states.py); "
                      "writes docs/data/gl_vs_fvk_C.txt"),
