@@ -327,6 +327,21 @@ def _docs_entries():
         Entry("docs/figures.md", "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 3.5,4,5,6,8 ",
               "skip", reason="the Fig. 2I sweep at sqrt(Bo eps) = 0.01 (21 "
               "minutes); checked through docs/data/fig2i_soft_phase.json"),
+        Entry("docs/figures.md", "PYTHONPATH=python /usr/bin/python3 studies/fig2i_lowest.py",
+              "skip", reason="needs the 10 lowest runs (23 CPU minutes); "
+              "writes docs/data/fig2i_soft_lowest.json, checked below"),
+        Entry("docs/figures.md", "lowest at the bracket ends", "json", shown=False,
+              json="docs/data/fig2i_soft_lowest.json", claims=claims(
+                  "docs/figures.md",
+                  (r"in all (10) runs a kick", lambda d: sum(
+                      r["kept_stage"].startswith("kick") for r in d["rows"])),
+                  (r"lowest state, (1\.4e-9) to 7\.0e-7 below", lambda d: min(
+                      r["seeded_energy"] - r["lowest_energy"] for r in d["rows"])),
+                  (r"lowest state, 1\.4e-9 to (7\.0e-7) below", lambda d: max(
+                      r["seeded_energy"] - r["lowest_energy"] for r in d["rows"])),
+                  (r"changed class\*\* \((0) of 10\)", lambda d: d["n_moved"]),
+                  (r"The 10 runs took (1364) CPU seconds", lambda d: sum(
+                      r["cpu_seconds"] for r in d["rows"])))),
         Entry(R, "Fig. 2I at 0.01", "json", shown=False,
               json="docs/data/fig2i_soft_phase.json", claims=claims(
                   R,
@@ -340,6 +355,9 @@ def _docs_entries():
                       p["bracket_ratio"] for p in d["points"])),
                   (r"brackets\s+1\.32 to (1\.41)", lambda d: max(
                       p["bracket_ratio"] for p in d["points"])),
+                  (r"no bracket end changes class \((0) of 10\)", lambda d: len(
+                      [r for r in committed("docs/data/fig2i_soft_lowest.json")["rows"]
+                       if (r["end"] == "bo_hi") == (r["lowest_class"] == "defect-free")])),
                   (r"over tau = 3\.5 to 8, (0\.8) sigma",
                    lambda d: abs(d["fit"]["exponent"] + 3.4)
                    / math.hypot(d["fit"]["exponent_stderr"], 0.3)))),
