@@ -62,6 +62,21 @@ static void add_result(wr_relax_result *acc, const wr_relax_result *r)
     acc->precond_seconds = ps + r->precond_seconds;
 }
 
+/* Run one coarse grid (options lo) by run, add its result to acc, tell
+ * done (with the caller's user pointer). */
+static wr_status run_level(wr_relax *cur, const wr_relax_options *lo,
+                           const wr_relax_run_options *run,
+                           wr_case_level_fn done, wr_relax_result *acc)
+{
+    wr_relax_result r;
+    memset(&r, 0, sizeof r);
+    wr_status s = wr_relax_run(cur, run, &r);
+    add_result(acc, &r);
+    if (done)
+        done(lo, &r, run->user);
+    return s;
+}
+
 /* Relax on the coarser grids, coarsest first, and replace *rx by its grid
  * started from the last of them (unchanged if every level is below the
  * relaxer's smallest grid). */
@@ -99,13 +114,8 @@ static wr_status coarse_levels(wr_relax **rx, unsigned levels,
         }
         wr_relax_destroy(cur);
         cur = next;
-        wr_relax_result r;
-        memset(&r, 0, sizeof r);
-        s = wr_relax_run(cur, ro, &r);
-        add_result(acc, &r);
+        s = run_level(cur, &lo, ro, done, acc);
         ++*ran;
-        if (done)
-            done(&lo, &r, ro->user);
         if (s == WR_EMAXITER || s == WR_EMAXTIME)
             s = WR_OK; /* an unconverged coarse level still starts the next */
     }
@@ -198,12 +208,7 @@ static wr_status auto_start(wr_relax **rx, size_t nr0, size_t nt0,
     WR_TRY(wr_relax_create(&p, &lo, &cur));
     wr_relax_run_options co = *ro;
     co.checkpoint_every = 0;
-    wr_relax_result r;
-    memset(&r, 0, sizeof r);
-    wr_status s = wr_relax_run(cur, &co, &r);
-    add_result(acc, &r);
-    if (done)
-        done(&lo, &r, ro->user);
+    wr_status s = run_level(cur, &lo, &co, done, acc);
     if (outcome(s)) {
         char why[512];
         snprintf(why, sizeof why, "%s", wr_last_error());

@@ -46,12 +46,17 @@ def claims(doc, *items):
     return [Claim(doc, *it) for it in items]
 
 
+def repo_file(path):
+    """A committed file of the repository (path from its root), for reading."""
+    import os
+    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
+    return open(os.path.join(root, path))
+
+
 def committed(path):
     """A committed JSON file of the repository (path from its root)."""
     import json
-    import os
-    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-    with open(os.path.join(root, path)) as f:
+    with repo_file(path) as f:
         return json.load(f)
 
 
@@ -59,9 +64,7 @@ def first_resolved(tau, path="docs/data/fig2i_soft_sweep_results.csv"):
     """The smallest Bo of a sweep table's cases at tau with a resolved
     defect."""
     import csv
-    import os
-    root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-    with open(os.path.join(root, path)) as f:
+    with repo_file(path) as f:
         return min(float(r["bo"]) for r in csv.DictReader(f)
                    if abs(float(r["tau"]) - tau) < 1e-9
                    and int(r["n_defects"]) > 0)
