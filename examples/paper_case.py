@@ -40,13 +40,30 @@ def params_of(run):
     return d, p
 
 
+def measure_handle(run, p, r, z):
+    """The run's checkpoint, or for a sweep's saved fields (zeta.npy,
+    radii.npy and sheet.json, no checkpoint) a handle of the same grid
+    holding zeta: wr_case_measure reads zeta only."""
+    ck = os.path.join(run, "checkpoint.wrc")
+    if os.path.exists(ck):
+        return relax.Relaxer.from_checkpoint(ck)
+    rx = relax.Relaxer(p, nr=r.size, ntheta=z.shape[1])
+    if not np.allclose(rx.radii, r, rtol=1e-12, atol=0.0):
+        rx.close()
+        raise ValueError("%s: no checkpoint.wrc, and its radii.npy is not "
+                         "the relaxer's default grid of %d rings"
+                         % (run, r.size))
+    zero = np.zeros_like(z)
+    rx.set_state(zero, zero, z)
+    return rx
+
+
 def measure(run, p):
     z = np.load(os.path.join(run, "zeta.npy"))
     r = np.load(os.path.join(run, "radii.npy")).reshape(-1)  # (nr,) or (nr, 1)
     # the case's extent and class (wr_case_measure on the run's checkpoint:
     # the summary over the rings r <= L_measured, at least 2)
-    with relax.Relaxer.from_checkpoint(os.path.join(run, "checkpoint.wrc")) \
-            as rx:
+    with measure_handle(run, p, r, z) as rx:
         cm = case.measure(rx)
     L, sm = cm.L_measured, cm.summary
     inside = cm.wrinkled & (r <= L) if np.isfinite(L) else cm.wrinkled

@@ -5,7 +5,8 @@ sheet.json) and writes three figures and their tables.
 
     /usr/bin/python3 examples/paper_figures.py SWEEP_DIR FIELDS_DIR \\
         [--also SWEEP_DIR2 FIELDS_DIR2 ...] [--figures docs/figures]
-        [--data docs/data] [--tau-eh T]
+        [--data docs/data] [--tau-eh T] [--sections abc]
+        [--tag NAME --baseline SWEEP_DIR0 FIELDS_DIR0]
 
 --also adds the cases of another sweep (e.g. one tau run on its own): the
 boundary and the fit are then computed from all tables together.
@@ -27,6 +28,11 @@ boundary and the fit are then computed from all tables together.
     evenly spread over the wrinkled rings with at least 6 buffers (rings
     with fewer have no value; their number is printed, and a case with
     fewer than two such rings is left out).
+    With --sections c --tag NAME (e.g. lowest, for a sweep run with
+    --protocol lowest) the files are fig4e_NAME_ell_par.{png,json}; with
+    --baseline the same cases of another sweep (e.g. seeded starts) are
+    drawn in grey and compared case by case (energy difference, class,
+    defects, median measured/Eq. 17; the JSON's "comparison").
 Every number printed is computed here from the files; nothing is typed in.
 """
 import argparse
@@ -187,24 +193,90 @@ def fig_i(rows, sweepdir, figdir, datadir):
     return pts, fit
 
 
-def fig_4e(rows, fields, figdir, datadir, nradii=5):
+def picked_rings(m, nradii):
+    """Up to nradii rings evenly spread over the wrinkled rings with a
+    buffer spacing and both Eq. 17 values, or None if fewer than two."""
+    ins = np.flatnonzero(m["inside"])
+    okr = ins[np.isfinite(m["ell_par"][ins]) &
+              np.isfinite(m["ell_par_eq17"][ins]) &
+              np.isfinite(m["ell_par_eq17_residual"][ins])]
+    if okr.size < 2:
+        return okr, None
+    k = min(nradii, okr.size)
+    return okr, okr[np.linspace(0, okr.size - 1, k).round().astype(int)]
+
+
+def median_ratio(m, pick):
+    q = m["ell_par"][pick] / m["ell_par_eq17"][pick]
+    q = q[np.isfinite(q)]
+    return float(np.median(q)) if q.size else math.nan
+
+
+def compare_baseline(rows, base, fields, nradii):
+    """Per case of rows (matched to base by tau and Bo): the energy above
+    or below the baseline's state, the class and defects of both, and the
+    median measured/Eq. 17 of each over its own picked rings."""
+    key = lambda w: (round(w["tau"], 9), round(w["bo"], 9))
+    bmap = {key(w): w for w in base}
+    out = []
+    for w in rows:
+        b = bmap.get(key(w))
+        if b is None or w["converged"] != "yes" or b["converged"] != "yes":
+            continue
+        rec = dict(tau=w["tau"], bo=w["bo"], energy=w["energy"],
+                   energy_baseline=b["energy"],
+                   de=w["energy"] - b["energy"],
+                   de_rel=(w["energy"] - b["energy"]) / abs(b["energy"]),
+                   cls=w["class"], cls_baseline=b["class"],
+                   n_defects=int(w["n_defects"]),
+                   n_defects_baseline=int(b["n_defects"]))
+        for tag, x, fl in (("", w, fields), ("_baseline", b, b["fields"])):
+            q = math.nan
+            if x["class"] == "defect-rich":
+                m = measure(x, fl)
+                _, pick = picked_rings(m, nradii)
+                if pick is not None:
+                    q = median_ratio(m, pick)
+            rec["ratio" + tag] = finite_or_none(q)
+        out.append(rec)
+        fr = lambda v: "%.3f" % v if v is not None else "none"
+        print("(c) tau %g Bo %.5g: E %.10f, %+.3g (%+.2g relative) from the "
+              "baseline's; %s (%d defects) against %s (%d); median "
+              "measured/ell_par_eq17 %s against %s" % (
+                  w["tau"], w["bo"], w["energy"], rec["de"], rec["de_rel"],
+                  w["class"], rec["n_defects"], b["class"],
+                  rec["n_defects_baseline"], fr(rec["ratio"]),
+                  fr(rec["ratio_baseline"])))
+    return out
+
+
+def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
+           base=None, base_name="baseline"):
     rich = [w for w in rows if w["converged"] == "yes" and
             w["class"] == "defect-rich"]
     fig, ax = plot.new_figure(figsize=(6.0, 5.5))
     out, allm, alle, aller, allz = [], [], [], [], []
+    basepts = []
+    for w in (b for b in (base or []) if b["converged"] == "yes" and
+              b["class"] == "defect-rich"):
+        m = measure(w, w["fields"])
+        _, pick = picked_rings(m, nradii)
+        if pick is not None:
+            basepts.append((m["ell_par_eq17"][pick], m["ell_par"][pick]))
+    for k, (e17, meas) in enumerate(basepts):
+        ok = np.isfinite(meas) & np.isfinite(e17)
+        ax.plot(e17[ok], meas[ok], "o", ms=6, mfc="none", color="0.6",
+                label="%s (%d cases)" % (base_name, len(basepts)) if k == 0
+                else None)
     for w in rich:
         m = measure(w, fields)
+        okr, pick = picked_rings(m, nradii)
         ins = np.flatnonzero(m["inside"])
-        okr = ins[np.isfinite(m["ell_par"][ins]) &
-                  np.isfinite(m["ell_par_eq17"][ins]) &
-                  np.isfinite(m["ell_par_eq17_residual"][ins])]
-        if okr.size < 2:
+        if pick is None:
             print("(c) case %d tau %g Bo %.5g: %d of %d wrinkled rings have "
                   ">= 6 buffers: left out" % (w["id"], w["tau"], w["bo"],
                                               okr.size, ins.size))
             continue
-        k = min(nradii, okr.size)
-        pick = okr[np.linspace(0, okr.size - 1, k).round().astype(int)]
         meas = m["ell_par"][pick]
         e17 = m["ell_par_eq17"][pick]
         e17r = m["ell_par_eq17_residual"][pick]
@@ -253,17 +325,22 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5):
                                             np.percentile(q, 75)))
     ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
     ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
-    ax.set_title("Fig. 4E: defect-rich cases, up to 5 radii each")
+    ax.set_title("Fig. 4E%s: defect-rich cases, up to 5 radii each"
+                 % label)
     ax.legend(fontsize="x-small", ncol=2)
-    plot.save(fig, os.path.join(figdir, "fig4e_ell_par.png"))
-    json.dump(dict(cases=out, median_ratio=finite_or_none(
+    plot.save(fig, os.path.join(figdir, "fig4e%s_ell_par.png" % tag))
+    comparison = (compare_baseline(rows, base, fields, nradii)
+                  if base else None)
+    extra = dict(comparison=comparison) if base else {}
+    json.dump(dict(extra, cases=out, median_ratio=finite_or_none(
         np.median(allm / alle)) if allm.size else None,
         median_ratio_residual=finite_or_none(
             np.median(allm / aller)) if allm.size else None,
         median_ratio_zone_width=finite_or_none(
             np.median(allz)) if allz else None,
         points=int(allm.size)),
-        open(os.path.join(datadir, "fig4e_ell_par.json"), "w"), indent=1)
+        open(os.path.join(datadir, "fig4e%s_ell_par.json" % tag), "w"),
+        indent=1)
     return out
 
 
@@ -276,18 +353,40 @@ def main():
     ap.add_argument("--tau-eh", type=float, default=None)
     ap.add_argument("--also", nargs=2, action="append", default=[],
                     metavar=("SWEEP", "FIELDS"))
+    ap.add_argument("--sections", default="abc",
+                    help="which of (a), (b), (c) to make (default abc)")
+    ap.add_argument("--tag", default="",
+                    help="(c) only: written as fig4e_TAG_ell_par.{png,json} "
+                         "and titled 'Fig. 4E, TAG states'")
+    ap.add_argument("--baseline", nargs=2, metavar=("SWEEP", "FIELDS"),
+                    help="(c) only: a sweep of the same cases (e.g. seeded "
+                         "starts) drawn in grey and compared case by case")
+    ap.add_argument("--baseline-name", default="baseline",
+                    help="(c) the baseline's legend entry")
     a = ap.parse_args()
+    if set(a.sections) - set("abc") or not a.sections:
+        ap.error("--sections: letters of abc, not %r" % a.sections)
+    if (a.tag or a.baseline) and a.sections != "c":
+        ap.error("--tag and --baseline belong to section (c): add "
+                 "--sections c")
     rows = read_table(a.sweep, a.fields)
     for sw, fl in a.also:
         rows += read_table(sw, fl)
+    base = read_table(*a.baseline) if a.baseline else None
     os.makedirs(a.figures, exist_ok=True)
     os.makedirs(a.data, exist_ok=True)
     taus = sorted({w["tau"] for w in rows})
     tau = a.tau_eh if a.tau_eh is not None else max(
         taus, key=lambda t: sum(w["tau"] == t for w in rows))
-    fig_eh(rows, a.fields, tau, a.figures, a.data)
-    fig_i(rows, [a.sweep] + [sw for sw, _ in a.also], a.figures, a.data)
-    fig_4e(rows, a.fields, a.figures, a.data)
+    if "a" in a.sections:
+        fig_eh(rows, a.fields, tau, a.figures, a.data)
+    if "b" in a.sections:
+        fig_i(rows, [a.sweep] + [sw for sw, _ in a.also], a.figures, a.data)
+    if "c" in a.sections:
+        fig_4e(rows, a.fields, a.figures, a.data,
+               tag="_" + a.tag if a.tag else "",
+               label=", %s states" % a.tag if a.tag else "", base=base,
+               base_name=a.baseline_name)
     return 0
 
 

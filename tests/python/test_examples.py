@@ -185,3 +185,82 @@ def test_paper_figures_on_a_small_sweep(tmp_path):
                        timeout=300)
     assert r.returncode == 0, r.stdout + r.stderr
     assert "(b)" in r.stdout
+
+
+@pytest.mark.skipif(not (wrinkle.relax.available() and tool_path()),
+                    reason="needs the relaxer and the wrinkle tool")
+def test_paper_figures_baseline_compares_case_by_case(tmp_path):
+    """examples/paper_figures.py --sections c --tag T --baseline: files
+    fig4e_T_ell_par.{png,json}; a sweep compared with itself has a zero
+    energy difference, the same class and defects and the same median for
+    every converged case; --tag without --sections c is refused."""
+    fields = tmp_path / "fields"
+    fields.mkdir()
+    r = subprocess.run([tool_path(), "sweep", "--taus", "6", "--bonds",
+                        "3,30", "--sqrt-bo-eps", "0.1", "--nr", "24",
+                        "--ntheta", "64", "--rout", "6", "--max-steps", "600",
+                        "--ftol", "1e-3", "--save-fields", str(fields),
+                        "--out", str(tmp_path / "sw")],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    script = str(ROOT / "examples" / "paper_figures.py")
+    sw = [str(tmp_path / "sw"), str(fields)]
+    out = tmp_path / "figs"
+    r = subprocess.run([sys.executable, script, *sw, "--sections", "c",
+                        "--tag", "again", "--baseline", *sw, "--figures",
+                        str(out), "--data", str(out)], env=_env(),
+                       cwd=str(ROOT), capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (out / "fig4e_again_ell_par.png").stat().st_size > 5000
+    import csv
+    import json
+    rows = list(csv.DictReader(open(tmp_path / "sw" / "results.csv")))
+    d = json.load(open(out / "fig4e_again_ell_par.json"))
+    conv = [w for w in rows if w["converged"] == "yes"]
+    assert len(d["comparison"]) == len(conv)
+    for c in d["comparison"]:
+        assert c["de"] == 0.0 and c["cls"] == c["cls_baseline"]
+        assert c["n_defects"] == c["n_defects_baseline"]
+        assert c["ratio"] == c["ratio_baseline"]
+    bad = subprocess.run([sys.executable, script, *sw, "--tag", "x"],
+                         env=_env(), cwd=str(ROOT), capture_output=True,
+                         text=True, timeout=60)
+    assert bad.returncode == 2 and "--sections c" in bad.stderr
+
+
+@pytest.mark.skipif(not (wrinkle.relax.available() and tool_path()),
+                    reason="needs the relaxer and the wrinkle tool")
+def test_paper_case_measure_without_checkpoint(tmp_path):
+    """examples/paper_case.measure on a run directory without its
+    checkpoint (a sweep's saved fields: zeta.npy, radii.npy, sheet.json)
+    gives the same extent, class and measures as with it (wr_case_measure
+    reads zeta only), and refuses radii that are not the default grid."""
+    import shutil
+    import numpy as np
+    sys.path.insert(0, str(ROOT / "examples"))
+    import paper_case
+    run = tmp_path / "run"
+    r = subprocess.run([tool_path(), "relax", "--tau", "6", "--bond", "20",
+                        "--sqrt-bo-eps", "0.1", "--rout", "6", "--nr", "30",
+                        "--ntheta", "96", "--max-steps", "300",
+                        "--out", str(run)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode in (0, 1), r.stderr  # 1: not converged, still written
+    bare = tmp_path / "bare"
+    bare.mkdir()
+    for name in ("zeta.npy", "radii.npy", "sheet.json"):
+        shutil.copyfile(run / name, bare / name)
+    p = wrinkle.rundir.read_sheet_json(str(run)).params
+    a = paper_case.measure(str(run), p)
+    b = paper_case.measure(str(bare), p)
+    assert (a["L"] == b["L"]) or (np.isnan(a["L"]) and np.isnan(b["L"]))
+    assert a["L_fit"] == b["L_fit"] or (np.isnan(a["L_fit"]) and
+                                        np.isnan(b["L_fit"]))
+    assert np.array_equal(a["inside"], b["inside"])
+    assert a["summary"] == b["summary"]
+    assert np.array_equal(a["ell_par"], b["ell_par"], equal_nan=True)
+    n = np.load(bare / "radii.npy").size
+    np.save(bare / "radii.npy", np.geomspace(1.0, 6.0, n))  # not the grid
+    with pytest.raises(ValueError, match="default grid"):
+        paper_case.measure(str(bare), p)
