@@ -95,6 +95,13 @@ int sweep_case_parse(const char *a, const char *v, sweep_case_opts *o)
         o->seed = (unsigned long long)x;
     } else if (!strcmp(a, "--protocol")) {
         rc = cli_parse_name(a, wr_protocol_parse(v, &o->po));
+        char spec[sizeof ((wr_sweep_row *)0)->protocol];
+        if (!rc && wr_protocol_format(&o->po, spec, sizeof spec) != WR_OK) {
+            cli_error("%s %s: its canonical spec does not fit the %zu "
+                      "characters of the table's protocol column: give "
+                      "fewer digits", a, v, sizeof spec - 1);
+            rc = -1;
+        }
         o->have_protocol = !rc;
         o->protocol = v;
     } else if (!strcmp(a, "--save-fields")) {
@@ -209,7 +216,9 @@ static wr_status relax_case(const sweep_case_opts *o, const wr_sweep_case *c,
         wr_case_result_free(&cr);
         return s;
     }
-    snprintf(w->protocol, sizeof w->protocol, "%.95s", cr.protocol);
+    /* fits: sweep_case_parse refused a longer canonical spec */
+    snprintf(w->protocol, sizeof w->protocol, "%.*s",
+             (int)(sizeof w->protocol - 1), cr.protocol);
     wr_status st = cr.status;
     /* a fault (WR_ENUMERIC, ...) has no stop of its own to record */
     w->stop = st == WR_OK || st == WR_EMAXITER || st == WR_EMAXTIME ||

@@ -185,9 +185,21 @@ wr_status wr_protocol_parse(const char *spec, wr_protocol_options *o)
     return WR_OK;
 }
 
+/* x with the fewest significant digits (1 to 17) that read back as x. */
+static const char *shortest(char out[32], double x)
+{
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(out, 32, "%.*g", prec, x);
+        if (strtod(out, NULL) == x)
+            break;
+    }
+    return out;
+}
+
 wr_status wr_protocol_format(const wr_protocol_options *o, char *buf,
                              size_t cap)
 {
+    char a[32], b[32], c[32];
     static const char *f = "wr_protocol_format";
     WR_TRY(wr_check_ptr(o, f, "o"));
     WR_TRY(wr_check_ptr(buf, f, "buf"));
@@ -197,19 +209,21 @@ wr_status wr_protocol_format(const wr_protocol_options *o, char *buf,
     int w;
     switch (o->kind) {
     case WR_PROTOCOL_RAMP:
-        w = snprintf(buf, cap, "ramp:steps=%u,start=%.17g", o->steps, o->start);
+        w = snprintf(buf, cap, "ramp:steps=%u,start=%s", o->steps,
+                     shortest(a, o->start));
         break;
     case WR_PROTOCOL_ANNEAL:
-        w = snprintf(buf, cap, "anneal:kicks=%u,amp=%.17g,decay=%.17g",
-                     o->kicks, o->amp, o->decay);
+        w = snprintf(buf, cap, "anneal:kicks=%u,amp=%s,decay=%s", o->kicks,
+                     shortest(a, o->amp), shortest(b, o->decay));
         break;
     case WR_PROTOCOL_MULTISTART:
         w = snprintf(buf, cap, "multistart:starts=%u", o->starts);
         break;
     case WR_PROTOCOL_LOWEST:
-        w = snprintf(buf, cap, "lowest:steps=%u,kicks=%u,start=%.17g,"
-                     "amp=%.17g,decay=%.17g,seeded=%u", o->steps, o->kicks,
-                     o->start, o->amp, o->decay, o->seeded);
+        w = snprintf(buf, cap, "lowest:steps=%u,kicks=%u,start=%s,amp=%s,"
+                     "decay=%s,seeded=%u", o->steps, o->kicks,
+                     shortest(a, o->start), shortest(b, o->amp),
+                     shortest(c, o->decay), o->seeded);
         break;
     default:
         w = snprintf(buf, cap, "%s", n);

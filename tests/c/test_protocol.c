@@ -90,6 +90,22 @@ static void test_specs(void **state)
     assert_int_equal(po.seeded, 0);
     assert_int_equal(wr_protocol_parse("anneal:kicks=2,amp=0.3", &po), WR_OK);
     assert_int_equal(po.kicks, 2);
+    /* the canonical spec prints each number with the fewest digits that
+     * read back exactly (0.3, not 0.29999999999999999), so that a sweep's
+     * protocol column holds it; 0.1 + 0.2 needs all 17 */
+    assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
+    assert_string_equal(buf, "anneal:kicks=2,amp=0.3,decay=0.5");
+    po.amp = 0.1 + 0.2;
+    assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
+    assert_string_equal(buf, "anneal:kicks=2,amp=0.30000000000000004,decay=0.5");
+    wr_protocol_options back;
+    assert_int_equal(wr_protocol_parse(buf, &back), WR_OK);
+    assert_true(back.amp == 0.1 + 0.2 && back.decay == 0.5);
+    assert_int_equal(wr_protocol_parse("lowest:start=0.3,amp=0.3,decay=0.3",
+                                       &po), WR_OK);
+    assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
+    assert_string_equal(buf, "lowest:steps=4,kicks=2,start=0.3,amp=0.3,"
+                             "decay=0.3,seeded=1");
     assert_int_equal(wr_protocol_parse("multistart:5", &po), WR_OK);
     assert_int_equal(po.starts, 5);
     const char *bad[][2] = {

@@ -153,6 +153,11 @@ expect 2 relax --force=1
 grep -q "option --force takes no value" "$tmp/err" || { echo "FAIL: flag with a value"; fails=$((fails + 1)); }
 expect 2 sweep --taus 3 --bnds 1
 grep -q "did you mean --bonds?" "$tmp/err" || { echo "FAIL: sweep suggestion"; cat "$tmp/err"; fails=$((fails + 1)); }
+# a protocol whose canonical spec would not fit the table's column is refused
+# (it was cut at 95 characters); 0.3 is written 0.3, so an ordinary one fits
+expect 2 sweep --taus 3 --bonds 1 --sqrt-bo-eps 0.01 --synthetic 1,1 --out "$tmp/swp" \
+    --protocol lowest:steps=64,kicks=64,start=0.30000000000000004,amp=0.30000000000000004,decay=0.30000000000000004
+grep -q "does not fit the 95 characters of the table's protocol column" "$tmp/err" || { echo "FAIL: long protocol"; cat "$tmp/err"; fails=$((fails + 1)); }
 expect 0 gl --tau 6 --bond 27 --sqrt-bo-eps 0.01 --rmin=2.2 --rmax 2.6 --nr 4 \
     --ntheta 16 --max-ev 0 --json
 pycheck "j['rmin'] == 2.2 and j['evaluations'] == 0"
