@@ -6,7 +6,7 @@ sheet.json) and writes three figures and their tables.
     /usr/bin/python3 examples/paper_figures.py SWEEP_DIR FIELDS_DIR \\
         [--also SWEEP_DIR2 FIELDS_DIR2 ...] [--figures docs/figures]
         [--data docs/data] [--tau-eh T] [--sections abc]
-        [--tag NAME --baseline SWEEP_DIR0 FIELDS_DIR0]
+        [--tag NAME --baseline SWEEP_DIR0 FIELDS_DIR0 ...]
 
 --also adds the cases of another sweep (e.g. one tau run on its own): the
 boundary and the fit are then computed from all tables together.
@@ -358,9 +358,11 @@ def main():
     ap.add_argument("--tag", default="",
                     help="(c) only: written as fig4e_TAG_ell_par.{png,json} "
                          "and titled 'Fig. 4E, TAG states'")
-    ap.add_argument("--baseline", nargs=2, metavar=("SWEEP", "FIELDS"),
+    ap.add_argument("--baseline", nargs=2, action="append", default=[],
+                    metavar=("SWEEP", "FIELDS"),
                     help="(c) only: a sweep of the same cases (e.g. seeded "
-                         "starts) drawn in grey and compared case by case")
+                         "starts) drawn in grey and compared case by case "
+                         "(repeat it for the sweeps of --also)")
     ap.add_argument("--baseline-name", default="baseline",
                     help="(c) the baseline's legend entry")
     a = ap.parse_args()
@@ -372,7 +374,7 @@ def main():
     rows = read_table(a.sweep, a.fields)
     for sw, fl in a.also:
         rows += read_table(sw, fl)
-    base = read_table(*a.baseline) if a.baseline else None
+    base = [w for sw, fl in a.baseline for w in read_table(sw, fl)] or None
     os.makedirs(a.figures, exist_ok=True)
     os.makedirs(a.data, exist_ok=True)
     taus = sorted({w["tau"] for w in rows})
