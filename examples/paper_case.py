@@ -48,13 +48,16 @@ def measure_handle(run, p, r, z):
     if os.path.exists(ck):
         return relax.Relaxer.from_checkpoint(ck)
     rx = relax.Relaxer(p, nr=r.size, ntheta=z.shape[1])
-    if not np.allclose(rx.radii, r, rtol=1e-12, atol=0.0):
+    try:
+        if not np.allclose(rx.radii, r, rtol=1e-12, atol=0.0):
+            raise ValueError("%s: no checkpoint.wrc, and its radii.npy is "
+                             "not the relaxer's default grid of %d rings"
+                             % (run, r.size))
+        zero = np.zeros_like(z)
+        rx.set_state(zero, zero, z)
+    except Exception:
         rx.close()
-        raise ValueError("%s: no checkpoint.wrc, and its radii.npy is not "
-                         "the relaxer's default grid of %d rings"
-                         % (run, r.size))
-    zero = np.zeros_like(z)
-    rx.set_state(zero, zero, z)
+        raise
     return rx
 
 

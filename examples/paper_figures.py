@@ -216,17 +216,28 @@ def compare_baseline(rows, base, fields, nradii):
     """Per case of rows (matched to base by tau and Bo): the energy above
     or below the baseline's state, the class and defects of both, and the
     median measured/Eq. 17 of each over its own picked rings."""
-    key = lambda w: (round(w["tau"], 9), round(w["bo"], 9))
-    bmap = {key(w): w for w in base}
-    out = []
+    def key(w):  # the sheet: tau, Bo and the softness
+        return tuple("%.12g" % w[k] for k in ("tau", "bo", "eps"))
+    bmap = {}
+    for w in base:
+        if key(w) in bmap:
+            raise SystemExit("paper_figures: the baselines hold tau %g, Bo "
+                             "%g, eps %g twice" % (w["tau"], w["bo"], w["eps"]))
+        bmap[key(w)] = w
+    out, unmatched = [], 0
     for w in rows:
         b = bmap.get(key(w))
         if b is None or w["converged"] != "yes" or b["converged"] != "yes":
+            unmatched += 1
             continue
-        rec = dict(tau=w["tau"], bo=w["bo"], energy=w["energy"],
-                   energy_baseline=b["energy"],
-                   de=w["energy"] - b["energy"],
-                   de_rel=(w["energy"] - b["energy"]) / abs(b["energy"]),
+        de = w["energy"] - b["energy"]
+        rec = dict(id=w["id"], sweep=w["sweep"], id_baseline=b["id"],
+                   sweep_baseline=b["sweep"], tau=w["tau"], bo=w["bo"],
+                   eps=w["eps"], energy=finite_or_none(w["energy"]),
+                   energy_baseline=finite_or_none(b["energy"]),
+                   de=finite_or_none(de),
+                   de_rel=finite_or_none(de / abs(b["energy"]))
+                   if b["energy"] != 0 else None,
                    cls=w["class"], cls_baseline=b["class"],
                    n_defects=int(w["n_defects"]),
                    n_defects_baseline=int(b["n_defects"]))
@@ -239,14 +250,22 @@ def compare_baseline(rows, base, fields, nradii):
                     q = median_ratio(m, pick)
             rec["ratio" + tag] = finite_or_none(q)
         out.append(rec)
-        fr = lambda v: "%.3f" % v if v is not None else "none"
-        print("(c) tau %g Bo %.5g: E %.10f, %+.3g (%+.2g relative) from the "
+        fr = lambda v, f="%.3f": f % v if v is not None else "none"
+        print("(c) tau %g Bo %.5g: E %.10f, %s (%s relative) from the "
               "baseline's; %s (%d defects) against %s (%d); median "
               "measured/ell_par_eq17 %s against %s" % (
-                  w["tau"], w["bo"], w["energy"], rec["de"], rec["de_rel"],
-                  w["class"], rec["n_defects"], b["class"],
-                  rec["n_defects_baseline"], fr(rec["ratio"]),
+                  w["tau"], w["bo"], w["energy"], fr(rec["de"], "%+.3g"),
+                  fr(rec["de_rel"], "%+.2g"), w["class"], rec["n_defects"],
+                  b["class"], rec["n_defects_baseline"], fr(rec["ratio"]),
                   fr(rec["ratio_baseline"])))
+    n_lower = sum(r["de"] is not None and r["de"] < 0 for r in out)
+    n_same = sum(r["de"] == 0 for r in out)
+    print("(c) %d cases compared (%d without a converged match in the "
+          "baseline): %d lower than the baseline's state, %d equal, %d "
+          "higher; %d changed class" % (
+              len(out), unmatched, n_lower, n_same,
+              len(out) - n_lower - n_same,
+              sum(r["cls"] != r["cls_baseline"] for r in out)))
     return out
 
 
@@ -368,7 +387,9 @@ def main():
     a = ap.parse_args()
     if set(a.sections) - set("abc") or not a.sections:
         ap.error("--sections: letters of abc, not %r" % a.sections)
-    if (a.tag or a.baseline) and a.sections != "c":
+    if a.tag and not a.tag.replace("_", "").replace("-", "").isalnum():
+        ap.error("--tag %r: letters, digits, - and _ only" % a.tag)
+    if (a.tag or a.baseline) and set(a.sections) != {"c"}:
         ap.error("--tag and --baseline belong to section (c): add "
                  "--sections c")
     rows = read_table(a.sweep, a.fields)

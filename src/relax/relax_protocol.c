@@ -4,6 +4,7 @@
  * destruction and accessors.  The stage loop that keeps the lowest
  * converged state at the target parameters is in relax_protocol_run.c,
  * the side-file checkpoint in relax_protocol_checkpoint.c. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -185,10 +186,14 @@ wr_status wr_protocol_parse(const char *spec, wr_protocol_options *o)
     return WR_OK;
 }
 
-/* x with the fewest significant digits (1 to 17) that read back as x. */
+/* x with the fewest significant digits (up to 17) that read back as x,
+ * and at least the digits of its integer part (20, not 2e+01). */
 static const char *shortest(char out[32], double x)
 {
-    for (int prec = 1; prec <= 17; prec++) {
+    int prec = 1;
+    if (fabs(x) >= 10.0 && isfinite(x))
+        prec = fabs(x) >= 1e17 ? 17 : (int)floor(log10(fabs(x))) + 1;
+    for (; prec <= 17; prec++) {
         snprintf(out, 32, "%.*g", prec, x);
         if (strtod(out, NULL) == x)
             break;

@@ -106,6 +106,14 @@ static void test_specs(void **state)
     assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
     assert_string_equal(buf, "lowest:steps=4,kicks=2,start=0.3,amp=0.3,"
                              "decay=0.3,seeded=1");
+    po.start = 100.0; /* the largest values: not 1e+02 */
+    po.amp = 10.0;
+    po.decay = 1e-5;
+    assert_int_equal(wr_protocol_format(&po, buf, sizeof buf), WR_OK);
+    assert_string_equal(buf, "lowest:steps=4,kicks=2,start=100,amp=10,"
+                             "decay=1e-05,seeded=1");
+    assert_int_equal(wr_protocol_parse(buf, &back), WR_OK);
+    assert_true(back.start == 100.0 && back.amp == 10.0 && back.decay == 1e-5);
     assert_int_equal(wr_protocol_parse("multistart:5", &po), WR_OK);
     assert_int_equal(po.starts, 5);
     const char *bad[][2] = {

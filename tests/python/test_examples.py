@@ -191,42 +191,59 @@ def test_paper_figures_on_a_small_sweep(tmp_path):
                     reason="needs the relaxer and the wrinkle tool")
 def test_paper_figures_baseline_compares_case_by_case(tmp_path):
     """examples/paper_figures.py --sections c --tag T --baseline: files
-    fig4e_T_ell_par.{png,json}; a sweep compared with itself has a zero
-    energy difference, the same class and defects and the same median for
-    every converged case; --tag without --sections c is refused."""
-    fields = tmp_path / "fields"
-    fields.mkdir()
-    r = subprocess.run([tool_path(), "sweep", "--taus", "6", "--bonds",
-                        "3,30", "--sqrt-bo-eps", "0.1", "--nr", "24",
-                        "--ntheta", "64", "--rout", "6", "--max-steps", "600",
-                        "--ftol", "1e-3", "--save-fields", str(fields),
-                        "--out", str(tmp_path / "sw")],
-                       capture_output=True, text=True, timeout=300)
-    assert r.returncode == 0, r.stderr
-    script = str(ROOT / "examples" / "paper_figures.py")
-    sw = [str(tmp_path / "sw"), str(fields)]
-    out = tmp_path / "figs"
-    r = subprocess.run([sys.executable, script, *sw, "--sections", "c",
-                        "--tag", "again", "--baseline", *sw, "--figures",
-                        str(out), "--data", str(out)], env=_env(),
-                       cwd=str(ROOT), capture_output=True, text=True,
-                       timeout=300)
-    assert r.returncode == 0, r.stdout + r.stderr
-    assert (out / "fig4e_again_ell_par.png").stat().st_size > 5000
+    fig4e_T_ell_par.{png,json}; against a sweep of other seeds each case is
+    paired with the baseline's case of the same (tau, Bo, eps), and its
+    energy difference and classes are those of the two tables; a baseline
+    holding a case twice, --tag without --sections c and a --tag that is
+    not a file name are refused."""
     import csv
     import json
-    rows = list(csv.DictReader(open(tmp_path / "sw" / "results.csv")))
+    sweeps = {}
+    for name, seed in (("sw", "1"), ("base", "2")):
+        fields = tmp_path / ("fields_" + name)
+        fields.mkdir()
+        r = subprocess.run([tool_path(), "sweep", "--taus", "6", "--bonds",
+                            "3,30", "--sqrt-bo-eps", "0.1", "--nr", "24",
+                            "--ntheta", "64", "--rout", "6", "--seed", seed,
+                            "--max-steps", "3000", "--converge", "either",
+                            "--ftol", "1e-3", "--save-fields", str(fields),
+                            "--out", str(tmp_path / name)],
+                           capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        sweeps[name] = [str(tmp_path / name), str(fields)]
+    script = str(ROOT / "examples" / "paper_figures.py")
+    out = tmp_path / "figs"
+    r = subprocess.run([sys.executable, script, *sweeps["sw"], "--sections",
+                        "c", "--tag", "again", "--baseline", *sweeps["base"],
+                        "--figures", str(out), "--data", str(out)],
+                       env=_env(), cwd=str(ROOT), capture_output=True,
+                       text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (out / "fig4e_again_ell_par.png").stat().st_size > 5000
+    table = {n: {w["id"]: w for w in csv.DictReader(
+        open(tmp_path / n / "results.csv"))} for n in sweeps}
     d = json.load(open(out / "fig4e_again_ell_par.json"))
-    conv = [w for w in rows if w["converged"] == "yes"]
-    assert len(d["comparison"]) == len(conv)
+    conv = [i for i, w in table["sw"].items() if w["converged"] == "yes"]
+    assert conv and len(d["comparison"]) == len(conv)
     for c in d["comparison"]:
-        assert c["de"] == 0.0 and c["cls"] == c["cls_baseline"]
-        assert c["n_defects"] == c["n_defects_baseline"]
-        assert c["ratio"] == c["ratio_baseline"]
-    bad = subprocess.run([sys.executable, script, *sw, "--tag", "x"],
-                         env=_env(), cwd=str(ROOT), capture_output=True,
-                         text=True, timeout=60)
-    assert bad.returncode == 2 and "--sections c" in bad.stderr
+        w, b = table["sw"][str(c["id"])], table["base"][str(c["id_baseline"])]
+        assert (w["tau"], w["bo"]) == (b["tau"], b["bo"])
+        assert c["de"] == float(w["energy"]) - float(b["energy"])
+        assert (c["cls"], c["cls_baseline"]) == (w["class"], b["class"])
+    assert "%d cases compared" % len(conv) in r.stdout
+    twice = subprocess.run([sys.executable, script, *sweeps["sw"],
+                            "--sections", "c", "--baseline", *sweeps["base"],
+                            "--baseline", *sweeps["base"], "--figures",
+                            str(out), "--data", str(out)], env=_env(),
+                           cwd=str(ROOT), capture_output=True, text=True,
+                           timeout=300)
+    assert twice.returncode != 0 and "twice" in twice.stderr
+    for args, msg in ((["--tag", "x"], "--sections c"),
+                      (["--sections", "c", "--tag", "../x"], "--tag")):
+        bad = subprocess.run([sys.executable, script, *sweeps["sw"], *args],
+                             env=_env(), cwd=str(ROOT), capture_output=True,
+                             text=True, timeout=60)
+        assert bad.returncode == 2 and msg in bad.stderr, bad.stderr
 
 
 @pytest.mark.skipif(not (wrinkle.relax.available() and tool_path()),
@@ -258,7 +275,8 @@ def test_paper_case_measure_without_checkpoint(tmp_path):
     assert a["L_fit"] == b["L_fit"] or (np.isnan(a["L_fit"]) and
                                         np.isnan(b["L_fit"]))
     assert np.array_equal(a["inside"], b["inside"])
-    assert a["summary"] == b["summary"]
+    for x, y in zip(a["summary"], b["summary"]):  # NaN for a flat sheet
+        assert x == y or (x != x and y != y)
     assert np.array_equal(a["ell_par"], b["ell_par"], equal_nan=True)
     n = np.load(bare / "radii.npy").size
     np.save(bare / "radii.npy", np.geomspace(1.0, 6.0, n))  # not the grid
