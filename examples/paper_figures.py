@@ -266,7 +266,24 @@ def compare_baseline(rows, base, fields, nradii):
               len(out), unmatched, n_lower, n_same,
               len(out) - n_lower - n_same,
               sum(r["cls"] != r["cls_baseline"] for r in out)))
-    return out
+    both = [r for r in out if r["ratio"] is not None and
+            r["ratio_baseline"] is not None]
+    paired = None
+    if both:
+        q = np.array([r["ratio"] for r in both])
+        q0 = np.array([r["ratio_baseline"] for r in both])
+        paired = dict(cases=len(both), median=float(np.median(q)),
+                      median_baseline=float(np.median(q0)),
+                      higher=int(np.sum(q > q0 + 5e-4)),
+                      lower=int(np.sum(q < q0 - 5e-4)))
+        print("(c) the %d cases with a buffer spacing in both: median over "
+              "cases of the per-case median measured/ell_par_eq17 %.3f "
+              "against the baseline's %.3f; %d higher, %d lower, %d within "
+              "5e-4" % (len(both), paired["median"],
+                        paired["median_baseline"], paired["higher"],
+                        paired["lower"], len(both) - paired["higher"]
+                        - paired["lower"]))
+    return out, paired
 
 
 def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
@@ -287,6 +304,8 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
         ax.plot(e17[ok], meas[ok], "o", ms=6, mfc="none", color="0.6",
                 label="%s (%d cases)" % (base_name, len(basepts)) if k == 0
                 else None)
+    import matplotlib
+    colours = matplotlib.colormaps["tab10" if len(rich) <= 10 else "tab20"]
     for w in rich:
         m = measure(w, fields)
         okr, pick = picked_rings(m, nradii)
@@ -305,7 +324,7 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
         allm += list(meas[ok])
         alle += list(e17[ok])
         aller += list(e17r[ok])
-        ax.plot(e17[ok], meas[ok], "o", ms=4,
+        ax.plot(e17[ok], meas[ok], "o", ms=4, color=colours(len(out)),
                 label="tau %g, Bo %.3g" % (w["tau"], w["bo"]))
         out.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"],
                         r=[float(x) for x in m["r"][pick]],
@@ -348,9 +367,9 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
                  % label)
     ax.legend(fontsize="x-small", ncol=2)
     plot.save(fig, os.path.join(figdir, "fig4e%s_ell_par.png" % tag))
-    comparison = (compare_baseline(rows, base, fields, nradii)
-                  if base else None)
-    extra = dict(comparison=comparison) if base else {}
+    comparison, paired = (compare_baseline(rows, base, fields, nradii)
+                          if base else (None, None))
+    extra = dict(comparison=comparison, paired=paired) if base else {}
     json.dump(dict(extra, cases=out, median_ratio=finite_or_none(
         np.median(allm / alle)) if allm.size else None,
         median_ratio_residual=finite_or_none(

@@ -1140,6 +1140,98 @@ def _demo_entries():
             for doc in (R, "docs/python.md")]
 
 
+def _fig4e_lowest_entries():
+    """docs/figures.md (c'): Fig. 4E from the lowest states, through the
+    JSON examples/paper_figures.py --tag lowest --baseline wrote."""
+    D = "docs/figures.md"
+    W = r"\s+"
+    cmp_ = lambda d: d["comparison"]
+    case = lambda d, tau, bo: next(c for c in d["comparison"]
+                                   if abs(c["tau"] - tau) < 1e-9
+                                   and abs(c["bo"] - bo) < 1e-3 * bo)
+    deep = lambda d: [c["ratio"] for c in d["comparison"]
+                      if abs(c["bo"] - 4 * 450 * (c["tau"] - 2) ** -3)
+                      < 1e-6 * c["bo"]]
+    lower = lambda d: [c for c in cmp_(d) if c["de"] < 0]
+    return [
+        Entry(D, "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 4,5,6,7,8 --bonds 4 ",
+              "skip", reason="the five deeper Fig. 4E cases, lowest and "
+              "seeded (20 minutes on two ranks); checked through "
+              "docs/data/fig4e_lowest_ell_par.json"),
+        Entry(D, "Fig. 4E lowest", "json", shown=False,
+              json="docs/data/fig4e_lowest_ell_par.json", claims=claims(
+                  D,
+                  (r"All (23) runs converged", lambda d: len(cmp_(d))),
+                  (r"\((21) of 23 lower, 2", lambda d: len(lower(d))),
+                  (r"lower, (2)" + W + r"the same state",
+                   lambda d: sum(c["de"] == 0 for c in cmp_(d))),
+                  (r"none higher\), by (1\.2e-9) to",
+                   lambda d: min(-c["de_rel"] for c in lower(d))),
+                  (r"1\.2e-9 to (3\.7e-4) of",
+                   lambda d: max(-c["de_rel"] for c in lower(d))),
+                  (r"`\|E\|`\. (1) of the 23" + W + r"cases changes class", lambda d: sum(
+                      c["cls"] != c["cls_baseline"] for c in cmp_(d))),
+                  (r"Over the (11) cases with a", lambda d: d["paired"]["cases"]),
+                  (r"median of the per-case medians is" + W + r"(0\.611)",
+                   lambda d: d["paired"]["median"]),
+                  (r"against (0\.634) in the seeded",
+                   lambda d: d["paired"]["median_baseline"]),
+                  (r"ones; (5) cases go" + W + "down",
+                   lambda d: d["paired"]["lower"]),
+                  (r"down, (2) up, 4 stay", lambda d: d["paired"]["higher"]),
+                  (r"up, (4) stay within", lambda d: d["paired"]["cases"]
+                   - d["paired"]["lower"] - d["paired"]["higher"]),
+                  (r"median of (0\.623) \(quartiles", lambda d: d["median_ratio"]),
+                  (r"\(quartiles (0\.551) to 0\.673; 11 cases",
+                   lambda d: _fig4e_pct(d, 25)),
+                  (r"\(quartiles 0\.551 to (0\.673); 11 cases",
+                   lambda d: _fig4e_pct(d, 75)),
+                  (r"0\.673; (11) cases, 55 points", lambda d: len(d["cases"])),
+                  (r"11 cases, (55) points\)", lambda d: d["points"]),
+                  (r"against" + W + r"(0\.655) for the seeded sweep",
+                   lambda d: committed("docs/data/fig4e_ell_par.json")["median_ratio"]),
+                  (r"tau 4 Bo 112: (0\.778) to 0\.683",
+                   lambda d: case(d, 4, 112.5)["ratio_baseline"]),
+                  (r"tau 4 Bo 112: 0\.778 to (0\.683)",
+                   lambda d: case(d, 4, 112.5)["ratio"]),
+                  (r"tau 5 Bo 66\.7: (1\.220) to 0\.498",
+                   lambda d: case(d, 5, 66.667)["ratio_baseline"]),
+                  (r"tau 5 Bo 66\.7: 1\.220 to (0\.498)",
+                   lambda d: case(d, 5, 66.667)["ratio"]),
+                  (r"medians of (0\.498) to 0\.571 in", lambda d: min(deep(d))),
+                  (r"medians of 0\.498 to (0\.571) in", lambda d: max(deep(d))),
+                  (r"The (5) deeper cases", lambda d: len(deep(d))))),
+        Entry(R, "Fig. 4E lowest", "json", shown=False,
+              json="docs/data/fig4e_lowest_ell_par.json", claims=claims(
+                  R,
+                  (r"protocol in every case, (23) cases", lambda d: len(cmp_(d))),
+                  (r"cases" + W + r"with (5) deeper", lambda d: len(deep(d))),
+                  (r"over the (11) cases with buffers in both",
+                   lambda d: d["paired"]["cases"]),
+                  (r"median" + W + r"ratio is (0\.611) against",
+                   lambda d: d["paired"]["median"]),
+                  (r"against the seeded (0\.634):",
+                   lambda d: d["paired"]["median_baseline"]),
+                  (r"every lowest state is" + W + r"at or below its seeded "
+                   r"state \((0) higher\)",
+                   lambda d: sum(c["de"] > 0 for c in cmp_(d))))),
+    ]
+
+
+def _fig4e_pct(d, q):
+    import numpy as np
+    return float(np.percentile(_fig4e_q(d), q))
+
+
+def _fig4e_q(d):
+    """measured / Eq. 17 (TFT L) at every point of a Fig. 4E JSON."""
+    import numpy as np
+    return np.array([m / e for c in d["cases"]
+                     for m, e in zip(c["ell_par"], c["ell_par_eq17"])
+                     if m is not None and e is not None])
+
+
 ENTRIES += (_demo_entries() + _docs_entries() + _paper_case_entries()
             + _paper_lowest_entries() + _units_entries()
-            + _case_entries() + _experiments_entries() + _low_lying_entries())
+            + _case_entries() + _experiments_entries() + _low_lying_entries()
+            + _fig4e_lowest_entries())
