@@ -10,9 +10,12 @@ Cases: R_out 12, Y 1e3, nu 0.3 on their automatic grids, at
 sqrt(Bo eps) = 0.03 (tau, Bo) = (4, 112), (5, 20), (6, 14), (7, 7.2), each
 relaxed by `wrinkle relax --protocol SPEC --seed K` for (SPEC, K) in
 STATES (seeds 1..5; ramp, anneal:2 and lowest from seed 1); and the
-paper's case (tau 6, Bo 27, sqrt(Bo eps) 0.01, seed 5), whose two states
-(seed, lowest) are taken over with --adopt from runs made beforehand
-(about 4 and 12 CPU minutes); it is relaxed only if named in --cases.  `multistart:4` is not relaxed
+paper's case (tau 6, Bo 27, sqrt(Bo eps) 0.01) with the 8 states of
+PAPER_STATES: seeds 1..5, and ramp, lowest (seeded=0) and the library's
+lowest (seeded=1) from seed 5.  Three of them (seed 5, both lowest) are
+taken over with --adopt from runs made beforehand (about 4, 12 and 13 CPU
+minutes); the others are relaxed only if the case is named in --cases
+(an adopted state is never relaxed).  `multistart:4` is not relaxed
 again: its stages are the seeded runs from seeds 1..4 bit for bit
 (tests/c/test_protocol.c), so its state is the lowest of those four and
 its cost their sum.
@@ -44,8 +47,10 @@ docs/low_lying.md.
 
     OMP_NUM_THREADS=1 nice /usr/bin/python3 studies/low_lying.py \\
         --work /work/runs/lowlying --jobs 2 \\
+        --cases tau4_bo112,tau5_bo20,tau6_bo14,tau7_bo7.2,paper \\
         --adopt paper/seed-s5=/work/runs/auto2 \\
         --adopt paper/lowest-s5=/work/runs/p19/lowest \\
+        --adopt paper/lowest_seeded1-s5=/work/runs/s20/lowest \\
         --out docs/data/low_lying --figure docs/figures/low_lying.png \\
         --markdown
 
@@ -77,8 +82,12 @@ Case = namedtuple("Case", "name tau bo sqrt_bo_eps eps_arg states")
 # (protocol spec, seed) of each state of a case
 STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4),
           ("seed", 5), ("ramp", 1), ("anneal:2", 1), ("lowest", 1))
-# the paper's case: the seeded run of docs/paper_case.md and `lowest`
-PAPER_STATES = (("seed", 5), ("lowest", 5))
+# the paper's case: seeds 1 to 5 (seed 5 the run of docs/paper_case.md),
+# ramp from seed 5, the study's lowest (seeded=0) and the library's
+# lowest (seeded=1) from seed 5
+PAPER_STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4),
+                ("seed", 5), ("ramp", 5), ("lowest", 5),
+                ("lowest:seeded=1", 5))
 # the study's `lowest` is the plan `lowest` had when it was made, ramp then
 # kicks (the library's lowest now first relaxes the seeded start: seeded=1)
 RUN_SPEC = {"lowest": "lowest:seeded=0"}
@@ -101,7 +110,7 @@ FIELDS = ("zeta.npy", "u_r.npy", "u_theta.npy", "radii.npy", "sheet.json",
 
 
 def tag(spec, seed):
-    return "%s-s%d" % (spec.replace(":", "_"), seed)
+    return "%s-s%d" % (spec.replace(":", "_").replace("=", ""), seed)
 
 
 def params(case):
@@ -344,7 +353,7 @@ def case_summary(case, states):
     energies and CPU seconds (with multistart:4), their gain below the
     seeded state of the same seed per CPU second, the groups of states
     within SAME_E of each other, and Spearman's correlations of dE with the
-    number of zones, of defects and with ell/Eq17."""
+    number of zones, of defects, with the zones' span and with ell/Eq17."""
     p = params(case)
     e0 = min(s["energy"] for s in states)
     group = None
@@ -374,6 +383,7 @@ def case_summary(case, states):
     corr = dict(
         zones=spearman(dE, [s["zones"] for s in states]),
         defects=spearman(dE, [s["defects"] for s in states]),
+        span=spearman(dE, [s["zone_span_over_lambda"] for s in states]),
         ell_over_eq17=spearman(dE, [med(s["ell_over_eq17"])
                                     for s in states]))
     return dict(name=case.name, tau=case.tau, bo=case.bo,
@@ -400,13 +410,13 @@ def table(cases):
                                 c["L_tft"], c["L_residual"],
                                 states[0]["nr"], states[0]["ntheta"],
                                 c["e_lowest"]))
-        out.append("%-12s %4s %-14s %12s %6s %7s %5s %7s %7s %7s %4s %3s "
+        out.append("%-15s %4s %-14s %12s %6s %7s %5s %7s %7s %7s %4s %3s "
                    "%5s %5s %5s %5s %6s  %s" % (
                        "protocol", "seed", "kept stage", "dE", "steps",
                        "CPU s", "def", "ell/17", "res17", "zw/17", "nwin",
                        "zn", "zdef", "stray", "m/mb", "mb_lo", "L_meas", "same as"))
         for s in sorted(states, key=lambda s: s["energy"]):
-            out.append("%-12s %4d %-14s %12.4e %6d %7s %5d %7s %7s %7s %4d "
+            out.append("%-15s %4d %-14s %12.4e %6d %7s %5d %7s %7s %7s %4d "
                        "%3d %5d %5d %5s %5s %6.4f  %s" % (
                            s["protocol"], s["seed"], s["kept_stage"] or "-",
                            s["dE"], s["steps"], fmt(s["cpu"], "%.1f"),
@@ -433,9 +443,10 @@ def table(cases):
                            if r["protocol"] == "multistart:4" else ""))
         cr = c["spearman_dE"]
         out.append("  Spearman(dE, zones) %s, (dE, defects) %s, "
-                   "(dE, ell/Eq17) %s" % (fmt(cr["zones"], "%.2f"),
-                                          fmt(cr["defects"], "%.2f"),
-                                          fmt(cr["ell_over_eq17"], "%.2f")))
+                   "(dE, span/lambda) %s, (dE, ell/Eq17) %s" % (
+                       fmt(cr["zones"], "%.2f"), fmt(cr["defects"], "%.2f"),
+                       fmt(cr["span"], "%.2f"),
+                       fmt(cr["ell_over_eq17"], "%.2f")))
         out.append("")
     return "\n".join(out)
 
@@ -491,7 +502,10 @@ def markdown(cases):
     return "\n".join(out)
 
 
-MARKERS = {"seed": "o", "ramp": "s", "anneal:2": "^", "lowest": "*"}
+MARKERS = {"seed": "o", "ramp": "s", "anneal:2": "^", "lowest": "*",
+           "lowest:seeded=1": "D"}
+# legend names: the study's lowest is the plan without the seeded stage
+NAMES = {"lowest": "lowest:seeded=0", "lowest:seeded=1": "lowest (seeded=1)"}
 
 
 def figure(cases, path):
@@ -515,7 +529,7 @@ def figure(cases, path):
                            (axes[1], s["zones"] + 0.07 * (k - 2))):
                 ax.plot(xx, y, MARKERS.get(s["protocol"], "x"),
                         color=colours(k), ms=12 if s["protocol"] == "lowest"
-                        else 7, mfc="none" if s["protocol"] == "seed"
+                        else 9 if s["protocol"] == "lowest:seeded=1" else 7, mfc="none" if s["protocol"] == "seed"
                         else colours(k), ls="none")
     axes[0].axvline(x_none - 0.03, color="0.6", lw=0.8)
     axes[0].text(x_none, 0.98, "no ring\nwith >= 6\nbuffers", ha="center",
@@ -529,7 +543,7 @@ def figure(cases, path):
                                           c["sqrt_bo_eps"]))
     for name, mk in MARKERS.items():
         axes[1].plot([], [], mk, color="k", mfc="none" if name == "seed"
-                     else "k", label=name)
+                     else "k", label=NAMES.get(name, name))
     for ax in axes:
         ax.set_yscale("log")
         ax.set_ylabel(r"$(E - E_\mathrm{lowest})/|E_\mathrm{lowest}|$ "
@@ -543,7 +557,7 @@ def figure(cases, path):
     axes[0].legend(fontsize="small", title="case (colour)", ncol=2,
                    loc="upper center", bbox_to_anchor=(0.5, -0.13))
     axes[1].legend(fontsize="small", title="protocol (marker; seed open)",
-                   ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.13))
+                   ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     plot.save(fig, path)
 
 
@@ -570,18 +584,7 @@ def main():
                     help="also print the tables of docs/low_lying.md")
     a = ap.parse_args()
     byname = {c.name: c for c in CASES}
-    todo = []
-    for name in a.cases.split(","):
-        if name not in byname:
-            ap.error("unknown case %r (cases: %s)" % (name, ", ".join(byname)))
-        c = byname[name]
-        for spec, seed in c.states:
-            d = os.path.join(a.work, c.name, tag(spec, seed))
-            if a.states and tag(spec, seed) not in a.states.split(","):
-                continue
-            if not done(d):
-                todo.append((c, spec, seed, d))
-    for item in a.adopt:
+    for item in a.adopt:  # first: an adopted state is not relaxed
         key, _, src = item.partition("=")
         cname, _, t = key.partition("/")
         c = byname.get(cname)
@@ -593,6 +596,17 @@ def main():
         d = os.path.join(a.work, cname, t)
         if not done(d):
             adopt(c, match[0][0], match[0][1], src, d)
+    todo = []
+    for name in a.cases.split(","):
+        if name not in byname:
+            ap.error("unknown case %r (cases: %s)" % (name, ", ".join(byname)))
+        c = byname[name]
+        for spec, seed in c.states:
+            d = os.path.join(a.work, c.name, tag(spec, seed))
+            if a.states and tag(spec, seed) not in a.states.split(","):
+                continue
+            if not done(d):
+                todo.append((c, spec, seed, d))
     if todo and not a.analyze_only:
         print("low_lying: %d relaxations to run, %d at a time"
               % (len(todo), a.jobs), flush=True)

@@ -874,7 +874,9 @@ LL_CASES = (("4, 112", "tau4_bo112"), ("5, 20", "tau5_bo20"),
             ("6, 14", "tau6_bo14"), ("7, 7.2", "tau7_bo7.2"))
 LL_STATES = (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4), ("seed", 5),
              ("ramp", 1), ("anneal:2", 1), ("lowest", 1))
-LL_PAPER = ("6, 27 (0.01)", "paper", (("seed", 5), ("lowest", 5)))
+LL_PAPER = ("6, 27 (0.01)", "paper",
+            (("seed", 1), ("seed", 2), ("seed", 3), ("seed", 4), ("seed", 5),
+             ("ramp", 5), ("lowest", 5), ("lowest:seeded=1", 5)))
 
 
 def ll_case(d, name):
@@ -943,17 +945,37 @@ def _low_lying_entries():
                 lambda c: c["e_lowest"])):
             table.append(Claim(doc, ll_cell(key, j), (
                 lambda name, get: lambda d: get(ll_case(d, name)))(name, get)))
-    for j, (label, name) in enumerate(LL_CASES):
+    for j, (label, name) in enumerate(LL_CASES + (LL_PAPER[:2],)):
         for row, get in (("distinct states", lambda c: c["distinct_states"]),
                          ("rho(E, zones)", lambda c: c["spearman_dE"]["zones"]),
                          ("rho(E, defects)",
                           lambda c: c["spearman_dE"]["defects"]),
+                         ("rho(E, span/lambda)",
+                          lambda c: c["spearman_dE"]["span"]),
                          ("rho(E, ell/Eq17)",
                           lambda c: c["spearman_dE"]["ell_over_eq17"])):
             table.append(Claim(doc, ll_cell((row,), j), (
                 lambda name, get: lambda d: _dash(get(ll_case(d, name))))(
                     name, get)))
-    return [Entry(doc, "/usr/bin/python3 studies/low_lying.py", "json",
+    spans = lambda d: [c["spearman_dE"]["span"] for c in d["cases"]
+                       if c["spearman_dE"]["span"] is not None]
+    paper = lambda d: ll_case(d, "paper")["states"]
+    readme = Entry(R, "low-lying states", "json", shown=False,
+                   json="docs/data/low_lying.json", claims=claims(
+        R,
+        (r"Over (8) states each of 5", lambda d: min(
+            len(c["states"]) for c in d["cases"])),
+        (r"Over 8 states each of (5)" + r"\s+" + "defect-rich",
+         lambda d: len(d["cases"])),
+        (r"with span (0\.55) to 0\.89\)", lambda d: min(spans(d))),
+        (r"with span 0\.55 to (0\.89)\)", lambda d: max(spans(d))),
+        (r"it is (0\.590) to 0\.700 of Eq\. 17", lambda d: min(
+            s["ell_over_eq17"]["median"] for s in paper(d))),
+        (r"it is 0\.590 to (0\.700) of Eq\. 17", lambda d: max(
+            s["ell_over_eq17"]["median"] for s in paper(d))),
+        (r"over the states, (0\.613) in the lowest", lambda d: min(
+            paper(d), key=lambda s: s["energy"])["ell_over_eq17"]["median"])))
+    return [readme, Entry(doc, "/usr/bin/python3 studies/low_lying.py", "json",
                   json="docs/data/low_lying.json",
                   claims=_low_lying_prose(doc) + table),
             Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
@@ -966,6 +988,12 @@ def _low_lying_entries():
                   "--seed 5 --protocol lowest:seeded=0", "skip",
                   reason="the paper's case by `lowest:seeded=0` (12 CPU "
                          "minutes); its numbers through docs/data/low_lying.json"),
+            Entry(doc, "bin/wrinkle relax --tau 6 --bond 27 --eps "
+                  "3.7037037037037037e-06 --stretch 1e3 --poisson 0.3 --rout 12 "
+                  "--seed 5 --protocol lowest --out", "skip",
+                  reason="the paper's case by `lowest` (13 CPU minutes; "
+                         "docs/relax.md); its numbers through "
+                         "docs/data/low_lying.json"),
             Entry(doc, "Bo_c of tau 5", "json", shown=False,
                   json="docs/data/fig2i_phase.json", claims=claims(
                       doc, (r"Bo 20, (1\.3) times the boundary",
@@ -998,7 +1026,8 @@ def _low_lying_prose(doc):
         return lambda d: ll_protocol(d, name, protocol)[key]
     return claims(
         doc,
-        (r"The (32) relaxations were", lambda d: len(_ll_states(d))),
+        (r"The (32) relaxations of the `0\.03` cases were",
+         lambda d: len(_ll_states(d))),
         (r"They took (1966) CPU seconds",
          lambda d: sum(s["cpu"] for s in _ll_states(d))),
         (r"radial extent of at most (0\.15) `lambda_bar`", lambda d: max(
@@ -1067,7 +1096,7 @@ def _low_lying_prose(doc):
         (r"CPU s\) ends (1\.53e-09) above",
          lambda d: st(d, t5, "seed", 5)["dE"]),
         (r"seed 5 converged (2\.07e-07) above",
-         lambda d: pap(d, "lowest")["dE"]),
+         lambda d: pap(d, "lowest")["energy"] - e_seed(d)),
         (r"used (740\.6) CPU seconds", lambda d: pap(d, "lowest")["cpu"]),
         (r"CPU seconds against (234\.5)", lambda d: pap(d, "seed")["cpu"]),
         (r"\((2849) s of wall", lambda d: pap(d, "lowest")["seconds_wall"]),
@@ -1094,12 +1123,61 @@ def _low_lying_prose(doc):
         (r"hold 26 and (32) over", zone("lowest", 1, "defects")),
         (r"and 32 over (4\.24)",
          lambda d: pap(d, "lowest")["zone_span_over_lambda"]),
-        (r"costs about (4)" + W + r"CPU minutes",
-         lambda d: pap(d, "seed")["cpu"] / 60),
-        (r"a `lowest` state about (12) \(the table",
-         lambda d: pap(d, "lowest")["cpu"] / 60),
-        (r"half an hour and (1\.6) hours of CPU",
-         lambda d: 8 * pap(d, "lowest")["cpu"] / 3600),
+        # the paper's case with 8 states
+        (r"0\.89, 0\.75 and 0\.55 at tau 4, 6 and 7 and (0\.57) on the",
+         lambda d: ll_case(d, "paper")["spearman_dE"]["span"]),
+        (r"is" + W + r"(0\.89), 0\.75 and 0\.55 at tau 4",
+         lambda d: ll_case(d, t4)["spearman_dE"]["span"]),
+        (r"0\.89, (0\.75) and 0\.55 at tau 4",
+         lambda d: ll_case(d, t6)["spearman_dE"]["span"]),
+        (r"0\.89, 0\.75 and (0\.55) at tau 4",
+         lambda d: ll_case(d, t7)["spearman_dE"]["span"]),
+        (r"Its (8) runs reached 8 distinct", lambda d: len(
+            ll_case(d, "paper")["states"])),
+        (r"runs reached (8) distinct states",
+         lambda d: ll_case(d, "paper")["distinct_states"]),
+        (r"within (4\.7e-05) of `\|E\|`", lambda d: max(
+            s["dE_rel"] for s in ll_case(d, "paper")["states"])),
+        (r"the lowest, (1\.02e-08) below the seeded run of seed 5",
+         lambda d: e_seed(d) - pap(d, "lowest:seeded=1")["energy"]),
+        (r"`ramp` highest, (5\.45e-07) above", lambda d: pap(d, "ramp")["dE"]),
+        (r"state has (55) to 59 defects", lambda d: min(
+            s["defects"] for s in ll_case(d, "paper")["states"])),
+        (r"state has 55 to (59) defects", lambda d: max(
+            s["defects"] for s in ll_case(d, "paper")["states"])),
+        (r"defects in (two) zones, except", lambda d: "two" if all(
+            s["zones"] == 2 for s in ll_case(d, "paper")["states"]
+            if s["protocol"] != "ramp") else "not two"),
+        (r"the highest, with" + W + r"(three)\.", lambda d: "three" if
+         pap(d, "ramp")["zones"] == 3 else "not three"),
+        (r"the shortest span \((3\.37)",
+         lambda d: pap(d, "lowest:seeded=1")["zone_span_over_lambda"]),
+        (r"against (4\.06) to 5\.87 for the others", lambda d: min(
+            s["zone_span_over_lambda"] for s in ll_case(d, "paper")["states"]
+            if s["protocol"] != "lowest:seeded=1")),
+        (r"against 4\.06 to (5\.87) for the others", lambda d: max(
+            s["zone_span_over_lambda"] for s in ll_case(d, "paper")["states"]
+            if s["protocol"] != "lowest:seeded=1")),
+        (r"other way: (0\.590) to 0\.700 over", lambda d: min(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"other way: 0\.590 to (0\.700) over", lambda d: max(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"the states, rho\(E, ell/Eq17\) = (0\.50), with",
+         lambda d: ll_case(d, "paper")["spearman_dE"]["ell_over_eq17"]),
+        (r"In the lowest state it is" + W + r"(0\.613)\.",
+         lambda d: pap(d, "lowest:seeded=1")["ell_over_eq17"]["median"]),
+        (r"`m/m_bar` is (0\.933) to" + W + "0\.941 in every", lambda d: min(
+            s["m_over_mbar"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"`m/m_bar` is 0\.933 to" + W + "(0\.941) in every", lambda d: max(
+            s["m_over_mbar"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"The (5) runs the script made", lambda d: sum(
+            s["cpu_source"] == "relaxed by this script"
+            for s in ll_case(d, "paper")["states"])),
+        (r"script made took (1099) CPU seconds", lambda d: sum(
+            s["cpu"] for s in ll_case(d, "paper")["states"]
+            if s["cpu_source"] == "relaxed by this script")),
+        (r"the 8 states took (2863)\.", lambda d: sum(
+            s["cpu"] for s in ll_case(d, "paper")["states"])),
         (r"It has only (5) rings",
          lambda d: st(d, t4, "lowest", 1)["ell_over_eq17"]["n"]))
 
