@@ -6,7 +6,7 @@ sheet.json) and writes three figures and their tables.
     /usr/bin/python3 examples/paper_figures.py SWEEP_DIR FIELDS_DIR \\
         [--also SWEEP_DIR2 FIELDS_DIR2 ...] [--figures docs/figures]
         [--data docs/data] [--tau-eh T] [--sections abc]
-        [--tag NAME --baseline SWEEP_DIR0 FIELDS_DIR0 ...]
+        [--tag NAME --label TEXT --baseline SWEEP_DIR0 FIELDS_DIR0 ...]
 
 --also adds the cases of another sweep (e.g. one tau run on its own): the
 boundary and the fit are then computed from all tables together.
@@ -193,6 +193,24 @@ def fig_i(rows, sweepdir, figdir, datadir):
     return pts, fit
 
 
+WINDOW_RMIN, WINDOW_FRAC = 1.5, 0.9  # docs/low_lying.md's window
+
+
+def window_median(m):
+    """The median of measured/ell_par_eq17 over the rings 1.5 <= r <= 0.9
+    L_residual with a buffer spacing (the window of docs/low_lying.md,
+    which keeps the inner edge and the zone's end, where Eq. 17 falls to
+    0, out), with its ring count; None without such a ring."""
+    lres = tft.extent_residual(m["p"])
+    r = m["r"]
+    sel = ((r >= WINDOW_RMIN) & (r <= WINDOW_FRAC * lres) &
+           np.isfinite(m["ell_par"]) & np.isfinite(m["ell_par_eq17"]))
+    if not sel.any():
+        return None
+    q = m["ell_par"][sel] / m["ell_par_eq17"][sel]
+    return dict(median=float(np.median(q)), rings=int(sel.sum()))
+
+
 def picked_rings(m, nradii):
     """Up to nradii rings evenly spread over the wrinkled rings with a
     buffer spacing and both Eq. 17 values, or None if fewer than two."""
@@ -291,7 +309,7 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
     rich = [w for w in rows if w["converged"] == "yes" and
             w["class"] == "defect-rich"]
     fig, ax = plot.new_figure(figsize=(6.0, 5.5))
-    out, allm, alle, aller, allz = [], [], [], [], []
+    out, allm, alle, aller, allz, win = [], [], [], [], [], []
     basepts = []
     for w in (b for b in (base or []) if b["converged"] == "yes" and
               b["class"] == "defect-rich"):
@@ -315,6 +333,9 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
                   ">= 6 buffers: left out" % (w["id"], w["tau"], w["bo"],
                                               okr.size, ins.size))
             continue
+        wq = window_median(m)
+        if wq is not None:
+            win.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"], **wq))
         meas = m["ell_par"][pick]
         e17 = m["ell_par_eq17"][pick]
         e17r = m["ell_par_eq17_residual"][pick]
@@ -361,6 +382,12 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
                   "quartiles %.3f..%.3f" % (q.size, np.median(q),
                                             np.percentile(q, 25),
                                             np.percentile(q, 75)))
+    if win:
+        q = np.array([x["median"] for x in win])
+        print("(c) in the window %g <= r <= %g L_residual (docs/low_lying.md): "
+              "per-case median measured/ell_par_eq17 %s; median over the %d "
+              "cases %.3f" % (WINDOW_RMIN, WINDOW_FRAC, " ".join(
+                  "%.3f" % x for x in q), q.size, np.median(q)))
     ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
     ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
     ax.set_title("Fig. 4E%s: defect-rich cases, up to 5 radii each"
@@ -376,6 +403,9 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
             np.median(allm / aller)) if allm.size else None,
         median_ratio_zone_width=finite_or_none(
             np.median(allz)) if allz else None,
+        window=dict(r_min=WINDOW_RMIN, frac_L_residual=WINDOW_FRAC,
+                    cases=win, median=float(np.median(
+                        [x["median"] for x in win])) if win else None),
         points=int(allm.size)),
         open(os.path.join(datadir, "fig4e%s_ell_par.json" % tag), "w"),
         indent=1)
@@ -401,6 +431,8 @@ def main():
                     help="(c) only: a sweep of the same cases (e.g. seeded "
                          "starts) drawn in grey and compared case by case "
                          "(repeat it for the sweeps of --also)")
+    ap.add_argument("--label", help="(c) the title's note (default: "
+                    "'TAG states')")
     ap.add_argument("--baseline-name", default="baseline",
                     help="(c) the baseline's legend entry")
     a = ap.parse_args()
@@ -408,7 +440,7 @@ def main():
         ap.error("--sections: letters of abc, not %r" % a.sections)
     if a.tag and not a.tag.replace("_", "").replace("-", "").isalnum():
         ap.error("--tag %r: letters, digits, - and _ only" % a.tag)
-    if (a.tag or a.baseline) and set(a.sections) != {"c"}:
+    if (a.tag or a.baseline or a.label) and set(a.sections) != {"c"}:
         ap.error("--tag and --baseline belong to section (c): add "
                  "--sections c")
     rows = read_table(a.sweep, a.fields)
@@ -427,7 +459,8 @@ def main():
     if "c" in a.sections:
         fig_4e(rows, a.fields, a.figures, a.data,
                tag="_" + a.tag if a.tag else "",
-               label=", %s states" % a.tag if a.tag else "", base=base,
+               label=", " + a.label if a.label else
+               ", %s states" % a.tag if a.tag else "", base=base,
                base_name=a.baseline_name)
     return 0
 

@@ -16,6 +16,7 @@ Entries with `shown=False` are producers of claimed numbers whose command is
 not itself shown in the doc (a Python snippet, a JSON summary).
 """
 import math
+import re
 from dataclasses import dataclass, field
 
 
@@ -1296,6 +1297,65 @@ def _fig4e_lowest_entries():
     ]
 
 
+def _fig4e_soft_entries():
+    """docs/figures.md (c''): Fig. 4E at sqrt(Bo eps) = 0.01 from the
+    seeded starts of the Fig. 2I sweep, through its JSON."""
+    D = "docs/figures.md"
+    W = r"\s+"
+
+    def win(tau, bo):
+        return lambda d: next(c for c in d["window"]["cases"]
+                              if abs(c["tau"] - tau) < 1e-9
+                              and abs(c["bo"] - bo) < 2e-3 * bo)["median"]
+    tau6 = lambda d: [c["median"] for c in d["window"]["cases"]
+                      if c["tau"] == 6.0]
+    rows = []
+    for tau, items in ((4, ((1.146, 39.775), (0.891, 56.25), (0.682, 112.5))),
+                       (5, ((1.003, 8.3333), (0.847, 16.667), (0.695, 33.333))),
+                       (8, ((0.892, 1.0417), (0.821, 2.0833), (0.731, 4.1667)))):
+        a, b, c = (re.escape("%.3f" % v) for v, _ in items)
+        at = r"\s+at tau %d" % tau
+        for pat, (_, bo) in zip(("(%s), %s and %s" % (a, b, c) + at,
+                                 "%s, (%s) and %s" % (a, b, c) + at,
+                                 "%s, %s and (%s)" % (a, b, c) + at), items):
+            rows.append((pat, win(tau, bo)))
+    return [
+        Entry(D, "PYTHONPATH=python /usr/bin/python3 examples/paper_figures.py sweep fields",
+              "skip", reason="needs the sweep of (b') (21 minutes); writes "
+              "docs/data/fig4e_soft_ell_par.json, checked below"),
+        Entry(D, "Fig. 4E soft", "json", shown=False,
+              json="docs/data/fig4e_soft_ell_par.json", claims=claims(
+                  D,
+                  (r"Over all points the median is (1\.119)",
+                   lambda d: d["median_ratio"]),
+                  (r"median over the (17) cases with a spacing there",
+                   lambda d: len(d["window"]["cases"])),
+                  (r"there is \*\*(0\.899)\*\*", lambda d: d["window"]["median"]),
+                  (r"against (0\.643) over the 7 such", lambda d: committed(
+                      "docs/data/fig4e_ell_par.json")["window"]["median"]),
+                  (r"against 0\.643 over the (7) such", lambda d: len(committed(
+                      "docs/data/fig4e_ell_par.json")["window"]["cases"])),
+                  (r"and (0\.576) over the 11 lowest", lambda d: committed(
+                      "docs/data/fig4e_lowest_ell_par.json")["window"]["median"]),
+                  (r"and 0\.576 over the (11) lowest", lambda d: len(committed(
+                      "docs/data/fig4e_lowest_ell_par.json")["window"]["cases"])),
+                  (r"between (0\.854) and 1\.012", lambda d: min(tau6(d))),
+                  (r"between 0\.854 and (1\.012)", lambda d: max(tau6(d))),
+                  (r"`Bo` 27, is at (0\.613)", lambda d: min(
+                      ll_case(committed("docs/data/low_lying.json"), "paper")
+                      ["states"], key=lambda s: s["energy"])
+                      ["ell_over_eq17"]["median"]),
+                  *rows)),
+        Entry(R, "Fig. 4E soft", "json", shown=False,
+              json="docs/data/fig4e_soft_ell_par.json", claims=claims(
+                  R,
+                  (r"has a median of (0\.899) over 17 cases",
+                   lambda d: d["window"]["median"]),
+                  (r"has a median of 0\.899 over (17) cases",
+                   lambda d: len(d["window"]["cases"])))),
+    ]
+
+
 def _fig4e_pct(d, q):
     import numpy as np
     return float(np.percentile(_fig4e_q(d), q))
@@ -1312,4 +1372,4 @@ def _fig4e_q(d):
 ENTRIES += (_demo_entries() + _docs_entries() + _paper_case_entries()
             + _paper_lowest_entries() + _units_entries()
             + _case_entries() + _experiments_entries() + _low_lying_entries()
-            + _fig4e_lowest_entries())
+            + _fig4e_lowest_entries() + _fig4e_soft_entries())
