@@ -390,8 +390,8 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
                   "%.3f" % x for x in q), q.size, np.median(q)))
     ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
     ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
-    ax.set_title("Fig. 4E%s: defect-rich cases, up to 5 radii each"
-                 % label)
+    ax.set_title("Fig. 4E%s%sdefect-rich cases, up to 5 radii each"
+                 % (label, ": " if len(label) <= 20 else "\n"))
     ax.legend(fontsize="x-small", ncol=2)
     plot.save(fig, os.path.join(figdir, "fig4e%s_ell_par.png" % tag))
     comparison, paired = (compare_baseline(rows, base, fields, nradii)
