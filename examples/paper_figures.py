@@ -194,6 +194,7 @@ def fig_i(rows, sweepdir, figdir, datadir):
 
 
 WINDOW_RMIN, WINDOW_FRAC = 1.5, 0.9  # docs/low_lying.md's window
+PAIR_TOL = 0.005  # per-case medians closer than this count as unchanged
 
 
 def window_median(m):
@@ -260,13 +261,15 @@ def compare_baseline(rows, base, fields, nradii):
                    n_defects=int(w["n_defects"]),
                    n_defects_baseline=int(b["n_defects"]))
         for tag, x, fl in (("", w, fields), ("_baseline", b, b["fields"])):
-            q = math.nan
+            q, wq = math.nan, None
             if x["class"] == "defect-rich":
                 m = measure(x, fl)
                 _, pick = picked_rings(m, nradii)
                 if pick is not None:
                     q = median_ratio(m, pick)
+                wq = window_median(m)
             rec["ratio" + tag] = finite_or_none(q)
+            rec["window" + tag] = wq["median"] if wq else None
         out.append(rec)
         fr = lambda v, f="%.3f": f % v if v is not None else "none"
         print("(c) tau %g Bo %.5g: E %.10f, %s (%s relative) from the "
@@ -284,24 +287,50 @@ def compare_baseline(rows, base, fields, nradii):
               len(out), unmatched, n_lower, n_same,
               len(out) - n_lower - n_same,
               sum(r["cls"] != r["cls_baseline"] for r in out)))
+    paired = {}
+    for key, what in (("window", "in the window %g <= r <= %g L_residual"
+                       % (WINDOW_RMIN, WINDOW_FRAC)),):
+        both = [r for r in out if r[key] is not None and
+                r[key + "_baseline"] is not None]
+        if not both:
+            continue
+        q = np.array([r[key] for r in both])
+        q0 = np.array([r[key + "_baseline"] for r in both])
+        paired[key] = dict(cases=len(both), median=float(np.median(q)),
+                           median_baseline=float(np.median(q0)),
+                           tolerance=PAIR_TOL,
+                           higher=int(np.sum(q > q0 + PAIR_TOL)),
+                           lower=int(np.sum(q < q0 - PAIR_TOL)))
+        pw = paired[key]
+        print("(c) %s, the %d cases with a spacing there in both: median "
+              "over cases %.3f against the baseline's %.3f; %d higher, %d "
+              "lower, %d within %g" % (what, pw["cases"], pw["median"],
+                                       pw["median_baseline"], pw["higher"],
+                                       pw["lower"], pw["cases"] - pw["higher"]
+                                       - pw["lower"], PAIR_TOL))
     both = [r for r in out if r["ratio"] is not None and
             r["ratio_baseline"] is not None]
-    paired = None
     if both:
         q = np.array([r["ratio"] for r in both])
         q0 = np.array([r["ratio_baseline"] for r in both])
-        paired = dict(cases=len(both), median=float(np.median(q)),
+        paired.update(cases=len(both), median=float(np.median(q)),
                       median_baseline=float(np.median(q0)),
-                      higher=int(np.sum(q > q0 + 5e-4)),
-                      lower=int(np.sum(q < q0 - 5e-4)))
+                      tolerance=PAIR_TOL,
+                      higher=int(np.sum(q > q0 + PAIR_TOL)),
+                      lower=int(np.sum(q < q0 - PAIR_TOL)))
         print("(c) the %d cases with a buffer spacing in both: median over "
-              "cases of the per-case median measured/ell_par_eq17 %.3f "
+              "cases of the per-case median (its 5 radii) measured/ell_par_eq17 %.3f "
               "against the baseline's %.3f; %d higher, %d lower, %d within "
-              "5e-4" % (len(both), paired["median"],
-                        paired["median_baseline"], paired["higher"],
-                        paired["lower"], len(both) - paired["higher"]
-                        - paired["lower"]))
-    return out, paired
+              "%g" % (len(both), paired["median"],
+                      paired["median_baseline"], paired["higher"],
+                      paired["lower"], len(both) - paired["higher"]
+                      - paired["lower"], PAIR_TOL))
+    small = sum(r["de_rel"] is not None and -1e-6 < r["de_rel"] < 0
+                for r in out)
+    print("(c) of the %d lower states, %d are lower by less than 1e-6 of "
+          "|E|, the stopping rule's relative energy tolerance"
+          % (n_lower, small))
+    return out, paired or None
 
 
 def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
@@ -335,7 +364,8 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
             continue
         wq = window_median(m)
         if wq is not None:
-            win.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"], **wq))
+            win.append(dict(id=w["id"], tau=w["tau"], bo=w["bo"],
+                            n_defects=int(w["n_defects"]), **wq))
         meas = m["ell_par"][pick]
         e17 = m["ell_par_eq17"][pick]
         e17r = m["ell_par_eq17_residual"][pick]
@@ -388,6 +418,13 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
               "per-case median measured/ell_par_eq17 %s; median over the %d "
               "cases %.3f" % (WINDOW_RMIN, WINDOW_FRAC, " ".join(
                   "%.3f" % x for x in q), q.size, np.median(q)))
+        qd = np.array([x["median"] for x in win if x["n_defects"] > 0])
+        if qd.size:
+            print("(c) in the window, the %d cases with resolved defects: "
+                  "median %.3f; the %d defect-rich by the change of m alone: "
+                  "%s" % (qd.size, np.median(qd), q.size - qd.size, " ".join(
+                      "%.3f" % x["median"] for x in win
+                      if x["n_defects"] == 0) or "none"))
     ax.set_xlabel(r"Eq. 17 $\ell_\parallel/\lambda$ (TFT $L$)")
     ax.set_ylabel(r"measured buffer spacing $\ell_\parallel/\lambda$")
     ax.set_title("Fig. 4E%s%sdefect-rich cases, up to 5 radii each"
@@ -405,7 +442,10 @@ def fig_4e(rows, fields, figdir, datadir, nradii=5, tag="", label="",
             np.median(allz)) if allz else None,
         window=dict(r_min=WINDOW_RMIN, frac_L_residual=WINDOW_FRAC,
                     cases=win, median=float(np.median(
-                        [x["median"] for x in win])) if win else None),
+                        [x["median"] for x in win])) if win else None,
+                    median_with_defects=float(np.median(
+                        [x["median"] for x in win if x["n_defects"] > 0]))
+                    if any(x["n_defects"] > 0 for x in win) else None),
         points=int(allm.size)),
         open(os.path.join(datadir, "fig4e%s_ell_par.json" % tag), "w"),
         indent=1)

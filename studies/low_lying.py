@@ -344,6 +344,31 @@ def spearman(x, y):
     return float(np.corrcoef(a, b)[0, 1])
 
 
+def spearman_p(x, y):
+    """Two-sided permutation p-value of spearman(x, y): the fraction of
+    the orderings of y (all of them for up to 8 pairs, else 20000 drawn
+    with a fixed seed) whose |rho| is at least the observed one; None where
+    spearman is None."""
+    import itertools
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    r0 = spearman(x, y)
+    if r0 is None:
+        return None
+    x, y = x[ok], y[ok]
+    if x.size <= 8:
+        perms = (np.array(p) for p in itertools.permutations(range(x.size)))
+    else:
+        rng = np.random.default_rng(1)
+        perms = (rng.permutation(x.size) for _ in range(20000))
+    n = hit = 0
+    for p in perms:
+        r = spearman(x, y[p])
+        n += 1
+        hit += r is not None and abs(r) >= abs(r0) - 1e-12
+    return hit / n
+
+
 def med(d):
     return d["median"] if d["median"] is not None else math.nan
 
@@ -380,19 +405,20 @@ def case_summary(case, states):
         r["gain_per_cpu"] = (r["gain"] / r["cpu"] if r["gain"] is not None
                              and r["cpu"] else None)
     dE = [s["dE"] for s in states]
-    corr = dict(
-        zones=spearman(dE, [s["zones"] for s in states]),
-        defects=spearman(dE, [s["defects"] for s in states]),
-        span=spearman(dE, [s["zone_span_over_lambda"] for s in states]),
-        ell_over_eq17=spearman(dE, [med(s["ell_over_eq17"])
-                                    for s in states]))
+    measures = dict(
+        zones=[s["zones"] for s in states],
+        defects=[s["defects"] for s in states],
+        span=[s["zone_span_over_lambda"] for s in states],
+        ell_over_eq17=[med(s["ell_over_eq17"]) for s in states])
+    corr = {k: spearman(dE, v) for k, v in measures.items()}
+    corr_p = {k: spearman_p(dE, v) for k, v in measures.items()}
     return dict(name=case.name, tau=case.tau, bo=case.bo,
                 sqrt_bo_eps=case.sqrt_bo_eps, eps=p.eps,
                 lambda_bar=p.lambda_bar, L_tft=p.extent,
                 L_residual=tft.extent_residual(p), e_lowest=e0,
                 lowest=min(states, key=lambda s: s["energy"])["dir"],
                 distinct_states=len({s["same_as"] for s in states}),
-                protocols=rows, spearman_dE=corr), states
+                protocols=rows, spearman_dE=corr, spearman_dE_p=corr_p), states
 
 
 def fmt(x, f="%.3f"):
@@ -442,11 +468,15 @@ def table(cases):
                            "  (= %s)" % r["state"]
                            if r["protocol"] == "multistart:4" else ""))
         cr = c["spearman_dE"]
+        cp = c["spearman_dE_p"]
         out.append("  Spearman(dE, zones) %s, (dE, defects) %s, "
                    "(dE, span/lambda) %s, (dE, ell/Eq17) %s" % (
                        fmt(cr["zones"], "%.2f"), fmt(cr["defects"], "%.2f"),
                        fmt(cr["span"], "%.2f"),
                        fmt(cr["ell_over_eq17"], "%.2f")))
+        out.append("  their permutation p-values: %s, %s, %s, %s" % tuple(
+            fmt(cp[k], "%.3f") for k in ("zones", "defects", "span",
+                                          "ell_over_eq17")))
         out.append("")
     return "\n".join(out)
 

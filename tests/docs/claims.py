@@ -566,7 +566,7 @@ def _paper_lowest_entries():
                   L,
                   (r"converged in\s+(14309) steps and 839\.1 s",
                    lambda d: d["steps"]),
-                  (r"steps and (839\.1) s on one thread",
+                  (r"steps and (839\.1) s of wall time on one thread",
                    lambda d: d["seconds"]),
                   (r"Its first kick ends (1\.02e-08) below", below),
                   (r"\((8\.8e-7) relative, the", rel)))]
@@ -968,13 +968,15 @@ def _low_lying_entries():
             len(c["states"]) for c in d["cases"])),
         (r"Over 8 states each of (5)" + r"\s+" + "defect-rich",
          lambda d: len(d["cases"])),
-        (r"with span (0\.55) to 0\.89\)", lambda d: min(spans(d))),
-        (r"with span 0\.55 to (0\.89)\)", lambda d: max(spans(d))),
+        (r"the lower states of the (4)\s+cases with resolved defects",
+         lambda d: len(spans(d))),
+        (r"with span (0\.55) to 0\.89,", lambda d: min(spans(d))),
+        (r"with span 0\.55 to (0\.89),", lambda d: max(spans(d))),
         (r"it is (0\.590) to 0\.700 of Eq\. 17", lambda d: min(
             s["ell_over_eq17"]["median"] for s in paper(d))),
         (r"it is 0\.590 to (0\.700) of Eq\. 17", lambda d: max(
             s["ell_over_eq17"]["median"] for s in paper(d))),
-        (r"over the states, (0\.613) in the lowest", lambda d: min(
+        (r"over the states, (0\.613) in\s+the lowest", lambda d: min(
             paper(d), key=lambda s: s["energy"])["ell_over_eq17"]["median"])))
     return [readme, Entry(doc, "/usr/bin/python3 studies/low_lying.py", "json",
                   json="docs/data/low_lying.json",
@@ -1055,8 +1057,23 @@ def _low_lying_prose(doc):
         (r"with" + W + r"`m = (34)` on every ring",
          lambda d: st(d, t5, "ramp", 1)["m_outer"]),
         (r"`ell/Eq17` between (0\.512) and", lambda d: min(_ll_ratios(d))),
-        (r"between 0\.512 and (0\.744) \(", lambda d: max(_ll_ratios(d))),
-        (r"0\.744 \((29) states\)", lambda d: len(_ll_ratios(d))),
+        (r"between 0\.512 and (0\.744)\s+\(", lambda d: max(_ll_ratios(d))),
+        (r"0\.744\s+\((29) states\)", lambda d: len(_ll_ratios(d))),
+        (r"and the paper's case (0\.590) to 0\.700\. That", lambda d: min(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"and the paper's case 0\.590 to (0\.700)\. That", lambda d: max(
+            s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
+        (r"p-values (0\.006) and 0\.033", lambda d: ll_case(d, t4)["spearman_dE_p"]["span"]),
+        (r"p-values 0\.006 and (0\.033)", lambda d: ll_case(d, t6)["spearman_dE_p"]["span"]),
+        (r"against (0\.176) at tau 7", lambda d: ll_case(d, t7)["spearman_dE_p"]["span"]),
+        (r"and (0\.151) on the paper's\s+case", lambda d: ll_case(
+            d, "paper")["spearman_dE_p"]["span"]),
+        (r"\((8\.8e-07) of `\|E\|`,", lambda d: (e_seed(d) - pap(
+            d, "lowest:seeded=1")["energy"]) / abs(e_seed(d))),
+        (r"wall time on one thread \((789\.7) CPU seconds", lambda d: pap(
+            d, "lowest:seeded=1")["cpu"]),
+        (r"\(permutation p (0\.216),", lambda d: ll_case(
+            d, "paper")["spearman_dE_p"]["ell_over_eq17"]),
         (r"the range is (0\.838) to",
          lambda d: min(_ll_ratios(d, "ell_over_eq17_residual"))),
         (r"the range is 0\.838 to (1\.32)\.",
@@ -1159,13 +1176,13 @@ def _low_lying_prose(doc):
         (r"against 4\.06 to (5\.87) for the others", lambda d: max(
             s["zone_span_over_lambda"] for s in ll_case(d, "paper")["states"]
             if s["protocol"] != "lowest:seeded=1")),
-        (r"other way: (0\.590) to 0\.700 over", lambda d: min(
+        (r"`ell/Eq17` is (0\.590)\s+to 0\.700 over", lambda d: min(
             s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
-        (r"other way: 0\.590 to (0\.700) over", lambda d: max(
+        (r"`ell/Eq17` is 0\.590\s+to (0\.700) over", lambda d: max(
             s["ell_over_eq17"]["median"] for s in ll_case(d, "paper")["states"])),
-        (r"the states, rho\(E, ell/Eq17\) = (0\.50), with",
+        (r"the states, rho\(E, ell/Eq17\) = (0\.50) \(permutation",
          lambda d: ll_case(d, "paper")["spearman_dE"]["ell_over_eq17"]),
-        (r"In the lowest state it is" + W + r"(0\.613)\.",
+        (r"in the lowest state it is (0\.613)\.",
          lambda d: pap(d, "lowest:seeded=1")["ell_over_eq17"]["median"]),
         (r"`m/m_bar` is (0\.933) to" + W + "0\.941 in every", lambda d: min(
             s["m_over_mbar"]["median"] for s in ll_case(d, "paper")["states"])),
@@ -1248,78 +1265,127 @@ def _fig4e_lowest_entries():
                    lambda d: min(-c["de_rel"] for c in lower(d))),
                   (r"1\.2e-9 to (3\.7e-4) of",
                    lambda d: max(-c["de_rel"] for c in lower(d))),
-                  (r"`\|E\|`\. (1) of the 23" + W + r"cases changes class", lambda d: sum(
-                      c["cls"] != c["cls_baseline"] for c in cmp_(d))),
-                  (r"Over the (11) cases with a", lambda d: d["paired"]["cases"]),
-                  (r"median of the per-case medians is" + W + r"(0\.611)",
+                  (r"found\), and (12) of the 21 gains", lambda d: sum(
+                      -c["de_rel"] < 1e-6 for c in lower(d))),
+                  (r"seeded ones\. (1) of the 23 cases changes class",
+                   lambda d: sum(c["cls"] != c["cls_baseline"]
+                                 for c in cmp_(d))),
+                  (r"over the (11) cases with a" + W + r"spacing there in both",
+                   lambda d: d["paired"]["window"]["cases"]),
+                  (r"per-case medians is (0\.576)" + W + "in the lowest",
+                   lambda d: d["paired"]["window"]["median"]),
+                  (r"against (0\.615) in the seeded ones",
+                   lambda d: d["paired"]["window"]["median_baseline"]),
+                  (r"\((3) lower, 2 higher," + W + r"6 within",
+                   lambda d: d["paired"]["window"]["lower"]),
+                  (r"\(3 lower, (2) higher,", lambda d: d["paired"]["window"]["higher"]),
+                  (r"higher," + W + r"(6) within 0\.005\)", lambda d: (
+                      d["paired"]["window"]["cases"] - d["paired"]["window"]["lower"]
+                      - d["paired"]["window"]["higher"])),
+                  (r"gives" + W + r"(0\.611) against 0\.634",
                    lambda d: d["paired"]["median"]),
-                  (r"against (0\.634) in the seeded",
+                  (r"0\.611 against (0\.634) \(3 lower",
                    lambda d: d["paired"]["median_baseline"]),
-                  (r"ones; (5) cases go" + W + "down",
-                   lambda d: d["paired"]["lower"]),
-                  (r"down, (2) up, 4 stay", lambda d: d["paired"]["higher"]),
-                  (r"up, (4) stay within", lambda d: d["paired"]["cases"]
+                  (r"0\.634 \((3) lower, 1 higher, 7", lambda d: d["paired"]["lower"]),
+                  (r"0\.634 \(3 lower, (1) higher, 7", lambda d: d["paired"]["higher"]),
+                  (r"1 higher, (7) within 0\.005\)", lambda d: d["paired"]["cases"]
                    - d["paired"]["lower"] - d["paired"]["higher"]),
-                  (r"median of (0\.623) \(quartiles", lambda d: d["median_ratio"]),
-                  (r"\(quartiles (0\.551) to 0\.673; 11 cases",
-                   lambda d: _fig4e_pct(d, 25)),
-                  (r"\(quartiles 0\.551 to (0\.673); 11 cases",
-                   lambda d: _fig4e_pct(d, 75)),
-                  (r"0\.673; (11) cases, 55 points", lambda d: len(d["cases"])),
-                  (r"11 cases, (55) points\)", lambda d: d["points"]),
-                  (r"against" + W + r"(0\.655) for the seeded sweep",
-                   lambda d: committed("docs/data/fig4e_ell_par.json")["median_ratio"]),
                   (r"tau 4 Bo 112: (0\.778) to 0\.683",
                    lambda d: case(d, 4, 112.5)["ratio_baseline"]),
                   (r"tau 4 Bo 112: 0\.778 to (0\.683)",
                    lambda d: case(d, 4, 112.5)["ratio"]),
-                  (r"tau 5 Bo 66\.7: (1\.220) to 0\.498",
+                  (r"tau 5 Bo 66\.7:" + W + r"(1\.220) to 0\.498",
                    lambda d: case(d, 5, 66.667)["ratio_baseline"]),
-                  (r"tau 5 Bo 66\.7: 1\.220 to (0\.498)",
+                  (r"tau 5 Bo 66\.7:" + W + r"1\.220 to (0\.498)",
                    lambda d: case(d, 5, 66.667)["ratio"]),
-                  (r"medians of (0\.498) to 0\.571 in", lambda d: min(deep(d))),
-                  (r"medians of 0\.498 to (0\.571) in", lambda d: max(deep(d))),
-                  (r"The (5) deeper cases", lambda d: len(deep(d))))),
+                  (r"tau 7 Bo 7\.2, (0\.634) to 0\.675",
+                   lambda d: case(d, 7, 7.2)["ratio_baseline"]),
+                  (r"tau 7 Bo 7\.2, 0\.634 to (0\.675)",
+                   lambda d: case(d, 7, 7.2)["ratio"]),
+                  (r"with per-case medians of (0\.498) to 0\.571", lambda d: min(deep(d))),
+                  (r"with per-case medians of 0\.498 to (0\.571)", lambda d: max(deep(d))),
+                  (r"The (5) deeper cases", lambda d: len(deep(d))),
+                  (r"same or, in (3) of 11 cases, shorter",
+                   lambda d: d["paired"]["lower"]),
+                  (r"in 3 of (11) cases, shorter", lambda d: d["paired"]["cases"]))),
+        Entry(D, "Fig. 4E seeded", "json", shown=False,
+              json="docs/data/fig4e_ell_par.json", claims=claims(
+                  D,
+                  (r"\(ratios (1\.06) to 2\.02,", lambda d: min(
+                      c["ell_par"][0] / c["ell_par_eq17"][0] for c in d["cases"]
+                      if c["ell_par"][0] / c["ell_par_eq17"][0] > 1)),
+                  (r"\(ratios 1\.06 to (2\.02),", lambda d: max(
+                      c["ell_par"][0] / c["ell_par_eq17"][0] for c in d["cases"])),
+                  (r"the outer rings are at (0\.59) to 0\.79", lambda d: min(
+                      c["ell_par"][-1] / c["ell_par_eq17"][-1] for c in d["cases"])),
+                  (r"the outer rings are at 0\.59 to (0\.79)", lambda d: sorted(
+                      c["ell_par"][-1] / c["ell_par_eq17"][-1] for c in d["cases"])[-2]),
+                  (r"except case 7" + W + r"\((1\.000)\)", lambda d: next(
+                      c["ell_par"][-1] / c["ell_par_eq17"][-1] for c in d["cases"]
+                      if c["id"] == 7)))),
         Entry(R, "Fig. 4E lowest", "json", shown=False,
               json="docs/data/fig4e_lowest_ell_par.json", claims=claims(
                   R,
                   (r"protocol in every case, (23) cases", lambda d: len(cmp_(d))),
                   (r"cases" + W + r"with (5) deeper", lambda d: len(deep(d))),
                   (r"over the (11) cases with buffers in both",
-                   lambda d: d["paired"]["cases"]),
-                  (r"median" + W + r"ratio is (0\.611) against",
-                   lambda d: d["paired"]["median"]),
-                  (r"against the seeded (0\.634):",
-                   lambda d: d["paired"]["median_baseline"]),
+                   lambda d: d["paired"]["window"]["cases"]),
+                  (r"in both is (0\.576) against",
+                   lambda d: d["paired"]["window"]["median"]),
+                  (r"against the seeded (0\.615):",
+                   lambda d: d["paired"]["window"]["median_baseline"]),
+                  (r"by construction, and (12) of the gains are within",
+                   lambda d: sum(-c["de_rel"] < 1e-6 for c in lower(d))),
                   (r"every lowest state is" + W + r"at or below its seeded "
-                   r"state \((0) higher\)",
+                   r"state \((0) higher;",
                    lambda d: sum(c["de"] > 0 for c in cmp_(d))))),
     ]
 
 
 def _fig4e_soft_entries():
     """docs/figures.md (c''): Fig. 4E at sqrt(Bo eps) = 0.01 from the
-    seeded starts of the Fig. 2I sweep, through its JSON."""
+    seeded starts of the Fig. 2I sweep and the lowest states of its four
+    deepest cases, through their JSON."""
     D = "docs/figures.md"
     W = r"\s+"
 
-    def win(tau, bo):
-        return lambda d: next(c for c in d["window"]["cases"]
-                              if abs(c["tau"] - tau) < 1e-9
-                              and abs(c["bo"] - bo) < 2e-3 * bo)["median"]
+    def wcase(d, tau, bo):
+        return next(c for c in d["window"]["cases"]
+                    if abs(c["tau"] - tau) < 1e-9
+                    and abs(c["bo"] - bo) < 2e-3 * bo)
+
+    def win(tau, bo, path=None):
+        return lambda d: wcase(committed(path) if path else d, tau, bo)["median"]
+    seeded03 = "docs/data/fig4e_ell_par.json"
     tau6 = lambda d: [c["median"] for c in d["window"]["cases"]
                       if c["tau"] == 6.0]
+    monly = lambda d: [c for c in d["window"]["cases"] if c["n_defects"] == 0]
     rows = []
     for tau, items in ((4, ((1.146, 39.775), (0.891, 56.25), (0.682, 112.5))),
                        (5, ((1.003, 8.3333), (0.847, 16.667), (0.695, 33.333))),
-                       (8, ((0.892, 1.0417), (0.821, 2.0833), (0.731, 4.1667)))):
+                       (8, ((0.892, 1.0417), (0.821, 2.0833), (0.731, 4.1667))),
+                       (3.5, ((1.578, 94.281), (0.949, 133.33), (1.274, 266.67)))):
         a, b, c = (re.escape("%.3f" % v) for v, _ in items)
-        at = r"\s+at tau %d" % tau
-        for pat, (_, bo) in zip(("(%s), %s and %s" % (a, b, c) + at,
-                                 "%s, (%s) and %s" % (a, b, c) + at,
-                                 "%s, %s and (%s)" % (a, b, c) + at), items):
-            rows.append((pat, win(tau, bo)))
+        at = W + r"(at tau %g|at `Bo`)" % tau
+        for pat, (_, bo) in zip(("(%s), %s and %s" % (a, b, c),
+                                 "%s, (%s) and %s" % (a, b, c),
+                                 "%s, %s and" % (a, b) + W + "(%s)" % c), items):
+            rows.append((pat.replace(" ", W) + at, win(tau, bo)))
+    pairs = []
+    for tau, bo, label in ((4, 112.5, "tau 4 Bo 112"), (5, 33.333, "tau 5 Bo 33\\.3"),
+                           (6, 7.03125, "tau 6 Bo 7\\.03"),
+                           (6, 14.0625, "tau 6 Bo 14\\.1"),
+                           (8, 4.1667, "tau 8 Bo 4\\.17")):
+        num = r"[0-9]+\.[0-9]+"
+        pat = label.replace(" ", W) + W + "(%s)" % num + W + "against" + W + num
+        pat2 = label.replace(" ", W) + W + num + W + "against" + W + "(%s)" % num
+        pairs += [(pat, win(tau, bo)), (pat2, win(tau, bo, seeded03))]
+    low = "docs/data/fig4e_soft_lowest_ell_par.json"
     return [
+        Entry(D, "mpirun -n 2 bin/wrinkle-sweep-mpi --taus 4,5,6,8 --bonds 2 ",
+              "skip", reason="the four deepest 0.01 cases by `lowest` (20 "
+              "minutes on two ranks); checked through "
+              "docs/data/fig4e_soft_lowest_ell_par.json"),
         Entry(D, "PYTHONPATH=python /usr/bin/python3 examples/paper_figures.py sweep fields",
               "skip", reason="needs the sweep of (b') (21 minutes); writes "
               "docs/data/fig4e_soft_ell_par.json, checked below"),
@@ -1331,28 +1397,69 @@ def _fig4e_soft_entries():
                   (r"median over the (17) cases with a spacing there",
                    lambda d: len(d["window"]["cases"])),
                   (r"there is \*\*(0\.899)\*\*", lambda d: d["window"]["median"]),
-                  (r"against (0\.643) over the 7 such", lambda d: committed(
-                      "docs/data/fig4e_ell_par.json")["window"]["median"]),
-                  (r"against 0\.643 over the (7) such", lambda d: len(committed(
-                      "docs/data/fig4e_ell_par.json")["window"]["cases"])),
-                  (r"and (0\.576) over the 11 lowest", lambda d: committed(
-                      "docs/data/fig4e_lowest_ell_par.json")["window"]["median"]),
-                  (r"and 0\.576 over the (11) lowest", lambda d: len(committed(
-                      "docs/data/fig4e_lowest_ell_par.json")["window"]["cases"])),
+                  (r"Those include (6) cases that are defect-rich",
+                   lambda d: len(monly(d))),
+                  (r"all at (0\.892) or" + W + "above",
+                   lambda d: min(c["median"] for c in monly(d))),
+                  (r"the (11) cases with resolved defects have",
+                   lambda d: len(d["window"]["cases"]) - len(monly(d))),
+                  (r"have a median of \*\*(0\.854)\*\*",
+                   lambda d: d["window"]["median_with_defects"]),
+                  (r"The same window gives (0\.643) over the 7", lambda d: committed(
+                      seeded03)["window"]["median"]),
+                  (r"gives 0\.643 over the (7) cases", lambda d: len(committed(
+                      seeded03)["window"]["cases"])),
+                  (r"The (5) cases defect-rich at both", lambda d: len(
+                      {(c["tau"], round(c["bo"], 3)) for c in d["window"]["cases"]}
+                      & {(c["tau"], round(c["bo"], 3))
+                         for c in committed(seeded03)["window"]["cases"]})),
                   (r"between (0\.854) and 1\.012", lambda d: min(tau6(d))),
                   (r"between 0\.854 and (1\.012)", lambda d: max(tau6(d))),
-                  (r"`Bo` 27, is at (0\.613)", lambda d: min(
+                  (r"on (4) to 6 window rings", lambda d: min(
+                      c["rings"] for c in d["window"]["cases"] if c["tau"] == 3.5)),
+                  (r"on 4 to (6) window rings", lambda d: max(
+                      c["rings"] for c in d["window"]["cases"] if c["tau"] == 3.5)),
+                  (r"is at (0\.638) in its seed 1 state", lambda d: next(
+                      s for s in ll_case(committed("docs/data/low_lying.json"),
+                                         "paper")["states"]
+                      if s["protocol"] == "seed" and s["seed"] == 1)
+                   ["ell_over_eq17"]["median"]),
+                  (r"state and (0\.613) in its lowest", lambda d: min(
                       ll_case(committed("docs/data/low_lying.json"), "paper")
                       ["states"], key=lambda s: s["energy"])
                       ["ell_over_eq17"]["median"]),
-                  *rows)),
+                  *rows, *pairs)),
+        Entry(D, "Fig. 4E soft lowest", "json", shown=False, json=low,
+              claims=claims(
+                  D,
+                  (r"All (4) converged below", lambda d: sum(
+                      c["de"] < 0 for c in d["comparison"])),
+                  (r"in the window all (4) have a shorter spacing", lambda d: d[
+                      "paired"]["window"]["lower"]),
+                  (r"median (0\.654) against 0\.713",
+                   lambda d: d["paired"]["window"]["median"]),
+                  (r"median 0\.654 against (0\.713)",
+                   lambda d: d["paired"]["window"]["median_baseline"]))),
         Entry(R, "Fig. 4E soft", "json", shown=False,
               json="docs/data/fig4e_soft_ell_par.json", claims=claims(
                   R,
-                  (r"has a median of (0\.899) over 17 cases",
+                  (r"gives a median of (0\.899) over 17 cases",
                    lambda d: d["window"]["median"]),
-                  (r"has a median of 0\.899 over (17) cases",
-                   lambda d: len(d["window"]["cases"])))),
+                  (r"gives a median of 0\.899 over (17) cases",
+                   lambda d: len(d["window"]["cases"])),
+                  (r"\((0\.854) over the 11 with", lambda d: d["window"][
+                      "median_with_defects"]),
+                  (r"\(0\.854 over the (11) with", lambda d: sum(
+                      c["n_defects"] > 0 for c in d["window"]["cases"])),
+                  (r"the" + W + r"lowest states of the (4) deepest cases",
+                   lambda d: committed("docs/data/fig4e_soft_lowest_ell_par.json")
+                   ["paired"]["window"]["cases"]),
+                  (r"shorter still \((0\.654) against", lambda d: committed(
+                      "docs/data/fig4e_soft_lowest_ell_par.json")["paired"]
+                   ["window"]["median"]),
+                  (r"against (0\.713)\)\.", lambda d: committed(
+                      "docs/data/fig4e_soft_lowest_ell_par.json")["paired"]
+                   ["window"]["median_baseline"]))),
     ]
 
 
