@@ -42,10 +42,30 @@ def test_spearman_by_hand():
     assert ll.spearman([1, 2, 3, 4], [1, 1, 1, 1]) is None
 
 
-def _state(protocol, seed, energy, cpu, zones=1, defects=10, ratio=0.6):
+def test_spearman_p_by_enumeration():
+    """The permutation p-value counts the orderings with |rho| at least the
+    observed one: for 4 pairs in order only the identity and the reversal
+    reach |rho| = 1 (2 of 24); for 9 pairs it is sampled (20000 with a
+    fixed seed) and 2 / 9! is below 1e-3; None where rho is None."""
+    assert ll.spearman_p([1, 2, 3, 4], [10, 20, 30, 40]) == pytest.approx(
+        2 / 24, abs=1e-15)
+    assert ll.spearman_p([1, 2, 3, 4], [4, 3, 2, 1]) == pytest.approx(
+        2 / 24, abs=1e-15)
+    # 5 pairs, rho = 0.9 (ranks differ by one swap): |rho| >= 0.9 for the
+    # 4 adjacent swaps of the identity and of the reversal, and the two
+    # orderings themselves: 10 of 120
+    assert ll.spearman([1, 2, 3, 4, 5], [1, 2, 3, 5, 4]) == pytest.approx(0.9)
+    assert ll.spearman_p([1, 2, 3, 4, 5], [1, 2, 3, 5, 4]) == pytest.approx(
+        10 / 120, abs=1e-15)
+    assert ll.spearman_p(list(range(9)), list(range(9))) < 1e-3
+    assert ll.spearman_p([1, 2, 3], [1, 2, 3]) is None
+
+
+def _state(protocol, seed, energy, cpu, zones=1, defects=10, ratio=0.6,
+           span=1.0):
     return dict(protocol=protocol, seed=seed, energy=energy, cpu=cpu,
                 steps=100 * seed, dir="/x/%s-s%d" % (protocol, seed),
-                zones=zones, defects=defects,
+                zones=zones, defects=defects, zone_span_over_lambda=span,
                 ell_over_eq17=dict(median=ratio))
 
 
@@ -73,6 +93,20 @@ def test_case_summary_ranks_groups_and_costs():
                                                                rel=1e-6)
     assert ms["gain_per_cpu"] == pytest.approx(4.5e-11, rel=1e-6)
     assert rows[("seed", 2)]["gain"] == 0
+    # every measure is the same in all states: no correlation, no p-value
+    assert c["spearman_dE"]["span"] is None
+    assert c["spearman_dE_p"]["span"] is None
+
+
+def test_case_summary_span_correlation():
+    """rho(E, span/lambda) and its p-value: spans rising with the energy
+    over 5 states give rho = 1 and p = 2/120."""
+    case = ll.Case("t", 5.0, 20.0, 0.03, (), ())
+    st = [_state("seed", k, -1.0 + 1e-7 * k, 10.0, span=0.5 * k)
+          for k in range(1, 6)]
+    c, _ = ll.case_summary(case, st)
+    assert c["spearman_dE"]["span"] == pytest.approx(1.0)
+    assert c["spearman_dE_p"]["span"] == pytest.approx(2 / 120, abs=1e-15)
 
 
 def test_multistart_needs_four_seeds_with_cpu():
