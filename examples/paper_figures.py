@@ -75,14 +75,21 @@ def case_params(w, fields):
     return sheet.params
 
 
+_MEASURED = {}
+
+
 def measure(w, fields):
     """paper_case.measure on the case's saved fields (zeta.npy, radii.npy,
-    the layout of a relax directory), with the case's parameters."""
-    p = case_params(w, fields)
-    m = paper_case.measure(os.path.join(w.get("fields", fields),
-                                        "case-%d" % w["id"]), p)
-    m["p"] = p
-    return m
+    the layout of a relax directory), with the case's parameters; each
+    case directory is measured once (fig_4e and its baseline comparison
+    both ask)."""
+    run = os.path.join(w.get("fields", fields), "case-%d" % w["id"])
+    if run not in _MEASURED:
+        p = case_params(w, fields)
+        m = paper_case.measure(run, p)
+        m["p"] = p
+        _MEASURED[run] = m
+    return _MEASURED[run]
 
 
 def finite_or_none(x):

@@ -323,50 +323,56 @@ def multistart(states):
                 state="seed-s%d" % best["seed"])
 
 
-def spearman(x, y):
-    """Spearman's rank correlation of the finite pairs (ties averaged), or
-    None with fewer than 4 pairs or a constant variable."""
+def _ranks(v):
+    """Ranks 0..n-1 of v, ties given their mean rank."""
+    order = np.argsort(v, kind="mergesort")
+    r = np.empty(v.size)
+    r[order] = np.arange(v.size, dtype=float)
+    for u in np.unique(v):
+        r[v == u] = r[v == u].mean()
+    return r
+
+
+def _finite_ranks(x, y):
+    """The ranks of the finite pairs of (x, y), or None with fewer than 4
+    of them or a constant variable."""
     x, y = np.asarray(x, float), np.asarray(y, float)
     ok = np.isfinite(x) & np.isfinite(y)
     if ok.sum() < 4:
         return None
-
-    def ranks(v):
-        order = np.argsort(v, kind="mergesort")
-        r = np.empty(v.size)
-        r[order] = np.arange(v.size, dtype=float)
-        for u in np.unique(v):
-            r[v == u] = r[v == u].mean()
-        return r
-    a, b = ranks(x[ok]), ranks(y[ok])
+    a, b = _ranks(x[ok]), _ranks(y[ok])
     if a.std() == 0 or b.std() == 0:
         return None
-    return float(np.corrcoef(a, b)[0, 1])
+    return a, b
+
+
+def spearman(x, y):
+    """Spearman's rank correlation of the finite pairs (ties averaged), or
+    None with fewer than 4 pairs or a constant variable."""
+    ab = _finite_ranks(x, y)
+    return None if ab is None else float(np.corrcoef(*ab)[0, 1])
 
 
 def spearman_p(x, y):
     """Two-sided permutation p-value of spearman(x, y): the fraction of
     the orderings of y (all of them for up to 8 pairs, else 20000 drawn
     with a fixed seed) whose |rho| is at least the observed one; None where
-    spearman is None."""
+    spearman is None.  Permuting y permutes its ranks, so the ranks are
+    taken once and every ordering's rho is one dot product."""
     import itertools
-    x, y = np.asarray(x, float), np.asarray(y, float)
-    ok = np.isfinite(x) & np.isfinite(y)
-    r0 = spearman(x, y)
-    if r0 is None:
+    ab = _finite_ranks(x, y)
+    if ab is None:
         return None
-    x, y = x[ok], y[ok]
-    if x.size <= 8:
-        perms = (np.array(p) for p in itertools.permutations(range(x.size)))
+    a, b = (v - v.mean() for v in ab)
+    n = a.size
+    if n <= 8:
+        perms = np.array(list(itertools.permutations(range(n))))
     else:
         rng = np.random.default_rng(1)
-        perms = (rng.permutation(x.size) for _ in range(20000))
-    n = hit = 0
-    for p in perms:
-        r = spearman(x, y[p])
-        n += 1
-        hit += r is not None and abs(r) >= abs(r0) - 1e-12
-    return hit / n
+        perms = np.array([rng.permutation(n) for _ in range(20000)])
+    r = b[perms] @ a / (np.linalg.norm(a) * np.linalg.norm(b))
+    r0 = float(np.corrcoef(a, b)[0, 1])
+    return float(np.mean(np.abs(r) >= abs(r0) - 1e-12))
 
 
 def med(d):

@@ -1236,15 +1236,19 @@ def _demo_entries():
             for doc in (R, "docs/python.md")]
 
 
+def _by_tau_bo(items, tau, bo, rel):
+    """The record of a Fig. 4E JSON list with this tau and Bo (to rel)."""
+    return next(c for c in items if abs(c["tau"] - tau) < 1e-9
+                and abs(c["bo"] - bo) < rel * bo)
+
+
 def _fig4e_lowest_entries():
     """docs/figures.md (c'): Fig. 4E from the lowest states, through the
     JSON examples/paper_figures.py --tag lowest --baseline wrote."""
     D = "docs/figures.md"
     W = r"\s+"
     cmp_ = lambda d: d["comparison"]
-    case = lambda d, tau, bo: next(c for c in d["comparison"]
-                                   if abs(c["tau"] - tau) < 1e-9
-                                   and abs(c["bo"] - bo) < 1e-3 * bo)
+    case = lambda d, tau, bo: _by_tau_bo(d["comparison"], tau, bo, 1e-3)
     deep = lambda d: [c["ratio"] for c in d["comparison"]
                       if abs(c["bo"] - 4 * 450 * (c["tau"] - 2) ** -3)
                       < 1e-6 * c["bo"]]
@@ -1349,13 +1353,9 @@ def _fig4e_soft_entries():
     D = "docs/figures.md"
     W = r"\s+"
 
-    def wcase(d, tau, bo):
-        return next(c for c in d["window"]["cases"]
-                    if abs(c["tau"] - tau) < 1e-9
-                    and abs(c["bo"] - bo) < 2e-3 * bo)
-
     def win(tau, bo, path=None):
-        return lambda d: wcase(committed(path) if path else d, tau, bo)["median"]
+        return lambda d: _by_tau_bo((committed(path) if path else d)[
+            "window"]["cases"], tau, bo, 2e-3)["median"]
     seeded03 = "docs/data/fig4e_ell_par.json"
     tau6 = lambda d: [c["median"] for c in d["window"]["cases"]
                       if c["tau"] == 6.0]
